@@ -1,0 +1,37 @@
+"""The ``multigrasp`` console script: one verb per long job or tool.
+
+Each verb lives in its own module exposing ``configure(parser)`` and ``main(args) -> int``;
+modules are imported only when their verb runs, so ``multigrasp serve`` never imports the
+simulator and ``multigrasp propose`` never imports torch.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+# verb -> (module, one-line help)
+VERBS: dict[str, tuple[str, str]] = {
+    "propose": ("multigrasp.commands.propose", "propose feasible grasp candidates on a scene cloud"),
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    parser = argparse.ArgumentParser(prog="multigrasp", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="verb", metavar="VERB")
+    for verb, (_module, help_text) in VERBS.items():
+        sub.add_parser(verb, help=help_text, add_help=False)
+    if not argv or argv[0] not in VERBS:
+        parser.print_help() if not argv or argv[0] in ("-h", "--help") else parser.parse_args(argv)
+        return 0 if not argv or argv[0] in ("-h", "--help") else 2
+    module = importlib.import_module(VERBS[argv[0]][0])
+    verb_parser = argparse.ArgumentParser(prog=f"multigrasp {argv[0]}", description=VERBS[argv[0]][1])
+    module.configure(verb_parser)
+    args = verb_parser.parse_args(argv[1:])
+    return int(module.main(args) or 0)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
