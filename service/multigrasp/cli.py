@@ -14,6 +14,8 @@ import sys
 # verb -> (module, one-line help)
 VERBS: dict[str, tuple[str, str]] = {
     "propose": ("multigrasp.commands.propose", "propose feasible grasp candidates on a scene cloud"),
+    "serve": ("multigrasp.commands.serve", "run the HTTP grasp detection service"),
+    "detect": ("multigrasp.commands.detect", "send a scene to the service and save (and plot) its grasps"),
 }
 
 

@@ -1,0 +1,335 @@
+"""Request bodies → (options dict, list of N×3 float64 point arrays), for every encoding.
+
+Encodings of ``POST /grasps`` (chosen by ``Content-Type``):
+
+* ``application/json`` — points as nested lists ``[[x, y, z], …]`` or as
+  ``{"data": base64, "shape": [N, 3], "dtype": "float32"}`` (raw little-endian bytes).
+* ``multipart/form-data`` — a ``request`` part holding the JSON request without points, and
+  one ``cloud`` file part per cloud, in order: ``.npy`` (what the client sends: a memcpy on
+  both sides), ``.ply`` or ``.pcd`` (ASCII or binary, as depth-camera drivers write them).
+* ``application/msgpack`` — the JSON structure in msgpack; ``data`` may be raw bytes.
+
+Why pure functions on bytes: the body is already bounded by the size-limit middleware, so
+parsing in memory is safe, nothing is spooled to disk (request data never touches the disk),
+and the decoders can be property-tested without a server.
+
+Status codes: a body that cannot be parsed is 400 (:class:`DecodeError`), too many bytes or
+points 413 (:class:`TooLarge`), an unknown content type 415 (:class:`UnsupportedMediaType`);
+arrays of the wrong shape are 422 (:class:`multigrasp.errors.InputError`).
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import io
+import json
+from typing import Any
+
+import numpy as np
+
+from multigrasp.errors import InputError
+
+JSON_TYPES = ("application/json",)
+MSGPACK_TYPES = ("application/msgpack", "application/x-msgpack", "application/vnd.msgpack")
+MULTIPART_TYPE = "multipart/form-data"
+CLOUD_SUFFIXES = (".npy", ".ply", ".pcd")
+
+
+class RequestError(InputError):
+    """An :class:`InputError` with the HTTP status it maps to."""
+
+    status = 422
+
+
+class DecodeError(RequestError):
+    status = 400
+    code = "decode_error"
+
+
+class TooLarge(RequestError):
+    status = 413
+    code = "too_large"
+
+
+class UnsupportedMediaType(RequestError):
+    status = 415
+    code = "unsupported_media_type"
+
+
+def media_type(content_type: str | None) -> str:
+    return (content_type or "").split(";", 1)[0].strip().lower()
+
+
+def decode_request(
+    content_type: str | None, body: bytes, max_points: int
+) -> tuple[dict[str, Any], list[np.ndarray]]:
+    """Split a body into the options dict (clouds without ``points``) and the point arrays.
+
+    The dict is ready for :class:`multigrasp.service.schemas.GraspRequest`; the i-th array
+    belongs to ``clouds[i]``. Raises a :class:`RequestError` naming the field."""
+    kind = media_type(content_type)
+    if kind in JSON_TYPES or kind.endswith("+json"):
+        payload = _loads_json(body, "body")
+        arrays = _inline_points(payload)
+    elif kind in MSGPACK_TYPES:
+        payload = _loads_msgpack(body)
+        arrays = _inline_points(payload)
+    elif kind == MULTIPART_TYPE:
+        payload, arrays = _multipart(content_type or "", body)
+    elif not kind:
+        raise UnsupportedMediaType(
+            "missing Content-Type: send application/json, multipart/form-data or application/msgpack",
+            field="Content-Type",
+        )
+    else:
+        raise UnsupportedMediaType(
+            f"unsupported Content-Type {kind!r}: send application/json, multipart/form-data "
+            "(a `request` JSON part + `cloud` .npy/.ply/.pcd files) or application/msgpack",
+            field="Content-Type",
+        )
+    total = sum(len(a) for a in arrays)
+    if total > max_points:
+        raise TooLarge(
+            f"{total} points in this request; the limit is {max_points} "
+            "(voxel-downsample on the robot side or raise MULTIGRASP_MAX_POINTS)",
+            field="clouds",
+        )
+    return payload, arrays
+
+
+# ---------------------------------------------------------------------------- JSON / msgpack
+def _loads_json(body: bytes | str, field: str) -> Any:
+    try:
+        return json.loads(body)
+    except (ValueError, UnicodeDecodeError) as exc:
+        raise DecodeError(f"not valid JSON ({exc})", field=field) from None
+
+
+def _loads_msgpack(body: bytes) -> Any:
+    import msgpack
+
+    try:
+        return msgpack.unpackb(body, raw=False, strict_map_key=True)
+    except Exception as exc:  # msgpack raises several unrelated types for bad bytes  # noqa: BLE001
+        raise DecodeError(f"not valid msgpack ({type(exc).__name__}: {exc})", field="body") from None
+
+
+def _clouds(payload: Any) -> list[Any]:
+    if not isinstance(payload, dict):
+        raise InputError("the request must be an object with a `clouds` list", field="body")
+    clouds = payload.get("clouds")
+    if not isinstance(clouds, list) or not clouds:
+        raise InputError("`clouds` must be a non-empty list of {points, camera_pose}", field="clouds")
+    return clouds
+
+
+def _inline_points(payload: Any) -> list[np.ndarray]:
+    """Pop each cloud's ``points`` out of the payload and decode it to an array."""
+    arrays = []
+    for i, cloud in enumerate(_clouds(payload)):
+        field = f"clouds[{i}].points"
+        if not isinstance(cloud, dict):
+            raise InputError("each cloud must be an object {points, camera_pose}", field=f"clouds[{i}]")
+        if cloud.get("points") is None:
+            raise InputError("missing points (nested lists or {data, shape, dtype})", field=field)
+        arrays.append(points_from_value(cloud.pop("points"), field))
+    return arrays
+
+
+def points_from_value(value: Any, field: str) -> np.ndarray:
+    """Nested lists or an encoded array → N×3 float64."""
+    if isinstance(value, dict):
+        return _encoded_array(value, field)
+    if not isinstance(value, list):
+        raise InputError("points must be a list of [x, y, z] or {data, shape, dtype}", field=field)
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (ValueError, TypeError):
+        raise InputError("points must be a list of [x, y, z] numbers (rows of length 3)", field=field) from None
+    if arr.ndim == 1 and arr.size == 0:
+        arr = arr.reshape(0, 3)
+    return check_points(arr, field)
+
+
+def _encoded_array(value: dict[str, Any], field: str) -> np.ndarray:
+    unknown = set(value) - {"data", "shape", "dtype"}
+    if unknown:
+        raise InputError(f"unknown keys {sorted(unknown)}; expected data, shape, dtype", field=field)
+    data, shape, dtype = value.get("data"), value.get("shape"), value.get("dtype", "float32")
+    dtypes = {"float32": "<f4", "<f4": "<f4", "float64": "<f8", "<f8": "<f8"}
+    if dtype not in dtypes:
+        raise InputError(f"dtype must be one of {sorted(dtypes)} (little-endian)", field=f"{field}.dtype")
+    if (
+        not isinstance(shape, list)
+        or len(shape) != 2
+        or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in shape)
+    ):
+        raise InputError("shape must be [N, 3]", field=f"{field}.shape")
+    if isinstance(data, str):
+        try:
+            raw = base64.b64decode(data, validate=True)
+        except (binascii.Error, ValueError):
+            raise DecodeError("data is not valid base64 (standard alphabet, padded)", field=f"{field}.data") from None
+    elif isinstance(data, (bytes, bytearray)):
+        raw = bytes(data)
+    else:
+        raise InputError("data must be a base64 string (or raw bytes in msgpack)", field=f"{field}.data")
+    itemsize = np.dtype(dtypes[dtype]).itemsize
+    if len(raw) != shape[0] * shape[1] * itemsize:
+        raise DecodeError(
+            f"data holds {len(raw)} bytes but shape {shape} of {dtype} needs {shape[0] * shape[1] * itemsize}",
+            field=f"{field}.data",
+        )
+    arr = np.frombuffer(raw, dtype=dtypes[dtype]).reshape(shape)
+    return check_points(arr.astype(np.float64), field)
+
+
+def check_points(arr: np.ndarray, field: str) -> np.ndarray:
+    """Shape (and numeric dtype) check only; finiteness, units and emptiness are the core's."""
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise InputError(f"points must have shape (N, 3), got {tuple(arr.shape)}", field=field)
+    if not np.issubdtype(arr.dtype, np.number) or np.issubdtype(arr.dtype, np.complexfloating):
+        raise InputError(f"points must be real numbers, got dtype {arr.dtype}", field=field)
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+# ---------------------------------------------------------------------------------- multipart
+def _multipart(content_type: str, body: bytes) -> tuple[dict[str, Any], list[np.ndarray]]:
+    from python_multipart.multipart import parse_options_header
+
+    _, params = parse_options_header(content_type)
+    boundary = params.get(b"boundary")
+    if not boundary:
+        raise DecodeError("multipart body without a boundary in Content-Type", field="Content-Type")
+    parts = parse_multipart(body, boundary)
+    requests = [p for p in parts if p.name == "request"]
+    clouds = [p for p in parts if p.name == "cloud"]
+    others = sorted({p.name for p in parts} - {"request", "cloud"})
+    if others:
+        raise InputError(f"unknown multipart parts {others}; expected `request` and `cloud`", field="body")
+    if len(requests) != 1:
+        raise InputError("exactly one `request` part (the JSON options) is required", field="request")
+    payload = _loads_json(requests[0].data, "request")
+    entries = _clouds(payload)
+    if len(clouds) != len(entries):
+        raise InputError(
+            f"{len(clouds)} `cloud` file parts for {len(entries)} entries in request.clouds: "
+            "send one file per cloud, in order",
+            field="cloud",
+        )
+    arrays = []
+    for i, (entry, part) in enumerate(zip(entries, clouds)):
+        if isinstance(entry, dict) and entry.get("points") is not None:
+            raise InputError("points come from the i-th `cloud` file part: omit them here", field=f"clouds[{i}].points")
+        arrays.append(read_cloud_bytes(part.data, part.filename or "", part.content_type, f"cloud[{i}]"))
+    return payload, arrays
+
+
+class Part:
+    __slots__ = ("content_type", "data", "filename", "name")
+
+    def __init__(self) -> None:
+        self.name = ""
+        self.filename: str | None = None
+        self.content_type = ""
+        self.data = b""
+
+
+def parse_multipart(body: bytes, boundary: bytes) -> list[Part]:
+    """All parts of a multipart body, in memory (python-multipart's streaming parser)."""
+    from python_multipart.exceptions import MultipartParseError
+    from python_multipart.multipart import MultipartParser, parse_options_header
+
+    parts: list[Part] = []
+    chunks: list[bytes] = []
+    headers: dict[bytes, bytes] = {}
+    field, value = [b""], [b""]
+
+    def on_part_begin() -> None:
+        parts.append(Part())
+        chunks.clear()
+        headers.clear()
+
+    def on_header_field(data: bytes, start: int, end: int) -> None:
+        field[0] += data[start:end]
+
+    def on_header_value(data: bytes, start: int, end: int) -> None:
+        value[0] += data[start:end]
+
+    def on_header_end() -> None:
+        headers[field[0].lower()] = value[0]
+        field[0], value[0] = b"", b""
+
+    def on_headers_finished() -> None:
+        _, opts = parse_options_header(headers.get(b"content-disposition", b""))
+        part = parts[-1]
+        part.name = opts.get(b"name", b"").decode("utf-8", "replace")
+        fname = opts.get(b"filename")
+        part.filename = fname.decode("utf-8", "replace") if fname is not None else None
+        part.content_type = headers.get(b"content-type", b"").decode("latin-1").lower()
+
+    def on_part_data(data: bytes, start: int, end: int) -> None:
+        chunks.append(data[start:end])
+
+    def on_part_end() -> None:
+        parts[-1].data = b"".join(chunks)
+
+    ended = [False]
+
+    def on_end() -> None:
+        ended[0] = True
+
+    parser = MultipartParser(
+        boundary,
+        callbacks={
+            "on_part_begin": on_part_begin,
+            "on_header_field": on_header_field,
+            "on_header_value": on_header_value,
+            "on_header_end": on_header_end,
+            "on_headers_finished": on_headers_finished,
+            "on_part_data": on_part_data,
+            "on_part_end": on_part_end,
+            "on_end": on_end,
+        },
+    )
+    try:
+        parser.write(body)
+        parser.finalize()
+    except MultipartParseError as exc:
+        raise DecodeError(f"malformed multipart body ({exc})", field="body") from None
+    if not ended[0]:
+        raise DecodeError("truncated multipart body (no closing boundary)", field="body")
+    return parts
+
+
+def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) -> np.ndarray:
+    """A cloud file's bytes → N×3 float64, by file suffix (or content type)."""
+    name = filename.lower()
+    if name.endswith(".npy") or content_type in ("application/x-npy", "application/npy"):
+        return _read_npy(data, field)
+    if name.endswith((".ply", ".pcd")):
+        from multigrasp import cloud_io
+
+        reader = cloud_io.read_ply_bytes if name.endswith(".ply") else cloud_io.read_pcd_bytes
+        try:
+            points = reader(data)
+        except InputError as exc:
+            raise DecodeError(exc.message, field=field) from None
+        except Exception as exc:  # a malformed file can fail anywhere in a third-party parser  # noqa: BLE001
+            raise DecodeError(f"cannot read {filename!r} ({type(exc).__name__}: {exc})", field=field) from None
+        return check_points(np.asarray(points), field)
+    raise UnsupportedMediaType(
+        f"cloud file {filename!r}: name it *.npy, *.ply or *.pcd (that is how its format is chosen)",
+        field=field,
+    )
+
+
+def _read_npy(data: bytes, field: str) -> np.ndarray:
+    try:
+        arr = np.load(io.BytesIO(data), allow_pickle=False)
+    except Exception as exc:  # ValueError, EOFError, OSError … for truncated/corrupt files  # noqa: BLE001
+        raise DecodeError(f"not a valid .npy file ({type(exc).__name__}: {exc})", field=field) from None
+    if not isinstance(arr, np.ndarray):
+        raise DecodeError("expected one array in .npy format, not an archive", field=field)
+    return check_points(arr, field)
