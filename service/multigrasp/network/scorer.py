@@ -1,0 +1,172 @@
+"""Scorer: the EVAL stage as a callable — crops (k×N×3 float32) → probabilities (k×n).
+
+Why a class and not a bare function: the service loads a model once and scores many
+requests; the Scorer owns the fused (batch norm folded) eval-mode network, its thread
+count, the chunk size that keeps per-neighbour tensors in cache, and whether bf16
+autocast is on. bf16 is used only on CPUs with AMX tiles (elsewhere bf16 matmul is emulated
+and slower than fp32: 0.85 vs 40 GFLOP/s on this project's AMD EPYC dev machine) *and* only
+if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32.
+"""
+
+from __future__ import annotations
+
+import os
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+import torch
+from torch import nn
+
+from ..errors import InputError
+from .model import CROP_BOX
+
+BF16_TOLERANCE = 0.02
+
+
+@lru_cache(maxsize=1)
+def cpu_has_amx() -> bool:
+    """True when the CPU has AMX bf16 tiles (Linux ``/proc/cpuinfo`` flag ``amx_bf16``)."""
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("flags"):
+                    return "amx_bf16" in line.split()
+    except OSError:
+        pass
+    return False
+
+
+def probe_crops(n_points: int, k: int = 32, seed: int = 0) -> np.ndarray:
+    """Deterministic crop-like inputs for warm-up and the bf16 agreement check: points on a
+    few random planes and boxes inside the crop box (not uniform noise, which no real crop
+    resembles)."""
+    rng = np.random.default_rng(seed)
+    lo = np.array([b[0] for b in CROP_BOX]) * 0.8
+    hi = np.array([b[1] for b in CROP_BOX]) * 0.8
+    out = np.empty((k, n_points, 3), np.float32)
+    for i in range(k):
+        centre = rng.uniform(lo * 0.5, hi * 0.5)
+        size = rng.uniform(0.02, 0.08, 3)
+        pts = centre + rng.uniform(-1, 1, (n_points, 3)) * size
+        face = rng.integers(0, 3, n_points)
+        pts[np.arange(n_points), face] = centre[face] + np.sign(rng.uniform(-1, 1, n_points)) * size[face]
+        out[i] = np.clip(pts, lo, hi)
+    return out
+
+
+class Scorer:
+    """Batched, thread-configurable inference for one loaded model (see module doc)."""
+
+    def __init__(
+        self,
+        model: nn.Module,
+        card: dict,
+        spec: Any = None,
+        threads: int | None = None,
+        bf16: str | bool = "auto",
+        chunk: int | None = None,
+        path: str = "<memory>",
+    ):
+        if threads is not None:
+            torch.set_num_threads(int(threads))
+        self.path, self.card = path, card
+        self.model = model.eval()
+        self.model.fuse_()
+        self.n_points: int = card["n_points"]
+        self.type_names: list[str] = list(card["type_names"])
+        self.n_types = len(self.type_names)
+        # chunks keep the per-neighbour tensors (and knn's N×N distances) cache-sized
+        self.chunk = chunk or (32 if card["config"]["grouping"] == "knn" else 200)
+        # columns of the gripper spec's types this model scores (for k×n_spec output)
+        self.spec_types = list(spec.type_names) if spec is not None else self.type_names
+        self.columns = [self.spec_types.index(t) for t in self.type_names]
+        self.bf16_error: float | None = None
+        if bf16 == "auto":
+            self.bf16 = cpu_has_amx() and self._bf16_agrees()
+        else:
+            self.bf16 = bool(bf16)
+
+    @property
+    def threads(self) -> int:
+        return torch.get_num_threads()
+
+    def _validate(self, crops: Any) -> np.ndarray:
+        arr = np.asarray(crops)
+        if arr.ndim != 3 or arr.shape[2] != 3 or arr.shape[1] < self.n_points:
+            raise InputError(
+                f"crops must be k×N×3 with N ≥ {self.n_points} (this model's input size), "
+                f"got shape {arr.shape}; crop with n_points={self.n_points}",
+                field="crops",
+            )
+        # encode.resample shuffles each crop and repeats cyclically, so the first n points of
+        # an N-point crop are exactly the n-point crop of the same seed: slicing is exact.
+        arr = arr[:, : self.n_points]
+        if not np.issubdtype(arr.dtype, np.floating):
+            raise InputError(f"crops must be float32, got {arr.dtype}", field="crops")
+        arr = np.ascontiguousarray(arr, dtype=np.float32)
+        if not np.isfinite(arr).all():
+            raise InputError("crops contain NaN or infinite coordinates", field="crops")
+        return arr
+
+    def _forward(self, x: torch.Tensor, bf16: bool) -> torch.Tensor:
+        with torch.inference_mode(), torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+            logits = self.model(x)
+        return torch.softmax(logits.float(), dim=-1)[..., 1]
+
+    def score(self, crops: np.ndarray, bf16: bool | None = None) -> np.ndarray:
+        """(k×n_model) success probabilities, one per grasp type of the model, in its order."""
+        arr = self._validate(crops)
+        use_bf16 = self.bf16 if bf16 is None else bf16
+        out = np.empty((len(arr), self.n_types), np.float32)
+        x = torch.from_numpy(arr)
+        for s in range(0, len(arr), self.chunk):
+            out[s : s + self.chunk] = self._forward(x[s : s + self.chunk], use_bf16).numpy()
+        return out
+
+    def __call__(self, crops: np.ndarray) -> np.ndarray:
+        """(k×n_spec) probabilities in the gripper spec's type order, the ``detect`` scorer
+        contract; types this model does not score (a 2-type model on a 5-type hand) get 0 so
+        the ranking never picks them."""
+        scores = self.score(crops)
+        if self.columns == list(range(len(self.spec_types))):
+            return scores
+        full = np.zeros((len(scores), len(self.spec_types)), np.float32)
+        full[:, self.columns] = scores
+        return full
+
+    def _bf16_agrees(self) -> bool:
+        probe = probe_crops(self.n_points)
+        ref = self.score(probe, bf16=False)
+        low = self.score(probe, bf16=True)
+        self.bf16_error = float(np.abs(ref - low).max())
+        return self.bf16_error <= BF16_TOLERANCE
+
+    def warm_up(self, k: int = 8) -> None:
+        """One forward pass so the first request does not pay for allocator / kernel setup."""
+        self.score(probe_crops(self.n_points, k))
+
+    def describe(self) -> dict:
+        return {
+            "path": self.path,
+            "config": self.card["config"]["name"],
+            "arch": self.card["arch"],
+            "type_names": self.type_names,
+            "n_points": self.n_points,
+            "params": self.card.get("params"),
+            "bf16": self.bf16,
+            "threads": self.threads,
+            "version": self.card.get("version"),
+        }
+
+
+def recommended_env() -> dict[str, str]:
+    """Environment settings that matter for CPU inference (set before torch starts its
+    thread pool): passive OpenMP waiting so idle workers do not spin against other
+    processes, and malloc thresholds high enough that big activations are not
+    mmap'd/unmapped on every call (``/work/shared/notes/pointconv-cpu.md``)."""
+    return {
+        "OMP_WAIT_POLICY": os.environ.get("OMP_WAIT_POLICY", "PASSIVE"),
+        "MALLOC_MMAP_THRESHOLD_": os.environ.get("MALLOC_MMAP_THRESHOLD_", str(1 << 30)),
+        "MALLOC_TRIM_THRESHOLD_": os.environ.get("MALLOC_TRIM_THRESHOLD_", str(1 << 30)),
+    }
