@@ -67,26 +67,47 @@ def error_response(status: int, code: str, message: str, field: str | None = Non
     return JSONResponse(body, status_code=status, headers=headers)
 
 
-def _validation_field(loc: tuple[Any, ...]) -> str:
-    out = ""
+def _is_branch_label(part: Any) -> bool:
+    """pydantic names union branches in ``loc`` (``PoseIn``, ``list[...]``, ``function-after[…]``);
+    they are not fields of the request (all of which are lower_case)."""
+    text = str(part)
+    return bool(text) and (text[0].isupper() or "[" in text or "-" in text)
+
+
+def _validation_field(loc: tuple[Any, ...]) -> tuple[str, bool]:
+    """(dotted field path, whether a union branch label was dropped)."""
+    out, branch = "", False
     for part in loc:
         if isinstance(part, int):
+            if branch:
+                break  # an index inside a failed union branch is noise
             out += f"[{part}]"
         elif part in ("body", "query", "path", "header") and not out:
             continue
-        elif str(part).startswith(("function-", "tagged-union[", "list[", "union[", "literal[")) or "[" in str(part):
-            continue  # pydantic's union-branch labels are not fields
+        elif _is_branch_label(part):
+            branch = True
+            break
         else:
             out += f".{part}" if out else str(part)
-    return out or "body"
+    return out or "body", branch
 
 
 def validation_error(exc: ValidationError | RequestValidationError) -> JSONResponse:
     errors = exc.errors()
-    first = errors[0] if errors else {"loc": (), "msg": "invalid request"}
-    field = _validation_field(tuple(first.get("loc", ())))
-    msg = str(first.get("msg", "invalid value")).removeprefix("Value error, ")
-    more = f" (and {len(errors) - 1} more problems)" if len(errors) > 1 else ""
+    if not errors:
+        return error_response(422, "invalid_input", "invalid request", "body")
+    field, branch = _validation_field(tuple(errors[0].get("loc", ())))
+    same = [e for e in errors if _validation_field(tuple(e.get("loc", ())))[0] == field]
+    if branch and len(same) > 1:
+        forms = []
+        for e in same:
+            label = next((str(p) for p in e.get("loc", ()) if _is_branch_label(p)), "value")
+            forms.append(f"as {label}: {e.get('msg')}")
+        msg = "matches none of the accepted forms (" + "; ".join(dict.fromkeys(forms)) + ")"
+    else:
+        msg = str(errors[0].get("msg", "invalid value")).removeprefix("Value error, ")
+    others = len(errors) - len(same)
+    more = f" (and {others} more problems)" if others > 0 else ""
     return error_response(422, "invalid_input", f"{msg}{more}", field)
 
 

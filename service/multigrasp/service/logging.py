@@ -14,7 +14,6 @@ from __future__ import annotations
 import contextvars
 import json
 import logging
-import sys
 import time
 from typing import Any
 
@@ -32,6 +31,7 @@ class JsonFormatter(logging.Formatter):
             "level": record.levelname.lower(),
             "logger": record.name,
             "msg": record.getMessage(),
+            "pid": record.process,
         }
         rid = getattr(record, "request_id", None) or request_id_var.get()
         if rid:
@@ -82,6 +82,3 @@ def configure(level: str = "info", json_logs: bool = True) -> None:
     import logging.config
 
     logging.config.dictConfig(log_config(level, json_logs))
-    logging.captureWarnings(True)
-    if not sys.stderr:
-        logging.getLogger("multigrasp").addHandler(logging.NullHandler())

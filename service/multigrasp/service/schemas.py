@@ -102,7 +102,7 @@ class Target(_Strict):
 class ObstacleBox(_Strict):
     """A static box the hand must not hit (bin wall, robot base), world frame."""
 
-    kind: Literal["box"] = "box"
+    type: Literal["box"] = "box"
     center: Vec3
     half_extents: Vec3
     quaternion: Vec4 = Field([0.0, 0.0, 0.0, 1.0], description="orientation, xyzw")
@@ -118,7 +118,7 @@ class ObstacleBox(_Strict):
 class ObstacleMesh(_Strict):
     """A small static triangle mesh (world frame)."""
 
-    kind: Literal["mesh"] = "mesh"
+    type: Literal["mesh"] = "mesh"
     vertices: Annotated[list[Vec3], Field(min_length=3, max_length=20000)]
     faces: Annotated[
         list[Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=3, max_length=3)]],
@@ -144,7 +144,7 @@ class GraspRequest(_Strict):
     max_retries: int = Field(2, ge=0, le=5, description="more rounds, doubling k, when nothing is feasible")
     seed: int = Field(0, ge=0, le=2**32 - 1)
     voxel_size: float = Field(0.003, ge=0.0, le=0.05, description="voxel downsampling (m); 0 = off")
-    obstacles: list[Annotated[ObstacleBox | ObstacleMesh, Field(discriminator="kind")]] = Field(
+    obstacles: list[Annotated[ObstacleBox | ObstacleMesh, Field(discriminator="type")]] = Field(
         default_factory=list, max_length=64
     )
 

@@ -1,0 +1,256 @@
+"""The service's engine: a validated request → ``multigrasp.detect.detect`` → response bytes.
+
+Why a separate module: the app (HTTP, admission, auth) and this engine (model, scorer thread,
+conversions between the API's pydantic shapes and the core's plain arrays) change for
+different reasons. The pydantic schemas stay at the edge: they are converted to the core's
+arguments once here, and the core's arrays back to JSON once here.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import re
+import time
+from typing import Any
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from multigrasp.errors import InputError
+from multigrasp.service.batching import MicroBatcher
+from multigrasp.service.decoding import TooLarge, decode_request
+from multigrasp.service.metrics import Metrics
+from multigrasp.service.schemas import GraspRequest, Plane
+from multigrasp.service.settings import Settings
+
+log = logging.getLogger("multigrasp.service.pipeline")
+
+# the core names fields by its own arguments; the API by the request's JSON paths
+_FIELD_MAP = [
+    (re.compile(r"^camera_poses\[(\d+)\]"), r"clouds[\1].camera_pose"),
+    (re.compile(r"^clouds\[(\d+)\]$"), r"clouds[\1].points"),
+    (re.compile(r"^target_mask\[(\d+)\]"), r"target.mask[\1]"),
+    (re.compile(r"^target_mask$"), "target.mask"),
+    (re.compile(r"^target_box$"), "target.box"),
+    (re.compile(r"^k$"), "num_candidates"),
+]
+
+
+def api_field(field: str | None) -> str | None:
+    if not field:
+        return field
+    for pattern, repl in _FIELD_MAP:
+        new, n = pattern.subn(repl, field)
+        if n:
+            return new
+    return field
+
+
+def _pose_json(matrix: np.ndarray) -> dict[str, Any]:
+    return {
+        "position": matrix[:3, 3].tolist(),
+        "quaternion": Rotation.from_matrix(matrix[:3, :3]).as_quat().tolist(),
+        "matrix": matrix.tolist(),
+    }
+
+
+class Engine:
+    """Model + gripper spec + micro-batching scorer of one worker process."""
+
+    def __init__(self, settings: Settings, metrics: Metrics, spec: Any, scorer: Any):
+        self.settings = settings
+        self.metrics = metrics
+        self.spec = spec
+        self.scorer = scorer
+        card = scorer.card
+        self.config_name = str(card.get("config", {}).get("name", "?"))
+        self.model_ref = {
+            "name": str(card.get("name") or settings.model_path.stem),
+            "version": str(card.get("version", "?")),
+        }
+        self.batcher = MicroBatcher(
+            scorer,
+            max_candidates=settings.batch_max_candidates,
+            wait_ms=settings.batch_wait_ms,
+            on_batch=self._on_batch,
+        ).start()
+
+    @classmethod
+    def load(cls, settings: Settings, metrics: Metrics) -> Engine:
+        from multigrasp.gripper import load_gripper
+        from multigrasp.network import load_model
+
+        spec = load_gripper(settings.gripper)
+        if settings.device != "cpu":
+            log.warning("only the CPU device is supported by this build; using cpu", extra={"device": settings.device})
+        scorer = load_model(settings.model_path, spec, threads=settings.torch_threads or None)
+        return cls(settings, metrics, spec, scorer)
+
+    def _on_batch(self, candidates: int, requests: int) -> None:
+        self.metrics.batch_size.observe(candidates)
+        self.metrics.batch_requests.observe(requests)
+
+    def close(self) -> None:
+        self.batcher.stop()
+
+    # ---- warm-up and card ------------------------------------------------------------------
+    def warmup(self) -> None:
+        """One real detection on a synthetic box-on-a-table scene: compiles the numba kernels,
+        builds the gripper grids and runs the model once, so ``/readyz`` means *fast*."""
+        rng = np.random.default_rng(0)
+        g = np.linspace(-0.2, 0.2, 80)
+        xx, yy = np.meshgrid(g, g)
+        table = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
+        u = rng.uniform(-1, 1, (4000, 3)) * [0.03, 0.04, 0.05]
+        face = rng.integers(0, 3, len(u))
+        u[np.arange(len(u)), face] = np.sign(u[np.arange(len(u)), face]) * np.array([0.03, 0.04, 0.05])[face]
+        box = u + [0, 0, 0.05]
+        world = np.r_[table, box[box[:, 2] > 0.001]]
+        cam = np.eye(4)
+        cam[:3, :3] = Rotation.from_euler("x", 180, degrees=True).as_matrix()  # looking down
+        cam[:3, 3] = [0.0, 0.0, 0.7]
+        local = (world - cam[:3, 3]) @ cam[:3, :3]
+        request = GraspRequest.model_validate(
+            {"clouds": [{"camera_pose": cam.tolist()}], "num_candidates": 40, "table": {"a": 0, "b": 0, "c": 1, "d": 0}}
+        )
+        self.detect(request, [local], record=False)
+
+    def card_json(self) -> dict[str, Any]:
+        card = dict(self.scorer.card)
+        return {
+            "name": self.model_ref["name"],
+            "version": self.model_ref["version"],
+            "gripper": {"name": self.spec.name, "hash": self.spec.hash, "types": list(self.spec.type_names)},
+            "model": {k: v for k, v in card.items() if k not in ("state_dict",)},
+            "scorer": self.scorer.describe() | {"path": str(self.settings.model_path)},
+            "api_version": "1",
+        }
+
+    # ---- one request ---------------------------------------------------------------------
+    def handle(self, content_type: str | None, body: bytes, request_id: str | None) -> bytes:
+        """Decode, validate, detect, serialise: runs in a request worker thread."""
+        t0 = time.perf_counter()
+        payload, arrays = decode_request(content_type, body, self.settings.max_points)
+        request = GraspRequest.model_validate(payload)
+        decode_ms = (time.perf_counter() - t0) * 1e3
+        out = self.detect(request, arrays, request_id=request_id)
+        out["timings_ms"]["decode"] = decode_ms
+        return json.dumps(out, separators=(",", ":"), allow_nan=False).encode()
+
+    def _check(self, request: GraspRequest, arrays: list[np.ndarray]) -> None:
+        s = self.settings
+        if len(request.clouds) > s.max_clouds:
+            raise TooLarge(f"{len(request.clouds)} clouds; the limit is {s.max_clouds}", field="clouds")
+        if request.num_candidates > s.max_candidates:
+            raise InputError(
+                f"{request.num_candidates} candidates asked; the limit is {s.max_candidates} "
+                "(MULTIGRASP_MAX_CANDIDATES)",
+                field="num_candidates",
+            )
+        if request.grasp_types is not None:
+            unknown = [t for t in request.grasp_types if t not in self.spec.type_names]
+            if unknown:
+                raise InputError(
+                    f"unknown grasp types {unknown}; this gripper's types are {', '.join(self.spec.type_names)}",
+                    field="grasp_types",
+                )
+            if not any(t in self.scorer.type_names for t in request.grasp_types):
+                raise InputError(
+                    f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types"
+                )
+        frames = {c.frame_id for c in request.clouds if c.frame_id is not None}
+        if len(frames) > 1:
+            raise InputError(
+                f"camera poses are given in different frames {sorted(frames)}; express them in one", field="clouds"
+            )
+        if request.target is not None and request.target.mask is not None:
+            mask = request.target.mask
+            if len(mask) != len(arrays):
+                raise InputError(f"{len(mask)} masks for {len(arrays)} clouds; give one per cloud", field="target.mask")
+            for i, (m, a) in enumerate(zip(mask, arrays)):
+                if len(m) != len(a):
+                    raise InputError(f"{len(m)} flags for {len(a)} points", field=f"target.mask[{i}]")
+
+    def _options(self, request: GraspRequest, arrays: list[np.ndarray]) -> Any:
+        from multigrasp.detect import DetectOptions
+
+        table: Any = request.table
+        if isinstance(table, Plane):
+            table = (table.a, table.b, table.c, table.d)
+        target = request.target
+        return DetectOptions(
+            num_candidates=request.num_candidates,
+            grasp_types=list(request.grasp_types) if request.grasp_types else None,
+            workspace=None if request.workspace is None else [request.workspace.min, request.workspace.max],
+            table=table,
+            voxel_size=request.voxel_size,
+            target_box=None if target is None or target.box is None else [target.box.min, target.box.max],
+            target_mask=None
+            if target is None or target.mask is None
+            else [np.asarray(m, dtype=bool) for m in target.mask],
+            top_k=request.top_k,
+            min_probability=request.min_probability,
+            max_retries=request.max_retries,
+            seed=request.seed,
+            obstacles=[o.model_dump() for o in request.obstacles] or None,
+        )
+
+    def detect(
+        self, request: GraspRequest, arrays: list[np.ndarray], request_id: str | None = None, record: bool = True
+    ) -> dict[str, Any]:
+        """Run the pipeline; the response as a JSON-ready dict."""
+        from multigrasp.detect import detect
+
+        self._check(request, arrays)
+        poses = [c.camera_pose.model_dump() if hasattr(c.camera_pose, "model_dump") else c.camera_pose for c in request.clouds]
+        options = self._options(request, arrays)
+        t0 = time.perf_counter()
+        try:
+            result = detect(arrays, poses, options, self.spec, self.batcher)
+        except InputError as exc:
+            exc.field = api_field(exc.field)
+            raise
+        total_ms = (time.perf_counter() - t0) * 1e3
+        out = self.response(result, request, request_id, total_ms)
+        if record:
+            self.metrics.observe_detection(out["timings_ms"], out["counts"], out["rounds"], [g["type"] for g in out["grasps"]])
+        return out
+
+    def response(self, result: Any, request: GraspRequest, request_id: str | None, total_ms: float) -> dict[str, Any]:
+        names = list(self.spec.type_names)
+        grasps = []
+        for rank, g in enumerate(result.grasps):
+            c = np.asarray(g.position, dtype=np.float64)
+            rot = np.asarray(g.rotation, dtype=np.float64)
+            i = int(g.type_index)
+            probs = np.asarray(g.scores, dtype=np.float64)
+            grasps.append(
+                {
+                    "id": rank,
+                    "type": names[i],
+                    "type_index": i,
+                    "probability": float(g.probability),
+                    "probabilities": {n: float(p) for n, p in zip(names, probs)},
+                    "pose": _pose_json(self.spec.palm_pose(c, rot, i)),
+                    "pregrasp": _pose_json(self.spec.pregrasp_pose(c, rot, i)),
+                    "contact_point": c.tolist(),
+                    "approach": rot[:, 2].tolist(),
+                    "closing": rot[:, 0].tolist(),
+                    "axis": rot[:, 1].tolist(),
+                    "candidate_index": int(g.candidate_index),
+                }
+            )
+        timings = {k.removesuffix("_ms"): float(v) for k, v in result.timings.items()}
+        timings["total"] = total_ms
+        frame = next((c.frame_id for c in request.clouds if c.frame_id is not None), None)
+        return {
+            "request_id": request_id or "",
+            "frame_id": frame,
+            "grasps": grasps,
+            "counts": {k: int(v) for k, v in result.counts.items()},
+            "timings_ms": timings,
+            "rounds": int(result.rounds),
+            "num_candidates": int(result.num_candidates),
+            "model": dict(self.model_ref),
+        }

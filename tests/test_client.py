@@ -1,0 +1,144 @@
+"""The client SDK against the live service: round trips, typed grasps, errors, retries."""
+
+from __future__ import annotations
+
+import asyncio
+import threading
+
+import numpy as np
+import pytest
+from conftest import free_port, start_server
+from multigrasp_client import (
+    AsyncGraspClient,
+    ConnectionFailed,
+    GraspClient,
+    GraspResult,
+    InvalidRequest,
+    Unauthorized,
+)
+
+OPTS = {"num_candidates": 60, "top_k": 8, "seed": 5}
+KEY = "c" * 40
+
+
+def test_round_trip_gives_typed_grasps(server, scene):
+    with GraspClient(server.url) as client:
+        assert client.health() and client.ready()
+        result = client.detect(scene["clouds"], scene["poses"], **OPTS)
+    assert isinstance(result, GraspResult) and 0 < len(result) <= 8
+    best = result.best
+    assert best is result[0] and best.probability == max(g.probability for g in result)
+    for g in result:
+        assert g.matrix.shape == (4, 4) and g.pregrasp_matrix.shape == (4, 4)
+        np.testing.assert_allclose(g.matrix[:3, 3], g.position)
+        np.testing.assert_allclose(g.matrix[:3, 2], g.approach, atol=1e-9)
+        np.testing.assert_allclose(g.matrix[:3, 0], g.closing, atol=1e-9)
+        # the pre-grasp is the grasp pose moved back along the approach, same orientation
+        back = g.position - g.pregrasp_position
+        assert np.dot(back, g.approach) > 0 and np.linalg.norm(np.cross(back, g.approach)) < 1e-6
+        np.testing.assert_allclose(g.pregrasp_matrix[:3, :3], g.matrix[:3, :3], atol=1e-9)
+        assert g.probabilities[g.type] == pytest.approx(g.probability)
+        assert np.linalg.norm(g.quaternion) == pytest.approx(1.0)
+    assert result.request_id and result.model_name and result.counts["points_in"] > 0
+
+
+def test_binary_and_json_encodings_agree(server, scene):
+    with GraspClient(server.url, encoding="npy") as a, GraspClient(server.url, encoding="json") as b:
+        ra = a.detect(scene["clouds"], scene["poses"], **OPTS)
+        rb = b.detect(scene["clouds"], scene["poses"], **OPTS)
+    assert [(g.type, g.candidate_index, g.probability) for g in ra] == [
+        (g.type, g.candidate_index, g.probability) for g in rb
+    ]
+
+
+def test_options_pass_through(server, scene):
+    with GraspClient(server.url) as client:
+        full = client.detect(scene["clouds"], scene["poses"], **OPTS)
+        c = full.best.contact_point
+        boxed = client.detect(
+            scene["clouds"], scene["poses"], target_box=(c - 0.04, c + 0.04), grasp_types=["pincher"], **OPTS
+        )
+    assert len(boxed) > 0
+    for g in boxed:
+        assert g.type == "pincher"
+        assert np.all(g.contact_point >= c - 0.04 - 1e-9) and np.all(g.contact_point <= c + 0.04 + 1e-9)
+
+
+def test_async_client_round_trip(server, scene):
+    async def go():
+        async with AsyncGraspClient(server.url) as client:
+            assert await client.ready()
+            results = await asyncio.gather(
+                *(client.detect(scene["clouds"], scene["poses"], **OPTS) for _ in range(2))
+            )
+            card = await client.model_card()
+        return results, card
+
+    (r1, r2), card = asyncio.run(go())
+    assert [g.probability for g in r1] == [g.probability for g in r2]
+    assert card["gripper"]["types"]
+
+
+def test_errors_carry_the_server_message(server, scene):
+    with GraspClient(server.url) as client, pytest.raises(InvalidRequest) as info:
+        client.detect(scene["clouds"], scene["poses"], grasp_types=["claw"])
+    err = info.value
+    assert err.status == 422 and err.field == "grasp_types" and "pincher" in err.message
+    assert err.request_id
+
+
+def test_connection_errors_are_retried_then_raised():
+    port = free_port()  # nothing listens here
+    client = GraspClient(f"http://127.0.0.1:{port}", retries=2, backoff=0.01)
+    with pytest.raises(ConnectionFailed, match="3 tries"):
+        client.detect([np.zeros((10, 3))], [np.eye(4)])
+    client.close()
+
+
+@pytest.fixture(scope="module")
+def busy(model_path, tmp_path_factory):
+    srv = start_server(
+        model_path,
+        tmp_path_factory.mktemp("busy"),
+        env={"MULTIGRASP_API_KEY": KEY, "MULTIGRASP_CONCURRENCY": "1", "MULTIGRASP_MAX_QUEUE": "0"},
+    )
+    yield srv
+    srv.stop()
+
+
+def test_503_is_retried_until_served(busy, scene):
+    """Four robots at once on a one-slot service without a queue: every client gets its
+    grasps, because the SDK backs off and retries on 503 (the server counted the rejections)."""
+    import httpx
+    from prometheus_client.parser import text_string_to_metric_families
+
+    results, errors = [], []
+
+    def robot():
+        try:
+            with GraspClient(busy.url, api_key=KEY, retries=30, backoff=0.05, max_backoff=0.5) as client:
+                results.append(client.detect(scene["clouds"], scene["poses"], num_candidates=200, seed=1))
+        except Exception as exc:  # noqa: BLE001 — collected and asserted below
+            errors.append(exc)
+
+    threads = [threading.Thread(target=robot) for _ in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors and len(results) == 4
+    assert len({tuple(g.probability for g in r) for r in results}) == 1
+    text = httpx.get(f"{busy.url}/metrics", headers={"Authorization": f"Bearer {KEY}"}).text
+    rejected = {
+        s.labels.get("reason"): s.value
+        for fam in text_string_to_metric_families(text)
+        if fam.name == "multigrasp_rejected_requests"
+        for s in fam.samples
+        if s.name.endswith("_total")
+    }
+    assert rejected.get("overload", 0) >= 1
+
+
+def test_wrong_key_raises_unauthorized(busy, scene):
+    with GraspClient(busy.url, api_key="x" * 20) as client, pytest.raises(Unauthorized):
+        client.detect(scene["clouds"], scene["poses"], **OPTS)

@@ -1,0 +1,164 @@
+"""The container files, checked without a Docker engine (there is none on these machines).
+
+* hadolint on the Dockerfile, plus the properties the issue asks for, read from it;
+* the compose file parsed and its references checked (files exist, ports and names agree);
+* ``promtool check config`` on the Prometheus config;
+* the dashboard's queries reference only metrics the live service exports;
+* the image's ENTRYPOINT run as-is outside a container, with the image's ENV (workers from
+  the environment, as the container is configured), answering real requests.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import httpx
+import pytest
+import yaml
+from conftest import ROOT, json_request, start_server
+from prometheus_client.parser import text_string_to_metric_families
+
+DOCKERFILE = ROOT / "Dockerfile"
+COMPOSE = ROOT / "docker-compose.yml"
+PROM = ROOT / "deploy" / "prometheus" / "prometheus.yml"
+DASHBOARD = ROOT / "deploy" / "grafana" / "dashboards" / "multigrasp.json"
+
+
+def instructions() -> list[tuple[str, str]]:
+    """(INSTRUCTION, arguments) with line continuations joined and comments dropped."""
+    text = re.sub(r"\\\n", " ", DOCKERFILE.read_text())
+    out = []
+    for line in text.splitlines():
+        line = line.strip()
+        if line and not line.startswith("#"):
+            word, _, rest = line.partition(" ")
+            out.append((word.upper(), rest.strip()))
+    return out
+
+
+def image_env() -> dict[str, str]:
+    env = {}
+    for word, rest in instructions():
+        if word == "ENV":
+            for item in shlex.split(rest):
+                key, _, val = item.partition("=")
+                env[key] = val
+    return env
+
+
+def test_hadolint_passes():
+    hadolint = shutil.which("hadolint") or str(Path(sys.executable).parent / "hadolint")
+    r = subprocess.run([hadolint, str(DOCKERFILE)], capture_output=True, text=True, timeout=60, check=False)
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_dockerfile_has_what_the_issue_asks_for():
+    ins = instructions()
+    froms = [rest for word, rest in ins if word == "FROM"]
+    assert len(froms) >= 2 and all(f.startswith("python:3.11-slim") for f in froms)  # multi-stage, slim 3.11
+    runs = " ".join(rest for word, rest in ins if word == "RUN")
+    assert "torch==2.13.0" in runs and "download.pytorch.org/whl/cpu" in runs  # CPU torch, pinned
+    assert "libgomp1" in runs and "libusb-1.0-0" in runs
+    users = [rest for word, rest in ins if word == "USER"]
+    assert users and users[-1].split(":")[0] not in ("root", "0")  # non-root at run time
+    assert len([1 for word, _ in ins if word == "EXPOSE"]) == 1
+    health = [rest for word, rest in ins if word == "HEALTHCHECK"]
+    assert len(health) == 1 and "/healthz" in health[0]
+    env = image_env()
+    assert env["MULTIGRASP_MODEL_PATH"].startswith("/app/models/")
+    assert any(word == "COPY" and "models/" in rest for word, rest in ins)  # model baked in
+    assert "MULTIGRASP_WORKERS" in env  # configurable workers
+    assert (ROOT / "pyproject.toml").read_text().count("open3d-cpu") >= 1
+    ignore = (ROOT / ".dockerignore").read_text()
+    assert "!models/" in ignore and "!service/" in ignore
+
+
+def test_compose_file_is_consistent():
+    compose = yaml.safe_load(COMPOSE.read_text())
+    services = compose["services"]
+    assert {"multigrasp", "prometheus", "grafana"} <= set(services)
+    assert services["multigrasp"]["build"] == "."
+    for svc in services.values():
+        for vol in svc.get("volumes", []):
+            host = vol.split(":")[0]
+            assert (ROOT / host).exists(), f"compose mounts missing {host}"
+    container_port = image_env()["MULTIGRASP_PORT"]
+    assert any(p.endswith(f":{container_port}") for p in services["multigrasp"]["ports"])
+    prom = yaml.safe_load(PROM.read_text())
+    targets = prom["scrape_configs"][0]["static_configs"][0]["targets"]
+    assert targets == [f"multigrasp:{container_port}"]
+    grafana_ds = yaml.safe_load((ROOT / "deploy/grafana/provisioning/datasources/prometheus.yml").read_text())
+    assert grafana_ds["datasources"][0]["url"] == "http://prometheus:9090"
+
+
+@pytest.mark.skipif(shutil.which("docker") is None, reason="no docker CLI")
+def test_docker_compose_config_if_available():
+    r = subprocess.run(["docker", "compose", "version"], capture_output=True, text=True, check=False)
+    if r.returncode != 0:
+        pytest.skip("docker CLI has no compose plugin here; the YAML checks above stand in")
+    r = subprocess.run(
+        ["docker", "compose", "-f", str(COMPOSE), "config", "-q"], capture_output=True, text=True, check=False
+    )
+    assert r.returncode == 0, r.stderr
+
+
+def test_promtool_accepts_the_prometheus_config():
+    r = subprocess.run(
+        ["promtool", "check", "config", str(PROM)], capture_output=True, text=True, timeout=60, check=False
+    )
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_dashboard_queries_use_exported_metrics(server):
+    dash = json.loads(DASHBOARD.read_text())
+    titles = " ".join(p["title"].lower() for p in dash["panels"])
+    for topic in ("latency", "throughput", "error", "funnel", "type"):
+        assert topic in titles
+    exported = set()
+    for fam in text_string_to_metric_families(httpx.get(f"{server.url}/metrics").text):
+        exported |= {s.name for s in fam.samples}
+    used = set()
+    for panel in dash["panels"]:
+        for target in panel["targets"]:
+            used |= set(re.findall(r"\bmultigrasp_[a-z_]+", target["expr"]))
+    assert used and used <= exported, used - exported
+
+
+def test_image_entrypoint_runs_outside_a_container(model_path, scene, tmp_path):
+    """ENTRYPOINT + the image's ENV, run here with two workers (MULTIGRASP_WORKERS, as a
+    compose file sets it); only the model path and port are mapped to this machine."""
+    entry = next(json.loads(rest) for word, rest in instructions() if word == "ENTRYPOINT")
+    assert entry[0] == "multigrasp"
+    argv = [str(Path(sys.executable).parent / entry[0]), *entry[1:]]
+    env = image_env()
+    env.pop("PATH", None)
+    env.update(
+        {"MULTIGRASP_MODEL_PATH": str(model_path), "MULTIGRASP_HOST": "127.0.0.1", "MULTIGRASP_WORKERS": "2"}
+    )
+    srv = start_server(None, tmp_path, env=env, argv=argv)
+    try:
+        for seed in range(4):  # spread over both workers; metrics must add up across them
+            r = httpx.post(
+                f"{srv.url}/grasps",
+                json=json_request(scene, num_candidates=40, top_k=3, seed=seed),
+                timeout=120,
+            )
+            assert r.status_code == 200, r.text
+        text = httpx.get(f"{srv.url}/metrics").text
+        total = sum(
+            s.value
+            for fam in text_string_to_metric_families(text)
+            for s in fam.samples
+            if s.name == "multigrasp_http_requests_total" and s.labels.get("route") == "/grasps"
+        )
+        assert total == 4
+        pids = {entry.get("pid") for entry in srv.logs() if entry.get("msg") == "model ready"}
+        assert len(pids) == 2  # two workers loaded the model
+    finally:
+        srv.stop()
