@@ -15,6 +15,7 @@ import pytest
 import torch
 from multigrasp import encode
 from multigrasp.errors import InputError
+from multigrasp.gen import Candidates
 from multigrasp.gripper import load_gripper
 from multigrasp.network import (
     CONFIGS,
@@ -29,12 +30,6 @@ from multigrasp.network import (
 from multigrasp.network.scorer import Scorer, cpu_has_amx
 
 torch.set_num_threads(1)
-
-
-@dataclasses.dataclass
-class _Cands:
-    positions: np.ndarray
-    rotations: np.ndarray
 
 
 def box_scene(n: int, n_points: int, seed: int) -> tuple[np.ndarray, np.ndarray]:
@@ -57,7 +52,7 @@ def box_scene(n: int, n_points: int, seed: int) -> tuple[np.ndarray, np.ndarray]
         y = np.cross(z, x)
         rot = np.stack([x, y, z], axis=1)
         c = np.eye(3)[a] * half[a]
-        got, valid = encode.crop(pts, _Cands(c[None], rot[None]), n_points=n_points, seed=i)
+        got, valid = encode.crop(pts, Candidates(c[None], rot[None], np.zeros(1, np.int64)), n_points=n_points, seed=i)
         if not valid[0]:
             continue
         width, depth = 2 * half[b], 2 * half[a]

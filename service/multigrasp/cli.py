@@ -16,6 +16,8 @@ VERBS: dict[str, tuple[str, str]] = {
     "propose": ("multigrasp.commands.propose", "propose feasible grasp candidates on a scene cloud"),
     "serve": ("multigrasp.commands.serve", "run the HTTP grasp detection service"),
     "detect": ("multigrasp.commands.detect", "send a scene to the service and save (and plot) its grasps"),
+    "train": ("multigrasp.commands.train", "train a grasp-type network on simulation shards"),
+    "evaluate": ("multigrasp.commands.evaluate", "Table I metrics of model files on their test split"),
 }
 
 

@@ -1,0 +1,234 @@
+"""Training data from simulation shards: every labelled candidate cropped into its gripper
+frame, cached on disk, and split by candidate (random) or by object.
+
+Why crop once and cache: TF on thousands of candidates costs seconds to minutes and is the
+same every epoch; the cache file is keyed by the shards' content hash, the crop size and
+seed, so a changed shard or crop rebuilds it and nothing stale is ever reused. Crops are
+cached at :data:`CACHE_POINTS` (1024, the paper's input) in float16 (≈0.1 mm resolution in
+the 0.24 m box); a model with a smaller input takes the first n points, which is exactly
+``encode.crop(n_points=n)`` of the same seed (the resample is a seeded shuffle, repeated
+cyclically).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from .. import encode
+from ..errors import InputError
+from ..gen import Candidates
+
+CACHE_POINTS = 1024
+CROP_VERSION = 1  # bump when the way crops are made changes
+SPLIT_FILE = Path(__file__).resolve().parent.parent / "sim" / "object_split.json"
+TEST_FRACTION = 0.15
+
+
+@dataclass
+class CropDataset:
+    """All usable candidates of a set of shards: ``crops`` (M×1024×3 float16), ``labels``
+    (M×n int8; 1 held, 0 dropped, −1 simulator failure), ``object_id`` (M str), ``sample``
+    (M int, a global cloud index: candidates of one cloud share it), the shards' type names,
+    gripper hash and a content ``hash``."""
+
+    crops: np.ndarray
+    labels: np.ndarray
+    object_id: np.ndarray
+    sample: np.ndarray
+    type_names: list[str]
+    gripper_hash: str
+    hash: str
+    shards: list[str]
+
+    def __len__(self) -> int:
+        return len(self.labels)
+
+    def select_types(self, names: list[str]) -> CropDataset:
+        """The same candidates with only the named grasp types' labels (2Type, 1Type)."""
+        missing = [t for t in names if t not in self.type_names]
+        if missing:
+            raise InputError(f"unknown grasp types {missing}; the shards have {self.type_names}", field="types")
+        cols = [self.type_names.index(t) for t in names]
+        labels = self.labels[:, cols]
+        keep = (labels >= 0).any(1)
+        return CropDataset(
+            self.crops[keep], labels[keep], self.object_id[keep], self.sample[keep], list(names),
+            self.gripper_hash, self.hash, self.shards,
+        )
+
+    def subset(self, idx: np.ndarray) -> CropDataset:
+        return CropDataset(
+            self.crops[idx], self.labels[idx], self.object_id[idx], self.sample[idx], self.type_names,
+            self.gripper_hash, self.hash, self.shards,
+        )
+
+
+def shard_paths(data: str | Path) -> list[Path]:
+    """The shard files of ``data`` (one ``.npz`` or a folder of them), sorted by name."""
+    data = Path(data)
+    if data.is_file():
+        return [data]
+    paths = sorted(p for p in data.glob("*.npz") if not p.name.startswith("."))
+    if not paths:
+        raise InputError(f"no shards (*.npz) in {data}; run `multigrasp datagen` first", field="data")
+    return paths
+
+
+def data_hash(paths: list[Path]) -> str:
+    """sha256 over the shards' bytes (in name order): the dataset's identity in model cards."""
+    h = hashlib.sha256()
+    for p in paths:
+        h.update(p.name.encode())
+        with open(p, "rb") as fh:
+            for block in iter(lambda: fh.read(1 << 20), b""):
+                h.update(block)
+    return h.hexdigest()[:16]
+
+
+def _crop_shard(path: Path, sample_base: int) -> dict:
+    with np.load(path, allow_pickle=False) as z:
+        meta = json.loads(str(z["meta"]))
+        pts = z["points"].astype(np.float64)
+        offs = z["point_offsets"]
+        obj = z["object_id"].astype(str)
+        pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
+        cs, labels = z["cand_sample"].astype(np.int64), z["labels"].astype(np.int8)
+    crops = np.zeros((len(labels), CACHE_POINTS, 3), np.float16)
+    valid = np.zeros(len(labels), bool)
+    for s in np.unique(cs):
+        sel = np.nonzero(cs == s)[0]
+        cloud = pts[offs[s] : offs[s + 1]]
+        # seed per cloud, so a candidate's crop does not depend on which shards are loaded
+        got, ok = encode.crop(cloud, Candidates(pos[sel], rot[sel], np.full(len(sel), -1, np.int64)), n_points=CACHE_POINTS, seed=int(s))
+        crops[sel] = got.astype(np.float16)
+        valid[sel] = ok
+    keep = valid & (labels >= 0).any(1)
+    return {
+        "crops": crops[keep],
+        "labels": labels[keep],
+        "object_id": obj[cs[keep]],
+        "sample": cs[keep] + sample_base,
+        "n_samples": len(offs) - 1,
+        "meta": meta,
+    }
+
+
+def load_dataset(data: str | Path, cache_dir: str | Path | None = None, progress: bool = True) -> CropDataset:
+    """Crop every candidate of the shards in ``data`` (cached under ``cache_dir``, default
+    ``<data>/../cache``)."""
+    paths = shard_paths(data)
+    dhash = data_hash(paths)
+    root = Path(data) if Path(data).is_dir() else Path(data).parent
+    cache_dir = Path(cache_dir) if cache_dir else root.parent / "cache"
+    cache = cache_dir / f"crops-{dhash}-n{CACHE_POINTS}-v{CROP_VERSION}.npz"
+    if cache.is_file():
+        with np.load(cache, allow_pickle=False) as z:
+            return CropDataset(
+                z["crops"], z["labels"], z["object_id"].astype(str), z["sample"],
+                json.loads(str(z["type_names"])), str(z["gripper_hash"]), dhash, [p.name for p in paths],
+            )
+    parts, base, types, ghash = [], 0, None, None
+    for p in tqdm(paths, desc="cropping shards", unit="shard", disable=not progress):
+        part = _crop_shard(p, base)
+        base += part["n_samples"]
+        meta = part["meta"]
+        t, g = list(meta.get("type_names", [])), str(meta.get("gripper_hash", ""))
+        if types is None:
+            types, ghash = t, g
+        elif t != types or g != ghash:
+            raise InputError(f"shard {p} was made for another gripper or type list than {paths[0]}", field="data")
+        parts.append(part)
+    ds = CropDataset(
+        np.concatenate([q["crops"] for q in parts]),
+        np.concatenate([q["labels"] for q in parts]),
+        np.concatenate([q["object_id"] for q in parts]),
+        np.concatenate([q["sample"] for q in parts]),
+        types or [],
+        ghash or "",
+        dhash,
+        [p.name for p in paths],
+    )
+    cache_dir.mkdir(parents=True, exist_ok=True)
+    tmp = cache.with_name(cache.name + ".tmp.npz")
+    np.savez(
+        tmp, crops=ds.crops, labels=ds.labels, object_id=ds.object_id, sample=ds.sample,
+        type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash,
+    )
+    tmp.replace(cache)
+    return ds
+
+
+@dataclass
+class Split:
+    """Index arrays into a dataset, and how they were made (recorded in model cards)."""
+
+    kind: str
+    seed: int
+    train: np.ndarray
+    val: np.ndarray
+    test: np.ndarray
+    test_objects: list[str]
+    source: str
+
+    def describe(self) -> dict:
+        return {
+            "kind": self.kind,
+            "seed": self.seed,
+            "n_train": len(self.train),
+            "n_val": len(self.val),
+            "n_test": len(self.test),
+            "test_objects": self.test_objects,
+            "source": self.source,
+        }
+
+
+def _held_out_samples(samples: np.ndarray, fraction: float, rng: np.random.Generator) -> np.ndarray:
+    """Boolean mask over candidates: whole clouds (samples) drawn with probability-free
+    exact fraction, so near-identical candidates of one cloud never straddle the split."""
+    uniq = np.unique(samples)
+    n_out = max(1, round(fraction * len(uniq))) if len(uniq) > 1 else 0
+    out = rng.choice(uniq, n_out, replace=False)
+    return np.isin(samples, out)
+
+
+def make_split(ds: CropDataset, kind: str, seed: int, val_fraction: float = 0.1) -> Split:
+    """``random``: 15 % of candidates held out for test; ``object``: all candidates of the
+    test objects of ``sim/object_split.json`` (those present in the data), or — when the
+    data holds none of them — of a seeded 15 % of the objects present. Validation (early
+    stopping) is ``val_fraction`` of the remaining clouds, never touching the test set."""
+    rng = np.random.default_rng(seed)
+    n = len(ds)
+    if kind == "random":
+        test_mask = np.zeros(n, bool)
+        test_mask[rng.choice(n, round(TEST_FRACTION * n), replace=False)] = True
+        test_objects, source = [], "15 % of candidates"
+    elif kind == "object":
+        present = sorted(set(ds.object_id.tolist()))
+        fixed = []
+        if SPLIT_FILE.is_file():
+            fixed = [o for o in json.loads(SPLIT_FILE.read_text()).get("test", []) if o in present]
+        if fixed and len(fixed) < len(present):
+            test_objects, source = fixed, f"test objects of {SPLIT_FILE.name}"
+        else:
+            k = max(1, round(TEST_FRACTION * len(present)))
+            if len(present) < 2:
+                raise InputError("the object split needs at least 2 objects in the data", field="split")
+            test_objects = sorted(rng.choice(present, k, replace=False).tolist())
+            source = f"seeded {TEST_FRACTION:.0%} of the {len(present)} objects present"
+        test_mask = np.isin(ds.object_id, test_objects)
+    else:
+        raise InputError(f"split must be 'random' or 'object', got {kind!r}", field="split")
+    rest = np.nonzero(~test_mask)[0]
+    val_mask = _held_out_samples(ds.sample[rest], val_fraction, rng)
+    return Split(kind, seed, rest[~val_mask], rest[val_mask], np.nonzero(test_mask)[0], test_objects, source)
+
+
+def split_from_card(ds: CropDataset, info: dict) -> Split:
+    """Rebuild the split a model was trained with (from its card's ``split``)."""
+    return make_split(ds, info["kind"], int(info["seed"]))

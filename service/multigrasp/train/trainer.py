@@ -1,0 +1,263 @@
+"""Training: Adam on the summed cross-entropy, class-balanced per type, with jitter
+augmentation, a checkpoint every epoch (resumable), early stopping on the validation set,
+and the finished model written as a self-describing model file with its test metrics.
+
+Choices for our data (a few thousand candidates, not the paper's 36 000): Adam at 1e-3
+(compact) / 3e-4 (paper) with batch 32 — the paper's 1e-5 / 16 is tuned for ten times the
+data and 200 epochs, and barely moves a fresh network in the epochs we can afford on a CPU;
+the learning rate halves when validation loss stalls for 3 epochs; early stop after 8
+epochs without improvement. Class imbalance: per-type class weights (the rarer class of
+each type weighted #common/#rare, capped at 5), since positive rates differ from 40 to 80 %
+between types. Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ) and a fresh
+random choice of which cached points form the crop — no rotations: the crop is in the
+gripper frame, and turning it would change which grasp it shows.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from ..errors import InputError
+from ..gripper import load_gripper
+from ..network import build_model, count_parameters, load_model, save_model, summed_cross_entropy
+from ..network.loss import class_weights_from_labels
+from .dataset import CropDataset, Split, load_dataset, make_split
+from .evaluate import evaluate_scorer, write_json
+
+
+@dataclass
+class TrainOptions:
+    config: str = "compact"
+    arch: str = "combined"  # combined | separate
+    split: str = "object"
+    seed: int = 0
+    data: str = "data/shards"
+    out: str = "models/model.pt"
+    types: list[str] | None = None
+    epochs: int = 100
+    batch_size: int = 32
+    lr: float | None = None  # None: 1e-3 compact, 3e-4 paper
+    patience: int = 8
+    jitter: float = 0.001
+    threads: int | None = None
+    resume: bool = True
+    device: str = "auto"
+    max_minutes: float | None = None
+    max_steps: int | None = None
+    cache_dir: str | None = None
+    progress: bool = True
+    extra: dict = field(default_factory=dict)
+
+
+def pick_device(name: str = "auto") -> torch.device:
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    return torch.device(name)
+
+
+def augment(crops: torch.Tensor, n_points: int, jitter: float, gen: torch.Generator) -> torch.Tensor:
+    """A fresh n-point resample of each cached crop plus clipped Gaussian jitter (float32)."""
+    b, m, _ = crops.shape
+    if m > n_points:
+        pick = torch.rand(b, m, generator=gen).argsort(dim=1)[:, :n_points]
+        crops = torch.gather(crops, 1, pick.unsqueeze(-1).expand(-1, -1, 3))
+    x = crops.float()
+    if jitter > 0:
+        x = x + (torch.randn(x.shape, generator=gen) * jitter).clamp_(-3 * jitter, 3 * jitter)
+    return x
+
+
+def _batches(n: int, size: int, rng: np.random.Generator | None):
+    order = rng.permutation(n) if rng is not None else np.arange(n)
+    for s in range(0, n, size):
+        yield order[s : s + size]
+
+
+@torch.no_grad()
+def _validate(model, ds: CropDataset, idx: np.ndarray, n_points: int, weights, device) -> tuple[float, float]:
+    """(validation loss, mean per-type accuracy) in eval mode."""
+    model.eval()
+    if len(idx) == 0:
+        return float("nan"), float("nan")
+    losses, correct, count = [], 0.0, 0.0
+    for b in _batches(len(idx), 256, None):
+        sel = idx[b]
+        x = torch.from_numpy(ds.crops[sel, :n_points].astype(np.float32)).to(device)
+        y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(device)
+        logits = model(x)
+        losses.append(summed_cross_entropy(logits, y, weights).item() * len(sel))
+        ok = y >= 0
+        correct += ((logits.argmax(-1) == y) & ok).sum().item()
+        count += ok.sum().item()
+    return float(np.sum(losses) / len(idx)), correct / max(count, 1)
+
+
+def _checkpoint_path(out: Path) -> Path:
+    return out.with_name(out.name + ".ckpt")
+
+
+def train(opts: TrainOptions) -> dict:
+    """Train, write ``opts.out`` (model file) and ``<out>.json`` (metrics); returns the card."""
+    threads = opts.threads or os.cpu_count() or 1
+    torch.set_num_threads(threads)
+    device = pick_device(opts.device)
+    spec = load_gripper()
+    ds = load_dataset(opts.data, cache_dir=opts.cache_dir, progress=opts.progress)
+    if ds.gripper_hash and ds.gripper_hash != spec.hash:
+        raise InputError(
+            f"the shards in {opts.data} were simulated for gripper hash {ds.gripper_hash}, "
+            f"this code's spec {spec.name!r} has {spec.hash}",
+            field="data",
+        )
+    types = opts.types or ds.type_names
+    ds = ds.select_types(types)
+    split = make_split(ds, opts.split, opts.seed)
+    if len(split.train) == 0:
+        raise InputError("no training candidates after the split", field="data")
+    torch.manual_seed(opts.seed)
+    model = build_model(opts.config, len(types), opts.arch).to(device)
+    n_points = model.config.n_points
+    lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
+    optim = torch.optim.Adam(model.parameters(), lr=lr)
+    sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, factor=0.5, patience=3)
+    weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device)
+    out = Path(opts.out)
+    ckpt_path = _checkpoint_path(out)
+    state = {"epoch": 0, "best_val": float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0}
+    best_state = None
+    if opts.resume and ckpt_path.is_file():
+        ck = torch.load(ckpt_path, map_location=device, weights_only=False)
+        if ck["dataset_hash"] == ds.hash and ck["options"]["config"] == opts.config:
+            model.load_state_dict(ck["model"])
+            optim.load_state_dict(ck["optim"])
+            sched.load_state_dict(ck["sched"])
+            state, best_state = ck["state"], ck["best_model"]
+            torch.set_rng_state(ck["torch_rng"])
+            print(f"resumed {ckpt_path} at epoch {state['epoch']}")
+    rng = np.random.default_rng(opts.seed + 1000 * state["epoch"])
+    gen = torch.Generator().manual_seed(opts.seed + 1000 * state["epoch"])
+    start = time.monotonic()
+    stop_reason = "epochs"
+    while state["epoch"] < opts.epochs:
+        model.train()
+        bar = tqdm(
+            list(_batches(len(split.train), opts.batch_size, rng)),
+            desc=f"epoch {state['epoch'] + 1}/{opts.epochs}",
+            disable=not opts.progress,
+            leave=False,
+        )
+        run_loss, run_acc = 0.0, 0.0
+        for i, b in enumerate(bar):
+            sel = split.train[b]
+            if len(sel) < 2:
+                continue  # batch norm needs two examples
+            x = augment(torch.from_numpy(ds.crops[sel]), n_points, opts.jitter, gen).to(device)
+            y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(device)
+            logits = model(x)
+            loss = summed_cross_entropy(logits, y, weights)
+            optim.zero_grad(set_to_none=True)
+            loss.backward()
+            optim.step()
+            state["steps"] += 1
+            ok = y >= 0
+            acc = (((logits.argmax(-1) == y) & ok).sum() / ok.sum().clamp(min=1)).item()
+            run_loss, run_acc = 0.9 * run_loss + 0.1 * loss.item(), 0.9 * run_acc + 0.1 * acc
+            if i % 5 == 0:
+                bar.set_postfix(loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}")
+            if opts.max_steps and state["steps"] >= opts.max_steps:
+                break
+        val_loss, val_acc = _validate(model, ds, split.val, n_points, weights, device)
+        state["epoch"] += 1
+        state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss, "val_acc": val_acc})
+        if not np.isnan(val_loss):
+            sched.step(val_loss)
+        if np.isnan(val_loss) or val_loss < state["best_val"]:
+            state["best_val"], state["best_epoch"], state["bad"] = val_loss, state["epoch"], 0
+            best_state = {k: v.detach().clone() for k, v in model.state_dict().items()}
+        else:
+            state["bad"] += 1
+        if opts.progress:
+            tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} (best epoch {state['best_epoch']})")
+        torch.save(
+            {
+                "model": model.state_dict(), "optim": optim.state_dict(), "sched": sched.state_dict(),
+                "state": state, "best_model": best_state, "torch_rng": torch.get_rng_state(),
+                "dataset_hash": ds.hash, "options": asdict(opts),
+            },
+            ckpt_path.with_name(ckpt_path.name + ".tmp"),
+        )
+        ckpt_path.with_name(ckpt_path.name + ".tmp").replace(ckpt_path)
+        if state["bad"] >= opts.patience:
+            stop_reason = "early stop"
+            break
+        if opts.max_minutes and (time.monotonic() - start) / 60 > opts.max_minutes:
+            stop_reason = "time budget"
+            break
+        if opts.max_steps and state["steps"] >= opts.max_steps:
+            stop_reason = "step budget"
+            break
+    if best_state is not None:
+        model.load_state_dict(best_state)
+    model = model.cpu().eval()
+    extra = {
+        "split": split.describe(),
+        "arch_params": count_parameters(model),
+        "trained_epochs": state["epoch"],
+        "best_epoch": state["best_epoch"],
+        "steps": state["steps"],
+        "stop_reason": stop_reason,
+        "training": {"lr": lr, "batch_size": opts.batch_size, "jitter_m": opts.jitter, "seed": opts.seed,
+                     "class_weights": weights.cpu().tolist(), "threads": threads, "device": str(device)},
+        "history": state["history"],
+        **opts.extra,
+    }
+    common = {"type_names": list(types), "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}
+    save_model(out, model, **common, extra=extra)
+    # metrics from the saved (fp16) file, so the card describes exactly what ships
+    metrics = test_metrics(out, ds, split)
+    card = save_model(out, model, **common, metrics={split.kind: metrics}, extra=extra)
+    write_json(out.with_suffix(".json"), summary(card))
+    return card
+
+
+def test_metrics(model_path: Path, ds: CropDataset, split: Split) -> dict:
+    scorer = load_model(model_path, bf16=False)
+    m = evaluate_scorer(scorer, ds.crops[split.test], ds.labels[split.test], scorer.type_names)
+    m["split"] = split.describe()
+    return m
+
+
+def summary(card: dict) -> dict:
+    """The ``models/<name>.json`` figures: per split avg_acc, avg_precision, avg_f1, per-type
+    acc and auc, majority_acc; plus params, trained_epochs, dataset_hash."""
+    out = {
+        "config": card["config"]["name"],
+        "arch": card["arch"],
+        "type_names": card["type_names"],
+        "params": card["params"],
+        "trained_epochs": card.get("trained_epochs"),
+        "dataset_hash": card["dataset_hash"],
+        "gripper_hash": card["gripper_hash"],
+        "n_points": card["n_points"],
+        "version": card["version"],
+        "splits": {},
+    }
+    for kind, m in card.get("metrics", {}).items():
+        out["splits"][kind] = {
+            "n_test": m["n"],
+            "avg_acc": m["avg_acc"],
+            "avg_precision": m["avg_precision"],
+            "avg_f1": m["avg_f1"],
+            "avg_auc": m["avg_auc"],
+            "majority_acc": m["majority_acc"],
+            "types": {t: {"acc": v["acc"], "auc": v["auc"], "majority_acc": v["majority_acc"]} for t, v in m["types"].items()},
+            "test_objects": m.get("split", {}).get("test_objects", []),
+        }
+    return out

@@ -1,0 +1,164 @@
+"""Training, evaluation and the quick model, on shards in the real shard format.
+
+Uses the simulation's fixture shard when it exists (``tests/fixtures/shard-fixture.npz``);
+otherwise writes a shard of box objects whose labels are a fixed function of their
+geometry (see ``test_network.box_scene``), so the tests still check learning, not plumbing.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from multigrasp.gripper import load_gripper
+from multigrasp.network import load_model
+from multigrasp.train.dataset import load_dataset, make_split
+from multigrasp.train.evaluate import metrics_table, roc_auc
+from multigrasp.train.quick import train_quick
+from multigrasp.train.trainer import TrainOptions, train
+
+torch.set_num_threads(1)
+FIXTURE = Path(__file__).parent / "fixtures" / "shard-fixture.npz"
+
+
+def write_box_shard(path: Path, n_samples: int = 48, per_sample: int = 6, seed: int = 0) -> Path:
+    """A shard (ARCHITECTURE.md format) of single boxes on nothing, two views per sample."""
+    rng = np.random.default_rng(seed)
+    spec = load_gripper()
+    pts, offs, views, cams, objs = [], [0], [], [], []
+    cpos, crot, csample, labels = [], [], [], []
+    sizes = {f"box_{i}": rng.uniform(0.008, 0.06, 3) for i in range(8)}
+    names = list(sizes)
+    for s in range(n_samples):
+        name = names[s % len(names)]
+        half = sizes[name] * rng.uniform(0.9, 1.1, 3)
+        m = 1500
+        p = rng.uniform(-1, 1, (m, 3)) * half
+        ax = rng.integers(0, 3, m)
+        p[np.arange(m), ax] = np.sign(rng.uniform(-1, 1, m)) * half[ax]
+        centre = rng.uniform(-0.2, 0.2, 3)
+        pts.append(p + centre)
+        offs.append(offs[-1] + m)
+        views.append((np.arange(m) % 2).astype(np.uint8))
+        cams.append(np.tile(np.eye(4, dtype=np.float32), (2, 1, 1)))
+        objs.append(name)
+        for _ in range(per_sample):
+            a, b = rng.choice(3, 2, replace=False)
+            z, x = -np.eye(3)[a], np.eye(3)[b]
+            crot.append(np.stack([x, np.cross(z, x), z], axis=1))
+            cpos.append(centre + np.eye(3)[a] * half[a])
+            csample.append(s)
+            w, d = 2 * half[b], 2 * half[a]
+            labels.append([0.04 < w < 0.10, 0.02 < w < 0.08, w > 0.03 and d > 0.03, w < 0.06, w < 0.04])
+    meta = {"gripper_hash": spec.hash, "type_names": spec.type_names, "seed": seed, "source": "test boxes"}
+    np.savez_compressed(
+        path,
+        points=np.concatenate(pts).astype(np.float16),
+        point_offsets=np.array(offs, np.int64),
+        point_view=np.concatenate(views),
+        camera_poses=np.array(cams, np.float32),
+        object_id=np.array(objs),
+        object_scale=np.ones(n_samples, np.float32),
+        object_mass=np.ones(n_samples, np.float32),
+        cand_positions=np.array(cpos, np.float32),
+        cand_rotations=np.array(crot, np.float32),
+        cand_sample=np.array(csample, np.int32),
+        labels=np.array(labels, np.int8),
+        meta=json.dumps(meta),
+    )
+    return path
+
+
+@pytest.fixture(scope="module")
+def shard(tmp_path_factory) -> Path:
+    if FIXTURE.is_file():
+        return FIXTURE
+    return write_box_shard(tmp_path_factory.mktemp("shards") / "boxes-000.npz")
+
+
+def test_auc_and_metrics_hand_checked():
+    assert roc_auc(np.array([0.1, 0.4, 0.35, 0.8]), np.array([0, 0, 1, 1])) == pytest.approx(0.75)
+    probs = np.array([[0.9, 0.2], [0.6, 0.7], [0.2, 0.1], [0.4, 0.9]])
+    labels = np.array([[1, 0], [0, 1], [0, -1], [1, 1]])
+    m = metrics_table(probs, labels, ["a", "b"])
+    a = m["types"]["a"]
+    assert a["acc"] == 0.5 and a["precision"] == 0.5 and a["recall"] == 0.5 and a["majority_acc"] == 0.5
+    b = m["types"]["b"]  # label −1 left out: 3 labels, all right
+    assert b["n"] == 3 and b["acc"] == 1.0 and b["majority_acc"] == pytest.approx(2 / 3)
+    assert m["avg_acc"] == pytest.approx(0.75)
+
+
+def test_dataset_crops_cache_and_splits(shard, tmp_path):
+    ds = load_dataset(shard, cache_dir=tmp_path, progress=False)
+    assert ds.crops.shape[1:] == (1024, 3) and len(ds) == len(ds.labels) > 0
+    assert np.abs(ds.crops.astype(np.float32)).max() < 0.16  # inside the crop box
+    again = load_dataset(shard, cache_dir=tmp_path, progress=False)  # from the cache file
+    assert again.hash == ds.hash and np.array_equal(again.crops, ds.crops)
+    assert len(list(tmp_path.glob("crops-*.npz"))) == 1
+    obj = make_split(ds, "object", seed=0)
+    test_objs = set(ds.object_id[obj.test])
+    assert test_objs and not test_objs & set(ds.object_id[obj.train]) and not test_objs & set(ds.object_id[obj.val])
+    rnd = make_split(ds, "random", seed=0)
+    assert len(rnd.test) == round(0.15 * len(ds))
+    assert not set(rnd.test) & set(rnd.train) and not set(rnd.val) & set(rnd.train)
+    assert np.array_equal(make_split(ds, "random", seed=0).test, rnd.test)
+    two = ds.select_types(["basic_power", "basic_precision"])
+    assert two.labels.shape[1] == 2 and two.type_names == ["basic_power", "basic_precision"]
+
+
+def test_train_learns_writes_card_and_resumes(shard, tmp_path):
+    out = tmp_path / "m.pt"
+    opts = TrainOptions(config="compact", split="random", seed=0, data=str(shard), out=str(out), epochs=12,
+                        patience=100, cache_dir=str(tmp_path / "cache"), progress=False, threads=1)
+    card = train(opts)
+    m = card["metrics"]["random"]
+    # learned from geometry: clearly better than predicting each type's majority class
+    assert m["avg_auc"] > 0.75 and m["avg_acc"] > m["majority_acc"]
+    assert card["trained_epochs"] == 12 and card["dataset_hash"] and card["split"]["kind"] == "random"
+    summary = json.loads(out.with_suffix(".json").read_text())
+    for key in ("avg_acc", "avg_precision", "avg_f1", "majority_acc", "types"):
+        assert key in summary["splits"]["random"]
+    assert {"params", "trained_epochs", "dataset_hash"} <= summary.keys()
+    scorer = load_model(out, load_gripper())
+    assert scorer.score(np.zeros((2, 256, 3), np.float32)).shape == (2, 5)
+    # a longer run resumes from the checkpoint instead of starting over
+    opts.epochs = 13
+    card2 = train(opts)
+    assert card2["trained_epochs"] == 13 and len(card2["history"]) == 13
+    assert card2["history"][:12] == card["history"]
+
+
+def test_two_type_training(shard, tmp_path):
+    out = tmp_path / "2type.pt"
+    card = train(TrainOptions(split="object", data=str(shard), out=str(out), epochs=1, types=["basic_power", "basic_precision"],
+                              cache_dir=str(tmp_path / "c"), progress=False, threads=1))
+    assert card["type_names"] == ["basic_power", "basic_precision"] and card["n_types"] == 2
+    assert set(card["metrics"]["object"]["types"]) == {"basic_power", "basic_precision"}
+
+
+def test_quick_model_is_trained_not_random(shard, tmp_path):
+    path = train_quick(shard, tmp_path / "quick.pt", seed=0, steps=150)
+    card = load_model(path).card
+    m = card["metrics"]["train"]
+    assert m["avg_auc"] > 0.8 and m["avg_acc"] > m["majority_acc"]
+
+
+def test_cli_train_and_evaluate(shard, tmp_path):
+    out = tmp_path / "cli.pt"
+    env_py = [sys.executable, "-m", "multigrasp.cli"]
+    subprocess.run(env_py + ["train", "--data", str(shard), "--out", str(out), "--epochs", "1", "--split", "object",
+                             "--threads", "1"], check=True, capture_output=True, text=True, timeout=300)
+    res = subprocess.run(env_py + ["evaluate", str(out), "--data", str(shard), "--split", "object",
+                                   "--out", str(tmp_path / "table")], check=True, capture_output=True, text=True,
+                         timeout=300)
+    assert "avg acc" in res.stdout and "majority class" in res.stdout
+    data = json.loads((tmp_path / "table.json").read_text())
+    assert data[str(out)]["split"]["kind"] == "object"
+    refused = subprocess.run(env_py + ["evaluate", str(out), "--data", str(shard), "--split", "random"],
+                             check=False, capture_output=True, text=True, timeout=300)
+    assert refused.returncode == 2 and "trained on the 'object' split" in refused.stderr
