@@ -1,0 +1,375 @@
+"""Cloud assembly: N camera clouds + poses → one validated, cropped, table-free world cloud.
+
+Why this order (workspace → table → voxel): a 640×480 depth camera gives ~300 k points,
+most of them on the table. Cropping and removing the table first leaves the voxel grid only
+the objects, which is what keeps assembly inside the proposal budget.
+
+Normals are *not* computed for the whole cloud. GEN only needs them on the neighbourhoods
+of its k/2 sampled points, so :meth:`SceneCloud.normals_at` estimates them there (PCA of
+the k nearest neighbours, batched ``eigh``) and flips each toward a camera that saw the
+point, as GPD does.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+from multigrasp import _kernels as _k
+from multigrasp.errors import InputError
+
+MAX_EXTENT_M = 20.0  # a scene wider than this is almost certainly in millimetres
+TABLE_THRESHOLD_M = 0.008  # points this close to (or below) the table plane are the table
+NORMAL_NEIGHBOURS = 16
+
+
+@dataclass
+class SceneCloud:
+    """The assembled scene. ``table_plane`` is (a, b, c, d) with a unit normal pointing
+    toward the cameras (so signed distance > 0 means "above the table")."""
+
+    points: np.ndarray  # N×3 float64, world
+    camera_index: np.ndarray  # N int, which camera saw the point
+    camera_positions: np.ndarray  # C×3
+    table_plane: np.ndarray | None
+    counts: dict[str, int]
+    target_mask: np.ndarray | None = None  # N bool, carried from per-input-point masks
+    timings: dict[str, float] = field(default_factory=dict)
+    _tree: cKDTree | None = field(default=None, repr=False)
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    @property
+    def kdtree(self) -> cKDTree:
+        """scipy's cKDTree: batched C queries (open3d's KDTreeFlann answers one point
+        per Python call, ~50× slower for the thousands of queries GEN makes)."""
+        if self._tree is None:
+            self._tree = cKDTree(self.points)
+        return self._tree
+
+    def normals_at(self, index: np.ndarray, k: int = NORMAL_NEIGHBOURS) -> np.ndarray:
+        """Unit normals (len(index)×3) at the given points, flipped toward the camera that
+        saw each point. PCA of the k nearest neighbours: the eigenvector of the smallest
+        eigenvalue of their covariance."""
+        index = np.asarray(index, dtype=np.int64)
+        if len(index) == 0:
+            return np.zeros((0, 3))
+        k = min(k, len(self.points))
+        _, nn = self.kdtree.query(self.points[index], k=k)
+        nn = nn.reshape(len(index), k)
+        nbrs = self.points[nn]
+        centred = nbrs - nbrs.mean(axis=1, keepdims=True)
+        cov = np.einsum("pki,pkj->pij", centred, centred)
+        _, vecs = np.linalg.eigh(cov)
+        normals = vecs[:, :, 0]
+        to_cam = self.camera_positions[self.camera_index[index]] - self.points[index]
+        flip = np.einsum("pi,pi->p", normals, to_cam) < 0
+        normals[flip] *= -1
+        return normals
+
+
+# ---- validation ------------------------------------------------------------------------
+def pose_to_matrix(position: Sequence[float], quaternion_xyzw: Sequence[float], field_name: str = "pose"):
+    """Position + quaternion (x, y, z, w) → 4×4 camera→world. The quaternion is
+    normalised; zero-norm and non-finite ones are rejected (scipy would accept garbage)."""
+    pos = _finite_array(position, f"{field_name}.position", (3,))
+    quat = _finite_array(quaternion_xyzw, f"{field_name}.quaternion", (4,))
+    norm = np.linalg.norm(quat)
+    if norm < 1e-6:
+        raise InputError("quaternion has zero norm; give a unit quaternion x, y, z, w", f"{field_name}.quaternion")
+    out = np.eye(4)
+    out[:3, :3] = Rotation.from_quat(quat / norm).as_matrix()
+    out[:3, 3] = pos
+    return out
+
+
+def _finite_array(value, field_name: str, shape: tuple[int, ...]) -> np.ndarray:
+    try:
+        arr = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"must be numbers of shape {shape}", field_name) from exc
+    if arr.shape != shape:
+        raise InputError(f"has shape {arr.shape}, expected {shape}", field_name)
+    if not np.all(np.isfinite(arr)):
+        raise InputError("contains NaN or inf", field_name)
+    return arr
+
+
+def as_pose(pose, field_name: str) -> np.ndarray:
+    """Accept a 4×4 camera→world matrix, a (position, quaternion) pair, a dict with
+    ``position``/``quaternion`` keys, or a flat 7-vector x y z qx qy qz qw."""
+    if isinstance(pose, dict):
+        if "position" not in pose or "quaternion" not in pose:
+            raise InputError("a pose dict needs 'position' and 'quaternion' (x, y, z, w)", field_name)
+        return pose_to_matrix(pose["position"], pose["quaternion"], field_name)
+    if isinstance(pose, (tuple, list)) and len(pose) == 2:
+        return pose_to_matrix(pose[0], pose[1], field_name)
+    try:
+        arr = np.asarray(pose, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InputError("a camera pose is a 4×4 matrix or position + quaternion xyzw", field_name) from exc
+    if arr.shape == (7,):
+        return pose_to_matrix(arr[:3], arr[3:], field_name)
+    if arr.shape != (4, 4):
+        raise InputError(
+            f"has shape {arr.shape}; give a 4×4 camera→world matrix or position + quaternion xyzw", field_name
+        )
+    if not np.all(np.isfinite(arr)):
+        raise InputError("contains NaN or inf", field_name)
+    if not np.allclose(arr[3], [0, 0, 0, 1], atol=1e-6):
+        raise InputError("last row must be 0 0 0 1 (a rigid camera→world transform)", field_name)
+    rot = arr[:3, :3]
+    if not np.allclose(rot.T @ rot, np.eye(3), atol=1e-4) or np.linalg.det(rot) < 0:
+        raise InputError(
+            "rotation part is not a rotation (must be orthonormal with det +1; no scale or mirror)", field_name
+        )
+    return arr
+
+
+def _as_cloud(cloud, index: int) -> np.ndarray:
+    name = f"clouds[{index}]"
+    if cloud is None:
+        raise InputError("is missing", name)
+    try:
+        arr = np.asarray(cloud)
+    except (TypeError, ValueError) as exc:
+        raise InputError("must be an N×3 array of numbers (metres)", name) from exc
+    if arr.dtype == object or not (np.issubdtype(arr.dtype, np.floating) or np.issubdtype(arr.dtype, np.integer)):
+        raise InputError(f"has dtype {arr.dtype}; give an N×3 float array (metres)", name)
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise InputError(f"has shape {arr.shape}; give an N×3 array of x, y, z in metres", name)
+    if len(arr) == 0:
+        raise InputError("is empty; every camera needs at least some points", name)
+    arr = arr.astype(np.float64, copy=False)
+    if not np.all(np.isfinite(arr)):
+        bad = int((~np.isfinite(arr).all(axis=1)).sum())
+        raise InputError(f"has {bad} points with NaN or inf; drop invalid depth pixels before sending", name)
+    return arr
+
+
+def _as_plane(table, field_name: str = "table") -> np.ndarray:
+    try:
+        plane = np.asarray(table, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError) as exc:
+        raise InputError("give None, 'auto' or a plane (a, b, c, d) with a·x + b·y + c·z + d = 0", field_name) from exc
+    if plane.shape != (4,) or not np.all(np.isfinite(plane)):
+        raise InputError("a plane is four finite numbers (a, b, c, d) with a·x + b·y + c·z + d = 0", field_name)
+    norm = np.linalg.norm(plane[:3])
+    if norm < 1e-9:
+        raise InputError("plane normal (a, b, c) has zero length", field_name)
+    return plane / norm
+
+
+def _as_workspace(workspace) -> np.ndarray:
+    try:
+        box = np.asarray(workspace, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] in metres", "workspace") from exc
+    if box.shape != (2, 3) or not np.all(np.isfinite(box)):
+        raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] in metres", "workspace")
+    if np.any(box[0] >= box[1]):
+        raise InputError("every min must be below its max", "workspace")
+    return box
+
+
+# ---- steps -------------------------------------------------------------------------------
+def _in_box(points: np.ndarray, lo, hi) -> np.ndarray:
+    """Column-wise box test: ~10× faster than ``np.all(..., axis=1)`` on 600 k points."""
+    keep = (points[:, 0] >= lo[0]) & (points[:, 0] <= hi[0])
+    for j in (1, 2):
+        keep &= points[:, j] >= lo[j]
+        keep &= points[:, j] <= hi[j]
+    return keep
+
+
+def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Centroid per occupied voxel; ``extra`` per-point arrays keep the value of the voxel's
+    first point (camera index) or are OR-ed when boolean (target masks).
+
+    A sort on one int64 key per point: measured faster than open3d's voxel_down_sample here
+    because it avoids the copy into open3d and keeps the camera index (bench/pipeline.py)."""
+    if len(points) == 0 or voxel <= 0:
+        return (points, *extra)
+    q = np.floor((points - points.min(axis=0)) / voxel).astype(np.int64)
+    dims = q.max(axis=0) + 1
+    key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
+    order = np.argsort(key, kind="stable")
+    sk = key[order]
+    starts = np.flatnonzero(np.r_[True, sk[1:] != sk[:-1]])
+    counts = np.diff(np.r_[starts, len(sk)])
+    sums = np.add.reduceat(points[order], starts, axis=0)
+    out = [sums / counts[:, None]]
+    for arr in extra:
+        if arr.dtype == bool:
+            out.append(np.logical_or.reduceat(arr[order], starts))
+        else:
+            out.append(arr[order][starts])
+    return tuple(out)
+
+
+def fit_table_ransac(points: np.ndarray, seed: int = 0, threshold: float = 0.005) -> np.ndarray:
+    """Dominant plane by open3d's RANSAC on a seeded subsample, refined by least squares
+    on its inliers in the full cloud."""
+    import open3d as o3d
+
+    rng = np.random.default_rng(seed)
+    sample = points if len(points) <= 30000 else points[rng.choice(len(points), 30000, replace=False)]
+    if len(sample) < 3:
+        raise InputError("too few points to find a table plane; give the plane or table=None", "table")
+    o3d.utility.random.seed(int(seed))
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(sample))
+    plane, inliers = pc.segment_plane(distance_threshold=threshold, ransac_n=3, num_iterations=200)
+    plane = np.asarray(plane, dtype=np.float64)
+    plane /= np.linalg.norm(plane[:3])
+    near = np.abs(points @ plane[:3] + plane[3]) < threshold
+    if near.sum() >= 3:
+        pts = points[near]
+        centroid = pts.mean(axis=0)
+        _, _, vt = np.linalg.svd(pts - centroid, full_matrices=False)
+        normal = vt[-1] * np.sign(vt[-1] @ plane[:3] or 1.0)
+        plane = np.r_[normal, -normal @ centroid]
+    return plane
+
+
+def _orient(plane: np.ndarray, cam_pos: np.ndarray) -> np.ndarray:
+    """Flip the plane so its normal points toward the cameras (positive side = above)."""
+    return -plane if np.mean(cam_pos @ plane[:3] + plane[3]) < 0 else plane
+
+
+def assemble(
+    clouds: Sequence[np.ndarray],
+    camera_poses: Sequence,
+    workspace=None,
+    table=None,
+    voxel_size: float = 0.003,
+    table_threshold: float = TABLE_THRESHOLD_M,
+    masks: Sequence[np.ndarray] | None = None,
+    seed: int = 0,
+) -> SceneCloud:
+    """Validate and merge clouds (each in its camera frame) into one world cloud.
+
+    ``table``: None (keep everything), ``"auto"`` (RANSAC, seeded) or a plane (a, b, c, d);
+    points within ``table_threshold`` of it, or below it, are removed. ``masks``: optional
+    per-input-point booleans (e.g. one object's pixels) carried to ``SceneCloud.target_mask``.
+    """
+    import time
+
+    t0 = time.perf_counter()
+    if isinstance(clouds, np.ndarray) and clouds.ndim == 2:
+        clouds = [clouds]
+    if clouds is None or len(clouds) == 0:
+        raise InputError("no clouds given; send at least one N×3 cloud", "clouds")
+    if camera_poses is None:
+        raise InputError("give one camera pose per cloud", "camera_poses")
+    if isinstance(camera_poses, np.ndarray) and camera_poses.shape == (4, 4):
+        camera_poses = [camera_poses]
+    if len(camera_poses) != len(clouds):
+        raise InputError(
+            f"{len(camera_poses)} camera poses for {len(clouds)} clouds; give exactly one pose per cloud",
+            "camera_poses",
+        )
+    if masks is not None and len(masks) != len(clouds):
+        raise InputError(f"{len(masks)} masks for {len(clouds)} clouds; give one per cloud", "target_mask")
+    poses = [as_pose(p, f"camera_poses[{i}]") for i, p in enumerate(camera_poses)]
+    arrays = [_as_cloud(c, i) for i, c in enumerate(clouds)]
+    mask_arrays = None
+    if masks is not None:
+        mask_arrays = []
+        for i, (m, c) in enumerate(zip(masks, arrays)):
+            m = np.asarray(m)
+            if m.shape != (len(c),) or m.dtype != bool:
+                raise InputError(f"must be a bool array of length {len(c)} (one per point)", f"target_mask[{i}]")
+            mask_arrays.append(m)
+    if voxel_size is None or not np.isfinite(voxel_size) or voxel_size < 0 or voxel_size > 0.05:
+        raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
+
+    for i, c in enumerate(arrays):
+        extent = max(float(c[:, j].max() - c[:, j].min()) for j in range(3))
+        if extent > MAX_EXTENT_M:
+            raise InputError(
+                f"cloud spans {extent:.0f} units; clouds must be in metres (millimetres? divide by 1000)",
+                f"clouds[{i}]",
+                code="wrong_units",
+            )
+    cam_pos = np.array([p[:3, 3] for p in poses])
+    box = _as_workspace(workspace) if workspace is not None else None
+    plane = None
+    if table is not None and isinstance(table, str):
+        if table != "auto":
+            raise InputError(f"unknown table {table!r}; give None, 'auto' or a plane (a, b, c, d)", "table")
+    elif table is not None:
+        plane = _orient(_as_plane(table), cam_pos)
+    counts = {"points_in": int(sum(len(c) for c in arrays))}
+
+    if _k.HAVE_NUMBA and table != "auto":
+        # one fused pass per camera: transform, workspace crop, table removal
+        parts, cams, masks_kept, n_box = [], [], [], 0
+        lo, hi = (box if box is not None else np.zeros((2, 3)))
+        pl = plane if plane is not None else np.zeros(4)
+        for i, (c, p) in enumerate(zip(arrays, poses)):
+            pts, keep, in_box = _k.transform_filter(
+                c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, plane is not None
+            )
+            parts.append(pts)
+            cams.append(np.full(len(pts), i, np.int16))
+            n_box += in_box
+            if mask_arrays is not None:
+                masks_kept.append(mask_arrays[i][keep])
+        world = np.concatenate(parts)
+        cam_index = np.concatenate(cams)
+        mask = np.concatenate(masks_kept) if mask_arrays is not None else None
+        counts["after_workspace"] = n_box
+        t1 = t2 = time.perf_counter()
+    else:
+        world = np.concatenate([c @ p[:3, :3].T + p[:3, 3] for c, p in zip(arrays, poses)])
+        cam_index = np.repeat(np.arange(len(arrays), dtype=np.int16), [len(c) for c in arrays])
+        mask = np.concatenate(mask_arrays) if mask_arrays is not None else None
+        if box is not None:
+            keep = _in_box(world, box[0], box[1])
+            world, cam_index = world[keep], cam_index[keep]
+            mask = mask[keep] if mask is not None else None
+        counts["after_workspace"] = len(world)
+        t1 = time.perf_counter()
+        if table == "auto":
+            if len(world) < 3:
+                raise InputError("no points left in the workspace to find a table in", "workspace")
+            plane = _orient(fit_table_ransac(world, seed=seed), cam_pos)
+        if plane is not None:
+            keep = world @ plane[:3] + plane[3] > table_threshold
+            world, cam_index = world[keep], cam_index[keep]
+            mask = mask[keep] if mask is not None else None
+        t2 = time.perf_counter()
+    counts["after_table"] = len(world)
+
+    extra = (cam_index,) if mask is None else (cam_index, mask)
+    out = voxel_downsample(world, voxel_size, *extra)
+    world, cam_index = out[0], out[1]
+    mask = out[2] if mask is not None else None
+    counts["after_voxel"] = len(world)
+    t3 = time.perf_counter()
+    scene = SceneCloud(
+        points=np.ascontiguousarray(world),
+        camera_index=cam_index.astype(np.int64),
+        camera_positions=cam_pos,
+        table_plane=plane,
+        counts=counts,
+        target_mask=mask,
+    )
+    if len(world):
+        scene.kdtree  # build now so its cost is accounted to assembly
+    t4 = time.perf_counter()
+    scene.timings = {
+        "merge_crop_ms": (t1 - t0) * 1e3,
+        "table_ms": (t2 - t1) * 1e3,
+        "voxel_ms": (t3 - t2) * 1e3,
+        "kdtree_ms": (t4 - t3) * 1e3,
+    }
+    return scene
+
+
+__all__ = ["SceneCloud", "as_pose", "assemble", "fit_table_ransac", "pose_to_matrix", "voxel_downsample"]

@@ -1,0 +1,309 @@
+"""Scene files and uploads → (clouds, camera poses), with errors a person can act on.
+
+Why hand-written decoders: open3d reads only from paths, returns an empty cloud (with a
+warning on stderr) for a truncated or malformed file, and cannot say which field was
+wrong. These decoders take bytes (so the HTTP service reuses them for uploads), read the
+x, y, z columns of PLY (ascii / binary, either endianness) and PCD (ascii / binary), and
+raise :class:`InputError` naming the problem. Non-finite points (invalid depth pixels in
+organised clouds) are dropped by the decoders; ``assemble`` rejects them in arrays.
+
+Clouds are in their camera's frame; a file without a pose gets the identity (the cloud is
+then already in the world frame, the camera at the origin).
+"""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from multigrasp.errors import InputError
+
+_PLY_TYPES = {
+    "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
+    "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+    "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
+}
+
+
+def _finite(points: np.ndarray, field: str) -> np.ndarray:
+    points = points[np.isfinite(points).all(axis=1)]
+    if len(points) == 0:
+        raise InputError("holds no valid (finite) points", field)
+    return np.ascontiguousarray(points, dtype=np.float64)
+
+
+def _split_header(data: bytes, end_marker: bytes, field: str, limit: int = 65536) -> tuple[list[str], int]:
+    """Header lines up to and including the line starting with ``end_marker``, and the
+    offset where the body starts."""
+    pos, lines = 0, []
+    while True:
+        nl = data.find(b"\n", pos)
+        if nl < 0 or nl > limit:
+            raise InputError(f"header has no '{end_marker.decode()}' line; file truncated or not this format", field)
+        line = data[pos:nl].decode("ascii", errors="replace").strip()
+        lines.append(line)
+        pos = nl + 1
+        if line.startswith(end_marker.decode()):
+            return lines, pos
+
+
+# ---- PLY ----------------------------------------------------------------------------------
+def read_ply_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
+    """x, y, z of a PLY file's vertex element (ascii, binary_little_endian/big_endian)."""
+    if not data.startswith(b"ply"):
+        raise InputError("is not a PLY file (it must start with 'ply')", field)
+    lines, body = _split_header(data, b"end_header", field)
+    fmt, elements, current = None, [], None
+    for line in lines[1:]:
+        parts = line.split()
+        if not parts or parts[0] in ("comment", "obj_info", "end_header"):
+            continue
+        if parts[0] == "format" and len(parts) >= 2:
+            fmt = parts[1]
+        elif parts[0] == "element" and len(parts) == 3:
+            try:
+                current = {"name": parts[1], "count": int(parts[2]), "props": []}
+            except ValueError:
+                raise InputError(f"bad element line {line!r}", field) from None
+            elements.append(current)
+        elif parts[0] == "property" and current is not None:
+            if parts[1] == "list":
+                current["props"].append(("list", parts[-1]))
+            elif len(parts) == 3 and parts[1] in _PLY_TYPES:
+                current["props"].append((parts[2], _PLY_TYPES[parts[1]]))
+            else:
+                raise InputError(f"bad property line {line!r}", field)
+    if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
+        raise InputError(f"unknown PLY format {fmt!r}", field)
+    if not elements or elements[0]["name"] != "vertex":
+        raise InputError("the first PLY element must be 'vertex'", field)
+    vert = elements[0]
+    names = [p[0] for p in vert["props"]]
+    if not {"x", "y", "z"} <= set(names) or any(p[0] == "list" for p in vert["props"]):
+        raise InputError("vertex element needs scalar x, y, z properties", field)
+    n = vert["count"]
+    if n <= 0:
+        raise InputError("has no vertices", field)
+    if fmt == "ascii":
+        text = data[body:].decode("ascii", errors="replace").split("\n")
+        rows = [r for r in text[: n + 1] if r.strip()][:n]
+        if len(rows) < n:
+            raise InputError(f"truncated: header promises {n} vertices, file holds {len(rows)}", field)
+        try:
+            table = np.array([r.split()[: len(names)] for r in rows], dtype=np.float64)
+        except ValueError:
+            raise InputError("vertex rows must be numbers, one vertex per line", field) from None
+        if table.ndim != 2 or table.shape[1] != len(names):
+            raise InputError("every vertex row needs all properties", field)
+        pts = table[:, [names.index(a) for a in "xyz"]]
+    else:
+        end = "<" if fmt == "binary_little_endian" else ">"
+        dtype = np.dtype([(nm, end + t) for nm, t in vert["props"]])
+        need = n * dtype.itemsize
+        if len(data) - body < need:
+            raise InputError(
+                f"truncated: header promises {n} vertices ({need} bytes), file holds {len(data) - body}", field
+            )
+        rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
+        pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    return _finite(pts, field)
+
+
+def write_ply(path: str | Path, points: np.ndarray) -> None:
+    """Binary little-endian PLY with float32 x, y, z (for examples and tests)."""
+    points = np.asarray(points, dtype="<f4")
+    header = f"ply\nformat binary_little_endian 1.0\nelement vertex {len(points)}\n"
+    header += "property float x\nproperty float y\nproperty float z\nend_header\n"
+    Path(path).write_bytes(header.encode() + points.tobytes())
+
+
+# ---- PCD ----------------------------------------------------------------------------------
+def read_pcd_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
+    """x, y, z points of a PCD file (ascii / binary)."""
+    return read_pcd_with_viewpoint(data, field)[0]
+
+
+def read_pcd_with_viewpoint(data: bytes, field: str = "cloud") -> tuple[np.ndarray, np.ndarray | None]:
+    """(x, y, z points, 4×4 sensor pose from VIEWPOINT or None) of a PCD file."""
+    lines, body = _split_header(data, b"DATA", field)
+    head = {}
+    for line in lines:
+        parts = line.split()
+        if parts and not parts[0].startswith("#"):
+            head[parts[0].upper()] = parts[1:]
+    try:
+        fields = head["FIELDS"]
+        sizes = [int(s) for s in head["SIZE"]]
+        types = head["TYPE"]
+        count = [int(c) for c in head.get("COUNT", ["1"] * len(fields))]
+        npts = int(head["POINTS"][0]) if "POINTS" in head else int(head["WIDTH"][0]) * int(head["HEIGHT"][0])
+        mode = head["DATA"][0].lower()
+    except (KeyError, IndexError, ValueError):
+        raise InputError("PCD header needs FIELDS, SIZE, TYPE, POINTS (or WIDTH/HEIGHT) and DATA", field) from None
+    if not (len(fields) == len(sizes) == len(types) == len(count)):
+        raise InputError("PCD FIELDS, SIZE, TYPE and COUNT must have the same length", field)
+    if not {"x", "y", "z"} <= set(fields):
+        raise InputError("PCD needs x, y, z fields", field)
+    if npts <= 0:
+        raise InputError("has no points", field)
+    kinds = {"F": "f", "I": "i", "U": "u"}
+    try:
+        dtype = np.dtype([(f"{nm}_{i}" if c > 1 else nm, "<" + kinds[t] + str(s), (c,) if c > 1 else ())
+                          for i, (nm, s, t, c) in enumerate(zip(fields, sizes, types, count))])
+    except (KeyError, TypeError):
+        raise InputError(f"unsupported PCD TYPE/SIZE {types}/{sizes}", field) from None
+    if mode == "ascii":
+        rows = data[body:].decode("ascii", errors="replace").split()
+        width = sum(count)
+        if len(rows) < npts * width:
+            raise InputError(f"truncated: header promises {npts} points, file holds {len(rows) // width}", field)
+        try:
+            table = np.array(rows[: npts * width], dtype=np.float64).reshape(npts, width)
+        except ValueError:
+            raise InputError("point rows must be numbers", field) from None
+        offsets = np.cumsum([0] + count[:-1])
+        pts = table[:, [offsets[fields.index(a)] for a in "xyz"]]
+    elif mode == "binary":
+        need = npts * dtype.itemsize
+        if len(data) - body < need:
+            raise InputError(f"truncated: header promises {npts} points ({need} bytes), file holds {len(data) - body}",
+                             field)
+        rec = np.frombuffer(data, dtype=dtype, count=npts, offset=body)
+        pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    else:
+        raise InputError(f"PCD DATA {mode!r} is not supported; save it as ascii or binary", field)
+    pose = None
+    if "VIEWPOINT" in head:
+        try:
+            tx, ty, tz, qw, qx, qy, qz = (float(v) for v in head["VIEWPOINT"])
+        except ValueError:
+            raise InputError("VIEWPOINT must be tx ty tz qw qx qy qz", field) from None
+        from scipy.spatial.transform import Rotation
+
+        if abs(np.linalg.norm([qx, qy, qz, qw]) - 1) > 1e-3:
+            raise InputError("VIEWPOINT quaternion must be unit length", field)
+        pose = np.eye(4)
+        pose[:3, :3] = Rotation.from_quat([qx, qy, qz, qw]).as_matrix()
+        pose[:3, 3] = (tx, ty, tz)
+    return _finite(pts, field), pose
+
+
+def write_pcd(path: str | Path, points: np.ndarray, binary: bool = True) -> None:
+    points = np.asarray(points, dtype="<f4")
+    header = (
+        "# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+        f"WIDTH {len(points)}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {len(points)}\n"
+        f"DATA {'binary' if binary else 'ascii'}\n"
+    )
+    body = points.tobytes() if binary else "".join(f"{x} {y} {z}\n" for x, y, z in points).encode()
+    Path(path).write_bytes(header.encode() + body)
+
+
+# ---- NPY / NPZ ----------------------------------------------------------------------------
+def _as_points(arr, field: str) -> np.ndarray:
+    arr = np.asarray(arr)
+    if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
+        raise InputError(f"has dtype {arr.dtype}; give float x, y, z", field)
+    if arr.ndim == 3 and arr.shape[-1] == 3:  # organised H×W×3
+        arr = arr.reshape(-1, 3)
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise InputError(f"has shape {arr.shape}; give N×3 (or H×W×3) x, y, z in metres", field)
+    return _finite(arr.astype(np.float64), field)
+
+
+def read_npy_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
+    """An N×3 (or H×W×3) array saved with ``np.save`` (no pickles)."""
+    try:
+        arr = np.load(io.BytesIO(data), allow_pickle=False)
+    except (ValueError, OSError, EOFError) as exc:
+        raise InputError(f"is not a readable .npy array ({exc}); save it with np.save", field) from None
+    return _as_points(arr, field)
+
+
+def read_npz_bytes(data: bytes, field: str = "scene") -> tuple[list[np.ndarray], list[np.ndarray | None]]:
+    """Clouds and poses from ``points_0, points_1, …`` (+ ``camera_pose_0, …``) or from
+    ``points`` (N×3, or C×N×3) + ``camera_poses`` (C×4×4) / ``camera_pose`` (4×4)."""
+    try:
+        npz = np.load(io.BytesIO(data), allow_pickle=False)
+        keys = set(npz.files)
+        get = {k: npz[k] for k in keys}
+    except (ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
+        raise InputError(f"is not a readable .npz archive ({exc})", field) from None
+    clouds, poses = [], []
+    if "points_0" in keys:
+        i = 0
+        while f"points_{i}" in keys:
+            clouds.append(_as_points(get[f"points_{i}"], f"{field}.points_{i}"))
+            i += 1
+        stacked = get.get("camera_poses")
+        for j in range(i):
+            if f"camera_pose_{j}" in keys:
+                poses.append(np.asarray(get[f"camera_pose_{j}"], float))
+            elif stacked is not None and len(stacked) == i:
+                poses.append(np.asarray(stacked[j], float))
+            else:
+                poses.append(None)
+    elif "points" in keys:
+        pts = np.asarray(get["points"])
+        stacked = get.get("camera_poses", get.get("camera_pose"))
+        if stacked is not None:
+            stacked = np.asarray(stacked, float)
+            if stacked.shape == (4, 4):
+                stacked = stacked[None]
+        if pts.ndim == 3 and stacked is not None and len(stacked) == len(pts) and pts.shape[-1] == 3:
+            clouds = [_as_points(p, f"{field}.points[{j}]") for j, p in enumerate(pts)]
+        else:
+            clouds = [_as_points(pts, f"{field}.points")]
+        if stacked is None:
+            poses = [None] * len(clouds)
+        elif len(stacked) != len(clouds):
+            raise InputError(f"{len(stacked)} camera poses for {len(clouds)} clouds", f"{field}.camera_poses")
+        else:
+            poses = list(stacked)
+    else:
+        raise InputError(
+            f"holds keys {sorted(keys)}; expected points_0, points_1, … (+ camera_pose_0, …) "
+            "or points + camera_poses", field
+        )
+    return clouds, poses
+
+
+def load_scene(path: str | Path) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """(clouds, camera poses) from a .ply, .pcd, .npy or .npz file. Poses the file lacks
+    are the identity."""
+    path = Path(path)
+    field = str(path)
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError("no such file", field) from None
+    except OSError as exc:
+        raise InputError(f"cannot be read ({exc.strerror})", field) from None
+    suffix = path.suffix.lower()
+    if suffix == ".ply":
+        clouds, poses = [read_ply_bytes(data, field)], [None]
+    elif suffix == ".pcd":
+        pts, pose = read_pcd_with_viewpoint(data, field)
+        clouds, poses = [pts], [pose]
+    elif suffix == ".npy":
+        clouds, poses = [read_npy_bytes(data, field)], [None]
+    elif suffix == ".npz":
+        clouds, poses = read_npz_bytes(data, field)
+    else:
+        raise InputError(f"unknown scene format {suffix!r}; use .ply, .pcd, .npy or .npz", field)
+    return clouds, [np.eye(4) if p is None else np.asarray(p, float) for p in poses]
+
+
+__all__ = [
+    "load_scene",
+    "read_npy_bytes",
+    "read_npz_bytes",
+    "read_pcd_bytes",
+    "read_pcd_with_viewpoint",
+    "read_ply_bytes",
+    "write_pcd",
+    "write_ply",
+]

@@ -1,0 +1,245 @@
+"""Request → ranked grasps: the paper's pipeline (Sec. III) as two functions.
+
+``propose`` runs stages 1–5 (assembly, GEN, filters, TF) and needs no network;
+``detect`` adds EVAL through a ``scorer`` callable — crops (k×N×3 float32) → k×n
+probabilities — so this module never imports torch. Ranking takes the max entries of S
+over feasible (candidate, type) pairs. When nothing is feasible it regenerates up to
+``max_retries`` more times, doubling k, as the paper's real-robot run does.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from multigrasp import cloud as cloud_mod
+from multigrasp.encode import DEFAULT_POINTS, crop
+from multigrasp.errors import InputError
+from multigrasp.filters import Feasibility, as_obstacles, feasibility
+from multigrasp.gen import Candidates, generate
+from multigrasp.gripper import GripperSpec, load_gripper
+
+Scorer = Callable[[np.ndarray], np.ndarray]
+
+
+@dataclass(frozen=True)
+class DetectOptions:
+    """Everything a caller can ask for. ``grasp_types``: names allowed (None = all);
+    ``target_box`` (2×3) / ``target_mask`` (one bool array per input cloud) restrict
+    sampling to one object; ``table``: None, "auto" or (a, b, c, d)."""
+
+    num_candidates: int = 400
+    grasp_types: Sequence[str] | None = None
+    target_box: np.ndarray | None = None
+    target_mask: Sequence[np.ndarray] | None = None
+    top_k: int = 10
+    min_probability: float = 0.0
+    max_retries: int = 2
+    seed: int = 0
+    workspace: np.ndarray | None = None
+    table: object = "auto"
+    obstacles: object = None
+    voxel_size: float = 0.003
+    n_points: int = DEFAULT_POINTS
+
+    def validated(self, spec: GripperSpec) -> DetectOptions:
+        if not isinstance(self.num_candidates, (int, np.integer)) or not 2 <= self.num_candidates <= 20000:
+            raise InputError("must be an integer between 2 and 20000", "num_candidates")
+        if not isinstance(self.top_k, (int, np.integer)) or self.top_k < 1:
+            raise InputError("must be an integer ≥ 1", "top_k")
+        if not 0.0 <= float(self.min_probability) <= 1.0:
+            raise InputError("must be between 0 and 1", "min_probability")
+        if not isinstance(self.max_retries, (int, np.integer)) or not 0 <= self.max_retries <= 5:
+            raise InputError("must be an integer between 0 and 5", "max_retries")
+        if self.grasp_types is not None:
+            unknown = [t for t in self.grasp_types if t not in spec.type_names]
+            if unknown or len(self.grasp_types) == 0:
+                raise InputError(
+                    f"unknown or empty grasp types {unknown}; choose from {', '.join(spec.type_names)}", "grasp_types"
+                )
+        as_obstacles(self.obstacles)  # raises InputError naming the obstacle
+        return self
+
+    def type_mask(self, spec: GripperSpec) -> np.ndarray:
+        if self.grasp_types is None:
+            return np.ones(spec.n_types, bool)
+        return np.array([t in self.grasp_types for t in spec.type_names])
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """One ranked grasp: candidate point, rotation (columns x closing, y, z approach),
+    grasp type, its probability and all n probabilities, and the poses to execute."""
+
+    position: np.ndarray
+    rotation: np.ndarray
+    type_index: int
+    type_name: str
+    probability: float
+    probabilities: np.ndarray
+    palm_pose: np.ndarray
+    pregrasp_pose: np.ndarray
+    candidate_index: int
+
+    @property
+    def scores(self) -> np.ndarray:
+        """All n probabilities (alias of ``probabilities``)."""
+        return self.probabilities
+
+
+@dataclass
+class Proposal:
+    scene: cloud_mod.SceneCloud
+    candidates: Candidates
+    feasibility: Feasibility
+    mask: np.ndarray  # k×n: feasible and of an allowed type
+    crops: np.ndarray  # f×N×3 for the candidates in ``crop_index``
+    crop_index: np.ndarray  # candidates that have a feasible type and a non-empty crop
+    timings: dict[str, float] = field(default_factory=dict)
+    counts: dict[str, int] = field(default_factory=dict)
+    rounds: int = 1
+
+
+@dataclass
+class DetectionResult:
+    grasps: list[Grasp]
+    proposal: Proposal
+    timings: dict[str, float] = field(default_factory=dict)
+    counts: dict[str, int] = field(default_factory=dict)
+
+    @property
+    def rounds(self) -> int:
+        """Proposal rounds run (1 + retries)."""
+        return self.proposal.rounds
+
+    @property
+    def num_candidates(self) -> int:
+        """k of the last round (doubled on each retry)."""
+        return len(self.proposal.candidates)
+
+
+def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed: int, type_mask) -> Proposal:
+    t0 = time.perf_counter()
+    cands = generate(scene, k, seed=seed, target_box=options.target_box)
+    t1 = time.perf_counter()
+    feas = feasibility(scene, cands, spec, obstacles=options.obstacles)
+    t2 = time.perf_counter()
+    mask = feas.mask & type_mask[None]
+    wanted = np.flatnonzero(mask.any(axis=1))
+    # TF only where EVAL will look: the candidates with at least one feasible type
+    crops, valid = crop(scene.points, cands.subset(wanted), n_points=options.n_points, seed=seed)
+    t3 = time.perf_counter()
+    crop_index = wanted[valid]
+    mask[wanted[~valid]] = False
+    counts = dict(feas.counts)
+    counts["after_types"] = int(mask.sum())
+    counts["cropped_candidates"] = len(crop_index)
+    timings = {
+        "gen_ms": (t1 - t0) * 1e3,
+        **feas.timings,
+        "filters_ms": (t2 - t1) * 1e3,
+        "tf_ms": (t3 - t2) * 1e3,
+    }
+    return Proposal(scene, cands, feas, mask, crops[valid], crop_index, timings, counts)
+
+
+def propose(
+    clouds, camera_poses, options: DetectOptions | None = None, spec: GripperSpec | None = None
+) -> Proposal:
+    """Stages 1–5 with the retry protocol (up to ``max_retries`` more rounds, doubling k,
+    while nothing is feasible). Timings in ms; counts explain an empty result."""
+    spec = spec or load_gripper()
+    options = (options or DetectOptions()).validated(spec)
+    t0 = time.perf_counter()
+    scene = cloud_mod.assemble(
+        clouds, camera_poses, workspace=options.workspace, table=options.table,
+        voxel_size=options.voxel_size, masks=options.target_mask, seed=options.seed,
+    )
+    t1 = time.perf_counter()
+    type_mask = options.type_mask(spec)
+    k = int(options.num_candidates)
+    prop = None
+    for round_ in range(options.max_retries + 1):
+        if len(scene.points) == 0:
+            break
+        prop = _propose_once(scene, options, spec, k, options.seed + round_, type_mask)
+        prop.rounds = round_ + 1
+        if len(prop.crop_index):
+            break
+        k *= 2
+    if prop is None:  # nothing left after assembly: an empty proposal with the counts
+        empty = Candidates(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros(0, np.int64))
+        feas = feasibility(scene, empty, spec)
+        prop = Proposal(scene, empty, feas, feas.mask, np.zeros((0, options.n_points, 3), np.float32),
+                        np.zeros(0, np.int64), {}, dict(feas.counts), 0)
+    prop.timings = {"assembly_ms": (t1 - t0) * 1e3, **scene.timings, **prop.timings}
+    prop.timings["proposal_ms"] = (time.perf_counter() - t0) * 1e3
+    prop.counts = {**scene.counts, **prop.counts, "rounds": prop.rounds}
+    return prop
+
+
+def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectOptions) -> list[Grasp]:
+    """The max entries of S over feasible pairs, one grasp per (candidate, type), best
+    first, at most ``top_k``, each ≥ ``min_probability``."""
+    f = len(prop.crop_index)
+    scores = np.asarray(scores, dtype=np.float64)
+    if scores.shape != (f, spec.n_types):
+        raise ValueError(f"scorer returned shape {scores.shape}, expected {(f, spec.n_types)}")
+    s = np.where(prop.mask[prop.crop_index], scores, -np.inf)
+    s = np.where(s >= options.min_probability, s, -np.inf)
+    order = np.argsort(-s, axis=None, kind="stable")[: options.top_k]
+    grasps = []
+    for flat in order:
+        row, t = divmod(int(flat), spec.n_types)
+        if not np.isfinite(s[row, t]):
+            break
+        ci = int(prop.crop_index[row])
+        c, r = prop.candidates.positions[ci], prop.candidates.rotations[ci]
+        grasps.append(Grasp(
+            position=c.copy(), rotation=r.copy(), type_index=t, type_name=spec.type_names[t],
+            probability=float(scores[row, t]), probabilities=scores[row].copy(),
+            palm_pose=spec.palm_pose(c, r, t), pregrasp_pose=spec.pregrasp_pose(c, r, t), candidate_index=ci,
+        ))
+    return grasps
+
+
+def detect(
+    clouds, camera_poses, options: DetectOptions | None = None, spec: GripperSpec | None = None,
+    scorer: Scorer | None = None,
+) -> DetectionResult:
+    """``propose`` + EVAL (``scorer``) + ranking. If every feasible candidate scores below
+    ``min_probability``, the retry protocol runs again with doubled k."""
+    if scorer is None:
+        raise ValueError("detect needs a scorer: crops (k×N×3 float32) → k×n probabilities")
+    spec = spec or load_gripper()
+    options = (options or DetectOptions()).validated(spec)
+    t0 = time.perf_counter()
+    prop = propose(clouds, camera_poses, options, spec)
+    eval_ms = 0.0
+    grasps: list[Grasp] = []
+    rounds_left = options.max_retries + 1 - prop.rounds
+    while True:
+        t = time.perf_counter()
+        scores = scorer(prop.crops) if len(prop.crop_index) else np.zeros((0, spec.n_types))
+        eval_ms += (time.perf_counter() - t) * 1e3
+        grasps = rank(prop, scores, spec, options)
+        if grasps or rounds_left <= 0 or len(prop.scene.points) == 0:
+            break
+        # feasible but nothing good enough: regenerate with doubled k (paper's retry)
+        bigger = replace(options, num_candidates=int(len(prop.candidates) * 2) or options.num_candidates * 2,
+                         seed=options.seed + prop.rounds, max_retries=0)
+        again = _propose_once(prop.scene, bigger, spec, bigger.num_candidates, bigger.seed, bigger.type_mask(spec))
+        again.rounds = prop.rounds + 1
+        again.timings = {**prop.timings, **{k: prop.timings.get(k, 0) + v for k, v in again.timings.items()}}
+        again.counts = {**prop.counts, **again.counts, "rounds": again.rounds}
+        prop = again
+        rounds_left -= 1
+    timings = {**prop.timings, "eval_ms": eval_ms, "total_ms": (time.perf_counter() - t0) * 1e3}
+    counts = {**prop.counts, "scored": len(prop.crop_index), "returned": len(grasps)}
+    return DetectionResult(grasps, prop, timings, counts)
+
+
+__all__ = ["DetectOptions", "DetectionResult", "Grasp", "Proposal", "Scorer", "detect", "propose", "rank"]

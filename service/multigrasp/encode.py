@@ -1,0 +1,130 @@
+"""TF: the cloud in every candidate's gripper frame, cropped and resampled for the network.
+
+Why one dense product instead of a KD-tree per candidate: with ~10 k scene points and 400
+candidates, one float32 matrix product (3k × 3) @ (3 × N) gives every point in every frame
+in a few milliseconds, while ball queries return Python lists whose flattening alone costs
+more. :func:`local_points` keeps only the (candidate, point) pairs inside a box, so the
+collision filters and the crop share one pass (``multigrasp.detect`` does that).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from multigrasp import _kernels as _k
+
+# |x| < 0.09, |y| < 0.076, −0.085 < z < 0.155 (authors' code; FACTS.md)
+CROP_BOX = np.array([[-0.09, -0.076, -0.085], [0.09, 0.076, 0.155]])
+DEFAULT_POINTS = 1024
+_CHUNK_ELEMS = 1_500_000  # candidates × points per chunk: bounds the float32 temporaries
+
+
+@dataclass(frozen=True)
+class LocalPoints:
+    """(candidate, point) pairs with the point in that candidate's gripper frame, sorted by
+    candidate. ``starts[i]:starts[i+1]`` are candidate i's pairs."""
+
+    cand: np.ndarray  # M int64
+    point: np.ndarray  # M int64
+    xyz: np.ndarray  # M×3 float32
+    starts: np.ndarray  # k+1 int64
+    box: np.ndarray  # the 2×3 box (open) they were cut to
+
+    def within(self, box: np.ndarray) -> LocalPoints:
+        """The pairs strictly inside a smaller box."""
+        box = np.asarray(box, dtype=np.float32)
+        keep = np.ones(len(self.xyz), dtype=bool)
+        for j in range(3):
+            keep &= (self.xyz[:, j] > box[0, j]) & (self.xyz[:, j] < box[1, j])
+        cand = self.cand[keep]
+        k = len(self.starts) - 1
+        starts = np.r_[0, np.cumsum(np.bincount(cand, minlength=k))]
+        return LocalPoints(cand, self.point[keep], self.xyz[keep], starts, np.asarray(box, float))
+
+
+def local_points(points: np.ndarray, positions: np.ndarray, rotations: np.ndarray, box) -> LocalPoints:
+    """All (candidate, point) pairs whose point lies strictly inside ``box`` (2×3, gripper
+    frame): local = Rᵀ (p − c), for every candidate at once, in chunks."""
+    box = np.asarray(box, dtype=np.float64)
+    k, n = len(positions), len(points)
+    if k == 0 or n == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return LocalPoints(empty, empty, np.zeros((0, 3), np.float32), np.zeros(k + 1, np.int64), box)
+    # float64 so this reference path and the compiled one agree to rounding
+    origin = positions.mean(axis=0)
+    pts_t = np.ascontiguousarray((points - origin).T)  # 3×N
+    rel = positions - origin
+    rot = rotations.astype(np.float64)
+    lo, hi = box
+    chunk = max(1, _CHUNK_ELEMS // max(n, 1))
+    cands, pts, xyzs = [], [], []
+    for s in range(0, k, chunk):
+        r = rot[s : s + chunk]  # ch×3×3, columns = axes
+        m = len(r)
+        rt = r.transpose(0, 2, 1).reshape(3 * m, 3)  # rows = axes
+        local = (rt @ pts_t).reshape(m, 3, n)
+        local -= np.einsum("mji,mj->mi", r, rel[s : s + m])[:, :, None]
+        keep = (local[:, 0] > lo[0]) & (local[:, 0] < hi[0])
+        for j in (1, 2):
+            keep &= local[:, j] > lo[j]
+            keep &= local[:, j] < hi[j]
+        ci, pi = np.nonzero(keep)
+        cands.append(ci + s)
+        pts.append(pi)
+        xyzs.append(np.stack([local[ci, 0, pi], local[ci, 1, pi], local[ci, 2, pi]], axis=1).astype(np.float32))
+    cand = np.concatenate(cands).astype(np.int64)
+    starts = np.r_[0, np.cumsum(np.bincount(cand, minlength=k))].astype(np.int64)
+    return LocalPoints(cand, np.concatenate(pts).astype(np.int64), np.concatenate(xyzs), starts, box)
+
+
+def _phases(k: int, seed: int) -> np.ndarray:
+    return np.random.default_rng(seed).random(k)
+
+
+def resample(local: LocalPoints, n_points: int = DEFAULT_POINTS, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """Per candidate, ``n_points`` of its m points: stratified without replacement when
+    m ≥ N (every (m/N)-th point with a seeded random phase, so the sample covers the crop
+    evenly), all m points repeated cyclically when fewer. Returns (crops k×N×3 float32,
+    valid k bool); a candidate with no points is invalid and its crop is zeros.
+
+    Why not a shuffle: a random permutation of ~10⁶ pairs costs a sort (≈ 300 ms here);
+    this is O(k·N)."""
+    k = len(local.starts) - 1
+    counts = np.diff(local.starts)
+    valid = counts > 0
+    out = np.zeros((k, n_points, 3), dtype=np.float32)
+    if not valid.any():
+        return out, valid
+    phase = _phases(k, seed)[valid][:, None]
+    m = counts[valid][:, None]
+    j = np.arange(n_points)[None]
+    strided = np.floor((j + phase) * (m / n_points)).astype(np.int64)
+    offset = np.where(m >= n_points, strided, j % m)
+    out[valid] = local.xyz[local.starts[:-1][valid][:, None] + offset]
+    return out, valid
+
+
+def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: int = 0, local=None):
+    """(crops k×N×3 float32, valid k bool): the cloud in each candidate's gripper frame,
+    cropped to :data:`CROP_BOX` (strict inequalities), resampled to N. ``local``: pairs
+    already computed over a box containing the crop box (shared with the filters)."""
+    if local is None:
+        points = np.ascontiguousarray(points, dtype=np.float64)
+        if _k.HAVE_NUMBA and len(points) and len(candidates):
+            crops, counts = _k.crop_resample(
+                points, np.ascontiguousarray(candidates.positions, np.float64),
+                np.ascontiguousarray(candidates.rotations, np.float64),
+                CROP_BOX[0], CROP_BOX[1], _phases(len(candidates), seed), n_points,
+            )
+            return crops, counts > 0
+        local = local_points(points, candidates.positions, candidates.rotations, CROP_BOX)
+    elif not np.allclose(local.box, CROP_BOX):
+        if np.any(local.box[0] > CROP_BOX[0]) or np.any(local.box[1] < CROP_BOX[1]):
+            raise ValueError("local points were cut to a box that does not contain CROP_BOX")
+        local = local.within(CROP_BOX)
+    return resample(local, n_points, seed)
+
+
+__all__ = ["CROP_BOX", "LocalPoints", "crop", "local_points", "resample"]

@@ -1,0 +1,111 @@
+"""GEN: sample centroid points and give each a GPD-style local frame (paper Sec. III).
+
+For each sampled point c, the normals n of its neighbours within ``radius`` form
+M = Σ n nᵀ. The eigenvector of M's largest eigenvalue is the surface normal (its sign
+agreeing with the neighbours' camera-facing normals), that of the smallest the axis of
+least curvature (a cylinder's axis), the middle one the direction of greatest curvature.
+The candidate's approach is −normal (into the surface, away from the camera), its closing
+direction x the greatest-curvature direction, y = z × x (∥ the least-curvature axis). A second
+candidate turns that frame 90° about the approach. Everything is batched over candidates.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from multigrasp.cloud import SceneCloud
+from multigrasp.errors import InputError
+
+FRAME_RADIUS = 0.02  # GPD's default normals/frame radius range is 0.01–0.03 m
+MAX_FRAME_NEIGHBOURS = 48
+
+
+@dataclass(frozen=True)
+class Candidates:
+    """k candidates: ``positions`` (k×3, world), ``rotations`` (k×3×3, columns = closing x,
+    hand axis y, approach z), ``point_index`` (k, the sampled scene point)."""
+
+    positions: np.ndarray
+    rotations: np.ndarray
+    point_index: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.positions)
+
+    def subset(self, index) -> Candidates:
+        return Candidates(self.positions[index], self.rotations[index], self.point_index[index])
+
+
+def _eligible(scene: SceneCloud, target_box, target_mask) -> np.ndarray:
+    ok = np.ones(len(scene.points), dtype=bool)
+    if target_box is not None:
+        try:
+            box = np.asarray(target_box, dtype=np.float64)
+        except (TypeError, ValueError) as exc:
+            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] in metres", "target_box") from exc
+        if box.shape != (2, 3) or not np.all(np.isfinite(box)) or np.any(box[0] >= box[1]):
+            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] with min < max, metres", "target_box")
+        ok &= np.all((scene.points >= box[0]) & (scene.points <= box[1]), axis=1)
+    if target_mask is not None:
+        mask = np.asarray(target_mask)
+        if mask.shape != (len(scene.points),) or mask.dtype != bool:
+            raise InputError(f"must be a bool array over the {len(scene.points)} scene points", "target_mask")
+        ok &= mask
+    return np.flatnonzero(ok)
+
+
+def local_frames(scene: SceneCloud, index: np.ndarray, radius: float = FRAME_RADIUS) -> np.ndarray:
+    """(m×3×3) GEN frames at scene points ``index`` (columns x closing, y axis, z approach)."""
+    m = len(index)
+    if m == 0:
+        return np.zeros((0, 3, 3))
+    k = min(MAX_FRAME_NEIGHBOURS, len(scene.points))
+    dist, nn = scene.kdtree.query(scene.points[index], k=k, distance_upper_bound=radius)
+    nn = nn.reshape(m, k)
+    valid = np.isfinite(dist.reshape(m, k))  # missing neighbours come back as index N
+    uniq, inverse = np.unique(nn[valid], return_inverse=True)
+    normals = np.zeros((m, k, 3))
+    normals[valid] = scene.normals_at(uniq)[inverse]  # normals only where GEN needs them
+    big_m = np.einsum("pki,pkj->pij", normals, normals)
+    _, vecs = np.linalg.eigh(big_m)  # ascending eigenvalues
+    normal, curv = vecs[:, :, 2], vecs[:, :, 1]
+    mean_n = normals.sum(axis=1)
+    normal *= np.where(np.einsum("pi,pi->p", normal, mean_n) < 0, -1.0, 1.0)[:, None]
+    approach = -normal
+    # closing x along greatest curvature, made exactly ⟂ approach; sign fixed for determinism
+    x = curv - np.einsum("pi,pi->p", curv, approach)[:, None] * approach
+    bad = np.linalg.norm(x, axis=1) < 1e-9  # degenerate (isolated point): any ⟂ direction
+    if np.any(bad):
+        alt = np.cross(approach[bad], np.where(np.abs(approach[bad, :1]) < 0.9, [[1.0, 0, 0]], [[0, 1.0, 0]]))
+        x[bad] = alt
+    x /= np.linalg.norm(x, axis=1, keepdims=True)
+    y = np.cross(approach, x)  # ∥ the least-curvature axis; det(x, y, z) = +1 by construction
+    return np.stack([x, y, approach], axis=2)
+
+
+def generate(
+    scene: SceneCloud, k: int, seed: int = 0, target_box=None, target_mask=None, radius: float = FRAME_RADIUS
+) -> Candidates:
+    """k candidates in all: k/2 seeded sample points, each with its frame and the frame
+    turned 90° about the approach. Sampling is without replacement while enough points
+    exist. An empty (or fully masked-out) scene gives zero candidates, not an error."""
+    if not isinstance(k, (int, np.integer)) or k < 2:
+        raise InputError("number of candidates must be an integer ≥ 2", "num_candidates")
+    if target_mask is None and scene.target_mask is not None:
+        target_mask = scene.target_mask
+    pool = _eligible(scene, target_box, target_mask)
+    if len(pool) == 0:
+        return Candidates(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros(0, dtype=np.int64))
+    half = (int(k) + 1) // 2
+    rng = np.random.default_rng(seed)
+    picked = pool[rng.choice(len(pool), size=half, replace=half > len(pool))]
+    frames = local_frames(scene, picked, radius)
+    turned = np.stack([frames[:, :, 1], -frames[:, :, 0], frames[:, :, 2]], axis=2)  # +90° about z
+    rotations = np.stack([frames, turned], axis=1).reshape(-1, 3, 3)[:k]
+    index = np.repeat(picked, 2)[:k]
+    return Candidates(scene.points[index].copy(), rotations, index)
+
+
+__all__ = ["FRAME_RADIUS", "Candidates", "generate", "local_frames"]

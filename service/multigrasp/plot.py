@@ -1,0 +1,119 @@
+"""A PNG a person can read: the cloud from above and from the side, with grippers.
+
+Each drawn gripper is its grasp type's simplified collision model (palm + open fingers,
+``spec.collision_boxes``) placed at the candidate, as box outlines coloured by type; an
+arrow marks the approach. Used by ``multigrasp propose --plot`` and ``detect --plot``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from multigrasp.gripper import GripperSpec
+
+_EDGES = [(0, 1), (0, 2), (0, 4), (1, 3), (1, 5), (2, 3), (2, 6), (3, 7), (4, 5), (4, 6), (5, 7), (6, 7)]
+_COLOURS = ["#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"]
+
+
+def _items(grasps_or_candidates, mask, max_grippers):
+    """(position, rotation, type, label) rows to draw."""
+    rows = []
+    if hasattr(grasps_or_candidates, "positions"):  # Candidates (+ feasibility mask)
+        cands = grasps_or_candidates
+        m = np.ones((len(cands), 1), bool) if mask is None else np.asarray(mask)
+        order = np.flatnonzero(m.any(axis=1))
+        if len(order) > max_grippers:  # spread the drawn ones over the list, not the first few
+            order = order[np.linspace(0, len(order) - 1, max_grippers).astype(int)]
+        for i in order:
+            t = int(np.argmax(m[i])) if mask is not None else 0
+            rows.append((cands.positions[i], cands.rotations[i], t, None))
+    else:
+        for g in list(grasps_or_candidates)[:max_grippers]:
+            p = g.probability
+            rows.append((g.position, g.rotation, g.type_index, None if p is None or np.isnan(p) else f"{p:.2f}"))
+    return rows
+
+
+class _Pose:
+    def __init__(self, position, rotation, type_index, probability):
+        self.position, self.rotation, self.type_index, self.probability = position, rotation, type_index, probability
+
+
+def plot_poses(points, positions, rotations, types, spec: GripperSpec, path, probabilities=None, **kw) -> Path:
+    """Array form: grippers at ``positions`` (m×3) / ``rotations`` (m×3×3) of ``types`` (m)."""
+    probs = np.full(len(positions), np.nan) if probabilities is None else np.asarray(probabilities, float)
+    items = [_Pose(np.asarray(c, float), np.asarray(r, float), int(t), p)
+             for c, r, t, p in zip(positions, rotations, types, probs)]
+    return plot_grasps(points, items, spec, path, **kw)
+
+
+def plot_grasps(points: np.ndarray, grasps_or_candidates, *args, **kwargs) -> Path:
+    """Write a two-view PNG; see :func:`_plot`. Also accepts the array form
+    ``plot_grasps(points, positions, rotations, types, spec, path, probabilities=...)``."""
+    if isinstance(grasps_or_candidates, np.ndarray):
+        return plot_poses(points, grasps_or_candidates, *args, **kwargs)
+    return _plot(points, grasps_or_candidates, *args, **kwargs)
+
+
+def _plot(
+    points: np.ndarray,
+    grasps_or_candidates,
+    spec: GripperSpec,
+    path: str | Path,
+    title: str = "grasp candidates",
+    mask: np.ndarray | None = None,
+    max_grippers: int = 25,
+) -> Path:
+    """Write a two-view PNG (top: x–y, side: x–z) of ``points`` with grippers drawn.
+    ``grasps_or_candidates``: a list of ``detect.Grasp`` (labelled with probabilities) or
+    ``gen.Candidates`` with an optional k×n feasibility ``mask`` (each drawn with its first
+    feasible type)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+
+    points = np.asarray(points, float)
+    rows = _items(grasps_or_candidates, mask, max_grippers)
+    fig, axes = plt.subplots(1, 2, figsize=(13, 6.2), dpi=110)
+    views = [("top view (x–y)", 0, 1), ("side view (x–z)", 0, 2)]
+    shown = max(1, len(points) // 20000)
+    used_types = set()
+    for ax, (name, a, b) in zip(axes, views):
+        if len(points):
+            ax.scatter(points[::shown, a], points[::shown, b], s=0.6, c="0.55", alpha=0.6, linewidths=0)
+        for pos, rot, t, label in rows:
+            colour = _COLOURS[t % len(_COLOURS)]
+            used_types.add(t)
+            boxes = spec.collision_boxes(t)
+            corners = pos + np.einsum("ij,mkj->mki", rot, boxes.corners())
+            for box in corners:
+                for e0, e1 in _EDGES:
+                    ax.plot(box[[e0, e1], a], box[[e0, e1], b], color=colour, lw=0.6, alpha=0.8)
+            tip = pos - 0.06 * rot[:, 2]
+            ax.annotate("", xy=(pos[a], pos[b]), xytext=(tip[a], tip[b]),
+                        arrowprops=dict(arrowstyle="->", color=colour, lw=1.2))
+            ax.plot(pos[a], pos[b], "o", ms=3, color=colour)
+            if label:
+                ax.text(pos[a], pos[b], f" {label}", fontsize=7, color=colour)
+        ax.set_title(name)
+        ax.set_xlabel("xyz"[a] + " (m)")
+        ax.set_ylabel("xyz"[b] + " (m)")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+    handles = [Line2D([0], [0], color=_COLOURS[t % len(_COLOURS)], lw=2, label=spec.type_names[t])
+               for t in sorted(used_types)]
+    if handles:
+        fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
+    fig.suptitle(f"{title}  —  {len(points)} points, {len(rows)} grippers drawn")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.95))
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+__all__ = ["plot_grasps", "plot_poses"]
