@@ -315,7 +315,8 @@ def _sat_overlap(ca, axa, ha, cb, axb, hb, v):
     cands = [a_ax, b_ax]
     for e in (a_ax, b_ax):
         cands.append(np.cross(vv, e))
-    cands.append(np.cross(a_ax[..., :, None, :], b_ax[..., None, :, :]).reshape(a_ax.shape[:-2] + (9, 3)))
+    edges = np.cross(a_ax[..., :, None, :], b_ax[..., None, :, :])
+    cands.append(edges.reshape(edges.shape[:-3] + (9, 3)))
     shape = np.broadcast_shapes(*(c.shape[:-2] for c in cands))
     axes = np.concatenate([np.broadcast_to(c, shape + c.shape[-2:]) for c in cands], axis=-2)  # …×21×3
     norm = np.linalg.norm(axes, axis=-1, keepdims=True)
@@ -395,7 +396,7 @@ def scene_collision_pybullet(
     obstacles=None,
     margin: float = SCENE_MARGIN,
     approach_step: float = 0.005,
-    batch: int = 256,
+    batch: int = 128,
 ) -> tuple[np.ndarray, np.ndarray]:
     """The reference scene check: the gripper's boxes as PyBullet bodies in ``p.DIRECT``,
     placed at the palm pose and at poses every ``approach_step`` along the approach, all
@@ -446,27 +447,35 @@ def scene_collision_pybullet(
                 lst.append(b)
             return lst
 
-        # every (candidate, type, step) placement → list of box poses
+        # world poses of every type's boxes for every candidate, computed in bulk
+        world = []
+        for i in range(n):
+            centers, axes, halves = _world_boxes(spec, i, candidates.positions, candidates.rotations)
+            quats = Rotation.from_matrix(axes.reshape(-1, 3, 3)).as_quat().reshape(k, -1, 4)
+            keys = [tuple(np.round(h, 9)) for h in halves]
+            world.append((centers, quats.tolist(), keys))
+        # every (candidate, type, step) placement, a batch at a time
         jobs = [(c, i, s) for c in range(k) for i in range(n) for s in range(len(steps))]
+        parked: set[int] = set()
         for start in range(0, len(jobs), batch):
             chunk = jobs[start : start + batch]
             used: dict[tuple, int] = {h: 0 for h in shapes}
             owner: dict[int, int] = {}
             for slot, (c, i, s) in enumerate(chunk):
-                boxes = spec.collision_boxes(i)
-                r = candidates.rotations[c]
-                origin = candidates.positions[c] + steps[s] * r[:, 2]
-                for j in range(len(boxes)):
-                    h = tuple(np.round(boxes.half_extents[j], 9))
+                centers, quats, keys = world[i]
+                shift = steps[s] * candidates.rotations[c][:, 2]
+                for j, h in enumerate(keys):
                     b = bodies_for(h, used[h] + 1)[used[h]]
                     used[h] += 1
-                    pos = origin + r @ boxes.centers[j]
-                    quat = Rotation.from_matrix(r @ boxes.rotations[j]).as_quat()
-                    p.resetBasePositionAndOrientation(b, pos.tolist(), quat.tolist(), physicsClientId=cid)
+                    p.resetBasePositionAndOrientation(b, (centers[c, j] + shift).tolist(), quats[c][j],
+                                                      physicsClientId=cid)
                     owner[b] = slot
-            for h, lst in pool_bodies.items():  # park unused bodies far away
+                    parked.discard(b)
+            for h, lst in pool_bodies.items():  # park unused bodies far apart, far away
                 for b in lst[used[h]:]:
-                    p.resetBasePositionAndOrientation(b, [0, 0, -1000.0 - b], [0, 0, 0, 1], physicsClientId=cid)
+                    if b not in parked:
+                        p.resetBasePositionAndOrientation(b, [10.0 * b, 0, -1000.0], [0, 0, 0, 1], physicsClientId=cid)
+                        parked.add(b)
             p.performCollisionDetection(physicsClientId=cid)
             hit = set()
             for cp in p.getContactPoints(physicsClientId=cid):

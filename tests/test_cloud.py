@@ -1,0 +1,209 @@
+"""Cloud assembly and scene files: merging, cropping, table removal, bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from analytic import Box, Sphere, view, views
+from multigrasp import _kernels
+from multigrasp.cloud import assemble, pose_to_matrix, voxel_downsample
+from multigrasp.cloud_io import (
+    load_scene,
+    read_npy_bytes,
+    read_npz_bytes,
+    read_pcd_bytes,
+    read_ply_bytes,
+    write_pcd,
+    write_ply,
+)
+from multigrasp.errors import InputError
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+SPHERE = Sphere((0.0, 0.0, 0.06), 0.06)
+EYES = [(0.45, -0.35, 0.45), (-0.45, -0.35, 0.45)]
+
+
+def test_two_cameras_merge_into_one_consistent_cloud():
+    clouds, poses = views([SPHERE], EYES, table=False)
+    scene = assemble(clouds, poses, voxel_size=0.0)
+    # every merged point lies on the sphere, whichever camera saw it
+    r = np.linalg.norm(scene.points - SPHERE.center, axis=1)
+    assert np.abs(r - SPHERE.radius).max() < 1e-6
+    assert set(np.unique(scene.camera_index)) == {0, 1}
+    # where the views overlap, each camera's points have a near neighbour from the other
+    a, b = scene.points[scene.camera_index == 0], scene.points[scene.camera_index == 1]
+    d, _ = cKDTree(b).query(a)
+    normal = (a - SPHERE.center) / SPHERE.radius
+    facing = [np.einsum("ij,ij->i", normal, (np.asarray(e) - a) / np.linalg.norm(np.asarray(e) - a, axis=1,
+                                                                                   keepdims=True)) for e in EYES]
+    overlap = (facing[0] > 0.3) & (facing[1] > 0.3)  # the part both cameras face
+    assert overlap.sum() > 100 and np.percentile(d[overlap], 95) < 0.004
+    # the camera index survives voxelisation and points at a camera that can see the point
+    vox = assemble(clouds, poses, voxel_size=0.004)
+    normal = (vox.points - SPHERE.center) / SPHERE.radius
+    to_cam = vox.camera_positions[vox.camera_index] - vox.points
+    assert np.all(np.einsum("ij,ij->i", normal, to_cam) > 0)
+    assert vox.counts["after_voxel"] < vox.counts["after_table"] == vox.counts["points_in"]
+
+
+def test_known_plane_and_ransac_remove_the_table_and_keep_the_box():
+    box = Box((0.0, 0.0, 0.03), (0.03, 0.03, 0.03))
+    clouds, poses = views([box], EYES, noise=0.0005)
+    for table in [(0, 0, 1, 0), (0, 0, -2, 0), "auto"]:
+        scene = assemble(clouds, poses, table=table, workspace=((-0.3, -0.3, -0.1), (0.3, 0.3, 0.3)))
+        assert scene.table_plane is not None
+        assert np.allclose(scene.table_plane, [0, 0, 1, 0], atol=2e-3)  # unit normal toward the cameras
+        assert scene.points[:, 2].min() > 0.005  # nothing of the table is left
+        assert scene.counts["after_table"] < scene.counts["after_workspace"] / 3
+        # the box is still there: its top face and the two visible sides
+        on_box = np.all(np.abs(scene.points - box.center) <= np.array(box.half) + 0.002, axis=1)
+        assert on_box.mean() > 0.99 and (scene.points[:, 2] > 0.055).sum() > 50
+
+
+def test_workspace_crop_and_voxel_grid():
+    clouds, poses = views([SPHERE], EYES)
+    ws = ((-0.05, -0.2, -0.1), (0.2, 0.2, 0.3))
+    scene = assemble(clouds, poses, workspace=ws, voxel_size=0.005)
+    assert np.all((scene.points >= np.array(ws[0])) & (scene.points <= np.array(ws[1])))
+    # at most one point per 5 mm voxel: centroids are at least ~0 apart and well spread
+    d, _ = cKDTree(scene.points).query(scene.points, k=2)
+    assert np.median(d[:, 1]) > 0.003
+    pts, = voxel_downsample(np.array([[0.0, 0, 0], [0.001, 0, 0], [0.01, 0, 0]]), 0.005)
+    assert len(pts) == 2 and np.allclose(pts[0], [0.0005, 0, 0])
+
+
+def test_compiled_and_numpy_assembly_agree(monkeypatch):
+    clouds, poses = views([SPHERE, Box((0.15, 0.1, 0.02), (0.02, 0.04, 0.02))], EYES, noise=0.001)
+    masks = [c[:, 0] > 0 for c in clouds]
+    kw = dict(table=(0, 0, 1, 0), workspace=((-0.25, -0.25, -0.1), (0.25, 0.25, 0.3)), masks=masks)
+    fast = assemble(clouds, poses, **kw)
+    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
+    ref = assemble(clouds, poses, **kw)
+    assert fast.counts == ref.counts
+    assert np.allclose(fast.points, ref.points, atol=1e-12)
+    assert np.array_equal(fast.camera_index, ref.camera_index)
+    assert np.array_equal(fast.target_mask, ref.target_mask) and 0 < fast.target_mask.sum() < len(fast)
+
+
+def test_pose_forms_agree():
+    rot = Rotation.from_euler("xyz", [0.3, -0.2, 1.1])
+    m = pose_to_matrix([0.1, 0.2, 0.3], rot.as_quat())
+    assert np.allclose(m[:3, :3], rot.as_matrix()) and np.allclose(m[:3, 3], [0.1, 0.2, 0.3])
+    cloud, pose = view([SPHERE], EYES[0], table=False)
+    quat = Rotation.from_matrix(pose[:3, :3]).as_quat()
+    a = assemble([cloud], [pose], voxel_size=0)
+    b = assemble([cloud], [(pose[:3, 3], quat)], voxel_size=0)
+    c = assemble([cloud], [{"position": pose[:3, 3], "quaternion": 2 * quat}], voxel_size=0)  # normalised
+    assert np.allclose(a.points, b.points) and np.allclose(a.points, c.points)
+
+
+GOOD = np.random.default_rng(0).uniform(-0.1, 0.1, (50, 3))
+
+
+@pytest.mark.parametrize(
+    ("clouds", "poses", "field"),
+    [
+        ([], [], "clouds"),
+        ([np.zeros((0, 3))], [np.eye(4)], "clouds[0]"),
+        ([GOOD[:, :2]], [np.eye(4)], "clouds[0]"),
+        ([np.array([["a", "b", "c"]])], [np.eye(4)], "clouds[0]"),
+        ([np.vstack([GOOD, [[np.nan, 0, 0]]])], [np.eye(4)], "clouds[0]"),
+        ([GOOD, np.vstack([GOOD, [[0, np.inf, 0]]])], [np.eye(4), np.eye(4)], "clouds[1]"),
+        ([GOOD * 1000], [np.eye(4)], "clouds[0]"),  # millimetres
+        ([GOOD, GOOD], [np.eye(4)], "camera_poses"),
+        ([GOOD], [np.diag([2.0, 2, 2, 1])], "camera_poses[0]"),  # scale is not a rotation
+        ([GOOD], [np.diag([1.0, 1, -1, 1])], "camera_poses[0]"),  # mirror
+        ([GOOD], [np.ones((3, 3))], "camera_poses[0]"),
+        ([GOOD], [([0, 0, 0], [0, 0, 0, 0])], "camera_poses[0].quaternion"),
+        ([GOOD], [([0, 0, np.nan], [0, 0, 0, 1])], "camera_poses[0].position"),
+    ],
+)
+def test_bad_input_names_the_field(clouds, poses, field):
+    with pytest.raises(InputError) as err:
+        assemble(clouds, poses)
+    assert err.value.field == field
+    assert isinstance(err.value, ValueError) and len(err.value.message) > 10
+
+
+def test_millimetre_cloud_says_how_to_fix_it():
+    with pytest.raises(InputError, match="divide by 1000"):
+        assemble([GOOD * 1000], [np.eye(4)])
+
+
+def test_bad_table_workspace_and_voxel():
+    for kw, field in [({"table": "floor"}, "table"), ({"table": (0, 0, 0, 1)}, "table"),
+                      ({"workspace": ((0, 0, 0), (-1, 1, 1))}, "workspace"), ({"voxel_size": -1}, "voxel_size")]:
+        with pytest.raises(InputError) as err:
+            assemble([GOOD], [np.eye(4)], **kw)
+        assert err.value.field == field
+
+
+# ---- scene files -------------------------------------------------------------------------
+def test_scene_files_round_trip(tmp_path):
+    clouds, poses = views([SPHERE], EYES)
+    pts = clouds[0].astype(np.float32).astype(np.float64)
+    write_ply(tmp_path / "a.ply", pts)
+    write_pcd(tmp_path / "b.pcd", pts, binary=True)
+    write_pcd(tmp_path / "c.pcd", pts[:500], binary=False)
+    np.save(tmp_path / "d.npy", pts)
+    np.savez(tmp_path / "e.npz", points_0=clouds[0], points_1=clouds[1], camera_pose_0=poses[0],
+             camera_pose_1=poses[1])
+    np.savez(tmp_path / "f.npz", points=clouds[0], camera_poses=poses[0][None])
+    for name in ("a.ply", "b.pcd", "d.npy"):
+        got, got_poses = load_scene(tmp_path / name)
+        assert len(got) == 1 and np.allclose(got[0], pts, atol=1e-6) and np.allclose(got_poses[0], np.eye(4))
+    got, _ = load_scene(tmp_path / "c.pcd")
+    assert np.allclose(got[0], pts[:500], atol=1e-6)
+    got, got_poses = load_scene(tmp_path / "e.npz")
+    assert len(got) == 2 and np.allclose(got_poses[1], poses[1]) and np.allclose(got[1], clouds[1])
+    got, got_poses = load_scene(tmp_path / "f.npz")
+    assert len(got) == 1 and np.allclose(got_poses[0], poses[0])
+    ascii_ply = b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n" \
+                b"property float z\nproperty uchar red\nend_header\n0 0 0 255\n1 2 3 0\n"
+    assert np.allclose(read_ply_bytes(ascii_ply), [[0, 0, 0], [1, 2, 3]])
+
+
+def test_organised_clouds_lose_their_invalid_pixels():
+    grid = np.zeros((4, 5, 3))
+    grid[..., 2] = 1.0
+    grid[0, 0] = np.nan
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, grid)
+    assert read_npy_bytes(buf.getvalue()).shape == (19, 3)
+
+
+@pytest.mark.parametrize(
+    ("reader", "data"),
+    [
+        (read_ply_bytes, b"not a ply"),
+        (read_ply_bytes, b"ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
+                         b"property float y\nproperty float z\nend_header\n" + b"\0" * 20),  # truncated
+        (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                         b"property float z\nend_header\n0 0 0\n1 1 1\n"),  # truncated ascii
+        (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n"),  # no y, z
+        (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 1\n"),  # no end_header
+        (read_pcd_bytes, b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 5\nHEIGHT 1\n"
+                         b"POINTS 5\nDATA binary\n" + b"\0" * 12),
+        (read_pcd_bytes, b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n"),
+        (read_pcd_bytes, b"FIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 1\nDATA ascii\n0 0\n"),
+        (read_npy_bytes, b"\x93NUMPY garbage"),
+        (read_npz_bytes, b"PK\x03\x04 truncated zip"),
+    ],
+)
+def test_malformed_files_are_input_errors(reader, data):
+    with pytest.raises(InputError):
+        reader(data)
+
+
+def test_load_scene_errors(tmp_path):
+    with pytest.raises(InputError, match="no such file"):
+        load_scene(tmp_path / "missing.ply")
+    (tmp_path / "x.xyz").write_text("0 0 0\n")
+    with pytest.raises(InputError, match="unknown scene format"):
+        load_scene(tmp_path / "x.xyz")
+    np.savez(tmp_path / "bad.npz", cloud=np.zeros((3, 3)))
+    with pytest.raises(InputError, match="expected points_0"):
+        load_scene(tmp_path / "bad.npz")

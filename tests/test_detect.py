@@ -1,0 +1,136 @@
+"""propose() / detect(): the whole proposal side and the ranking, end to end."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from analytic import DEFAULT_OBJECTS, TABLE_PLANE, Box, Sphere, views
+from multigrasp import cli
+from multigrasp.detect import DetectOptions, detect, propose
+from multigrasp.errors import InputError
+from multigrasp.gripper import load_gripper
+
+SPEC = load_gripper()
+EYES = [(0.4, -0.6, 0.6), (-0.4, -0.6, 0.6)]
+CLOUDS, POSES = views(DEFAULT_OBJECTS, EYES)
+
+
+def centred_scorer(crops: np.ndarray) -> np.ndarray:
+    """A fixed, deterministic scorer standing in for the network (which is not part of
+    the core): crops with many points near the closing line score high; each type gets
+    a different weight so the ranking has to look at every column."""
+    near = (np.abs(crops[..., 1]) < 0.02) & (np.abs(crops[..., 2]) < 0.03)
+    frac = near.mean(axis=1)
+    weights = np.linspace(0.6, 1.0, SPEC.n_types)
+    return np.clip(frac[:, None] * 3 * weights[None], 0, 1)
+
+
+def test_propose_runs_every_stage_and_reports_it():
+    prop = propose(CLOUDS, POSES, DetectOptions(num_candidates=80, table=TABLE_PLANE), SPEC)
+    assert prop.candidates.positions.shape == (80, 3) and prop.mask.shape == (80, SPEC.n_types)
+    assert prop.crops.shape == (len(prop.crop_index), 1024, 3) and prop.crops.dtype == np.float32
+    assert np.all(prop.mask[prop.crop_index].any(axis=1)) and not prop.mask[
+        np.setdiff1d(np.arange(80), prop.crop_index)].any()
+    for key in ("points_in", "after_workspace", "after_table", "after_voxel", "generated", "after_collision",
+                "after_point_count", "after_scene", "rounds"):
+        assert key in prop.counts
+    for key in ("assembly_ms", "gen_ms", "filters_ms", "tf_ms", "proposal_ms"):
+        assert prop.timings[key] >= 0
+    assert prop.rounds == 1 and 0 < prop.counts["after_scene"] < prop.counts["generated"]
+
+
+def test_detect_ranks_feasible_pairs_by_probability():
+    opts = DetectOptions(num_candidates=100, table=TABLE_PLANE, top_k=8, seed=4)
+    res = detect(CLOUDS, POSES, opts, SPEC, centred_scorer)
+    assert 0 < len(res.grasps) <= 8
+    probs = [g.probability for g in res.grasps]
+    assert probs == sorted(probs, reverse=True)
+    feasible = res.proposal.mask
+    for g in res.grasps:
+        assert feasible[g.candidate_index, g.type_index]
+        assert g.type_name == SPEC.type_names[g.type_index] and g.probabilities.shape == (SPEC.n_types,)
+        assert np.allclose(g.palm_pose, SPEC.palm_pose(g.position, g.rotation, g.type_index))
+        assert np.allclose(g.pregrasp_pose, SPEC.pregrasp_pose(g.position, g.rotation, g.type_index))
+        # the palm sits d behind the candidate point, the pre-grasp further back
+        back = g.position - g.palm_pose[:3, 3]
+        assert np.allclose(back, SPEC.palm_offsets[g.type_index] * g.rotation[:, 2])
+    # the best grasp is the max entry of S over feasible pairs
+    scores = centred_scorer(res.proposal.crops)
+    s = np.where(feasible[res.proposal.crop_index], scores, -1)
+    assert res.grasps[0].probability == pytest.approx(s.max())
+    assert res.counts["returned"] == len(res.grasps) and res.timings["eval_ms"] >= 0
+
+
+def test_grasp_type_subset_min_probability_and_same_seed():
+    opts = DetectOptions(num_candidates=100, table=TABLE_PLANE, grasp_types=["pincher"], top_k=50, seed=1)
+    res = detect(CLOUDS, POSES, opts, SPEC, centred_scorer)
+    assert res.grasps and {g.type_name for g in res.grasps} == {"pincher"}
+    again = detect(CLOUDS, POSES, opts, SPEC, centred_scorer)
+    assert [(g.candidate_index, g.type_index, g.probability) for g in res.grasps] == [
+        (g.candidate_index, g.type_index, g.probability) for g in again.grasps]
+    picky = detect(CLOUDS, POSES, DetectOptions(num_candidates=100, table=TABLE_PLANE, min_probability=0.5),
+                   SPEC, centred_scorer)
+    assert all(g.probability >= 0.5 for g in picky.grasps)
+
+
+def test_nothing_feasible_gives_an_empty_result_whose_counts_say_why():
+    speck = np.random.default_rng(0).normal(0, 0.001, (6, 3)) + [0.0, 0.0, 0.5]  # six points
+    res = detect([speck], [np.eye(4)], DetectOptions(num_candidates=20, table=None), SPEC, centred_scorer)
+    assert res.grasps == []
+    assert res.counts["after_point_count"] == 0  # nothing between the fingers
+    assert res.rounds == 3 and res.num_candidates == 80  # two retries, doubling k
+    empty = detect(CLOUDS, POSES, DetectOptions(workspace=((5, 5, 5), (6, 6, 6)), table=None), SPEC,
+                   centred_scorer)
+    assert empty.grasps == [] and empty.counts["after_workspace"] == 0
+
+
+def test_target_mask_and_box_select_one_object():
+    sphere = Sphere((0.0, 0.0, 0.05), 0.05)
+    clouds, poses = views([sphere, Box((0.2, 0.0, 0.03), (0.03, 0.03, 0.03))], EYES)
+    masks = []
+    for c, p in zip(clouds, poses):
+        world = c @ p[:3, :3].T + p[:3, 3]
+        masks.append(np.linalg.norm(world - sphere.center, axis=1) < sphere.radius + 0.002)
+    prop = propose(clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_mask=masks), SPEC)
+    assert np.all(np.linalg.norm(prop.candidates.positions - sphere.center, axis=1) < sphere.radius + 0.005)
+    box = ((0.15, -0.1, 0.0), (0.3, 0.1, 0.1))
+    prop = propose(clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_box=box), SPEC)
+    assert np.all(prop.candidates.positions[:, 0] > 0.15)
+
+
+@pytest.mark.parametrize(
+    ("options", "field"),
+    [({"grasp_types": ["claw"]}, "grasp_types"), ({"top_k": 0}, "top_k"), ({"num_candidates": 1}, "num_candidates"),
+     ({"min_probability": 2.0}, "min_probability"), ({"obstacles": [{"type": "cone"}]}, "obstacles[0]")],
+)
+def test_bad_options_are_input_errors(options, field):
+    with pytest.raises(InputError) as err:
+        propose(CLOUDS, POSES, DetectOptions(**options), SPEC)
+    assert err.value.field == field
+
+
+def test_a_scorer_with_the_wrong_shape_is_caught():
+    with pytest.raises(ValueError, match="scorer returned shape"):
+        detect(CLOUDS, POSES, DetectOptions(num_candidates=40, table=TABLE_PLANE), SPEC, lambda c: np.zeros((1, 2)))
+
+
+def test_propose_command_writes_candidates_and_a_plot(tmp_path, capsys):
+    scene = tmp_path / "scene.npz"
+    np.savez(scene, points_0=CLOUDS[0], points_1=CLOUDS[1], camera_pose_0=POSES[0], camera_pose_1=POSES[1])
+    out, png = tmp_path / "c.json", tmp_path / "c.png"
+    rc = cli.main(["propose", str(scene), "--k", "60", "--out", str(out), "--plot", str(png), "--table", "0,0,1,0"])
+    assert rc == 0 and png.stat().st_size > 20000
+    doc = json.loads(out.read_text())
+    assert len(doc["candidates"]) == 60 and doc["gripper"]["types"] == SPEC.type_names
+    row = doc["candidates"][0]
+    assert set(row["feasible"]) == set(SPEC.type_names) and len(row["quaternion"]) == 4
+    for r in doc["candidates"]:
+        for name, ok in r["feasible"].items():
+            assert ok != bool(r["infeasible_because"].get(name))  # every infeasible pair says why
+    assert sum(any(r["feasible"].values()) for r in doc["candidates"]) == doc["counts"]["feasible_candidates"]
+    bad = tmp_path / "bad.ply"
+    bad.write_bytes(b"ply\nformat ascii 1.0\n")
+    assert cli.main(["propose", str(bad), "--out", str(out)]) == 2
+    assert "error" in capsys.readouterr().err

@@ -1,0 +1,84 @@
+"""TF: known points land at known gripper-frame coordinates; the crop is exact."""
+
+from __future__ import annotations
+
+import numpy as np
+from analytic import DEFAULT_OBJECTS, TABLE_PLANE, views
+from multigrasp import _kernels
+from multigrasp.cloud import assemble
+from multigrasp.encode import CROP_BOX, crop
+from multigrasp.gen import Candidates, generate
+from scipy.spatial import cKDTree
+from scipy.spatial.transform import Rotation
+
+C = np.array([0.3, -0.2, 0.1])
+R = Rotation.from_euler("zyx", [0.7, -0.4, 1.9]).as_matrix()
+
+
+def _one(c=C, r=R):
+    return Candidates(c[None], r[None], np.zeros(1, np.int64))
+
+
+def _sorted(a):
+    return a[np.lexsort(a.T[::-1])]
+
+
+def _both(points, cands, n, seed=0):
+    """The compiled crop and the numpy reference: they must be identical."""
+    fast = crop(points, cands, n_points=n, seed=seed)
+    saved = _kernels.HAVE_NUMBA
+    _kernels.HAVE_NUMBA = False
+    try:
+        ref = crop(points, cands, n_points=n, seed=seed)
+    finally:
+        _kernels.HAVE_NUMBA = saved
+    assert np.array_equal(fast[1], ref[1])
+    assert np.allclose(fast[0], ref[0], atol=1e-6)
+    return fast
+
+
+def test_known_points_map_to_known_gripper_coordinates_and_the_crop_is_exact():
+    local = np.array([
+        [0.0, 0.0, 0.0], [0.05, -0.03, 0.1], [-0.0895, 0.0755, -0.0845], [0.0895, -0.0755, 0.1545],  # inside
+        [0.0905, 0.0, 0.0], [0.0, -0.0765, 0.0], [0.0, 0.0, -0.0855], [0.0, 0.0, 0.1555],  # just outside
+        [0.5, 0.5, 0.5],
+    ])
+    world = C + local @ R.T  # p = c + R q
+    crops, valid = _both(world, _one(), n=4)
+    assert valid.tolist() == [True] and crops.dtype == np.float32 and crops.shape == (1, 4, 3)
+    assert np.allclose(_sorted(crops[0]), _sorted(local[:4]), atol=1e-6)
+    # all cropped points respect the box strictly
+    lo, hi = CROP_BOX
+    assert np.all((crops[0] > lo) & (crops[0] < hi))
+
+
+def test_fewer_points_are_repeated_and_more_are_subsampled_without_repeats():
+    rng = np.random.default_rng(0)
+    local = rng.uniform(CROP_BOX[0] * 0.99, CROP_BOX[1] * 0.99, (300, 3))
+    world = C + local @ R.T
+    few, _ = _both(world[:7], _one(), n=64)
+    assert len(np.unique(few[0], axis=0)) == 7  # every point, repeated
+    many, _ = _both(world, _one(), n=128)
+    assert len(np.unique(many[0], axis=0)) == 128  # no point twice
+    assert cKDTree(local).query(many[0])[0].max() < 1e-6  # each one a real point, in its frame
+    a, _ = crop(world, _one(), n_points=128, seed=3)
+    b, _ = crop(world, _one(), n_points=128, seed=3)
+    assert np.array_equal(a, b)
+
+
+def test_an_empty_crop_is_invalid_not_an_error():
+    far = C + np.array([[1.0, 1.0, 1.0]])
+    crops, valid = _both(far, _one(), n=16)
+    assert valid.tolist() == [False] and not crops.any()
+    crops, valid = crop(np.zeros((0, 3)), _one(), n_points=16)
+    assert valid.tolist() == [False]
+
+
+def test_crops_of_a_scene_for_many_candidates():
+    clouds, poses = views(DEFAULT_OBJECTS, [(0.4, -0.6, 0.6), (-0.4, -0.6, 0.6)])
+    scene = assemble(clouds, poses, table=TABLE_PLANE)
+    cands = generate(scene, 50, seed=1)
+    crops, valid = _both(scene.points, cands, n=256, seed=4)
+    assert crops.shape == (50, 256, 3) and valid.all()
+    # the candidate point itself is at the origin of its frame: the crop holds points near it
+    assert np.all(np.linalg.norm(crops, axis=2).min(axis=1) < 0.01)

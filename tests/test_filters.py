@@ -1,0 +1,161 @@
+"""Feasibility filters: cloud collision, points between the fingers, scene, approach."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from analytic import DEFAULT_OBJECTS, TABLE_PLANE, box_points, plane_patch, views
+from multigrasp import _kernels
+from multigrasp.cloud import assemble
+from multigrasp.errors import InputError
+from multigrasp.filters import (
+    approach_ok,
+    as_obstacles,
+    cloud_collision,
+    feasibility,
+    points_between_fingers,
+    scene_collision,
+)
+from multigrasp.gen import Candidates, generate
+from multigrasp.gripper import load_gripper
+from scipy.spatial.transform import Rotation
+
+SPEC = load_gripper()
+N = SPEC.n_types
+DOWN = np.array([[1.0, 0, 0], [0, -1, 0], [0, 0, -1]])  # columns x, y, z: approach straight down
+INTO_WALL = np.array([[0.0, 0, 1], [0, -1, 0], [1, 0, 0]])  # approach +x, closing along world z
+
+
+def _cands(positions, rotation):
+    positions = np.atleast_2d(np.asarray(positions, float))
+    return Candidates(positions, np.repeat(rotation[None], len(positions), 0), np.zeros(len(positions), np.int64))
+
+
+def _max_reach(i):
+    """How far beyond c (along the approach) type i's open fingers reach."""
+    return SPEC.collision_boxes(i).corners()[..., 2].max()
+
+
+def test_a_candidate_pushed_into_a_wall_collides_and_one_far_away_does_not():
+    wall = plane_patch(half=0.2, spacing=0.004)[:, [2, 0, 1]] + [0.0, 0.0, 0.2]  # the plane x = 0
+    cands = _cands([[0.05, 0.0, 0.2], [-0.3, 0.0, 0.2]], INTO_WALL)
+    hits = cloud_collision(wall, cands, SPEC)
+    assert hits[0].all()  # 5 cm into the wall: every type's palm or fingers are inside it
+    assert not hits[1].any()  # 30 cm in front of it: nothing touches
+    assert np.all(points_between_fingers(wall, cands, SPEC)[1] == 0)
+
+
+def test_a_small_box_between_open_fingers_passes_the_point_count_and_an_empty_gap_fails():
+    box = box_points((0.0, 0.0, 0.015), (0.015, 0.015, 0.015), spacing=0.003)
+    here = _cands([0.0, 0.0, 0.03], DOWN)
+    between = points_between_fingers(box, here, SPEC)[0]
+    assert np.all(between >= SPEC.min_points_between_fingers)
+    assert not cloud_collision(box, here, SPEC).any()  # the 3 cm box fits between open fingers
+    empty = points_between_fingers(box + [1.0, 0, 0], here, SPEC)[0]
+    assert np.all(empty == 0)
+    scene = assemble([box], [np.eye(4)], voxel_size=0)
+    feas = feasibility(scene, here, SPEC)
+    assert feas.enough_points.all()
+    far = assemble([box + [1.0, 0, 0]], [np.eye(4)], voxel_size=0)
+    assert not feasibility(far, here, SPEC).enough_points.any()
+
+
+@pytest.mark.parametrize("method", ["analytic", "pybullet"])
+def test_fingers_dipping_into_the_removed_table_are_rejected_and_5cm_higher_passes(method):
+    for i in range(N):
+        low = _max_reach(i) - 0.02  # candidate height where type i's fingertips go 2 cm into the table
+        cands = _cands([[0.0, 0.0, low], [0.0, 0.0, low + 0.05]], DOWN)
+        at_palm, on_approach = scene_collision(cands, SPEC, TABLE_PLANE, method=method, approach_step=0.01)
+        assert at_palm[0, i] and on_approach[0, i], SPEC.type_names[i]
+        assert not at_palm[1, i] and not on_approach[1, i], SPEC.type_names[i]
+    # the cloud check alone cannot see it: the table was removed from the cloud
+    box = box_points((0.0, 0.0, 0.015), (0.015, 0.015, 0.015))
+    deep = _cands([0.0, 0.0, _max_reach(0) - 0.02], DOWN)
+    assert not cloud_collision(box[box[:, 2] > 0.008], deep, SPEC)[0, 0]
+
+
+def test_the_approach_from_the_pregrasp_is_checked_not_only_the_palm_pose():
+    # a thin bar at z = 0 and a hand approaching straight down to just under it: the palm
+    # pose is free, but the straight way from the pre-grasp pose goes through the bar
+    bar = [{"type": "box", "center": [0.0, 0.0, 0.0], "half_extents": [0.3, 0.01, 0.005]}]
+    for i in range(N):
+        top = SPEC.palm_offsets[i] + SPEC.palm_size[2]  # the palm's back face, behind c
+        cand = _cands([0.0, 0.0, -top - 0.02], DOWN)
+        at_palm, on_app = scene_collision(cand, SPEC, None, bar)
+        assert not at_palm[0, i] and on_app[0, i], SPEC.type_names[i]
+        assert SPEC.pregrasp_distance > 0.03
+
+
+def test_analytic_scene_check_agrees_with_pybullet():
+    rng = np.random.default_rng(5)
+    k = 24
+    pos = rng.uniform([-0.15, -0.15, 0.0], [0.15, 0.15, 0.2], (k, 3))
+    rot = Rotation.random(k, random_state=3).as_matrix()
+    cands = Candidates(pos, rot, np.zeros(k, np.int64))
+    obstacles = [
+        {"type": "box", "center": [0.12, 0.0, 0.1], "half_extents": [0.01, 0.25, 0.1]},
+        {"type": "box", "center": [-0.1, 0.1, 0.05], "half_extents": [0.03, 0.02, 0.05], "quaternion": [0, 0, 0.38, 0.92]},
+    ]
+    ref = scene_collision(cands, SPEC, TABLE_PLANE, obstacles, method="pybullet", approach_step=0.005)
+    fast = scene_collision(cands, SPEC, TABLE_PLANE, obstacles, method="analytic")
+    assert ref[0].sum() > 10 and (~ref[0]).sum() > 10  # both outcomes are exercised
+    assert np.array_equal(ref[0], fast[0])  # palm pose: exact
+    # along the approach PyBullet samples poses every 5 mm; the analytic sweep is exact:
+    # PyBullet must lie between the analytic answers with ±3 mm margins, and agree almost always
+    inner = scene_collision(cands, SPEC, TABLE_PLANE, obstacles, method="analytic", margin=0.003)[1]
+    outer = scene_collision(cands, SPEC, TABLE_PLANE, obstacles, method="analytic", margin=-0.003)[1]
+    assert np.all(inner <= ref[1]) and np.all(ref[1] <= outer)
+    assert (ref[1] != fast[1]).mean() < 0.02
+
+
+def test_mesh_obstacles_use_pybullet():
+    # a triangle-mesh slab covering the workspace at z = 0.05, like a shelf
+    v = np.array([[-1, -1, 0.05], [1, -1, 0.05], [1, 1, 0.05], [-1, 1, 0.05]], float)
+    mesh = [{"type": "mesh", "vertices": v, "faces": [[0, 1, 2], [0, 2, 3]]}]
+    cands = _cands([[0.0, 0.0, 0.0], [0.0, 0.0, 0.3]], DOWN)
+    at_palm, on_app = scene_collision(cands, SPEC, None, mesh)
+    assert on_app[0].all() and not on_app[1].any()
+
+
+def test_no_approach_from_below_the_table():
+    up = DOWN * [1, -1, -1]  # approach +z: from below
+    cands = Candidates(np.zeros((2, 3)), np.stack([DOWN, up]), np.zeros(2, np.int64))
+    assert approach_ok(cands, TABLE_PLANE).tolist() == [True, False]
+    assert approach_ok(cands, None).all()
+
+
+def test_compiled_and_numpy_cloud_filters_agree(monkeypatch):
+    clouds, poses = views(DEFAULT_OBJECTS, [(0.4, -0.6, 0.6), (-0.4, -0.6, 0.6)])
+    scene = assemble(clouds, poses, table=TABLE_PLANE)
+    cands = generate(scene, 60, seed=2)
+    fast = feasibility(scene, cands, SPEC)
+    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
+    ref = feasibility(scene, cands, SPEC)
+    assert np.array_equal(fast.cloud_collision, ref.cloud_collision)
+    assert np.abs(fast.points_between - ref.points_between).max() <= 1  # float rounding on box faces
+    assert np.array_equal(fast.enough_points, ref.enough_points)
+    assert fast.counts == ref.counts
+    assert 0 < fast.counts["after_scene"] < fast.counts["after_collision"] < fast.counts["generated"]
+
+
+def test_feasibility_counts_are_a_funnel():
+    clouds, poses = views(DEFAULT_OBJECTS, [(0.4, -0.6, 0.6)])
+    scene = assemble(clouds, poses, table=TABLE_PLANE)
+    feas = feasibility(scene, generate(scene, 40, seed=0), SPEC)
+    c = feas.counts
+    assert c["generated"] == 40 * N and feas.mask.shape == (40, N)
+    assert c["generated"] >= c["after_collision"] >= c["after_point_count"] >= c["after_approach"] >= c["after_scene"]
+    assert c["after_scene"] == feas.mask.sum()
+
+
+@pytest.mark.parametrize(
+    "obstacles",
+    [[{"type": "cone"}], [{"type": "box", "center": [0, 0], "half_extents": [1, 1, 1]}],
+     [{"type": "box", "center": [0, 0, 0], "half_extents": [1, -1, 1]}],
+     [{"type": "box", "center": [0, 0, 0], "half_extents": [1, 1, 1], "quaternion": [0, 0, 0, 0]}],
+     [{"type": "mesh", "vertices": [[0, 0, 0]], "faces": [[0, 1, 2]]}]],
+)
+def test_bad_obstacles_are_input_errors(obstacles):
+    with pytest.raises(InputError) as err:
+        as_obstacles(obstacles)
+    assert err.value.field.startswith("obstacles[0]")
