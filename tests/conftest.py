@@ -27,7 +27,6 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURE_SHARD = ROOT / "tests" / "fixtures" / "shard-fixture.npz"
-EXAMPLE_SCENE = ROOT / "service" / "multigrasp" / "examples" / "scene.npz"
 QUICK_STEPS = 60
 
 # Keep test servers small on a 2-core machine shared by everyone.
@@ -137,20 +136,68 @@ def server(model_path, tmp_path_factory):
     srv.stop()
 
 
+def look_at(eye, target=(0.0, 0.0, 0.05)) -> np.ndarray:
+    """4×4 camera→world pose of a camera at ``eye`` whose +z (optical axis) looks at ``target``."""
+    eye, target = np.asarray(eye, float), np.asarray(target, float)
+    z = (target - eye) / np.linalg.norm(target - eye)
+    x = np.cross(z, [0.0, 0.0, 1.0])
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    pose = np.eye(4)
+    pose[:3, :3] = np.c_[x, y, z]
+    pose[:3, 3] = eye
+    return pose
+
+
+def tabletop_scene(seed: int = 0, spacing: float = 0.004) -> dict[str, list[np.ndarray]]:
+    """Two views, 54° apart as in the paper, of a box and a cylinder on a table: surface
+    samples whose outward normal faces the camera, in each camera's frame (float32)."""
+    rng = np.random.default_rng(seed)
+    g = np.arange(-0.25, 0.25, spacing)
+    xx, yy = np.meshgrid(g, g)
+    surf = [np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]]
+    normals = [np.tile([0.0, 0.0, 1.0], (xx.size, 1))]
+    # box 6 × 8 × 10 cm centred at (−0.05, 0.04)
+    half, centre = np.array([0.03, 0.04, 0.05]), np.array([-0.05, 0.04, 0.05])
+    for axis in range(3):
+        for sign in (-1, 1):
+            if axis == 2 and sign == -1:
+                continue
+            u = rng.uniform(-1, 1, (1500, 3)) * half
+            u[:, axis] = sign * half[axis]
+            n = np.zeros((1500, 3))
+            n[:, axis] = sign
+            surf.append(u + centre)
+            normals.append(n)
+    # cylinder r = 3 cm, h = 12 cm at (0.08, −0.06)
+    th, h = rng.uniform(0, 2 * np.pi, 5000), rng.uniform(0, 0.12, 5000)
+    n = np.c_[np.cos(th), np.sin(th), np.zeros_like(th)]
+    surf.append(np.c_[0.08 + 0.03 * n[:, 0], -0.06 + 0.03 * n[:, 1], h])
+    normals.append(n)
+    pts, nrm = np.concatenate(surf), np.concatenate(normals)
+    inside_box = np.all(np.abs(pts - centre) < half - 1e-6, axis=1)
+    on_table_under = (pts[:, 2] == 0) & (
+        np.all(np.abs(pts[:, :2] - centre[:2]) < half[:2], axis=1)
+        | (np.hypot(pts[:, 0] - 0.08, pts[:, 1] + 0.06) < 0.03)
+    )
+    pts, nrm = pts[~inside_box & ~on_table_under], nrm[~inside_box & ~on_table_under]
+    clouds, poses = [], []
+    for azimuth in (-27.0, 27.0):
+        a = np.radians(azimuth)
+        eye = np.array([-0.55 * np.cos(a), 0.55 * np.sin(a), 0.55])
+        pose = look_at(eye)
+        seen = np.einsum("ij,ij->i", nrm, eye - pts) > 0
+        p = pts[seen] + rng.normal(0, 0.0005, (int(seen.sum()), 3))
+        clouds.append(((p - pose[:3, 3]) @ pose[:3, :3]).astype(np.float32))
+        poses.append(pose)
+    return {"clouds": clouds, "poses": poses}
+
+
 @pytest.fixture(scope="session")
 def scene() -> dict[str, list[np.ndarray]]:
-    """Two camera views of a small tabletop scene: ``clouds`` (camera frame) and ``poses``.
-
-    The bundled example scene, thinned to keep requests small and tests fast."""
-    data = np.load(EXAMPLE_SCENE)
-    rng = np.random.default_rng(0)
-    clouds, poses = [], []
-    for i in range(2):
-        pts = data[f"points_{i}"].astype(np.float32)
-        keep = rng.choice(len(pts), size=min(len(pts), 20000), replace=False)
-        clouds.append(pts[np.sort(keep)])
-        poses.append(np.asarray(data[f"camera_pose_{i}"], dtype=np.float64))
-    return {"clouds": clouds, "poses": poses}
+    """Two camera views of a small tabletop scene: ``clouds`` (camera frame, float32) and
+    ``poses`` (4×4 camera→world). Analytic, so requests stay small and tests fast."""
+    return tabletop_scene()
 
 
 def json_request(scene: dict, **options) -> dict:

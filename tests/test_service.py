@@ -174,7 +174,8 @@ def test_retries_double_k_when_nothing_is_feasible(server):
     g = np.linspace(-0.15, 0.15, 61)
     xx, yy = np.meshgrid(g, g)
     plane = np.c_[xx.ravel(), yy.ravel(), np.full(xx.size, 0.6)]  # 0.6 m in front of the camera
-    body = {"clouds": [{"points": plane.tolist(), "camera_pose": np.eye(4).tolist()}], "num_candidates": 20}
+    cloud = {"points": plane.tolist(), "camera_pose": np.eye(4).tolist()}
+    body = {"clouds": [cloud], "num_candidates": 20, "table": None}  # keep the plane
     r = post_json(server, {**body, "max_retries": 2})
     assert r.status_code == 200, r.text
     out = r.json()
@@ -221,7 +222,7 @@ def test_invalid_fields_are_422_naming_the_field(server, scene):
     body = json_request(scene)
     body["clouds"][0]["camera_pose"] = {"position": [0, 0, 0], "quaternion": [0, 0, 0, 0]}
     r = post_json(server, body)
-    assert r.status_code == 422 and error_of(r)["field"].startswith("camera_poses[0]")
+    assert r.status_code == 422 and error_of(r)["field"] == "clouds[0].camera_pose.quaternion"
     body = json_request(scene)
     body["clouds"][1]["points"] = [[0.0, 0.0]]
     r = post_json(server, body)
@@ -397,7 +398,7 @@ def test_corrupt_model_keeps_readyz_false_with_the_file_named(tmp_path):
         for _ in range(300):
             try:
                 r = httpx.get(f"{srv.url}/readyz", timeout=2)
-                if "cannot load" in r.json().get("reason", "") or "corrupt" in r.text:
+                if "cannot load" in (r.json().get("reason") or ""):
                     break
             except httpx.HTTPError:
                 pass

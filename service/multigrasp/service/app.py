@@ -366,7 +366,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     def _not_ready() -> JSONResponse:
         return error_response(
             503,
-            "not_ready",
+            "model_load_failed" if state.load_error else "not_ready",
             state.load_error or "the model is still loading; retry shortly",
             None,
             headers={"Retry-After": str(settings.retry_after_s)},

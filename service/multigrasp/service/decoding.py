@@ -22,7 +22,6 @@ from __future__ import annotations
 
 import base64
 import binascii
-import io
 import json
 from typing import Any
 
@@ -304,32 +303,27 @@ def parse_multipart(body: bytes, boundary: bytes) -> list[Part]:
 
 
 def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) -> np.ndarray:
-    """A cloud file's bytes → N×3 float64, by file suffix (or content type)."""
+    """A cloud file's bytes → N×3 float64, by file suffix (or content type), with the core's
+    decoders (:mod:`multigrasp.cloud_io`: organised H×W×3 arrays are flattened and invalid,
+    non-finite depth pixels dropped). Anything wrong with the file's content is a 400."""
+    from multigrasp import cloud_io
+
     name = filename.lower()
     if name.endswith(".npy") or content_type in ("application/x-npy", "application/npy"):
-        return _read_npy(data, field)
-    if name.endswith((".ply", ".pcd")):
-        from multigrasp import cloud_io
-
-        reader = cloud_io.read_ply_bytes if name.endswith(".ply") else cloud_io.read_pcd_bytes
-        try:
-            points = reader(data)
-        except InputError as exc:
-            raise DecodeError(exc.message, field=field) from None
-        except Exception as exc:  # a malformed file can fail anywhere in a third-party parser  # noqa: BLE001
-            raise DecodeError(f"cannot read {filename!r} ({type(exc).__name__}: {exc})", field=field) from None
-        return check_points(np.asarray(points), field)
-    raise UnsupportedMediaType(
-        f"cloud file {filename!r}: name it *.npy, *.ply or *.pcd (that is how its format is chosen)",
-        field=field,
-    )
-
-
-def _read_npy(data: bytes, field: str) -> np.ndarray:
+        reader = cloud_io.read_npy_bytes
+    elif name.endswith(".ply"):
+        reader = cloud_io.read_ply_bytes
+    elif name.endswith(".pcd"):
+        reader = cloud_io.read_pcd_bytes
+    else:
+        raise UnsupportedMediaType(
+            f"cloud file {filename!r}: name it *.npy, *.ply or *.pcd (that is how its format is chosen)",
+            field=field,
+        )
     try:
-        arr = np.load(io.BytesIO(data), allow_pickle=False)
-    except Exception as exc:  # ValueError, EOFError, OSError … for truncated/corrupt files  # noqa: BLE001
-        raise DecodeError(f"not a valid .npy file ({type(exc).__name__}: {exc})", field=field) from None
-    if not isinstance(arr, np.ndarray):
-        raise DecodeError("expected one array in .npy format, not an archive", field=field)
-    return check_points(arr, field)
+        points = reader(data, field)
+    except InputError as exc:
+        raise DecodeError(f"{filename or 'file'} {exc.message}", field=field) from None
+    except Exception as exc:  # noqa: BLE001 — a malformed file must be a 400, never a 500
+        raise DecodeError(f"cannot read {filename!r} ({type(exc).__name__}: {exc})", field=field) from None
+    return check_points(np.asarray(points), field)

@@ -137,7 +137,7 @@ class Metrics:
         for key in ("points_in", "after_preprocess"):
             if key in counts:
                 self.points.labels(key).observe(counts[key])
-        for key in ("generated", "after_collision", "after_point_count", "after_scene", "scored"):
+        for key in ("generated", "after_collision", "after_point_count", "after_scene", "after_types", "scored"):
             if key in counts:
                 self.candidates.labels(key).observe(counts[key])
         self.rounds.observe(rounds)

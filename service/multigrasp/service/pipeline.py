@@ -83,7 +83,9 @@ class Engine:
 
         spec = load_gripper(settings.gripper)
         if settings.device != "cpu":
-            log.warning("only the CPU device is supported by this build; using cpu", extra={"device": settings.device})
+            log.warning(
+                "only the CPU device is supported by this build; using cpu", extra={"device": settings.device}
+            )
         scorer = load_model(settings.model_path, spec, threads=settings.torch_threads or None)
         return cls(settings, metrics, spec, scorer)
 
@@ -111,10 +113,19 @@ class Engine:
         cam[:3, :3] = Rotation.from_euler("x", 180, degrees=True).as_matrix()  # looking down
         cam[:3, 3] = [0.0, 0.0, 0.7]
         local = (world - cam[:3, 3]) @ cam[:3, :3]
-        request = GraspRequest.model_validate(
-            {"clouds": [{"camera_pose": cam.tolist()}], "num_candidates": 40, "table": {"a": 0, "b": 0, "c": 1, "d": 0}}
-        )
-        self.detect(request, [local], record=False)
+        # request defaults (table "auto": RANSAC), so the paths a request takes are warm;
+        # the second round uses a known plane and a target box for the remaining paths
+        for extra in (
+            {},
+            {
+                "table": {"a": 0, "b": 0, "c": 1, "d": 0},
+                "target": {"box": {"min": [-0.1] * 3, "max": [0.1] * 3}},
+            },
+        ):
+            request = GraspRequest.model_validate(
+                {"clouds": [{"camera_pose": cam.tolist()}], "num_candidates": 40, **extra}
+            )
+            self.detect(request, [local], record=False)
 
     def card_json(self) -> dict[str, Any]:
         card = dict(self.scorer.card)
@@ -162,12 +173,15 @@ class Engine:
         frames = {c.frame_id for c in request.clouds if c.frame_id is not None}
         if len(frames) > 1:
             raise InputError(
-                f"camera poses are given in different frames {sorted(frames)}; express them in one", field="clouds"
+                f"camera poses are given in different frames {sorted(frames)}; express them in one",
+                field="clouds",
             )
         if request.target is not None and request.target.mask is not None:
             mask = request.target.mask
             if len(mask) != len(arrays):
-                raise InputError(f"{len(mask)} masks for {len(arrays)} clouds; give one per cloud", field="target.mask")
+                raise InputError(
+                    f"{len(mask)} masks for {len(arrays)} clouds; give one per cloud", field="target.mask"
+                )
             for i, (m, a) in enumerate(zip(mask, arrays)):
                 if len(m) != len(a):
                     raise InputError(f"{len(m)} flags for {len(a)} points", field=f"target.mask[{i}]")
@@ -194,16 +208,24 @@ class Engine:
             max_retries=request.max_retries,
             seed=request.seed,
             obstacles=[o.model_dump() for o in request.obstacles] or None,
+            n_points=self.scorer.n_points,  # crop only as many points as the model reads
         )
 
     def detect(
-        self, request: GraspRequest, arrays: list[np.ndarray], request_id: str | None = None, record: bool = True
+        self,
+        request: GraspRequest,
+        arrays: list[np.ndarray],
+        request_id: str | None = None,
+        record: bool = True,
     ) -> dict[str, Any]:
         """Run the pipeline; the response as a JSON-ready dict."""
         from multigrasp.detect import detect
 
         self._check(request, arrays)
-        poses = [c.camera_pose.model_dump() if hasattr(c.camera_pose, "model_dump") else c.camera_pose for c in request.clouds]
+        poses = [
+            c.camera_pose.model_dump() if hasattr(c.camera_pose, "model_dump") else c.camera_pose
+            for c in request.clouds
+        ]
         options = self._options(request, arrays)
         t0 = time.perf_counter()
         try:
@@ -214,43 +236,65 @@ class Engine:
         total_ms = (time.perf_counter() - t0) * 1e3
         out = self.response(result, request, request_id, total_ms)
         if record:
-            self.metrics.observe_detection(out["timings_ms"], out["counts"], out["rounds"], [g["type"] for g in out["grasps"]])
+            self.metrics.observe_detection(
+                out["timings_ms"], out["counts"], out["rounds"], [g["type"] for g in out["grasps"]]
+            )
         return out
 
-    def response(self, result: Any, request: GraspRequest, request_id: str | None, total_ms: float) -> dict[str, Any]:
+    def response(
+        self, result: Any, request: GraspRequest, request_id: str | None, total_ms: float
+    ) -> dict[str, Any]:
         names = list(self.spec.type_names)
         grasps = []
         for rank, g in enumerate(result.grasps):
-            c = np.asarray(g.position, dtype=np.float64)
             rot = np.asarray(g.rotation, dtype=np.float64)
-            i = int(g.type_index)
-            probs = np.asarray(g.scores, dtype=np.float64)
             grasps.append(
                 {
                     "id": rank,
-                    "type": names[i],
-                    "type_index": i,
+                    "type": g.type_name,
+                    "type_index": int(g.type_index),
                     "probability": float(g.probability),
-                    "probabilities": {n: float(p) for n, p in zip(names, probs)},
-                    "pose": _pose_json(self.spec.palm_pose(c, rot, i)),
-                    "pregrasp": _pose_json(self.spec.pregrasp_pose(c, rot, i)),
-                    "contact_point": c.tolist(),
+                    "probabilities": {n: float(p) for n, p in zip(names, np.asarray(g.probabilities))},
+                    "pose": _pose_json(np.asarray(g.palm_pose, dtype=np.float64)),
+                    "pregrasp": _pose_json(np.asarray(g.pregrasp_pose, dtype=np.float64)),
+                    "contact_point": np.asarray(g.position, dtype=np.float64).tolist(),
                     "approach": rot[:, 2].tolist(),
                     "closing": rot[:, 0].tolist(),
                     "axis": rot[:, 1].tolist(),
                     "candidate_index": int(g.candidate_index),
                 }
             )
-        timings = {k.removesuffix("_ms"): float(v) for k, v in result.timings.items()}
-        timings["total"] = total_ms
         frame = next((c.frame_id for c in request.clouds if c.frame_id is not None), None)
+        counts = {k: int(v) for k, v in result.counts.items()}
+        if "after_voxel" in counts:
+            counts["after_preprocess"] = counts["after_voxel"]
         return {
             "request_id": request_id or "",
             "frame_id": frame,
             "grasps": grasps,
-            "counts": {k: int(v) for k, v in result.counts.items()},
-            "timings_ms": timings,
+            "counts": counts,
+            "timings_ms": stage_timings(result.timings, total_ms),
             "rounds": int(result.rounds),
             "num_candidates": int(result.num_candidates),
             "model": dict(self.model_ref),
         }
+
+
+# the core's timing keys → the API's (and the metrics') stage names
+STAGE_KEYS = {
+    "assembly_ms": "preprocess",
+    "gen_ms": "gen",
+    "filters_ms": "filters",
+    "tf_ms": "encode",
+    "eval_ms": "score",
+}
+
+
+def stage_timings(core: dict[str, float], total_ms: float) -> dict[str, float]:
+    """The five paper stages under stable names, the core's finer timings after them."""
+    out = {name: float(core.get(key, 0.0)) for key, name in STAGE_KEYS.items()}
+    for key, value in core.items():
+        if key not in STAGE_KEYS and key != "total_ms":
+            out[key.removesuffix("_ms")] = float(value)
+    out["total"] = total_ms
+    return out

@@ -132,14 +132,14 @@ class GraspRequest(_Strict):
     clouds: Annotated[list[CloudIn], Field(min_length=1)]
     workspace: AxisBox | None = Field(None, description="crop the merged cloud to this box")
     table: Plane | Literal["auto"] | None = Field(
-        None, description="remove the table: a known plane, `auto` (RANSAC), or none"
+        "auto", description="remove the table: a known plane, `auto` (RANSAC, the default), or null (keep it)"
     )
     num_candidates: int = Field(400, ge=2, description="k, candidates in the first round")
     grasp_types: list[str] | None = Field(
         None, min_length=1, description="only these types (the paper's masking); default all"
     )
     target: Target | None = None
-    top_k: int = Field(25, ge=1, le=10000, description="return at most this many grasps")
+    top_k: int = Field(10, ge=1, le=10000, description="return at most this many grasps")
     min_probability: float = Field(0.0, ge=0.0, le=1.0)
     max_retries: int = Field(2, ge=0, le=5, description="more rounds, doubling k, when nothing is feasible")
     seed: int = Field(0, ge=0, le=2**32 - 1)
