@@ -103,6 +103,8 @@ def _loads_json(body: bytes | str, field: str) -> Any:
         return json.loads(body)
     except (ValueError, UnicodeDecodeError) as exc:
         raise DecodeError(f"not valid JSON ({exc})", field=field) from None
+    except RecursionError:  # a few kB of "[[[[…" exhaust the parser's stack: a 400, not a 500
+        raise DecodeError("JSON nested too deeply", field=field) from None
 
 
 def _loads_msgpack(body: bytes) -> Any:
