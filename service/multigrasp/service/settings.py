@@ -53,6 +53,9 @@ class Settings(BaseSettings):
     concurrency: int = Field(2, ge=1, le=64, description="requests processed at once (proposal threads)")
     max_queue: int = Field(8, ge=0, description="requests waiting beyond `concurrency`; more get 503")
     retry_after_s: int = Field(1, ge=1, description="Retry-After seconds sent with a 503")
+    request_timeout_s: float = Field(
+        30.0, gt=0, le=3600, description="time budget of one POST /grasps (body, queue, detection); 408/503/504 after it"
+    )
     batch_max_candidates: int = Field(2048, ge=1, description="largest micro-batch handed to the model")
     batch_wait_ms: float = Field(2.0, ge=0, le=1000, description="how long the scorer waits to fill a batch")
 
