@@ -43,6 +43,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from multigrasp.errors import InputError
 from multigrasp.service import schemas
 from multigrasp.service.decoding import TooLarge
+from multigrasp.service.limits import Budget, BudgetExceeded
 from multigrasp.service.logging import request_id_var
 from multigrasp.service.metrics import Metrics
 from multigrasp.service.settings import Settings, load_settings
@@ -59,6 +60,8 @@ ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
     415: {"model": schemas.ErrorResponse, "description": "unsupported Content-Type or cloud file type"},
     422: {"model": schemas.ErrorResponse, "description": "a field has an invalid value"},
     503: {"model": schemas.ErrorResponse, "description": "overloaded or model not ready; retry after Retry-After s"},
+    408: {"model": schemas.ErrorResponse, "description": "the body did not arrive within the time budget"},
+    504: {"model": schemas.ErrorResponse, "description": "detection overran the time budget (request_timeout_s)"},
 }
 
 
@@ -397,11 +400,17 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 headers={"Retry-After": str(settings.retry_after_s)},
             )
         state.admitted += 1
+        budget = Budget(settings.request_timeout_s)  # answered within it: see multigrasp.service.limits
+
+        def release_late() -> None:  # the overrun thread ended: give back its slot and admission
+            state.slots.release()
+            state.admitted -= 1
+
         try:
-            body = await request.body()
+            body = await budget.wait(request.body(), 408, "body_timeout", "reading the request body")
             metrics.queue_depth.inc()
             try:
-                await state.slots.acquire()
+                await budget.wait(state.slots.acquire(), 503, "overloaded", "waiting for a processing slot")
             finally:
                 metrics.queue_depth.dec()
             try:
@@ -410,9 +419,14 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 fut = asyncio.get_running_loop().run_in_executor(
                     state.executor, ctx.run, run, request.headers.get("content-type"), body, request_id_var.get()
                 )
-                content = await fut
+                content = await budget.finish(fut, release_late)
             finally:
-                state.slots.release()
+                if not budget.late:
+                    state.slots.release()
+        except BudgetExceeded as exc:
+            metrics.rejected.labels("timeout").inc()
+            headers = {"Retry-After": str(settings.retry_after_s)} if exc.status == 503 else None
+            return error_response(exc.status, exc.code, exc.message, None, headers=headers)
         except ValidationError as exc:
             return validation_error(exc)
         except InputError:
@@ -421,7 +435,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             log.exception("request failed")
             return error_response(500, "internal", f"internal error; report request id {request_id_var.get()}")
         finally:
-            state.admitted -= 1
+            if not budget.late:
+                state.admitted -= 1
         return Response(content, media_type="application/json")
 
     if settings.cors_origins:
