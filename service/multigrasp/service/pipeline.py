@@ -19,6 +19,7 @@ from scipy.spatial.transform import Rotation
 
 from multigrasp.errors import InputError
 from multigrasp.service.batching import MicroBatcher
+from multigrasp.service.checks import check_target_hit
 from multigrasp.service.decoding import TooLarge, decode_request
 from multigrasp.service.metrics import Metrics
 from multigrasp.service.schemas import GraspRequest, Plane
@@ -233,6 +234,7 @@ class Engine:
         except InputError as exc:
             exc.field = api_field(exc.field)
             raise
+        check_target_hit(request, result)  # a target holding no points is the caller's mistake: 422
         total_ms = (time.perf_counter() - t0) * 1e3
         out = self.response(result, request, request_id, total_ms)
         if record:
