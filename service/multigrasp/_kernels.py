@@ -34,47 +34,74 @@ def _njit(parallel=False):
 
 _prange = nb.prange if nb is not None else range
 
+# Serial by default: on the shared 2-core machine OpenMP worker threads spin-wait against
+# other processes and cost more than they gain (bench/pipeline.py measured it);
+# MULTIGRASP_PARALLEL=1 compiles the per-candidate loops with prange threads instead.
+PARALLEL = os.environ.get("MULTIGRASP_PARALLEL", "") == "1"
+
 
 @_njit()
-def _exact_bits(bits, mb, x, y, z, cen, rot, half, typ):  # pragma: no cover - compiled
-    """Add the type bits of the boxes in ``mb`` (box bitmask) that contain (x, y, z)."""
-    g = 0
-    while mb != 0:
-        if mb & np.uint64(1):
-            ex = x - cen[g, 0]
-            ey = y - cen[g, 1]
-            ez = z - cen[g, 2]
-            inside = True
-            for a in range(3):
-                v = ex * rot[g, 0, a] + ey * rot[g, 1, a] + ez * rot[g, 2, a]
-                if abs(v) > half[g, a]:
-                    inside = False
-                    break
-            if inside:
-                bits |= np.uint32(1) << np.uint32(typ[g])
-        mb >>= np.uint64(1)
-        g += 1
+def _exact_bits(bits, boxes, x, y, z, cen, rot, half, typ):  # pragma: no cover - compiled
+    """Add the type bits of the listed boxes that contain (x, y, z), skipping boxes of
+    types already known to contain it."""
+    for g in boxes:
+        t = np.uint32(1) << np.uint32(typ[g])
+        if bits & t:
+            continue
+        ex = x - cen[g, 0]
+        ey = y - cen[g, 1]
+        ez = z - cen[g, 2]
+        inside = True
+        for a in range(3):
+            v = ex * rot[g, 0, a] + ey * rot[g, 1, a] + ez * rot[g, 2, a]
+            if abs(v) > half[g, a]:
+                inside = False
+                break
+        if inside:
+            bits |= t
     return bits
 
 
-@_njit(parallel=True)
+@_njit()
+def _bucket_near(r, px, py, pz, bx, by, bz, lo0, lo1, lo2, hi0, hi1, hi2, rad):  # pragma: no cover
+    """Whether a bucket (centre b, circumscribed radius rad) can touch the box [lo, hi] of
+    the frame (R, c): the bucket centre in the frame, against the box grown by rad."""
+    dx, dy, dz = bx - px, by - py, bz - pz
+    x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
+    if x < lo0 - rad or x > hi0 + rad:
+        return False
+    y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
+    if y < lo1 - rad or y > hi1 + rad:
+        return False
+    z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
+    return not (z < lo2 - rad or z > hi2 + rad)
+
+
+@_njit(parallel=PARALLEL)
 def gripper_bits(
-    points, positions, rotations, lo, cell, dims, packed, palette_c, palette_s,
-    cen_c, rot_c, half_c, type_c, cen_s, rot_s, half_s, type_s, n_types,
+    points, b_center, b_start, b_radius, positions, rotations, lo, cell, dims, packed,
+    pal_c, pal_c_start, pal_s, pal_s_start, cen_c, rot_c, half_c, type_c, cen_s, rot_s, half_s, type_s,
+    n_types,
 ):  # pragma: no cover - compiled
     """Per candidate: OR of the collision type bits of all points (k uint32) and, per type,
-    the number of points inside its swept boxes (k×n int64).
+    the number of points inside its swept boxes (k×n int64; −1 for every type when all
+    types collide — the scan stops there, the candidate is infeasible whatever the count).
 
+    ``points`` are sorted into coarse buckets (``b_start``, centres ``b_center``); a
+    bucket that cannot reach the grid's box in the candidate's frame is skipped whole.
     ``packed`` holds one uint64 per grid cell — bits 0–7 types certainly colliding,
-    8–15 types certainly swept, 16–39 / 40–63 indices into ``palette_c`` / ``palette_s``
-    (bitmasks of the boxes whose boundary crosses the cell) — so each point costs one
-    memory read; points in boundary cells are then tested exactly against those boxes."""
+    8–15 types certainly swept, 16–39 / 40–63 palette indices: palette entry e lists, in
+    ``pal[pal_start[e]:pal_start[e+1]]``, the boxes whose boundary crosses the cell — so
+    each point costs one memory read; points in boundary cells are then tested exactly
+    against just those boxes."""
     k = positions.shape[0]
-    npts = points.shape[0]
+    nb_ = b_center.shape[0]
     collide = np.zeros(k, np.uint32)
     between = np.zeros((k, n_types), np.int64)
     d0, d1, d2 = dims[0], dims[1], dims[2]
     inv = 1.0 / cell
+    full = np.uint32((1 << n_types) - 1)
+    hi0, hi1, hi2 = lo[0] + d0 * cell, lo[1] + d1 * cell, lo[2] + d2 * cell
     for c in _prange(k):
         r = rotations[c]
         px, py, pz = positions[c, 0], positions[c, 1], positions[c, 2]
@@ -86,52 +113,65 @@ def gripper_bits(
         b1 = -(a10 * px + a11 * py + a12 * pz) - lo[1] * inv
         b2 = -(a20 * px + a21 * py + a22 * pz) - lo[2] * inv
         acc = np.uint32(0)
-        cnt = np.zeros(n_types, np.int64)
-        for j in range(npts):
-            X, Y, Z = points[j, 0], points[j, 1], points[j, 2]
-            fx = a00 * X + a01 * Y + a02 * Z + b0
-            if fx < 0.0 or fx >= d0:
+        hist = np.zeros(256, np.int64)  # points per swept-bits value: one add per point
+        for bk in range(nb_):
+            if acc == full:
+                break
+            if not _bucket_near(r, px, py, pz, b_center[bk, 0], b_center[bk, 1], b_center[bk, 2],
+                                lo[0], lo[1], lo[2], hi0, hi1, hi2, b_radius):
                 continue
-            fy = a10 * X + a11 * Y + a12 * Z + b1
-            if fy < 0.0 or fy >= d1:
-                continue
-            fz = a20 * X + a21 * Y + a22 * Z + b2
-            if fz < 0.0 or fz >= d2:
-                continue
-            word = packed[(int(fx) * d1 + int(fy)) * d2 + int(fz)]
-            if word == 0:
-                continue
-            bits = np.uint32(word & np.uint64(0xFF))
-            sb = np.uint32((word >> np.uint64(8)) & np.uint64(0xFF))
-            ic = (word >> np.uint64(16)) & np.uint64(0xFFFFFF)
-            isw = word >> np.uint64(40)
-            if ic != 0 or isw != 0:
-                # exact coordinates in the gripper frame for the boundary test
-                dx, dy, dz = X - px, Y - py, Z - pz
-                x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
-                y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
-                z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
-                if ic != 0:
-                    bits = _exact_bits(bits, palette_c[ic], x, y, z, cen_c, rot_c, half_c, type_c)
-                if isw != 0:
-                    sb = _exact_bits(sb, palette_s[isw], x, y, z, cen_s, rot_s, half_s, type_s)
-            acc |= bits
-            if sb != 0:
-                for i in range(n_types):
-                    if (sb >> np.uint32(i)) & np.uint32(1):
-                        cnt[i] += 1
+            for j in range(b_start[bk], b_start[bk + 1]):
+                X, Y, Z = points[j, 0], points[j, 1], points[j, 2]
+                fx = a00 * X + a01 * Y + a02 * Z + b0
+                if fx < 0.0 or fx >= d0:
+                    continue
+                fy = a10 * X + a11 * Y + a12 * Z + b1
+                if fy < 0.0 or fy >= d1:
+                    continue
+                fz = a20 * X + a21 * Y + a22 * Z + b2
+                if fz < 0.0 or fz >= d2:
+                    continue
+                word = packed[(int(fx) * d1 + int(fy)) * d2 + int(fz)]
+                if word == 0:
+                    continue
+                bits = np.uint32(word & np.uint64(0xFF))
+                sb = np.uint32((word >> np.uint64(8)) & np.uint64(0xFF))
+                ic = (word >> np.uint64(16)) & np.uint64(0xFFFFFF)
+                isw = word >> np.uint64(40)
+                if ic != 0 or isw != 0:
+                    # exact coordinates in the gripper frame for the boundary test
+                    dx, dy, dz = X - px, Y - py, Z - pz
+                    x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
+                    y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
+                    z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
+                    if ic != 0 and (acc | bits) != full:
+                        bits = _exact_bits(bits | acc, pal_c[pal_c_start[ic]:pal_c_start[ic + 1]], x, y, z,
+                                           cen_c, rot_c, half_c, type_c)
+                    if isw != 0:
+                        sb = _exact_bits(sb, pal_s[pal_s_start[isw]:pal_s_start[isw + 1]], x, y, z,
+                                         cen_s, rot_s, half_s, type_s)
+                acc |= bits
+                hist[sb] += 1
         collide[c] = acc
         for i in range(n_types):
-            between[c, i] = cnt[i]
+            if acc == full:
+                between[c, i] = -1
+                continue
+            total = 0
+            for v in range(1, 256):
+                if (v >> i) & 1:
+                    total += hist[v]
+            between[c, i] = total
     return collide, between
 
 
-@_njit(parallel=True)
-def crop_resample(points, positions, rotations, lo, hi, phases, n_out):  # pragma: no cover
+@_njit(parallel=PARALLEL)
+def crop_resample(points, b_center, b_start, b_radius, positions, rotations, lo, hi, phases, n_out):  # pragma: no cover
     """Per candidate: points strictly inside the box [lo, hi] of its gripper frame, in
-    point order, resampled to n_out exactly as ``encode.resample`` does."""
+    (bucketed) point order, resampled to n_out exactly as ``encode.resample`` does."""
     k = positions.shape[0]
     npts = points.shape[0]
+    nb_ = b_center.shape[0]
     out = np.zeros((k, n_out, 3), np.float32)
     counts = np.zeros(k, np.int64)
     for c in _prange(k):
@@ -139,23 +179,27 @@ def crop_resample(points, positions, rotations, lo, hi, phases, n_out):  # pragm
         px, py, pz = positions[c, 0], positions[c, 1], positions[c, 2]
         buf = np.empty((npts, 3), np.float64)
         m = 0
-        for j in range(npts):
-            dx = points[j, 0] - px
-            dy = points[j, 1] - py
-            dz = points[j, 2] - pz
-            x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
-            if not (x > lo[0] and x < hi[0]):
+        for bk in range(nb_):
+            if not _bucket_near(r, px, py, pz, b_center[bk, 0], b_center[bk, 1], b_center[bk, 2],
+                                lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], b_radius):
                 continue
-            y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
-            if not (y > lo[1] and y < hi[1]):
-                continue
-            z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
-            if not (z > lo[2] and z < hi[2]):
-                continue
-            buf[m, 0] = x
-            buf[m, 1] = y
-            buf[m, 2] = z
-            m += 1
+            for j in range(b_start[bk], b_start[bk + 1]):
+                dx = points[j, 0] - px
+                dy = points[j, 1] - py
+                dz = points[j, 2] - pz
+                x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
+                if not (x > lo[0] and x < hi[0]):
+                    continue
+                y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
+                if not (y > lo[1] and y < hi[1]):
+                    continue
+                z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
+                if not (z > lo[2] and z < hi[2]):
+                    continue
+                buf[m, 0] = x
+                buf[m, 1] = y
+                buf[m, 2] = z
+                m += 1
         counts[c] = m
         if m == 0:
             continue
@@ -198,3 +242,123 @@ def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_
         out[m, 2] = z
         m += 1
     return out[:m], keep, in_box
+
+
+@_njit()
+def _smallest_eigvec(a00, a01, a02, a11, a12, a22):  # pragma: no cover - compiled
+    """Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix: eigenvalues
+    in closed form (trigonometric method), the vector as the largest cross product of two
+    rows of A − λI (robust when two eigenvalues are close)."""
+    p1 = a01 * a01 + a02 * a02 + a12 * a12
+    q = (a00 + a11 + a22) / 3.0
+    p2 = (a00 - q) ** 2 + (a11 - q) ** 2 + (a22 - q) ** 2 + 2.0 * p1
+    if p2 <= 1e-300:
+        return 0.0, 0.0, 1.0
+    p = np.sqrt(p2 / 6.0)
+    b00, b11, b22 = (a00 - q) / p, (a11 - q) / p, (a22 - q) / p
+    b01, b02, b12 = a01 / p, a02 / p, a12 / p
+    r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) / 2.0
+    r = min(1.0, max(-1.0, r))
+    phi = np.arccos(r) / 3.0
+    lam = q + 2.0 * p * np.cos(phi + 2.0 * np.pi / 3.0)  # the smallest eigenvalue
+    r0 = (a00 - lam, a01, a02)
+    r1 = (a01, a11 - lam, a12)
+    r2 = (a02, a12, a22 - lam)
+    best, bx, by, bz = -1.0, 0.0, 0.0, 1.0
+    for u, v in ((r0, r1), (r0, r2), (r1, r2)):
+        cx = u[1] * v[2] - u[2] * v[1]
+        cy = u[2] * v[0] - u[0] * v[2]
+        cz = u[0] * v[1] - u[1] * v[0]
+        n2 = cx * cx + cy * cy + cz * cz
+        if n2 > best:
+            best, bx, by, bz = n2, cx, cy, cz
+    if best <= 1e-300:
+        return 0.0, 0.0, 1.0
+    s = 1.0 / np.sqrt(best)
+    return bx * s, by * s, bz * s
+
+
+@_njit(parallel=PARALLEL)
+def pca_normals(points, index, nn, cam_pos):  # pragma: no cover - compiled
+    """Normals at ``points[index]`` from their kNN rows ``nn`` (PCA: smallest-eigenvalue
+    eigenvector of the neighbours' covariance), flipped toward ``cam_pos`` (one row each)."""
+    m, k = nn.shape
+    out = np.empty((m, 3))
+    for i in _prange(m):
+        mx = my = mz = 0.0
+        for j in range(k):
+            p = nn[i, j]
+            mx += points[p, 0]
+            my += points[p, 1]
+            mz += points[p, 2]
+        mx /= k
+        my /= k
+        mz /= k
+        c00 = c01 = c02 = c11 = c12 = c22 = 0.0
+        for j in range(k):
+            p = nn[i, j]
+            dx, dy, dz = points[p, 0] - mx, points[p, 1] - my, points[p, 2] - mz
+            c00 += dx * dx
+            c01 += dx * dy
+            c02 += dx * dz
+            c11 += dy * dy
+            c12 += dy * dz
+            c22 += dz * dz
+        x, y, z = _smallest_eigvec(c00, c01, c02, c11, c12, c22)
+        q = index[i]
+        if x * (cam_pos[i, 0] - points[q, 0]) + y * (cam_pos[i, 1] - points[q, 1]) + z * (cam_pos[i, 2] - points[q, 2]) < 0:
+            x, y, z = -x, -y, -z
+        out[i, 0], out[i, 1], out[i, 2] = x, y, z
+    return out
+
+
+@_njit(parallel=PARALLEL)
+def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos):  # pragma: no cover
+    """PCA normals at ``points[index]`` from all points within ``radius`` (a grid of
+    ``cell`` ≥ radius: the 27 cells around a point hold its whole ball), flipped toward
+    ``cam_pos`` (one row per index). Fewer than 3 neighbours: the direction to the camera."""
+    m = index.shape[0]
+    out = np.empty((m, 3))
+    r2 = radius * radius
+    d0, d1, d2 = dims[0], dims[1], dims[2]
+    for i in _prange(m):
+        q = index[i]
+        qx, qy, qz = points[q, 0], points[q, 1], points[q, 2]
+        cx = int((qx - lo[0]) / cell)
+        cy = int((qy - lo[1]) / cell)
+        cz = int((qz - lo[2]) / cell)
+        n = 0
+        sx = sy = sz = 0.0
+        sxx = sxy = sxz = syy = syz = szz = 0.0
+        for ix in range(max(cx - 1, 0), min(cx + 2, d0)):
+            for iy in range(max(cy - 1, 0), min(cy + 2, d1)):
+                base = (ix * d1 + iy) * d2
+                for c in range(base + max(cz - 1, 0), base + min(cz + 2, d2)):
+                    for t in range(starts[c], starts[c + 1]):
+                        p = order[t]
+                        dx, dy, dz = points[p, 0] - qx, points[p, 1] - qy, points[p, 2] - qz
+                        if dx * dx + dy * dy + dz * dz <= r2:
+                            n += 1
+                            sx += dx
+                            sy += dy
+                            sz += dz
+                            sxx += dx * dx
+                            sxy += dx * dy
+                            sxz += dx * dz
+                            syy += dy * dy
+                            syz += dy * dz
+                            szz += dz * dz
+        vx, vy, vz = cam_pos[i, 0] - qx, cam_pos[i, 1] - qy, cam_pos[i, 2] - qz
+        if n >= 3:
+            mx, my, mz = sx / n, sy / n, sz / n  # covariance about the neighbourhood mean
+            x, y, z = _smallest_eigvec(
+                sxx / n - mx * mx, sxy / n - mx * my, sxz / n - mx * mz,
+                syy / n - my * my, syz / n - my * mz, szz / n - mz * mz,
+            )
+        else:
+            s = 1.0 / max(np.sqrt(vx * vx + vy * vy + vz * vz), 1e-12)
+            x, y, z = vx * s, vy * s, vz * s
+        if x * vx + y * vy + z * vz < 0:
+            x, y, z = -x, -y, -z
+        out[i, 0], out[i, 1], out[i, 2] = x, y, z
+    return out

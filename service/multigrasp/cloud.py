@@ -24,7 +24,7 @@ from multigrasp.errors import InputError
 
 MAX_EXTENT_M = 20.0  # a scene wider than this is almost certainly in millimetres
 TABLE_THRESHOLD_M = 0.008  # points this close to (or below) the table plane are the table
-NORMAL_NEIGHBOURS = 16
+NORMAL_RADIUS = 0.01  # GPD's normals radius range is 0.01–0.03 m; 1 cm ≈ 35 points at 3 mm voxels
 
 
 @dataclass
@@ -40,6 +40,7 @@ class SceneCloud:
     target_mask: np.ndarray | None = None  # N bool, carried from per-input-point masks
     timings: dict[str, float] = field(default_factory=dict)
     _tree: cKDTree | None = field(default=None, repr=False)
+    _grid: tuple | None = field(default=None, repr=False)
 
     def __len__(self) -> int:
         return len(self.points)
@@ -52,22 +53,48 @@ class SceneCloud:
             self._tree = cKDTree(self.points)
         return self._tree
 
-    def normals_at(self, index: np.ndarray, k: int = NORMAL_NEIGHBOURS) -> np.ndarray:
+    def _normal_grid(self):
+        """Points bucketed in cells of the normal radius (sorted order + cell starts), so
+        a radius search looks at 27 cells."""
+        if self._grid is None:
+            cell = NORMAL_RADIUS
+            lo = self.points.min(axis=0) - 1e-9
+            q = np.floor((self.points - lo) / cell).astype(np.int64)
+            dims = q.max(axis=0) + 1
+            key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
+            order = np.argsort(key, kind="stable")
+            starts = np.r_[0, np.cumsum(np.bincount(key, minlength=int(np.prod(dims))))]
+            self._grid = (order, starts, dims, lo, cell)
+        return self._grid
+
+    def normals_at(self, index: np.ndarray, radius: float = NORMAL_RADIUS) -> np.ndarray:
         """Unit normals (len(index)×3) at the given points, flipped toward the camera that
-        saw each point. PCA of the k nearest neighbours: the eigenvector of the smallest
-        eigenvalue of their covariance."""
+        saw each point: PCA of all points within ``radius`` (the smallest-eigenvalue
+        eigenvector of their covariance), as PCL/GPD estimate them. Computed only where
+        asked — GEN needs them on the neighbourhoods of its samples, not everywhere."""
         index = np.asarray(index, dtype=np.int64)
         if len(index) == 0:
             return np.zeros((0, 3))
-        k = min(k, len(self.points))
-        _, nn = self.kdtree.query(self.points[index], k=k)
-        nn = nn.reshape(len(index), k)
-        nbrs = self.points[nn]
-        centred = nbrs - nbrs.mean(axis=1, keepdims=True)
-        cov = np.einsum("pki,pkj->pij", centred, centred)
+        radius = min(radius, NORMAL_RADIUS)
+        cams = self.camera_positions[self.camera_index[index]]
+        if _k.HAVE_NUMBA:
+            order, starts, dims, lo, cell = self._normal_grid()
+            return _k.radius_normals(self.points, order, starts, dims, lo, cell, index, radius, cams)
+        # reference path: ragged ball queries, covariance by bincount
+        lists = self.kdtree.query_ball_point(self.points[index], radius)
+        counts = np.array([len(x) for x in lists])
+        owner = np.repeat(np.arange(len(index)), counts)
+        d = self.points[np.concatenate(lists).astype(np.int64)] - self.points[index][owner]
+        n = np.maximum(counts, 1)[:, None]
+        mean = np.stack([np.bincount(owner, d[:, j], len(index)) for j in range(3)], axis=1) / n
+        prod = np.einsum("pi,pj->pij", d, d).reshape(-1, 9)
+        second = np.stack([np.bincount(owner, prod[:, j], len(index)) for j in range(9)], axis=1) / n
+        cov = second.reshape(-1, 3, 3) - np.einsum("pi,pj->pij", mean, mean)
         _, vecs = np.linalg.eigh(cov)
         normals = vecs[:, :, 0]
-        to_cam = self.camera_positions[self.camera_index[index]] - self.points[index]
+        to_cam = cams - self.points[index]
+        few = counts < 3
+        normals[few] = to_cam[few] / np.maximum(np.linalg.norm(to_cam[few], axis=1, keepdims=True), 1e-12)
         flip = np.einsum("pi,pi->p", normals, to_cam) < 0
         normals[flip] *= -1
         return normals

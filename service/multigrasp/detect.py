@@ -123,7 +123,8 @@ class DetectionResult:
 
 def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed: int, type_mask) -> Proposal:
     t0 = time.perf_counter()
-    cands = generate(scene, k, seed=seed, target_box=options.target_box)
+    gen_t: dict = {}
+    cands = generate(scene, k, seed=seed, target_box=options.target_box, timings=gen_t)
     t1 = time.perf_counter()
     feas = feasibility(scene, cands, spec, obstacles=options.obstacles)
     t2 = time.perf_counter()
@@ -138,7 +139,8 @@ def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed
     counts["after_types"] = int(mask.sum())
     counts["cropped_candidates"] = len(crop_index)
     timings = {
-        "gen_ms": (t1 - t0) * 1e3,
+        "gen_ms": (t1 - t0) * 1e3,  # includes normals_ms
+        "normals_ms": gen_t.get("normals_ms", 0.0),
         **feas.timings,
         "filters_ms": (t2 - t1) * 1e3,
         "tf_ms": (t3 - t2) * 1e3,

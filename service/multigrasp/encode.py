@@ -79,6 +79,34 @@ def local_points(points: np.ndarray, positions: np.ndarray, rotations: np.ndarra
     return LocalPoints(cand, np.concatenate(pts).astype(np.int64), np.concatenate(xyzs), starts, box)
 
 
+@dataclass(frozen=True)
+class Buckets:
+    """Points sorted into coarse cubic buckets, so a compiled loop can skip every bucket
+    that cannot reach a candidate's box (most of the scene, for most candidates)."""
+
+    points: np.ndarray  # N×3 float64, bucket order
+    order: np.ndarray  # N: index into the original points
+    centers: np.ndarray  # B×3, occupied buckets only
+    starts: np.ndarray  # B+1
+    radius: float  # circumscribed radius of a bucket
+
+
+def buckets(points: np.ndarray, size: float = 0.03) -> Buckets:
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    if len(points) == 0:
+        return Buckets(points, np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(1, np.int64), size)
+    lo = points.min(axis=0)
+    q = np.floor((points - lo) / size).astype(np.int64)
+    dims = q.max(axis=0) + 1
+    key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
+    order = np.argsort(key, kind="stable")
+    sk = key[order]
+    first = np.flatnonzero(np.r_[True, sk[1:] != sk[:-1]])
+    starts = np.r_[first, len(sk)].astype(np.int64)
+    centers = lo + (q[order[first]] + 0.5) * size
+    return Buckets(np.ascontiguousarray(points[order]), order, centers, starts, size * np.sqrt(3) / 2)
+
+
 def _phases(k: int, seed: int) -> np.ndarray:
     return np.random.default_rng(seed).random(k)
 
@@ -111,15 +139,17 @@ def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: i
     cropped to :data:`CROP_BOX` (strict inequalities), resampled to N. ``local``: pairs
     already computed over a box containing the crop box (shared with the filters)."""
     if local is None:
-        points = np.ascontiguousarray(points, dtype=np.float64)
-        if _k.HAVE_NUMBA and len(points) and len(candidates):
+        # both paths see the points in bucket order, so their resamples are identical
+        b = buckets(points)
+        if _k.HAVE_NUMBA and len(b.points) and len(candidates):
             crops, counts = _k.crop_resample(
-                points, np.ascontiguousarray(candidates.positions, np.float64),
+                b.points, b.centers, b.starts, b.radius,
+                np.ascontiguousarray(candidates.positions, np.float64),
                 np.ascontiguousarray(candidates.rotations, np.float64),
                 CROP_BOX[0], CROP_BOX[1], _phases(len(candidates), seed), n_points,
             )
             return crops, counts > 0
-        local = local_points(points, candidates.positions, candidates.rotations, CROP_BOX)
+        local = local_points(b.points, candidates.positions, candidates.rotations, CROP_BOX)
     elif not np.allclose(local.box, CROP_BOX):
         if np.any(local.box[0] > CROP_BOX[0]) or np.any(local.box[1] < CROP_BOX[1]):
             raise ValueError("local points were cut to a box that does not contain CROP_BOX")

@@ -28,7 +28,7 @@ from scipy.spatial.transform import Rotation
 
 from multigrasp import _kernels as _k
 from multigrasp.cloud import SceneCloud
-from multigrasp.encode import LocalPoints, local_points
+from multigrasp.encode import LocalPoints, buckets, local_points
 from multigrasp.errors import InputError
 from multigrasp.gen import Candidates
 from multigrasp.gripper import Boxes, GripperSpec
@@ -128,7 +128,11 @@ def _pack(sure: dict, maybe: dict, n_types: int):
         if len(pal) >= 1 << 24:
             return None, None
         word |= idx.astype(np.uint64) << np.uint64(shift)
-        palettes[kd] = pal.astype(np.uint64)
+        # palette entry e → the list of box indices set in its bitmask
+        lists = [[g for g in range(64) if (int(m) >> g) & 1] for m in pal]
+        flat = np.array([g for lst in lists for g in lst], dtype=np.int64)
+        start = np.r_[0, np.cumsum([len(lst) for lst in lists])].astype(np.int64)
+        palettes[kd] = (flat, start)
     return word, palettes
 
 
@@ -245,6 +249,7 @@ def _per_candidate(local: LocalPoints, spec: GripperSpec, cell: float):
         unpacked = ((swept_bits[:, None] >> np.arange(n, dtype=np.uint32)) & 1).astype(np.int32)
         between[nonempty] = np.add.reduceat(unpacked, sub.starts[nonempty], axis=0)
     collides = ((collide[:, None] >> np.arange(n, dtype=np.uint32)) & 1).astype(bool)
+    between[collides.all(axis=1)] = -1  # as the compiled scan: not counted, infeasible anyway
     return collides, between
 
 
@@ -258,11 +263,13 @@ def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None
         if k == 0 or len(points) == 0:
             return np.zeros((k, n), bool), np.zeros((k, n), np.int64)
         bc, bs = g.boxes["coll"], g.boxes["swept"]
+        bk = buckets(points)
         collide, between = _k.gripper_bits(
-            points, np.ascontiguousarray(candidates.positions, np.float64),
+            bk.points, bk.centers, bk.starts, bk.radius,
+            np.ascontiguousarray(candidates.positions, np.float64),
             np.ascontiguousarray(candidates.rotations, np.float64),
             g.lo.astype(np.float64), float(g.cell), np.array(g.dims, np.int64),
-            g.packed, g.palette["coll"], g.palette["swept"],
+            g.packed, *g.palette["coll"], *g.palette["swept"],
             bc.centers, bc.rotations, bc.half_extents, g.box_type["coll"],
             bs.centers, bs.rotations, bs.half_extents, g.box_type["swept"], n,
         )
@@ -510,7 +517,7 @@ class Feasibility:
 
     mask: np.ndarray
     cloud_collision: np.ndarray  # k×n bool
-    points_between: np.ndarray  # k×n int
+    points_between: np.ndarray  # k×n int (−1 where every type collides: not counted)
     enough_points: np.ndarray  # k×n bool
     approach_ok: np.ndarray  # k bool
     scene_at_palm: np.ndarray  # k×n bool
@@ -538,6 +545,7 @@ def feasibility(
     enough = between >= spec.min_points_between_fingers
     t2 = time.perf_counter()
     app = approach_ok(candidates, scene.table_plane)
+    t2a = time.perf_counter()
     at_palm, on_app = scene_collision(candidates, spec, scene.table_plane, obstacles, method=scene_method)
     t3 = time.perf_counter()
     m1 = ~collides
@@ -553,7 +561,11 @@ def feasibility(
         "after_scene": int(mask.sum()),
         "feasible_candidates": int(mask.any(axis=1).sum()),
     }
-    timings = {"cloud_filters_ms": (t2 - t1) * 1e3, "scene_ms": (t3 - t2) * 1e3}
+    timings = {
+        "cloud_filters_ms": (t2 - t1) * 1e3,  # collision + points between fingers: one fused pass
+        "approach_ms": (t2a - t2) * 1e3,
+        "scene_ms": (t3 - t2a) * 1e3,
+    }
     return Feasibility(mask, collides, between, enough, app, at_palm, on_app, counts, timings)
 
 

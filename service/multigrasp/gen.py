@@ -11,6 +11,7 @@ candidate turns that frame 90° about the approach. Everything is batched over c
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,7 +57,9 @@ def _eligible(scene: SceneCloud, target_box, target_mask) -> np.ndarray:
     return np.flatnonzero(ok)
 
 
-def local_frames(scene: SceneCloud, index: np.ndarray, radius: float = FRAME_RADIUS) -> np.ndarray:
+def local_frames(
+    scene: SceneCloud, index: np.ndarray, radius: float = FRAME_RADIUS, timings: dict | None = None
+) -> np.ndarray:
     """(m×3×3) GEN frames at scene points ``index`` (columns x closing, y axis, z approach)."""
     m = len(index)
     if m == 0:
@@ -67,7 +70,11 @@ def local_frames(scene: SceneCloud, index: np.ndarray, radius: float = FRAME_RAD
     valid = np.isfinite(dist.reshape(m, k))  # missing neighbours come back as index N
     uniq, inverse = np.unique(nn[valid], return_inverse=True)
     normals = np.zeros((m, k, 3))
+    t0 = time.perf_counter()
     normals[valid] = scene.normals_at(uniq)[inverse]  # normals only where GEN needs them
+    if timings is not None:
+        timings["normals_ms"] = (time.perf_counter() - t0) * 1e3
+        timings["normals_points"] = len(uniq)
     big_m = np.einsum("pki,pkj->pij", normals, normals)
     _, vecs = np.linalg.eigh(big_m)  # ascending eigenvalues
     normal, curv = vecs[:, :, 2], vecs[:, :, 1]
@@ -86,7 +93,8 @@ def local_frames(scene: SceneCloud, index: np.ndarray, radius: float = FRAME_RAD
 
 
 def generate(
-    scene: SceneCloud, k: int, seed: int = 0, target_box=None, target_mask=None, radius: float = FRAME_RADIUS
+    scene: SceneCloud, k: int, seed: int = 0, target_box=None, target_mask=None, radius: float = FRAME_RADIUS,
+    timings: dict | None = None,
 ) -> Candidates:
     """k candidates in all: k/2 seeded sample points, each with its frame and the frame
     turned 90° about the approach. Sampling is without replacement while enough points
@@ -101,7 +109,7 @@ def generate(
     half = (int(k) + 1) // 2
     rng = np.random.default_rng(seed)
     picked = pool[rng.choice(len(pool), size=half, replace=half > len(pool))]
-    frames = local_frames(scene, picked, radius)
+    frames = local_frames(scene, picked, radius, timings)
     turned = np.stack([frames[:, :, 1], -frames[:, :, 0], frames[:, :, 2]], axis=2)  # +90° about z
     rotations = np.stack([frames, turned], axis=1).reshape(-1, 3, 3)[:k]
     index = np.repeat(picked, 2)[:k]

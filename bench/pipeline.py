@@ -1,0 +1,164 @@
+"""Per-stage time of the proposal side (cloud → GEN → filters → TF) on a two-camera
+640×480 scene with k = 400: median of repeated runs, as a table and as
+``bench/results/pipeline.json``.
+
+Scene: ``service/multigrasp/examples/scene.npz`` (rendered by the simulator) when it is
+there, else the analytic ray-cast table scene of ``bench/_scenes.py``. The table plane is
+given (the service's usual case); ``--table auto`` measures RANSAC instead.
+
+Also measured, to justify the hand-written paths: the numpy reference of the fused
+kernels, open3d's voxel grid and normals against ours. The machine is shared: CPU time
+(``cpu_ms``) is printed beside wall time so a busy neighbour shows up as the difference.
+
+    .venv/bin/python bench/pipeline.py [--repeats 15] [--k 400]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+EXAMPLE = HERE.parent / "service" / "multigrasp" / "examples" / "scene.npz"
+
+STAGES = [
+    ("assembly_ms", "assembly (merge, workspace, table, voxel, KD-tree)"),
+    ("merge_crop_ms", "  transform + workspace + table (fused)"),
+    ("voxel_ms", "  voxel grid 3 mm"),
+    ("kdtree_ms", "  KD-tree"),
+    ("normals_ms", "normals (only where GEN needs them)"),
+    ("gen_ms", "GEN incl. normals"),
+    ("cloud_filters_ms", "filters: cloud collision + points between fingers"),
+    ("approach_ms", "filters: approach sanity"),
+    ("scene_ms", "filters: scene (table plane, analytic)"),
+    ("tf_ms", "TF crop → k×1024×3 (feasible candidates)"),
+    ("proposal_ms", "whole proposal"),
+]
+
+
+def load_scene():
+    if EXAMPLE.exists():
+        from multigrasp.cloud_io import load_scene as load
+
+        clouds, poses = load(EXAMPLE)
+        return clouds, poses, f"{EXAMPLE.relative_to(HERE.parent)} (simulator)"
+    from _scenes import two_camera_scene
+
+    clouds, poses = two_camera_scene()
+    return clouds, poses, "bench/_scenes.py analytic ray-cast (table + 6 objects), 2 × 640×480"
+
+
+def run(clouds, poses, options, spec, repeats):
+    from multigrasp.detect import propose
+
+    propose(clouds, poses, options, spec)  # warm-up: numba cache load, gripper grid
+    rows, cpu = [], []
+    for _ in range(repeats):
+        c0 = time.process_time()
+        prop = propose(clouds, poses, options, spec)
+        cpu.append((time.process_time() - c0) * 1e3)
+        rows.append(prop.timings)
+    med = {k: statistics.median(r.get(k, 0.0) for r in rows) for k, _ in STAGES}
+    return med, statistics.median(cpu), prop
+
+
+def side_by_side(clouds, poses, options, spec):
+    """The hand-written paths against the library / numpy alternatives on the same data."""
+    import open3d as o3d
+
+    from multigrasp import _kernels
+    from multigrasp.cloud import assemble, voxel_downsample
+
+    out = {}
+    scene = assemble(clouds, poses, workspace=options.workspace, table=options.table, voxel_size=0)
+    pts = scene.points
+
+    def best(f, n=5):
+        ts = []
+        for _ in range(n):
+            t = time.perf_counter()
+            f()
+            ts.append((time.perf_counter() - t) * 1e3)
+        return min(ts)
+
+    out["voxel_numpy_ms"] = best(lambda: voxel_downsample(pts, 0.003, scene.camera_index))
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))
+    out["voxel_open3d_ms"] = best(lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample(0.003))
+    vox = assemble(clouds, poses, workspace=options.workspace, table=options.table)
+    vpc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(vox.points))
+    out["normals_open3d_all_points_ms"] = best(
+        lambda: vpc.estimate_normals(o3d.geometry.KDTreeSearchParamRadius(0.01)), n=3)
+    del pc
+    from multigrasp.detect import propose
+
+    saved = _kernels.HAVE_NUMBA
+    _kernels.HAVE_NUMBA = False
+    try:
+        t = propose(clouds, poses, options, spec).timings
+        out["numpy_reference"] = {k: round(t.get(k, 0.0), 1) for k, _ in STAGES}
+    finally:
+        _kernels.HAVE_NUMBA = saved
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=15)
+    parser.add_argument("--k", type=int, default=400)
+    parser.add_argument("--table", default="plane", choices=["plane", "auto"])
+    parser.add_argument("--out", type=Path, default=HERE / "results" / "pipeline.json")
+    parser.add_argument("--no-compare", action="store_true", help="skip the numpy/open3d comparisons")
+    args = parser.parse_args()
+
+    from _scenes import TABLE_PLANE, WORKSPACE
+
+    from multigrasp.detect import DetectOptions
+    from multigrasp.gripper import load_gripper
+
+    spec = load_gripper()
+    clouds, poses, source = load_scene()
+    options = DetectOptions(num_candidates=args.k, table=TABLE_PLANE if args.table == "plane" else "auto",
+                            workspace=np.array(WORKSPACE), max_retries=0)
+    med, cpu_ms, prop = run(clouds, poses, options, spec, args.repeats)
+    print(f"scene: {source}; k = {args.k}; median of {args.repeats} runs")
+    print(f"{'stage':<55} {'ms':>8}")
+    for key, label in STAGES:
+        print(f"{label:<55} {med[key]:8.1f}")
+    print(f"{'whole proposal, CPU time (all threads)':<55} {cpu_ms:8.1f}")
+    c = prop.counts
+    print(f"points {c['points_in']} → workspace {c['after_workspace']} → table {c['after_table']} → voxel "
+          f"{c['after_voxel']}; pairs {c['generated']} → collision {c['after_collision']} → points "
+          f"{c['after_point_count']} → approach {c['after_approach']} → scene {c['after_scene']}; "
+          f"{c['cropped_candidates']} candidates cropped")
+    result = {k: round(v, 2) for k, v in med.items()}
+    result.update({
+        "proposal_cpu_ms": round(cpu_ms, 2),
+        "k": args.k,
+        "repeats": args.repeats,
+        "scene": source,
+        "counts": {k: int(v) for k, v in c.items()},
+        "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}",
+    })
+    if not args.no_compare:
+        comp = side_by_side(clouds, poses, options, spec)
+        result["comparisons"] = {k: (round(v, 2) if isinstance(v, float) else v) for k, v in comp.items()}
+        print("hand-written vs alternatives (best of a few runs, ms):")
+        for k, v in comp.items():
+            print(f"  {k}: {v if isinstance(v, dict) else round(v, 1)}")
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    print(f"-> {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
