@@ -1,0 +1,1 @@
+"""The clearing benchmark (paper Sec. VI, Table II) in simulation, end to end through the service."""

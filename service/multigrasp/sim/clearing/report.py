@@ -1,0 +1,161 @@
+"""The benchmark's outputs: the Table II summary (markdown + JSON, printed), a per-attempt
+log (JSON lines) and one PNG per trial of the initial scene with the executed grasps.
+
+Why pooled rates: the paper reports success rate = successful grasps / attempted grasps and
+removal rate = objects removed / objects initially on the table over its ten trials; every
+trial starts with the same number of objects, so pooling equals averaging the trials.
+"""
+
+from __future__ import annotations
+
+import json
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+# Paper Table II (real robot, 10 trials of 13 objects).
+PAPER = {
+    "5type": {"success_rate": 0.808, "attempts": 125, "removal_rate": 0.808},
+    "2type": {"success_rate": 0.692, "attempts": 120, "removal_rate": 0.654},
+    "1type": {"success_rate": 0.825, "attempts": 114, "removal_rate": 0.723},
+}
+CAUSE_COLOURS = {"success": "#2ca02c", "empty_grasp": "#d62728", "dropped_in_transit": "#ff7f0e",
+                 "sim_failure": "#7f7f7f"}
+SHORT = {"wide_power": "WPw", "wide_precision": "WPr", "basic_power": "BPw", "basic_precision": "BPr", "pincher": "Pin"}
+
+
+def summarise(results: list[dict]) -> dict[str, dict]:
+    """Per system: the Table II columns and the failure analysis, from trial results."""
+    by_system: dict[str, list[dict]] = {}
+    for r in results:
+        by_system.setdefault(r["system"], []).append(r)
+    out = {}
+    for system, rs in by_system.items():
+        attempts = sum(r["attempts"] for r in rs)
+        successes = sum(r["successes"] for r in rs)
+        initial = sum(r["initial_objects"] for r in rs)
+        removed = sum(r["removed"] for r in rs)
+        log = [a for r in rs for a in r["attempt_log"]]
+        lat = [x for r in rs for x in r["latency_ms"]]
+        srv = [x for r in rs for x in r["server_ms"] if x == x]
+        out[system] = {
+            "trials": len(rs),
+            "success_rate": successes / attempts if attempts else 0.0,
+            "attempts": attempts,
+            "successes": successes,
+            "failures": attempts - successes,
+            "removal_rate": removed / initial if initial else 0.0,
+            "removed": removed,
+            "initial_objects": initial,
+            "types_executed": dict(sorted(Counter(a["type"] for a in log).items())),
+            "types_succeeded": dict(sorted(Counter(a["type"] for a in log if a["outcome"] == "success").items())),
+            "multi_object_picks": sum(a["multi_object"] for a in log),
+            "failures_by_cause": dict(sorted(Counter(a["cause"] for a in log if a["outcome"] != "success").items())),
+            "stop_reasons": dict(sorted(Counter(r["stop_reason"] for r in rs).items())),
+            "planning_failures": sum(r["planning_failures"] for r in rs),
+            "put_backs": sum(r["put_backs"] for r in rs),
+            "service_requests": len(lat),
+            "mean_service_latency_ms": float(np.mean(lat)) if lat else None,
+            "p50_service_latency_ms": float(np.median(lat)) if lat else None,
+            "mean_server_total_ms": float(np.mean(srv)) if srv else None,
+            "model": rs[0].get("model"),
+            "model_types": rs[0].get("model_types"),
+            "masked": any(r.get("masked") for r in rs),
+            "paper": PAPER.get(system),
+        }
+    return out
+
+
+def table_markdown(summary: dict[str, dict]) -> str:
+    lines = [
+        "| system | trials | success rate | attempts | removal rate | paper (success / attempts / removal, 10 trials) |",
+        "|---|---|---|---|---|---|",
+    ]
+    for system, s in summary.items():
+        p = s["paper"]
+        ref = f"{p['success_rate']:.3f} / {p['attempts']} / {p['removal_rate']:.3f}" if p else "—"
+        lines.append(f"| {system} | {s['trials']} | {s['success_rate']:.3f} ({s['successes']}/{s['attempts']}) | "
+                     f"{s['attempts']} | {s['removal_rate']:.3f} ({s['removed']}/{s['initial_objects']}) | {ref} |")
+    return "\n".join(lines)
+
+
+def details_markdown(summary: dict[str, dict]) -> str:
+    lines = ["| system | types executed (succeeded) | multi-object picks | failures by cause | stops | "
+             "planning failures | put back | mean latency (ms) | model |", "|---|---|---|---|---|---|---|---|---|"]
+    for system, s in summary.items():
+        types = ", ".join(f"{t} {n} ({s['types_succeeded'].get(t, 0)})" for t, n in s["types_executed"].items()) or "—"
+        causes = ", ".join(f"{c} {n}" for c, n in s["failures_by_cause"].items()) or "—"
+        stops = ", ".join(f"{c} {n}" for c, n in s["stop_reasons"].items())
+        lat = f"{s['mean_service_latency_ms']:.0f}" if s["mean_service_latency_ms"] is not None else "—"
+        model = f"{s['model']} ({'masked to ' + system if s['masked'] else 'own types'})"
+        lines.append(f"| {system} | {types} | {s['multi_object_picks']} | {causes} | {stops} | "
+                     f"{s['planning_failures']} | {s['put_backs']} | {lat} | {model} |")
+    return "\n".join(lines)
+
+
+def write(out: str | Path, results: list[dict], meta: dict) -> dict:
+    """report.md, report.json and attempts.jsonl under ``out``; returns the summary."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = summarise(results)
+    with open(out / "attempts.jsonl", "w") as fh:
+        for r in results:
+            for a in r["attempt_log"]:
+                fh.write(json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n")
+    per_trial = [{k: v for k, v in r.items() if k not in ("attempt_log", "scene", "latency_ms", "server_ms")}
+                 for r in results]
+    (out / "report.json").write_text(json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1))
+    md = [
+        "# Clearing benchmark (paper Table II protocol, simulated)", "",
+        f"{meta.get('trials')} trial(s) per system, seed {meta.get('seed')}, "
+        f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split.", "",
+        table_markdown(summary), "", "## Failure analysis", "", details_markdown(summary), "",
+        "Per-attempt log: `attempts.jsonl`; per-trial pictures: `trials/*.png` (initial scene, executed grasps "
+        "coloured by outcome: green success, red empty grasp, orange dropped in transit, grey simulator failure).",
+    ]
+    (out / "report.md").write_text("\n".join(md) + "\n")
+    return summary
+
+
+def trial_png(path: Path, rgb: np.ndarray, pose: np.ndarray, result: dict, spec) -> Path:
+    """The initial scene from above with every executed grasp: a dot at its candidate point,
+    an arrow along its approach, its attempt number and type, coloured by outcome."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+
+    from multigrasp.sim.clearing.cameras import project
+
+    fig, ax = plt.subplots(figsize=(8, 6.4), dpi=100)
+    ax.imshow(rgb)
+    for a in result["attempt_log"]:
+        c = np.asarray(a["contact_point"])
+        tail = c - 0.07 * np.asarray(a["approach"])
+        (u, v), (ut, vt) = project(np.stack([c, tail]), pose)
+        colour = CAUSE_COLOURS.get(a["cause"], "k")
+        ax.annotate("", xy=(u, v), xytext=(ut, vt), arrowprops=dict(arrowstyle="->", color=colour, lw=1.6))
+        ax.plot(u, v, "o", ms=5, color=colour, mec="k", mew=0.5)
+        ax.text(u + 4, v - 4, f"{a['attempt']}:{SHORT.get(a['type'], a['type'])}", color=colour, fontsize=7,
+                bbox=dict(facecolor="white", alpha=0.6, lw=0, pad=0.5))
+    handles = [Line2D([0], [0], marker="o", color=c, lw=0, label=k) for k, c in CAUSE_COLOURS.items()]
+    ax.legend(handles=handles, loc="lower right", fontsize=7, framealpha=0.8)
+    ax.set_title(f"{result['system']} trial {result['trial']}: removed {result['removed']}/{result['initial_objects']}, "
+                 f"{result['successes']}/{result['attempts']} grasps succeeded, stop: {result['stop_reason']}", fontsize=9)
+    ax.axis("off")
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
+
+
+def print_summary(summary: dict[str, dict], file=None) -> None:
+    print(table_markdown(summary), file=file)
+    print(file=file)
+    print(details_markdown(summary), file=file)
+
+
+__all__ = ["PAPER", "print_summary", "summarise", "table_markdown", "trial_png", "write"]

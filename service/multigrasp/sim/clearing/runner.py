@@ -1,0 +1,277 @@
+"""Clearing trials: capture → ``POST /grasps`` (through ``multigrasp_client``) → reachable? →
+execute → repeat until the protocol stops; many trials in parallel processes.
+
+Why through HTTP and the client: the benchmark is meant to measure the system a robot would
+use, so every grasp comes from a running ``multigrasp serve`` exactly as a robot asks for it.
+Why processes: PyBullet and the GIL make threads useless for the physics; each worker has
+its own world and its own HTTP client. Every trial is a pure function of (seed, trial index,
+system, service), and its result is written as soon as it ends (``trials/*.json``), so an
+interrupted run resumes where it stopped.
+
+Systems (the paper's Table II): ``5type`` (all five types), ``2type`` (basic power + basic
+precision), ``1type`` (pincher). Each is served by its own model; the request also names the
+system's types (``grasp_types``), so a system served by a model that scores more types is
+*masked* to its own — the report says which happened.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import sys
+import time
+from collections import Counter
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass, field
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+from multigrasp.errors import InputError
+
+SYSTEMS: dict[str, list[str] | None] = {
+    "5type": None,  # every type of the gripper
+    "2type": ["basic_power", "basic_precision"],
+    "1type": ["pincher"],
+}
+
+
+@dataclass
+class ClearConfig:
+    """One benchmark run. ``urls``: system → service URL."""
+
+    urls: dict[str, str]
+    out: str
+    systems: list[str] = field(default_factory=lambda: ["5type", "2type", "1type"])
+    trials: int = 10
+    seed: int = 0
+    n_large: int = 3
+    n_pile: int = 10
+    k: int = 400
+    top_n: int = 25
+    rounds: int = 3
+    max_attempts: int = 60
+    workers: int = 1
+    gripper: str = "robotiq_3f"
+    timeout_s: float = 120.0
+    api_key: str | None = None
+
+    def validate(self) -> None:
+        for s in self.systems:
+            if s not in SYSTEMS:
+                raise InputError(f"unknown system {s!r}; choose from {', '.join(SYSTEMS)}", field="systems")
+            if s not in self.urls:
+                raise InputError(f"no service URL for system {s!r}: pass --url URL or --url {s}=URL", field="url")
+        if self.trials < 1:
+            raise InputError("--trials must be ≥ 1", field="trials")
+        if self.n_large < 0 or self.n_pile < 0 or self.n_large + self.n_pile < 1:
+            raise InputError("a scene needs at least one object", field="objects")
+
+    def fingerprint(self) -> str:
+        """What a trial's result depends on (not the URL, the worker count or the trial count)."""
+        keep = {k: v for k, v in asdict(self).items() if k not in ("urls", "out", "workers", "trials", "systems",
+                                                                    "timeout_s", "api_key")}
+        return hashlib.sha256(json.dumps(keep, sort_keys=True).encode()).hexdigest()[:12]
+
+
+def trial_seed(seed: int, trial: int) -> int:
+    """The scene seed of trial ``trial``: shared by every system (same objects, same start)."""
+    return int(np.random.default_rng([seed, trial]).integers(1 << 31))
+
+
+def _request_seed(seed: int, trial: int, iteration: int, rnd: int) -> int:
+    return int(np.random.default_rng([seed, trial, iteration, rnd, 7]).integers(1 << 32))
+
+
+def _types_served(card: dict) -> list[str]:
+    for key in ("scorer", "model"):
+        names = card.get(key, {}).get("type_names")
+        if names:
+            return list(names)
+    return list(card.get("gripper", {}).get("types", []))
+
+
+def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
+    """One trial of ``system`` on scene ``trial``; returns its result (and writes its PNG)."""
+    from multigrasp_client import GraspClient
+
+    from multigrasp.gripper import load_gripper
+    from multigrasp.sim.clearing import cameras, report
+    from multigrasp.sim.clearing.executor import SIM_FAILURE, ClearingWorld
+    from multigrasp.sim.clearing.protocol import Rules, TrialProtocol, choose_reachable
+    from multigrasp.sim.clearing.scene import WORKSPACE, make_scene
+
+    t_start = time.perf_counter()
+    spec = load_gripper(cfg.gripper)
+    rules = Rules(top_n=cfg.top_n, rounds=cfg.rounds, k=cfg.k, max_attempts=cfg.max_attempts)
+    types = SYSTEMS[system]
+    scene = make_scene(trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile)
+    world = ClearingWorld(spec, scene)
+    out = Path(cfg.out)
+    try:
+        rgb0 = cameras.render_rgb(world.p, cameras.overview_pose())
+        proto = TrialProtocol(rules)
+        attempts: list[dict] = []
+        planning: list[dict] = []
+        latencies: list[float] = []
+        server_ms: list[float] = []
+        put_backs = 0
+        iteration = 0
+        with GraspClient(cfg.urls[system], api_key=cfg.api_key, timeout=cfg.timeout_s) as client:
+            card = client.model_card()
+            served = _types_served(card)
+            wanted = types or list(spec.type_names)
+            if not set(wanted) <= set(served):
+                raise InputError(f"system {system} needs a model scoring {wanted}; the service at "
+                                 f"{cfg.urls[system]} scores {served}", field="url")
+            masked = set(served) != set(wanted)
+            while (reason := proto.stop_reason(len(world.remaining()))) is None:
+                cap = world.capture(np.random.default_rng([cfg.seed, trial, iteration, 3]))
+                chosen, rejected, rounds_used, service_rounds = None, Counter(), 0, []
+                if sum(len(c) for c in cap.clouds) >= 20:
+                    for rnd, k in enumerate(rules.candidate_rounds()):
+                        t0 = time.perf_counter()
+                        res = client.detect(
+                            cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=WORKSPACE,
+                            num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2,
+                            seed=_request_seed(cfg.seed, trial, iteration, rnd),
+                        )
+                        latencies.append((time.perf_counter() - t0) * 1e3)
+                        server_ms.append(float(res.timings_ms.get("total", np.nan)))
+                        rounds_used = rnd + 1
+                        service_rounds.append(res.rounds)
+                        g, why = choose_reachable(
+                            res.grasps, lambda g: world.reachable(g.matrix, g.pregrasp_matrix, g.type_index), rules.top_n)
+                        rejected.update(why)
+                        if g is not None:
+                            chosen = g
+                            break
+                        if not res.grasps:  # nothing feasible even after the service's own regenerations
+                            rejected["nothing_feasible"] += 1
+                            break
+                else:
+                    rejected["no_points"] += 1
+                if chosen is None:
+                    proto.record_no_reachable()
+                    planning.append({"iteration": iteration, "client_rounds": rounds_used,
+                                     "service_rounds": service_rounds, "rejected": dict(rejected)})
+                    iteration += 1
+                    continue
+                target = world.target_object(chosen.contact_point, cap)
+                try:
+                    res_x = world.execute(chosen.matrix, chosen.pregrasp_matrix, chosen.type_index)
+                    outcome, cause, held, lifted, touched, put = (res_x.outcome, res_x.cause, res_x.held,
+                                                                  res_x.lifted, res_x.touched, res_x.put_back)
+                    sim_s = res_x.seconds
+                except Exception as exc:  # a PyBullet error inside one attempt: a simulator failure
+                    outcome, cause, held, lifted, touched, put, sim_s = "failure", SIM_FAILURE, [], [], [], [], 0.0
+                    print(f"trial {trial} {system}: execution raised {exc!r}", file=sys.stderr)
+                put_backs += len(put)
+                proto.record_attempt(target, chosen.type, cause)
+                obj = scene.objects[target] if target is not None else None
+                attempts.append({
+                    "system": system, "trial": trial, "attempt": len(attempts), "iteration": iteration,
+                    "object": target, "object_id": obj.object_id if obj else None,
+                    "object_role": obj.role if obj else None, "object_size": obj.size_class if obj else None,
+                    "type": chosen.type, "type_index": chosen.type_index, "probability": chosen.probability,
+                    "rank": int(chosen.id), "position": chosen.position.tolist(), "quaternion": chosen.quaternion.tolist(),
+                    "contact_point": chosen.contact_point.tolist(), "approach": chosen.approach.tolist(),
+                    "outcome": outcome, "cause": cause, "held": held,
+                    "held_ids": [scene.objects[i].object_id for i in held], "multi_object": len(held) > 1,
+                    "lifted": lifted, "touched": touched, "put_back": put,
+                    "client_rounds": rounds_used, "service_rounds": service_rounds, "rejected_before": dict(rejected),
+                    "sim_seconds": round(sim_s, 3),
+                })
+                iteration += 1
+        removed = len(scene) - len(world.remaining())
+        n_ok = sum(a["outcome"] == "success" for a in attempts)
+        result = {
+            "system": system, "trial": trial, "seed": cfg.seed, "scene_seed": scene.seed,
+            "fingerprint": cfg.fingerprint(), "model": card.get("name"), "model_types": served, "masked": masked,
+            "initial_objects": len(scene), "removed": removed, "removal_rate": removed / len(scene),
+            "attempts": len(attempts), "successes": n_ok, "failures": len(attempts) - n_ok,
+            "stop_reason": reason, "planning_failures": len(planning), "put_backs": put_backs,
+            "types_executed": dict(Counter(a["type"] for a in attempts)),
+            "multi_object_picks": sum(a["multi_object"] for a in attempts),
+            "failures_by_cause": dict(Counter(a["cause"] for a in attempts if a["outcome"] != "success")),
+            "latency_ms": latencies, "server_ms": server_ms,
+            "scene": scene.to_json(), "attempt_log": attempts, "planning_log": planning,
+            "seconds": time.perf_counter() - t_start,
+        }
+        (out / "trials").mkdir(parents=True, exist_ok=True)
+        report.trial_png(out / "trials" / f"{system}-trial{trial:02d}.png", rgb0, cameras.overview_pose(), result, spec)
+        return result
+    finally:
+        world.close()
+
+
+def _trial_path(cfg: ClearConfig, system: str, trial: int) -> Path:
+    return Path(cfg.out) / "trials" / f"{system}-trial{trial:02d}.json"
+
+
+def _write_atomic(path: Path, data: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(f".{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(data))
+    tmp.replace(path)
+
+
+def _task(cfg: ClearConfig, system: str, trial: int) -> dict:
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    result = run_trial(cfg, system, trial)
+    _write_atomic(_trial_path(cfg, system, trial), result)
+    return result
+
+
+def load_done(cfg: ClearConfig) -> dict[tuple[str, int], dict]:
+    """Trials already finished with this configuration (the resume)."""
+    done = {}
+    for system in cfg.systems:
+        for trial in range(cfg.trials):
+            path = _trial_path(cfg, system, trial)
+            if path.exists():
+                try:
+                    data = json.loads(path.read_text())
+                except ValueError:
+                    continue
+                if data.get("fingerprint") == cfg.fingerprint():
+                    done[(system, trial)] = data
+    return done
+
+
+def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
+    """Every (system, trial) not already done, ``cfg.workers`` at a time; all results."""
+    from tqdm import tqdm
+
+    cfg.validate()
+    Path(cfg.out).mkdir(parents=True, exist_ok=True)
+    done = load_done(cfg)
+    todo = [(s, t) for t in range(cfg.trials) for s in cfg.systems if (s, t) not in done]
+    if done:
+        log(f"resuming: {len(done)} trials already in {cfg.out}/trials, {len(todo)} to run")
+    results = dict(done)
+    bar = tqdm(total=len(todo), desc="clear-table", unit="trial", disable=not progress, file=sys.stderr,
+               dynamic_ncols=True)
+    try:
+        if cfg.workers <= 1:
+            for s, t in todo:
+                results[(s, t)] = _task(cfg, s, t)
+                r = results[(s, t)]
+                bar.set_postfix(system=s, removed=f"{r['removed']}/{r['initial_objects']}")
+                bar.update(1)
+        else:
+            with ProcessPoolExecutor(max_workers=cfg.workers, mp_context=get_context("spawn")) as pool:
+                futures = {pool.submit(_task, cfg, s, t): (s, t) for s, t in todo}
+                for fut in as_completed(futures):
+                    key = futures[fut]
+                    results[key] = fut.result()
+                    bar.set_postfix(system=key[0], removed=f"{results[key]['removed']}/{results[key]['initial_objects']}")
+                    bar.update(1)
+    finally:
+        bar.close()
+    return [results[(s, t)] for s in cfg.systems for t in range(cfg.trials)]
+
+
+__all__ = ["ClearConfig", "SYSTEMS", "load_done", "run", "run_trial", "trial_seed"]

@@ -1,0 +1,272 @@
+"""The clearing scene of the paper's Sec. VI: a pile of small and medium objects, made by
+dropping them into a box, shaking it and dumping it on the table, ringed by large objects
+placed upright after the dump.
+
+Why a scene is a *value* (object list + settled poses) and not a live world: every system
+must see the same objects in the same initial configuration, in different processes. The
+physics of making the pile runs once, in a private ``p.DIRECT`` client seeded by the trial;
+:class:`ClearingScene` records the result (ids, scales, masses, colours, poses) and any world
+can re-create it exactly (``spawn_scene``). The same seed gives the same scene: every random
+choice comes from ``numpy.random.default_rng(seed)`` and the physics is deterministic
+(``deterministicOverlappingPairs=1``, fixed step).
+
+Objects come from the catalogue's **test split** only (``object_split.json``): the networks
+never saw them in training, as in the paper.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from multigrasp.errors import InputError
+from multigrasp.sim.objects import ObjectInstance, get_model, load_split, sample_instance, spawn
+from multigrasp.sim.world import SimParams, add_plane, connect
+
+# The workspace the cameras watch and the robot clears (metres, world frame, table at z = 0).
+WORKSPACE = np.array([[-0.35, -0.35, -0.02], [0.35, 0.35, 0.6]])
+PILE_SMALL_FRACTION = 0.35  # of the pile: small (2–6 cm); the rest medium (6–15 cm)
+BOX_INNER = (0.22, 0.22, 0.16)  # the dumping box: inner size x, y, height
+BOX_WALL = 0.01
+UPRIGHT_TOL_DEG = 25.0  # a large object counts as upright if its long axis is this close to z
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object of a scene: which model, at what size and mass, and its role."""
+
+    object_id: str
+    role: str  # "pile" | "large"
+    size_class: str  # small | medium | large
+    scale: float
+    mass: float
+    color: tuple[float, float, float, float]
+
+    def instance(self) -> ObjectInstance:
+        return ObjectInstance(get_model(self.object_id), self.scale, self.mass)
+
+
+@dataclass
+class ClearingScene:
+    """Objects and their settled poses (positions m×3, quaternions m×4 xyzw)."""
+
+    seed: int
+    objects: list[SceneObject]
+    positions: np.ndarray
+    quaternions: np.ndarray
+    notes: dict = field(default_factory=dict)
+
+    def __len__(self) -> int:
+        return len(self.objects)
+
+    def to_json(self) -> dict:
+        return {
+            "seed": self.seed,
+            "objects": [asdict(o) for o in self.objects],
+            "positions": np.asarray(self.positions).tolist(),
+            "quaternions": np.asarray(self.quaternions).tolist(),
+            "notes": self.notes,
+        }
+
+    @classmethod
+    def from_json(cls, data: dict) -> "ClearingScene":
+        objs = [SceneObject(**{**o, "color": tuple(o["color"])}) for o in data["objects"]]
+        return cls(int(data["seed"]), objs, np.array(data["positions"], float), np.array(data["quaternions"], float),
+                   dict(data.get("notes", {})))
+
+    def save(self, path: str | Path) -> Path:
+        path = Path(path)
+        path.write_text(json.dumps(self.to_json(), indent=1))
+        return path
+
+
+def choose_objects(rng: np.random.Generator, n_large: int, n_pile: int, pool: list[str] | None = None) -> list[SceneObject]:
+    """Distinct test-split objects: ``n_pile`` small/medium ones for the pile and ``n_large``
+    large ones (sizes and masses from :func:`multigrasp.sim.objects.sample_instance`)."""
+    split = load_split()
+    pool = list(split["test"] if pool is None else pool)
+    test = set(split["test"])
+    outside = [o for o in pool if o not in test]
+    if outside:
+        raise InputError(f"objects {outside[:5]} are not in the test split; the clearing benchmark uses "
+                         "objects the networks never saw", field="objects")
+    if n_large + n_pile > len(pool) or n_large < 0 or n_pile < 0:
+        raise InputError(f"{n_large} large + {n_pile} pile objects asked from {len(pool)} test objects", field="objects")
+    ids = [str(i) for i in rng.choice(pool, n_large + n_pile, replace=False)]
+    out = []
+    for k, oid in enumerate(ids):
+        if k < n_large:
+            role, size = "large", "large"
+        else:
+            role, size = "pile", ("small" if rng.random() < PILE_SMALL_FRACTION else "medium")
+        inst = sample_instance(oid, rng, size)
+        color = tuple(float(c) for c in rng.uniform(0.15, 0.95, 3)) + (1.0,)
+        out.append(SceneObject(oid, role, size, float(inst.scale), float(inst.mass), color))
+    return out
+
+
+# ---- the dumping box ----------------------------------------------------------------------
+def _make_box(p, center) -> tuple[int, int]:
+    """An open-topped box (floor + 4 walls), dynamic and driven by a fixed constraint like the
+    hand, so that moving it pushes the objects inside with real contact forces."""
+    ix, iy, h = BOX_INNER
+    t = BOX_WALL
+    halves = [(ix / 2 + t, iy / 2 + t, t / 2), (t / 2, iy / 2 + t, h / 2), (t / 2, iy / 2 + t, h / 2),
+              (ix / 2, t / 2, h / 2), (ix / 2, t / 2, h / 2)]
+    offsets = [(0, 0, -t / 2), (-(ix / 2 + t / 2), 0, h / 2), (ix / 2 + t / 2, 0, h / 2),
+               (0, -(iy / 2 + t / 2), h / 2), (0, iy / 2 + t / 2, h / 2)]
+    col = p.createCollisionShapeArray([p.GEOM_BOX] * 5, halfExtents=halves, collisionFramePositions=offsets)
+    body = p.createMultiBody(3.0, col, -1, basePosition=list(center))
+    p.changeDynamics(body, -1, lateralFriction=0.4, restitution=0.0)
+    cid = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], list(center))
+    p.changeConstraint(cid, list(center), [0, 0, 0, 1], maxForce=2000)
+    return body, cid
+
+
+def _drive(p, cid, start, end, q0, q1, seconds: float, dt: float) -> None:
+    n = max(1, int(seconds / dt))
+    r0, r1 = Rotation.from_quat(q0), Rotation.from_quat(q1)
+    for s in range(1, n + 1):
+        a = s / n
+        pos = (1 - a) * np.asarray(start) + a * np.asarray(end)
+        quat = (r0 * Rotation.from_rotvec(a * (r0.inv() * r1).as_rotvec())).as_quat()
+        p.changeConstraint(cid, pos.tolist(), quat.tolist(), maxForce=2000)
+        p.stepSimulation()
+
+
+def settle_all(p, bodies: list[int], max_s: float = 3.0, dt: float = 1 / 240, tol: float = 3e-3) -> bool:
+    """Step until every body is at rest (all linear speeds < ``tol`` m/s)."""
+    for i in range(int(max_s / dt)):
+        p.stepSimulation()
+        if i % 10 == 9:
+            if all(np.linalg.norm(p.getBaseVelocity(b)[0]) < tol and np.linalg.norm(p.getBaseVelocity(b)[1]) < 10 * tol
+                   for b in bodies):
+                return True
+    return False
+
+
+def _upright_quat(inst: ObjectInstance, yaw: float) -> np.ndarray:
+    axis = int(np.argmax(inst.model.extent))
+    to_z = {0: Rotation.from_euler("y", 90, degrees=True), 1: Rotation.from_euler("x", 90, degrees=True),
+            2: Rotation.identity()}[axis]
+    return (Rotation.from_euler("z", yaw) * to_z).as_quat()
+
+
+def _is_upright(p, body: int, inst: ObjectInstance) -> bool:
+    axis = int(np.argmax(inst.model.extent))
+    r = Rotation.from_quat(p.getBasePositionAndOrientation(body)[1]).as_matrix()
+    return abs(r[2, axis]) > np.cos(np.deg2rad(UPRIGHT_TOL_DEG))
+
+
+def make_scene(seed: int, n_large: int = 3, n_pile: int = 10, pool: list[str] | None = None,
+               params: SimParams | None = None) -> ClearingScene:
+    """Make the paper's scene with seed ``seed`` (see the module docstring). Large objects
+    that topple when placed are swapped for another test object (the paper places them so
+    that they stay upright); the number of swaps is recorded in ``notes``."""
+    rng = np.random.default_rng([seed, 6])
+    params = params or SimParams.fast()
+    objects = choose_objects(rng, n_large, n_pile, pool)
+    p = connect(params, render=False)
+    try:
+        add_plane(p)
+        dt = params.dt
+        bodies: list[int] = []
+        pile = [o for o in objects if o.role == "pile"]
+        large = [o for o in objects if o.role == "large"]
+        # 1. drop the pile objects into the box, one above the other
+        floor_z = 0.30
+        box, cid = _make_box(p, (0.0, 0.0, floor_z))
+        z = floor_z + 0.04
+        for o in pile:
+            inst = o.instance()
+            r = float(np.linalg.norm(inst.extent)) / 2
+            xy = rng.uniform(-1, 1, 2) * np.maximum(np.array(BOX_INNER[:2]) / 2 - r, 0.0) * 0.8
+            z += r
+            quat = Rotation.random(random_state=rng).as_quat()
+            bodies.append(spawn(p, inst, (xy[0], xy[1], z), quat, color=o.color))
+            z += r + 0.01
+        for _ in range(int(1.5 / dt)):
+            p.stepSimulation()
+        # 2. shake it
+        phase = rng.uniform(0, 2 * np.pi, 2)
+        n = int(1.2 / dt)
+        for s in range(n):
+            t = s * dt
+            off = 0.025 * np.array([np.sin(2 * np.pi * 3.0 * t + phase[0]), np.sin(2 * np.pi * 2.3 * t + phase[1]), 0])
+            p.changeConstraint(cid, (np.array([0, 0, floor_z]) + off).tolist(), [0, 0, 0, 1], maxForce=2000)
+            p.stepSimulation()
+        # 3. dump it onto the table: lower, tip over about a random horizontal axis, lift away
+        yaw = rng.uniform(0, 2 * np.pi)
+        tip = Rotation.from_euler("z", yaw) * Rotation.from_euler("x", np.deg2rad(150))
+        low = np.array([0.0, 0.0, 0.12])
+        _drive(p, cid, [0, 0, floor_z], low, [0, 0, 0, 1], [0, 0, 0, 1], 0.5, dt)
+        _drive(p, cid, low, low + [0, 0, 0.06], [0, 0, 0, 1], tip.as_quat(), 1.2, dt)
+        for _ in range(int(0.6 / dt)):
+            p.stepSimulation()
+        _drive(p, cid, low + [0, 0, 0.06], [0, 0, 1.5], tip.as_quat(), tip.as_quat(), 0.6, dt)
+        p.removeConstraint(cid)
+        p.removeBody(box)
+        settle_all(p, bodies, 3.0, dt)
+        # 4. recentre the pile on the table (a flat translation keeps it at rest)
+        xy = np.array([p.getBasePositionAndOrientation(b)[0][:2] for b in bodies])
+        centre = np.median(xy, axis=0) if len(xy) else np.zeros(2)
+        for b in bodies:
+            pos, quat = p.getBasePositionAndOrientation(b)
+            new = np.array(pos) - [centre[0], centre[1], 0]
+            # anything the dump threw far goes back to the pile's edge, as a person would put it
+            r = np.linalg.norm(new[:2])
+            if r > 0.2:
+                new[:2] *= 0.16 / r
+                new[2] += 0.03
+            p.resetBasePositionAndOrientation(b, new.tolist(), quat)
+        settle_all(p, bodies, 2.0, dt)
+        pile_xy = np.array([p.getBasePositionAndOrientation(b)[0][:2] for b in bodies]) if bodies else np.zeros((0, 2))
+        pile_r = float(np.max(np.linalg.norm(pile_xy, axis=1)) if len(pile_xy) else 0.0)
+        # 5. large objects upright around the pile, evenly spaced with some jitter
+        swaps = 0
+        used = {o.object_id for o in objects}
+        spare = [i for i in (pool or load_split()["test"]) if i not in used]
+        theta0 = rng.uniform(0, 2 * np.pi)
+        final_objects = list(pile)
+        for j, o in enumerate(large):
+            theta = theta0 + 2 * np.pi * j / max(1, len(large)) + rng.uniform(-0.3, 0.3)
+            for attempt in range(6):
+                inst = o.instance()
+                foot = float(np.sort(inst.extent)[1]) / 2  # half the second-largest extent
+                rad = min(pile_r + foot + 0.04, 0.30 - foot)
+                pos = (rad * np.cos(theta), rad * np.sin(theta), float(inst.extent.max()) / 2 + 0.003)
+                b = spawn(p, inst, pos, _upright_quat(inst, rng.uniform(0, 2 * np.pi)), color=o.color)
+                settle_all(p, [b], 1.5, dt)
+                if _is_upright(p, b, inst):
+                    bodies.append(b)
+                    final_objects.append(o)
+                    break
+                p.removeBody(b)
+                swaps += 1
+                if not spare:
+                    raise InputError("no test object stays upright as a large object", field="objects")
+                oid = str(spare.pop(int(rng.integers(len(spare)))))
+                new = sample_instance(oid, rng, "large")
+                o = SceneObject(oid, "large", "large", float(new.scale), float(new.mass), o.color)
+            else:
+                bodies.append(b)  # keep the last one, toppled, rather than fewer objects
+                final_objects.append(o)
+        settle_all(p, bodies, 2.0, dt)
+        positions = np.array([p.getBasePositionAndOrientation(b)[0] for b in bodies]).reshape(-1, 3)
+        quats = np.array([p.getBasePositionAndOrientation(b)[1] for b in bodies]).reshape(-1, 4)
+    finally:
+        p.disconnect()
+    return ClearingScene(seed, final_objects, positions, quats, {"large_swaps": swaps, "pile_radius": pile_r})
+
+
+def spawn_scene(p, scene: ClearingScene) -> list[int]:
+    """Create the scene's objects in client ``p`` at their settled poses; body ids in order."""
+    return [spawn(p, o.instance(), tuple(pos), tuple(q), color=o.color)
+            for o, pos, q in zip(scene.objects, scene.positions, scene.quaternions)]
+
+
+__all__ = ["ClearingScene", "SceneObject", "WORKSPACE", "choose_objects", "make_scene", "settle_all", "spawn_scene"]
