@@ -23,6 +23,7 @@ from __future__ import annotations
 import base64
 import binascii
 import json
+import warnings
 from typing import Any
 
 import numpy as np
@@ -323,7 +324,9 @@ def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) 
             field=field,
         )
     try:
-        points = reader(data, field)
+        with warnings.catch_warnings():  # complex → float would silently drop the imaginary part
+            warnings.simplefilter("error", np.exceptions.ComplexWarning)
+            points = reader(data, field)
     except InputError as exc:
         raise DecodeError(f"{filename or 'file'} {exc.message}", field=field) from None
     except Exception as exc:  # noqa: BLE001 — a malformed file must be a 400, never a 500
