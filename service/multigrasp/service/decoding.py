@@ -23,7 +23,6 @@ from __future__ import annotations
 import base64
 import binascii
 import json
-import warnings
 from typing import Any
 
 import numpy as np
@@ -323,12 +322,28 @@ def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) 
             f"cloud file {filename!r}: name it *.npy, *.ply or *.pcd (that is how its format is chosen)",
             field=field,
         )
+    if reader is cloud_io.read_npy_bytes and _npy_is_complex(data):
+        raise DecodeError(f"{filename or 'file'} holds complex numbers; give real x, y, z", field=field)
     try:
-        with warnings.catch_warnings():  # complex → float would silently drop the imaginary part
-            warnings.simplefilter("error", np.exceptions.ComplexWarning)
-            points = reader(data, field)
+        points = reader(data, field)
     except InputError as exc:
         raise DecodeError(f"{filename or 'file'} {exc.message}", field=field) from None
     except Exception as exc:  # noqa: BLE001 — a malformed file must be a 400, never a 500
         raise DecodeError(f"cannot read {filename!r} ({type(exc).__name__}: {exc})", field=field) from None
     return check_points(np.asarray(points), field)
+
+
+def _npy_is_complex(data: bytes) -> bool:
+    """Whether an .npy header declares a complex dtype (``astype(float)`` would silently drop
+    the imaginary part). Unreadable headers are left to the reader's own error."""
+    import io
+
+    fmt = np.lib.format
+    try:
+        buf = io.BytesIO(data)
+        version = fmt.read_magic(buf)
+        read = fmt.read_array_header_1_0 if version == (1, 0) else fmt.read_array_header_2_0
+        _, _, dtype = read(buf)
+    except Exception:  # noqa: BLE001
+        return False
+    return np.issubdtype(dtype, np.complexfloating)
