@@ -90,14 +90,16 @@ def side_by_side(clouds, poses, options, spec):
             ts.append((time.perf_counter() - t) * 1e3)
         return min(ts)
 
-    out["voxel_numpy_ms"] = best(lambda: voxel_downsample(pts, 0.003, scene.camera_index))
-    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))
-    out["voxel_open3d_ms"] = best(lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample(0.003))
+    out["voxel_ours_ms (keeps camera index)"] = best(lambda: voxel_downsample(pts, 0.003, scene.camera_index))
+    out["voxel_open3d_ms (no camera index)"] = best(
+        lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample(0.003))
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    out["voxel_open3d_and_trace_ms (keeps indices)"] = best(
+        lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample_and_trace(0.003, lo, hi))
     vox = assemble(clouds, poses, workspace=options.workspace, table=options.table)
     vpc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(vox.points))
-    out["normals_open3d_all_points_ms"] = best(
+    out["normals_open3d_all_points_ms (radius 1 cm)"] = best(
         lambda: vpc.estimate_normals(o3d.geometry.KDTreeSearchParamRadius(0.01)), n=3)
-    del pc
     from multigrasp.detect import propose
 
     saved = _kernels.HAVE_NUMBA

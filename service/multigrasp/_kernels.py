@@ -217,31 +217,35 @@ def crop_resample(points, b_center, b_start, b_radius, positions, rotations, lo,
 @_njit(parallel=False)
 def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_plane):  # pragma: no cover
     """World = R p + t for one camera's cloud, keeping points inside the workspace box and
-    more than ``threshold`` above the plane, in one pass: (kept points, kept mask count in
-    the box before the plane test)."""
+    more than ``threshold`` above the plane, in one pass. Returns (kept world points, keep
+    mask, number inside the box, the cloud's own extent: max over axes of max − min)."""
     n = points.shape[0]
     out = np.empty((n, 3), np.float64)
     keep = np.zeros(n, np.bool_)
     in_box = 0
     m = 0
+    mn = np.full(3, np.inf)
+    mx = np.full(3, -np.inf)
     for j in range(n):
         a, b, c = points[j, 0], points[j, 1], points[j, 2]
+        mn[0], mx[0] = min(mn[0], a), max(mx[0], a)
+        mn[1], mx[1] = min(mn[1], b), max(mx[1], b)
+        mn[2], mx[2] = min(mn[2], c), max(mx[2], c)
         x = rot[0, 0] * a + rot[0, 1] * b + rot[0, 2] * c + trans[0]
         y = rot[1, 0] * a + rot[1, 1] * b + rot[1, 2] * c + trans[1]
         z = rot[2, 0] * a + rot[2, 1] * b + rot[2, 2] * c + trans[2]
-        if use_box:
-            if x < lo[0] or x > hi[0] or y < lo[1] or y > hi[1] or z < lo[2] or z > hi[2]:
-                continue
+        if use_box and (x < lo[0] or x > hi[0] or y < lo[1] or y > hi[1] or z < lo[2] or z > hi[2]):
+            continue
         in_box += 1
-        if use_plane:
-            if plane[0] * x + plane[1] * y + plane[2] * z + plane[3] <= threshold:
-                continue
+        if use_plane and plane[0] * x + plane[1] * y + plane[2] * z + plane[3] <= threshold:
+            continue
         keep[j] = True
         out[m, 0] = x
         out[m, 1] = y
         out[m, 2] = z
         m += 1
-    return out[:m], keep, in_box
+    extent = max(mx[0] - mn[0], max(mx[1] - mn[1], mx[2] - mn[2]))
+    return out[:m], keep, in_box, extent
 
 
 @_njit()
@@ -362,3 +366,46 @@ def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos
             x, y, z = -x, -y, -z
         out[i, 0], out[i, 1], out[i, 2] = x, y, z
     return out
+
+
+@_njit(parallel=False)
+def voxel_hash(points, lo, voxel, dims, cam, mask, use_mask):  # pragma: no cover - compiled
+    """Voxel centroids with an open-addressing hash of the voxel keys (O(N), no sort):
+    (sums per voxel in first-seen order, counts, camera of the voxel's first point, OR of
+    the mask, voxel keys)."""
+    n = points.shape[0]
+    size = 1
+    while size < 2 * n:
+        size *= 2
+    table = np.full(size, -1, np.int64)  # slot → voxel id
+    keys = np.empty(n, np.int64)
+    sums = np.zeros((n, 3))
+    counts = np.zeros(n, np.int64)
+    first_cam = np.empty(n, cam.dtype)
+    any_mask = np.zeros(n, np.bool_)
+    nv = 0
+    for j in range(n):
+        qx = int(np.floor((points[j, 0] - lo[0]) / voxel))
+        qy = int(np.floor((points[j, 1] - lo[1]) / voxel))
+        qz = int(np.floor((points[j, 2] - lo[2]) / voxel))
+        key = (qx * dims[1] + qy) * dims[2] + qz
+        h = (key * 0x9E3779B97F4A7C15) & (size - 1)
+        while True:
+            v = table[h]
+            if v == -1:
+                v = nv
+                table[h] = v
+                keys[v] = key
+                first_cam[v] = cam[j]
+                nv += 1
+                break
+            if keys[v] == key:
+                break
+            h = (h + 1) & (size - 1)
+        sums[v, 0] += points[j, 0]
+        sums[v, 1] += points[j, 1]
+        sums[v, 2] += points[j, 2]
+        counts[v] += 1
+        if use_mask and mask[j]:
+            any_mask[v] = True
+    return sums[:nv], counts[:nv], first_cam[:nv], any_mask[:nv], keys[:nv]

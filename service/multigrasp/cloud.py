@@ -172,7 +172,8 @@ def _as_cloud(cloud, index: int) -> np.ndarray:
         raise InputError(f"has shape {arr.shape}; give an N×3 array of x, y, z in metres", name)
     if len(arr) == 0:
         raise InputError("is empty; every camera needs at least some points", name)
-    arr = arr.astype(np.float64, copy=False)
+    # float32 (what depth cameras give) stays float32: the compiled pass reads either
+    arr = np.ascontiguousarray(arr if arr.dtype in (np.float32, np.float64) else arr.astype(np.float64))
     if not np.all(np.isfinite(arr)):
         bad = int((~np.isfinite(arr).all(axis=1)).sum())
         raise InputError(f"has {bad} points with NaN or inf; drop invalid depth pixels before sending", name)
@@ -222,8 +223,17 @@ def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tu
     because it avoids the copy into open3d and keeps the camera index (bench/pipeline.py)."""
     if len(points) == 0 or voxel <= 0:
         return (points, *extra)
-    q = np.floor((points - points.min(axis=0)) / voxel).astype(np.int64)
-    dims = q.max(axis=0) + 1
+    lo = points.min(axis=0)
+    dims = np.floor((points.max(axis=0) - lo) / voxel).astype(np.int64) + 1
+    if _k.HAVE_NUMBA and 1 <= len(extra) <= 2 and extra[0].dtype != bool and (len(extra) == 1 or extra[1].dtype == bool):
+        mask = extra[1] if len(extra) == 2 else np.zeros(0, bool)
+        sums, counts, cam, anym, keys = _k.voxel_hash(points, lo, voxel, dims, extra[0], mask, len(extra) == 2)
+        order = np.argsort(keys)  # the same (sorted-key) order as the numpy path
+        out = [sums[order] / counts[order, None], cam[order]]
+        if len(extra) == 2:
+            out.append(anym[order])
+        return tuple(out)
+    q = np.floor((points - lo) / voxel).astype(np.int64)
     key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
     order = np.argsort(key, kind="stable")
     sk = key[order]
@@ -239,26 +249,26 @@ def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tu
     return tuple(out)
 
 
-def fit_table_ransac(points: np.ndarray, seed: int = 0, threshold: float = 0.005) -> np.ndarray:
-    """Dominant plane by open3d's RANSAC on a seeded subsample, refined by least squares
-    on its inliers in the full cloud."""
+def fit_table_ransac(points: np.ndarray, seed: int = 0, threshold: float = 0.005, sample: int = 20000) -> np.ndarray:
+    """Dominant plane: open3d's RANSAC on a seeded random sample of the points, refined by
+    a least-squares fit (SVD) to that sample's inliers. A sample of 20 k points fixes a
+    table to well under a millimetre at a fraction of the full cloud's cost."""
     import open3d as o3d
 
     rng = np.random.default_rng(seed)
-    sample = points if len(points) <= 30000 else points[rng.choice(len(points), 30000, replace=False)]
-    if len(sample) < 3:
+    sub = points if len(points) <= sample else points[rng.integers(0, len(points), sample)]
+    if len(sub) < 3:
         raise InputError("too few points to find a table plane; give the plane or table=None", "table")
     o3d.utility.random.seed(int(seed))
-    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(sample))
-    plane, inliers = pc.segment_plane(distance_threshold=threshold, ransac_n=3, num_iterations=200)
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(sub))
+    plane, inliers = pc.segment_plane(distance_threshold=threshold, ransac_n=3, num_iterations=100)
     plane = np.asarray(plane, dtype=np.float64)
     plane /= np.linalg.norm(plane[:3])
-    near = np.abs(points @ plane[:3] + plane[3]) < threshold
-    if near.sum() >= 3:
-        pts = points[near]
+    pts = sub[np.asarray(inliers, dtype=np.int64)]
+    if len(pts) >= 3:
         centroid = pts.mean(axis=0)
         _, _, vt = np.linalg.svd(pts - centroid, full_matrices=False)
-        normal = vt[-1] * np.sign(vt[-1] @ plane[:3] or 1.0)
+        normal = vt[-1] * (1.0 if vt[-1] @ plane[:3] >= 0 else -1.0)
         plane = np.r_[normal, -normal @ centroid]
     return plane
 
@@ -315,14 +325,14 @@ def assemble(
     if voxel_size is None or not np.isfinite(voxel_size) or voxel_size < 0 or voxel_size > 0.05:
         raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
 
-    for i, c in enumerate(arrays):
-        extent = max(float(c[:, j].max() - c[:, j].min()) for j in range(3))
+    def check_units(i: int, extent: float) -> None:
         if extent > MAX_EXTENT_M:
             raise InputError(
                 f"cloud spans {extent:.0f} units; clouds must be in metres (millimetres? divide by 1000)",
                 f"clouds[{i}]",
                 code="wrong_units",
             )
+
     cam_pos = np.array([p[:3, 3] for p in poses])
     box = _as_workspace(workspace) if workspace is not None else None
     plane = None
@@ -333,15 +343,18 @@ def assemble(
         plane = _orient(_as_plane(table), cam_pos)
     counts = {"points_in": int(sum(len(c) for c in arrays))}
 
-    if _k.HAVE_NUMBA and table != "auto":
-        # one fused pass per camera: transform, workspace crop, table removal
+    auto = table == "auto"
+    fused_plane = plane is not None and not auto
+    if _k.HAVE_NUMBA:
+        # one fused pass per camera: transform, workspace crop and (known plane) table removal
         parts, cams, masks_kept, n_box = [], [], [], 0
         lo, hi = (box if box is not None else np.zeros((2, 3)))
-        pl = plane if plane is not None else np.zeros(4)
+        pl = plane if fused_plane else np.zeros(4)
         for i, (c, p) in enumerate(zip(arrays, poses)):
-            pts, keep, in_box = _k.transform_filter(
-                c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, plane is not None
+            pts, keep, in_box, extent = _k.transform_filter(
+                c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, fused_plane
             )
+            check_units(i, extent)
             parts.append(pts)
             cams.append(np.full(len(pts), i, np.int16))
             n_box += in_box
@@ -351,8 +364,9 @@ def assemble(
         cam_index = np.concatenate(cams)
         mask = np.concatenate(masks_kept) if mask_arrays is not None else None
         counts["after_workspace"] = n_box
-        t1 = t2 = time.perf_counter()
     else:
+        for i, c in enumerate(arrays):
+            check_units(i, max(float(c[:, j].max() - c[:, j].min()) for j in range(3)))
         world = np.concatenate([c @ p[:3, :3].T + p[:3, 3] for c, p in zip(arrays, poses)])
         cam_index = np.repeat(np.arange(len(arrays), dtype=np.int16), [len(c) for c in arrays])
         mask = np.concatenate(mask_arrays) if mask_arrays is not None else None
@@ -361,16 +375,16 @@ def assemble(
             world, cam_index = world[keep], cam_index[keep]
             mask = mask[keep] if mask is not None else None
         counts["after_workspace"] = len(world)
-        t1 = time.perf_counter()
-        if table == "auto":
-            if len(world) < 3:
-                raise InputError("no points left in the workspace to find a table in", "workspace")
-            plane = _orient(fit_table_ransac(world, seed=seed), cam_pos)
-        if plane is not None:
-            keep = world @ plane[:3] + plane[3] > table_threshold
-            world, cam_index = world[keep], cam_index[keep]
-            mask = mask[keep] if mask is not None else None
-        t2 = time.perf_counter()
+    t1 = time.perf_counter()
+    if auto:
+        if len(world) < 3:
+            raise InputError("no points left in the workspace to find a table in", "workspace")
+        plane = _orient(fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold)), cam_pos)
+    if plane is not None and not (_k.HAVE_NUMBA and fused_plane):
+        keep = world @ plane[:3] + plane[3] > table_threshold
+        world, cam_index = world[keep], cam_index[keep]
+        mask = mask[keep] if mask is not None else None
+    t2 = time.perf_counter()
     counts["after_table"] = len(world)
 
     extra = (cam_index,) if mask is None else (cam_index, mask)
