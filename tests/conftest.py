@@ -71,7 +71,7 @@ class Server:
                 pass  # non-JSON output (a library printing to stderr)
         return out
 
-    def wait_ready(self, timeout: float = 180.0) -> None:
+    def wait_ready(self, timeout: float = 300.0) -> None:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:

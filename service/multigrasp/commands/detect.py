@@ -6,8 +6,9 @@ test of a deployment (``--url`` of the container). ``multigrasp propose`` is the
 model-free counterpart.
 
 SCENE: ``.npz`` with ``points_0, camera_pose_0, points_1, …`` (camera-frame clouds + 4×4
-camera→world poses, like the bundled example), or one ``.ply`` / ``.pcd`` cloud with
-``--camera-pose`` (default identity: the cloud is already in the world frame).
+camera→world poses, like the bundled example), or one ``.ply`` / ``.pcd`` / ``.npy`` cloud
+with ``--camera-pose`` (default: the PCD's VIEWPOINT, else identity — the cloud is then
+already in the world frame).
 """
 
 from __future__ import annotations
@@ -22,10 +23,16 @@ import numpy as np
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("scene", type=Path, help="scene file: .npz (points_i + camera_pose_i), .ply or .pcd")
+    parser.add_argument(
+        "scene", type=Path, help="scene file: .npz (points_i + camera_pose_i), .ply, .pcd or .npy"
+    )
     parser.add_argument("--url", default=os.environ.get("MULTIGRASP_URL", "http://127.0.0.1:8000"))
-    parser.add_argument("--api-key", default=os.environ.get("MULTIGRASP_API_KEY"), help="or MULTIGRASP_API_KEY")
-    parser.add_argument("--out", type=Path, default=Path("grasps.json"), help="response JSON (default grasps.json)")
+    parser.add_argument(
+        "--api-key", default=os.environ.get("MULTIGRASP_API_KEY"), help="or MULTIGRASP_API_KEY"
+    )
+    parser.add_argument(
+        "--out", type=Path, default=Path("grasps.json"), help="response JSON (default grasps.json)"
+    )
     parser.add_argument("--plot", type=Path, help="PNG of the cloud and the top grasps, coloured by type")
     parser.add_argument(
         "--camera-pose",
@@ -38,36 +45,30 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--top-k", type=int, default=10)
     parser.add_argument("--types", nargs="+", help="grasp types to consider (default all)")
     parser.add_argument("--table", default="auto", help="'auto', 'none', or a,b,c,d of a·x+b·y+c·z+d=0")
-    parser.add_argument("--workspace", type=float, nargs=6, metavar=("XMIN", "YMIN", "ZMIN", "XMAX", "YMAX", "ZMAX"))
-    parser.add_argument("--target", type=float, nargs=6, metavar=("XMIN", "YMIN", "ZMIN", "XMAX", "YMAX", "ZMAX"))
+    parser.add_argument(
+        "--workspace", type=float, nargs=6, metavar=("XMIN", "YMIN", "ZMIN", "XMAX", "YMAX", "ZMAX")
+    )
+    parser.add_argument(
+        "--target", type=float, nargs=6, metavar=("XMIN", "YMIN", "ZMIN", "XMAX", "YMAX", "ZMAX")
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--timeout", type=float, default=60.0)
 
 
 def read_scene(path: Path, camera_pose: list[float] | None) -> tuple[list[np.ndarray], list[np.ndarray]]:
-    """(clouds in their camera frames, 4×4 camera→world poses) from a scene file."""
+    """(clouds in their camera frames, 4×4 camera→world poses) from a scene file
+    (:func:`multigrasp.cloud_io.load_scene`); ``--camera-pose`` replaces a single cloud's pose."""
+    from multigrasp.cloud_io import load_scene
     from multigrasp.errors import InputError
 
-    suffix = path.suffix.lower()
-    if suffix == ".npz":
-        data = np.load(path)
-        clouds, poses, i = [], [], 0
-        while f"points_{i}" in data:
-            if f"camera_pose_{i}" not in data:
-                raise InputError(f"{path} has points_{i} but no camera_pose_{i}", field="scene")
-            clouds.append(np.asarray(data[f"points_{i}"]))
-            poses.append(np.asarray(data[f"camera_pose_{i}"], dtype=np.float64))
-            i += 1
-        if not clouds:
-            raise InputError(f"{path} holds no points_0 (keys: {', '.join(data.files)})", field="scene")
-        return clouds, poses
-    if suffix in (".ply", ".pcd"):
-        from multigrasp import cloud_io
-
-        raw = path.read_bytes()
-        points = cloud_io.read_ply_bytes(raw) if suffix == ".ply" else cloud_io.read_pcd_bytes(raw)
-        return [np.asarray(points)], [_pose(camera_pose)]
-    raise InputError(f"unknown scene format {suffix!r}: give .npz, .ply or .pcd", field="scene")
+    clouds, poses = load_scene(path)
+    if camera_pose is not None:
+        if len(clouds) != 1:
+            raise InputError(
+                f"{path} holds {len(clouds)} clouds with their poses; drop --camera-pose", "--camera-pose"
+            )
+        poses = [_pose(camera_pose)]
+    return clouds, poses
 
 
 def _pose(values: list[float] | None) -> np.ndarray:
@@ -117,7 +118,9 @@ def main(args: argparse.Namespace) -> int:
         print(f"multigrasp detect: {exc}", file=sys.stderr)
         return 1
     args.out.write_text(json.dumps(result.raw, indent=1))
-    print(f"{len(result)} grasps from {args.url} (request {result.request_id}, {result.timings_ms['total']:.0f} ms) -> {args.out}")
+    print(
+        f"{len(result)} grasps from {args.url} (request {result.request_id}, {result.timings_ms['total']:.0f} ms) -> {args.out}"
+    )
     print(f"{'#':>3} {'type':<16} {'p':>6}   palm position (m)")
     for g in result:
         x, y, z = g.position

@@ -24,6 +24,7 @@ import asyncio
 import contextvars
 import hmac
 import logging
+import os
 import re
 import threading
 import time
@@ -45,7 +46,7 @@ from multigrasp.service import schemas
 from multigrasp.service.decoding import TooLarge
 from multigrasp.service.limits import Budget, BudgetExceeded
 from multigrasp.service.logging import request_id_var
-from multigrasp.service.metrics import Metrics
+from multigrasp.service.metrics import Metrics, multiprocess_dir
 from multigrasp.service.settings import Settings, load_settings
 
 log = logging.getLogger("multigrasp.service")
@@ -54,18 +55,29 @@ access_log = logging.getLogger("multigrasp.access")
 API_VERSION = "1"
 _RID_OK = re.compile(r"^[A-Za-z0-9._:-]{1,64}$")
 ERROR_RESPONSES: dict[int | str, dict[str, Any]] = {
-    400: {"model": schemas.ErrorResponse, "description": "the body cannot be parsed (bad JSON, base64, .npy, …)"},
+    400: {
+        "model": schemas.ErrorResponse,
+        "description": "the body cannot be parsed (bad JSON, base64, .npy, …)",
+    },
     401: {"model": schemas.ErrorResponse, "description": "missing or wrong API key"},
     413: {"model": schemas.ErrorResponse, "description": "body or point count over the limit"},
     415: {"model": schemas.ErrorResponse, "description": "unsupported Content-Type or cloud file type"},
     422: {"model": schemas.ErrorResponse, "description": "a field has an invalid value"},
-    503: {"model": schemas.ErrorResponse, "description": "overloaded or model not ready; retry after Retry-After s"},
+    503: {
+        "model": schemas.ErrorResponse,
+        "description": "overloaded or model not ready; retry after Retry-After s",
+    },
     408: {"model": schemas.ErrorResponse, "description": "the body did not arrive within the time budget"},
-    504: {"model": schemas.ErrorResponse, "description": "detection overran the time budget (request_timeout_s)"},
+    504: {
+        "model": schemas.ErrorResponse,
+        "description": "detection overran the time budget (request_timeout_s)",
+    },
 }
 
 
-def error_response(status: int, code: str, message: str, field: str | None = None, headers=None) -> JSONResponse:
+def error_response(
+    status: int, code: str, message: str, field: str | None = None, headers=None
+) -> JSONResponse:
     body = {"error": {"code": code, "message": message, "field": field}}
     return JSONResponse(body, status_code=status, headers=headers)
 
@@ -223,22 +235,41 @@ class ServiceState:
         t0 = time.perf_counter()
         try:
             engine = Engine.load(self.settings, self.metrics)
+            log.info(
+                "model loaded",
+                extra={
+                    "model_path": str(self.settings.model_path),
+                    "load_s": round(time.perf_counter() - t0, 2),
+                },
+            )
             if self.settings.warmup:
+                t1 = time.perf_counter()
                 engine.warmup()
+                log.info("warm-up done", extra={"warmup_s": round(time.perf_counter() - t1, 2)})
         except Exception as exc:  # noqa: BLE001
             self.load_error = f"cannot load model {str(self.settings.model_path)!r}: {exc}"
-            log.error("model load failed", extra={"model_path": str(self.settings.model_path), "error": str(exc)})
+            log.error(
+                "model load failed", extra={"model_path": str(self.settings.model_path), "error": str(exc)}
+            )
             return
         self.engine = engine
         card = engine.model_ref
         self.metrics.model_info.labels(
-            card["name"], card["version"], engine.config_name, engine.spec.name, ",".join(engine.spec.type_names)
+            card["name"],
+            card["version"],
+            engine.config_name,
+            engine.spec.name,
+            ",".join(engine.spec.type_names),
         ).set(1)
         self.metrics.model_ready.set(1)
         self.ready.set()
         log.info(
             "model ready",
-            extra={"model": card["name"], "version": card["version"], "load_s": round(time.perf_counter() - t0, 2)},
+            extra={
+                "model": card["name"],
+                "version": card["version"],
+                "ready_s": round(time.perf_counter() - t0, 2),
+            },
         )
 
     def close(self) -> None:
@@ -263,6 +294,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         finally:
             await loader
             state.close()
+            if multiprocess_dir():  # drop this worker's live gauges from the shared samples
+                from prometheus_client import multiprocess
+
+                multiprocess.mark_process_dead(os.getpid())
 
     from multigrasp import __version__ as package_version
 
@@ -348,7 +383,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         "/metrics",
         tags=["ops"],
         response_class=Response,
-        responses={200: {"content": {"text/plain": {"schema": {"type": "string"}}}}, 401: ERROR_RESPONSES[401]},
+        responses={
+            200: {"content": {"text/plain": {"schema": {"type": "string"}}}},
+            401: ERROR_RESPONSES[401],
+        },
     )
     async def metrics_endpoint(request: Request):
         """Prometheus text exposition format."""
@@ -417,7 +455,12 @@ def create_app(settings: Settings | None = None) -> FastAPI:
                 ctx = contextvars.copy_context()
                 run = state.engine.handle
                 fut = asyncio.get_running_loop().run_in_executor(
-                    state.executor, ctx.run, run, request.headers.get("content-type"), body, request_id_var.get()
+                    state.executor,
+                    ctx.run,
+                    run,
+                    request.headers.get("content-type"),
+                    body,
+                    request_id_var.get(),
                 )
                 content = await budget.finish(fut, release_late)
             finally:
@@ -433,7 +476,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             raise  # -> the InputError handler: 400/413/415/422 with the field
         except Exception:
             log.exception("request failed")
-            return error_response(500, "internal", f"internal error; report request id {request_id_var.get()}")
+            return error_response(
+                500, "internal", f"internal error; report request id {request_id_var.get()}"
+            )
         finally:
             if not budget.late:
                 state.admitted -= 1
@@ -498,4 +543,3 @@ def _request_body_doc() -> dict[str, Any]:
             },
         },
     }
-
