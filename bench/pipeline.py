@@ -2,9 +2,12 @@
 640×480 scene with k = 400: median of repeated runs, as a table and as
 ``bench/results/pipeline.json``.
 
-Scene: ``service/multigrasp/examples/scene.npz`` (rendered by the simulator) when it is
-there, else the analytic ray-cast table scene of ``bench/_scenes.py``. The table plane is
-given (the service's usual case); ``--table auto`` measures RANSAC instead.
+Scenes: the headline figures are on the analytic ray-cast table scene of
+``bench/_scenes.py`` — two full 640×480 views (614 400 points), which is what the issue asks
+to time. The simulator's ``service/multigrasp/examples/scene.npz`` (PyBullet-rendered, but
+subsampled to 150 k points per view to keep the file small) is timed too when it exists,
+under ``other_scenes``. The table plane is given (the service's usual case); ``--table
+auto`` measures RANSAC instead.
 
 Also measured, to justify the hand-written paths: the numpy reference of the fused
 kernels, open3d's voxel grid and normals against ours. The machine is shared: CPU time
@@ -45,16 +48,21 @@ STAGES = [
 ]
 
 
-def load_scene():
+def load_scenes():
+    """[(name, clouds, poses, description)], the full-resolution analytic scene first."""
+    from _scenes import two_camera_scene
+
+    clouds, poses = two_camera_scene()
+    out = [("analytic_640x480", clouds, poses,
+            "bench/_scenes.py analytic ray-cast (table + 6 objects), 2 × 640×480 = 614 400 points")]
     if EXAMPLE.exists():
         from multigrasp.cloud_io import load_scene as load
 
         clouds, poses = load(EXAMPLE)
-        return clouds, poses, f"{EXAMPLE.relative_to(HERE.parent)} (simulator)"
-    from _scenes import two_camera_scene
-
-    clouds, poses = two_camera_scene()
-    return clouds, poses, "bench/_scenes.py analytic ray-cast (table + 6 objects), 2 × 640×480"
+        n = sum(len(c) for c in clouds)
+        out.append(("simulator_example", clouds, poses,
+                    f"{EXAMPLE.relative_to(HERE.parent)} (PyBullet, {len(clouds)} views, {n} points)"))
+    return out
 
 
 def run(clouds, poses, options, spec, repeats):
@@ -74,7 +82,6 @@ def run(clouds, poses, options, spec, repeats):
 def side_by_side(clouds, poses, options, spec):
     """The hand-written paths against the library / numpy alternatives on the same data."""
     import open3d as o3d
-
     from multigrasp import _kernels
     from multigrasp.cloud import assemble, voxel_downsample
 
@@ -122,34 +129,38 @@ def main() -> int:
     args = parser.parse_args()
 
     from _scenes import TABLE_PLANE, WORKSPACE
-
     from multigrasp.detect import DetectOptions
     from multigrasp.gripper import load_gripper
 
     spec = load_gripper()
-    clouds, poses, source = load_scene()
+    scenes = load_scenes()
     options = DetectOptions(num_candidates=args.k, table=TABLE_PLANE if args.table == "plane" else "auto",
                             workspace=np.array(WORKSPACE), max_retries=0)
-    med, cpu_ms, prop = run(clouds, poses, options, spec, args.repeats)
-    print(f"scene: {source}; k = {args.k}; median of {args.repeats} runs")
-    print(f"{'stage':<55} {'ms':>8}")
-    for key, label in STAGES:
-        print(f"{label:<55} {med[key]:8.1f}")
-    print(f"{'whole proposal, CPU time (all threads)':<55} {cpu_ms:8.1f}")
-    c = prop.counts
-    print(f"points {c['points_in']} → workspace {c['after_workspace']} → table {c['after_table']} → voxel "
-          f"{c['after_voxel']}; pairs {c['generated']} → collision {c['after_collision']} → points "
-          f"{c['after_point_count']} → approach {c['after_approach']} → scene {c['after_scene']}; "
-          f"{c['cropped_candidates']} candidates cropped")
-    result = {k: round(v, 2) for k, v in med.items()}
-    result.update({
-        "proposal_cpu_ms": round(cpu_ms, 2),
-        "k": args.k,
-        "repeats": args.repeats,
-        "scene": source,
-        "counts": {k: int(v) for k, v in c.items()},
-        "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}",
-    })
+    result: dict = {}
+    for n_scene, (name, clouds, poses, source) in enumerate(scenes):
+        med, cpu_ms, prop = run(clouds, poses, options, spec, args.repeats)
+        print(f"\nscene: {source}; k = {args.k}; median of {args.repeats} runs")
+        print(f"{'stage':<55} {'ms':>8}")
+        for key, label in STAGES:
+            print(f"{label:<55} {med[key]:8.1f}")
+        print(f"{'whole proposal, CPU time (all threads)':<55} {cpu_ms:8.1f}")
+        c = prop.counts
+        print(f"points {c['points_in']} → workspace {c['after_workspace']} → table {c['after_table']} → voxel "
+              f"{c['after_voxel']}; pairs {c['generated']} → collision {c['after_collision']} → points "
+              f"{c['after_point_count']} → approach {c['after_approach']} → scene {c['after_scene']}; "
+              f"{c['cropped_candidates']} candidates cropped")
+        figures = {k: round(v, 2) for k, v in med.items()}
+        figures.update({"proposal_cpu_ms": round(cpu_ms, 2), "scene": source,
+                        "counts": {k: int(v) for k, v in c.items()}})
+        if n_scene == 0:
+            result.update(figures)
+            result.update({"k": args.k, "repeats": args.repeats, "table": args.table,
+                           "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average "
+                                      f"{os.getloadavg()[0]:.2f} at the end of the run"})
+            first = (clouds, poses)
+        else:
+            result.setdefault("other_scenes", {})[name] = figures
+    clouds, poses = first
     if not args.no_compare:
         comp = side_by_side(clouds, poses, options, spec)
         result["comparisons"] = {k: (round(v, 2) if isinstance(v, float) else v) for k, v in comp.items()}

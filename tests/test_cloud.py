@@ -76,7 +76,7 @@ def test_workspace_crop_and_voxel_grid():
 def test_compiled_and_numpy_assembly_agree(monkeypatch):
     clouds, poses = views([SPHERE, Box((0.15, 0.1, 0.02), (0.02, 0.04, 0.02))], EYES, noise=0.001)
     masks = [c[:, 0] > 0 for c in clouds]
-    kw = dict(table=(0, 0, 1, 0), workspace=((-0.25, -0.25, -0.1), (0.25, 0.25, 0.3)), masks=masks)
+    kw = {"table": (0, 0, 1, 0), "workspace": ((-0.25, -0.25, -0.1), (0.25, 0.25, 0.3)), "masks": masks}
     fast = assemble(clouds, poses, **kw)
     monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
     ref = assemble(clouds, poses, **kw)
@@ -181,8 +181,8 @@ def test_organised_clouds_lose_their_invalid_pixels():
         (read_ply_bytes, b"not a ply"),
         (read_ply_bytes, b"ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
                          b"property float y\nproperty float z\nend_header\n" + b"\0" * 20),  # truncated
-        (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                         b"property float z\nend_header\n0 0 0\n1 1 1\n"),  # truncated ascii
+        (read_ply_bytes, (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                          b"property float z\nend_header\n0 0 0\n1 1 1\n")),  # truncated ascii
         (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n"),  # no y, z
         (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 1\n"),  # no end_header
         (read_pcd_bytes, b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 5\nHEIGHT 1\n"

@@ -113,7 +113,7 @@ def test_mesh_obstacles_use_pybullet():
     v = np.array([[-1, -1, 0.05], [1, -1, 0.05], [1, 1, 0.05], [-1, 1, 0.05]], float)
     mesh = [{"type": "mesh", "vertices": v, "faces": [[0, 1, 2], [0, 2, 3]]}]
     cands = _cands([[0.0, 0.0, 0.0], [0.0, 0.0, 0.3]], DOWN)
-    at_palm, on_app = scene_collision(cands, SPEC, None, mesh)
+    _, on_app = scene_collision(cands, SPEC, None, mesh)
     assert on_app[0].all() and not on_app[1].any()
 
 

@@ -343,7 +343,7 @@ def assemble(
         plane = _orient(_as_plane(table), cam_pos)
     counts = {"points_in": int(sum(len(c) for c in arrays))}
 
-    auto = table == "auto"
+    auto = isinstance(table, str) and table == "auto"
     fused_plane = plane is not None and not auto
     if _k.HAVE_NUMBA:
         # one fused pass per camera: transform, workspace crop and (known plane) table removal
@@ -402,7 +402,7 @@ def assemble(
         target_mask=mask,
     )
     if len(world):
-        scene.kdtree  # build now so its cost is accounted to assembly
+        _ = scene.kdtree  # build now so its cost is accounted to assembly
     t4 = time.perf_counter()
     scene.timings = {
         "merge_crop_ms": (t1 - t0) * 1e3,

@@ -26,9 +26,12 @@ def _items(grasps_or_candidates, mask, max_grippers):
         order = np.flatnonzero(m.any(axis=1))
         if len(order) > max_grippers:  # spread the drawn ones over the list, not the first few
             order = order[np.linspace(0, len(order) - 1, max_grippers).astype(int)]
+        drawn = np.zeros(m.shape[1], int)
         for i in order:
-            t = int(np.argmax(m[i])) if mask is not None else 0
-            rows.append((cands.positions[i], cands.rotations[i], t, None))
+            feasible = np.flatnonzero(m[i])
+            t = int(feasible[np.argmin(drawn[feasible])])  # the least-drawn feasible type: show variety
+            drawn[t] += 1
+            rows.append((cands.positions[i], cands.rotations[i], t if mask is not None else 0, None))
     else:
         for g in list(grasps_or_candidates)[:max_grippers]:
             p = g.probability
@@ -64,7 +67,7 @@ def _plot(
     path: str | Path,
     title: str = "grasp candidates",
     mask: np.ndarray | None = None,
-    max_grippers: int = 25,
+    max_grippers: int = 10,
 ) -> Path:
     """Write a two-view PNG (top: x–y, side: x–z) of ``points`` with grippers drawn.
     ``grasps_or_candidates``: a list of ``detect.Grasp`` (labelled with probabilities) or
@@ -78,24 +81,29 @@ def _plot(
 
     points = np.asarray(points, float)
     rows = _items(grasps_or_candidates, mask, max_grippers)
-    fig, axes = plt.subplots(1, 2, figsize=(13, 6.2), dpi=110)
+    fig, axes = plt.subplots(1, 2, figsize=(14, 6.6), dpi=110)
     views = [("top view (x–y)", 0, 1), ("side view (x–z)", 0, 2)]
     shown = max(1, len(points) // 20000)
     used_types = set()
     for ax, (name, a, b) in zip(axes, views):
         if len(points):
-            ax.scatter(points[::shown, a], points[::shown, b], s=0.6, c="0.55", alpha=0.6, linewidths=0)
+            sel = points[::shown]
+            depth = sel[:, 3 - a - b]  # shade by the coordinate the view looks along
+            ax.scatter(sel[:, a], sel[:, b], s=1.0, c=depth, cmap="Greys", alpha=0.8, linewidths=0,
+                       vmin=depth.min() - 0.5 * np.ptp(depth), vmax=depth.max())
         for pos, rot, t, label in rows:
             colour = _COLOURS[t % len(_COLOURS)]
             used_types.add(t)
             boxes = spec.collision_boxes(t)
             corners = pos + np.einsum("ij,mkj->mki", rot, boxes.corners())
-            for box in corners:
+            for j, box in enumerate(corners):
+                palm = j == 0  # box 0 is the palm: faint, so the fingers around the object stand out
                 for e0, e1 in _EDGES:
-                    ax.plot(box[[e0, e1], a], box[[e0, e1], b], color=colour, lw=0.6, alpha=0.8)
+                    ax.plot(box[[e0, e1], a], box[[e0, e1], b], color=colour, lw=0.7 if palm else 1.1,
+                            alpha=0.3 if palm else 0.85, ls="--" if palm else "-")
             tip = pos - 0.06 * rot[:, 2]
             ax.annotate("", xy=(pos[a], pos[b]), xytext=(tip[a], tip[b]),
-                        arrowprops=dict(arrowstyle="->", color=colour, lw=1.2))
+                        arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.2})
             ax.plot(pos[a], pos[b], "o", ms=3, color=colour)
             if label:
                 ax.text(pos[a], pos[b], f" {label}", fontsize=7, color=colour)
@@ -108,7 +116,8 @@ def _plot(
                for t in sorted(used_types)]
     if handles:
         fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
-    fig.suptitle(f"{title}  —  {len(points)} points, {len(rows)} grippers drawn")
+    fig.suptitle(f"{title}  —  {len(points)} points, {len(rows)} grippers drawn "
+                 "(open fingers solid, palm dashed, arrow = approach)")
     fig.tight_layout(rect=(0, 0.05, 1, 0.95))
     path = Path(path)
     fig.savefig(path)
