@@ -1,0 +1,57 @@
+"""``multigrasp datagen``: label grasp candidates in PyBullet and write dataset shards.
+
+Resumable: rerunning the same command makes only the shards that are missing (shard i is a
+pure function of ``--seed`` and i). ``--card`` writes the dataset card (``data/dataset.json``
+and ``data/README.md``) from the shards instead of generating.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+
+def configure(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--out", default="data/shards", help="shard directory")
+    parser.add_argument("--workers", type=int, default=1, help="local worker processes (0 = in this process)")
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--shards", type=int, default=100, help="total shards wanted (existing ones are kept)")
+    parser.add_argument("--candidates-per-shard", type=int, default=64)
+    parser.add_argument("--max-samples-per-shard", type=int, default=60)
+    parser.add_argument("--max-points", type=int, default=3000, help="stored cloud points per sample")
+    parser.add_argument("--objects", choices=["all", "train", "test"], default="all")
+    parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
+    parser.add_argument("--ray", metavar="ADDRESS", help="run the shard tasks on a Ray cluster ('local' starts one)")
+    parser.add_argument("--card", action="store_true", help="write the dataset card from --out and exit")
+    parser.add_argument("--card-json", default="data/dataset.json")
+    parser.add_argument("--card-readme", default="data/README.md")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def main(args: argparse.Namespace) -> int:
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    from multigrasp.errors import InputError
+    from multigrasp.sim.datagen import DatagenConfig, run, write_card
+
+    log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
+    try:
+        if args.card:
+            card = write_card(args.out, args.card_json, args.card_readme)
+            print(json.dumps({k: card[k] for k in ("shards", "candidates", "attempts", "train_objects", "test_objects",
+                                                   "positive_rate", "type_disagreement")}, indent=2))
+            return 0
+        Path(args.out).mkdir(parents=True, exist_ok=True)
+        cfg = DatagenConfig(
+            out=args.out, seed=args.seed, shards=args.shards, candidates_per_shard=args.candidates_per_shard,
+            max_samples_per_shard=args.max_samples_per_shard, max_points=args.max_points, objects=args.objects,
+            gripper=args.gripper,
+        )
+        totals = run(cfg, workers=args.workers, ray_address=args.ray, progress=not args.quiet, log=log)
+    except InputError as exc:
+        log(f"error: {exc}")
+        return 2
+    log(json.dumps(totals))
+    return 1 if totals["failed_shards"] else 0

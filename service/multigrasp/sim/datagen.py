@@ -1,0 +1,396 @@
+"""Dataset generation: shard tasks fanned out to local processes (default) or a Ray cluster.
+
+Why shards as the unit of work: each shard is a pure function of (seed, shard index,
+settings) — its own ``numpy`` generator ``default_rng([seed, index])`` — so shards can be
+made in any order, on any machine, and a resume only has to list which files exist. The
+driver is the only writer (workers return the npz bytes), and writes are atomic, so an
+interrupted run leaves whole shards or nothing; a worker that crashes loses only the shard
+it was making, which is resubmitted (up to ``max_retries``).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import asdict, dataclass, field
+from multiprocessing import get_context
+from pathlib import Path
+
+import numpy as np
+
+import multigrasp
+from multigrasp.errors import InputError
+from multigrasp.sim.shards import ShardError, list_shards, load_shard, pack, shard_name, write_atomic
+
+CODE_FILES = ("hand.py", "grasp.py", "label.py", "objects.py", "camera.py", "world.py")
+
+
+@dataclass
+class DatagenConfig:
+    out: str
+    seed: int = 0
+    shards: int = 100
+    candidates_per_shard: int = 64  # a shard closes once it holds this many candidates…
+    max_samples_per_shard: int = 60  # …or after this many samples
+    max_points: int = 3000  # stored cloud points per sample (seeded subsample)
+    objects: str = "all"  # all | train | test
+    gripper: str = "robotiq_3f"
+    k: int = 100
+    max_kept: int = 8
+    max_retries: int = 3
+    sim: dict = field(default_factory=dict)  # SimParams overrides
+
+    def identity(self) -> dict:
+        """The settings a shard's content depends on (a resume must use the same)."""
+        d = asdict(self)
+        for key in ("out", "shards", "max_retries"):
+            d.pop(key)
+        return d
+
+    def validate(self) -> None:
+        if self.shards < 1:
+            raise InputError("--shards must be ≥ 1", field="shards")
+        if self.objects not in ("all", "train", "test"):
+            raise InputError("--objects must be all, train or test", field="objects")
+        if self.candidates_per_shard < 1 or self.max_samples_per_shard < 1:
+            raise InputError("candidates/samples per shard must be ≥ 1", field="candidates_per_shard")
+
+
+def code_version() -> str:
+    """Package version + a hash of the simulator's source (labels depend on it)."""
+    h = hashlib.sha256()
+    here = Path(__file__).parent
+    for name in CODE_FILES:
+        h.update((here / name).read_bytes())
+    try:
+        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True,
+                                text=True, timeout=5).stdout.strip()
+    except Exception:
+        commit = ""
+    return f"{multigrasp.__version__}+sim{h.hexdigest()[:10]}" + (f".git{commit}" if commit else "")
+
+
+def object_pool(which: str) -> list[str]:
+    from multigrasp.sim.objects import catalogue_ids, load_split
+
+    if which == "all":
+        return catalogue_ids()
+    return load_split()[which]
+
+
+# ---- the worker side ------------------------------------------------------------------
+_WORLD = None  # one GraspWorld per worker process, reused across shards
+
+
+def _world(cfg: DatagenConfig):
+    global _WORLD
+    if _WORLD is None:
+        from multigrasp.gripper import load_gripper
+        from multigrasp.sim.grasp import GraspWorld
+        from multigrasp.sim.world import SimParams
+
+        _WORLD = GraspWorld(load_gripper(cfg.gripper), SimParams(**{**asdict(SimParams.fast()), **cfg.sim}))
+    return _WORLD
+
+
+def make_shard(index: int, cfg: DatagenConfig, version: str) -> tuple[int, bytes, dict]:
+    """Generate shard ``index``: samples until it holds ``candidates_per_shard`` candidates
+    (samples with none are not stored: their clouds teach nothing). Returns the npz bytes."""
+    from multigrasp.sim.label import LabelSettings, choose_object, label_sample
+
+    world = _world(cfg)
+    rng = np.random.default_rng([cfg.seed, index])
+    pool = object_pool(cfg.objects)
+    settings = LabelSettings(k=cfg.k, max_kept=cfg.max_kept)
+    samples, n_cand, n_attempts, n_samples = [], 0, 0, 0
+    times = {"setup": 0.0, "render": 0.0, "gen": 0.0, "collision": 0.0, "physics": 0.0}
+    t0 = time.perf_counter()
+    while n_cand < cfg.candidates_per_shard and n_samples < cfg.max_samples_per_shard:
+        sample = label_sample(world, choose_object(rng, pool), rng, settings)
+        n_samples += 1
+        for key in times:
+            times[key] += sample.timings.get(key, 0.0)
+        if len(sample.labels):
+            samples.append(sample)
+            n_cand += len(sample.labels)
+            n_attempts += int((~sample.collided).sum())
+    meta = {
+        "gripper": world.spec.name, "gripper_hash": world.spec.hash, "type_names": world.spec.type_names,
+        "sim": world.params.as_dict(), "label": settings.as_dict(), "seed": cfg.seed, "shard": index,
+        "objects": cfg.objects, "max_points": cfg.max_points, "code_version": version,
+        "config": cfg.identity(), "out": cfg.out,
+        "samples_tried": n_samples, "attempts": n_attempts, "seconds": time.perf_counter() - t0, "timings": times,
+        "candidate_rule": "kept if >=1 type is collision-free before execution; collided types labelled 0 "
+                          "without simulation (cand_collided)",
+    }
+    data = pack(samples, meta, world.spec.n_types, cfg.max_points, rng)
+    return index, data, {"candidates": n_cand, "attempts": n_attempts, "samples": len(samples),
+                         "samples_tried": n_samples, "seconds": meta["seconds"], "timings": times}
+
+
+CRASH_ENV = "MULTIGRASP_DATAGEN_CRASH_ONCE"  # "INDEX:MARKER": fault injection, see tests/test_sim_datagen.py
+
+
+def _task(index: int, cfg: DatagenConfig, version: str):
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    crash = os.environ.get(CRASH_ENV)
+    if crash:  # kill this worker process the first time it starts shard INDEX
+        at, marker = crash.split(":", 1)
+        if int(at) == index and not Path(marker).exists():
+            Path(marker).touch()
+            os._exit(17)
+    return make_shard(index, cfg, version)
+
+
+# ---- the driver side ------------------------------------------------------------------
+def pending(cfg: DatagenConfig, log=print) -> list[int]:
+    """Shard indices still to make. Existing shards are validated; a corrupt one (a copy cut
+    short: our own writes are atomic) is renamed ``*.corrupt`` and made again; one from a
+    different seed, settings or gripper is an error naming the file (don't mix datasets)."""
+    from multigrasp.gripper import load_gripper
+
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for tmp in out.glob(".shard-*.tmp"):
+        tmp.unlink()
+    spec_hash = load_gripper(cfg.gripper).hash
+    have = set()
+    for i, path in list_shards(out).items():
+        if i >= cfg.shards:
+            have.add(i)
+            continue
+        try:
+            meta = load_shard(path)["meta_dict"]
+        except ShardError as exc:
+            log(f"warning: {exc}; regenerating it")
+            path.rename(path.with_suffix(".npz.corrupt"))
+            continue
+        if meta.get("gripper_hash") != spec_hash or meta.get("config") != cfg.identity():
+            raise InputError(f"shard {path} was made with other settings ({meta.get('config')}, gripper "
+                             f"{meta.get('gripper_hash')}) than this run ({cfg.identity()}, gripper {spec_hash}): "
+                             "resume with the same settings or use another --out directory", field="out")
+        have.add(i)
+    return [i for i in range(cfg.shards) if i not in have]
+
+
+def run(cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, progress: bool = True,
+        log=print) -> dict:
+    """Make every missing shard of ``cfg``; returns totals for this run."""
+    cfg.validate()
+    todo = pending(cfg, log)
+    version = code_version()
+    totals = {"shards": 0, "candidates": 0, "attempts": 0, "seconds": 0.0, "failed_shards": []}
+    if not todo:
+        log(f"all {cfg.shards} shards present in {cfg.out}")
+        return totals
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(todo), desc="datagen", unit="shard", disable=not progress, file=sys.stderr,
+               dynamic_ncols=True, mininterval=1.0)
+    t0 = time.perf_counter()
+
+    def done(index: int, data: bytes, stats: dict) -> None:
+        write_atomic(Path(cfg.out) / shard_name(index), data)
+        totals["shards"] += 1
+        totals["candidates"] += stats["candidates"]
+        totals["attempts"] += stats["attempts"]
+        el = time.perf_counter() - t0
+        bar.set_postfix(cand=totals["candidates"], att=totals["attempts"], att_s=f"{totals['attempts'] / el:.2f}")
+        bar.update(1)
+
+    try:
+        if ray_address:
+            _run_ray(cfg, todo, version, ray_address, workers, done, totals, log)
+        elif workers <= 0:
+            for i in todo:
+                done(*make_shard(i, cfg, version))
+        else:
+            _run_local(cfg, todo, version, workers, done, totals, log)
+    finally:
+        bar.close()
+    totals["seconds"] = time.perf_counter() - t0
+    return totals
+
+
+def _run_local(cfg, todo, version, workers, done, totals, log) -> None:
+    retries = {i: 0 for i in todo}
+    queue = list(todo)
+    while queue:
+        ctx = get_context("spawn")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+            futures = {}
+            broken = False
+            while (queue or futures) and not broken:
+                while queue and len(futures) < 2 * workers:
+                    i = queue.pop(0)
+                    futures[pool.submit(_task, i, cfg, version)] = i
+                finished, _ = wait(futures, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    i = futures.pop(fut)
+                    try:
+                        done(*fut.result())
+                    except BrokenProcessPool:
+                        broken = True
+                        _retry(i, retries, queue, cfg, totals, log, "worker process died")
+                    except Exception as exc:  # a bug or a PyBullet crash inside one shard
+                        _retry(i, retries, queue, cfg, totals, log, repr(exc))
+            if broken:  # every in-flight shard of a broken pool is lost: resubmit them
+                for fut, i in futures.items():
+                    _retry(i, retries, queue, cfg, totals, log, "worker pool broke", count=False)
+
+
+def _retry(i, retries, queue, cfg, totals, log, why, count=True) -> None:
+    if count:
+        retries[i] += 1
+    if retries[i] > cfg.max_retries:
+        log(f"shard {i}: giving up after {cfg.max_retries} retries ({why})")
+        totals["failed_shards"].append(i)
+    else:
+        log(f"shard {i}: {why}; retrying ({retries[i]}/{cfg.max_retries})")
+        queue.append(i)
+
+
+def _run_ray(cfg, todo, version, address, workers, done, totals, log) -> None:
+    try:
+        import ray
+    except ImportError as exc:
+        raise InputError("--ray needs the cluster extra: pip install '.[cluster]'", field="ray") from exc
+    if not ray.is_initialized():
+        ray.init(address=None if address == "local" else address, include_dashboard=False,
+                 log_to_driver=False, **({"num_cpus": max(1, workers)} if address == "local" else {}))
+    # max_retries: Ray reruns a task whose worker process died (the shard it was making).
+    remote = ray.remote(num_cpus=1, max_retries=cfg.max_retries, retry_exceptions=True)(_task)
+    in_flight = {}
+    queue = list(todo)
+    limit = max(1, workers) * 2 if workers > 0 else 2 * int(ray.cluster_resources().get("CPU", 1))
+    while queue or in_flight:
+        while queue and len(in_flight) < limit:
+            i = queue.pop(0)
+            in_flight[remote.remote(i, cfg, version)] = i
+        ready, _ = ray.wait(list(in_flight), num_returns=1)
+        for ref in ready:
+            i = in_flight.pop(ref)
+            try:
+                done(*ray.get(ref))
+            except Exception as exc:
+                log(f"shard {i}: failed on the cluster after retries ({exc!r})")
+                totals["failed_shards"].append(i)
+
+
+# ---- the dataset card -----------------------------------------------------------------
+def dataset_card(shard_dir: str | Path) -> dict:
+    """Figures over every shard in ``shard_dir`` (each validated; a bad one is an error
+    naming the file)."""
+    from multigrasp.sim.objects import load_split
+
+    paths = list(list_shards(Path(shard_dir)).values())
+    if not paths:
+        raise InputError(f"no shards (shard-*.npz) in {shard_dir}", field="shards")
+    labels, collided, oids, n_samples, attempts, metas = [], [], [], 0, 0, []
+    for path in paths:
+        d = load_shard(path)
+        labels.append(d["labels"])
+        collided.append(d["cand_collided"] if "cand_collided" in d else np.zeros(d["labels"].shape, bool))
+        oids.extend(d["object_id"][d["cand_sample"]].tolist())
+        n_samples += len(d["object_id"])
+        attempts += int(d["meta_dict"].get("attempts", 0))
+        metas.append(d["meta_dict"])
+    L, C = np.concatenate(labels), np.concatenate(collided)
+    names = metas[0]["type_names"]
+    split = load_split()
+    test = set(split["test"])
+    objs = set(oids)
+    valid = L >= 0
+    pos = {n: float(((L[:, i] == 1) & valid[:, i]).sum() / max(1, valid[:, i].sum())) for i, n in enumerate(names)}
+    simulated = ~C
+    pos_sim = {n: float(((L[:, i] == 1) & simulated[:, i]).sum() / max(1, simulated[:, i].sum())) for i, n in enumerate(names)}
+    rows_ok = valid.all(1)
+    disagree = float((L[rows_ok].min(1) != L[rows_ok].max(1)).mean()) if rows_ok.any() else 0.0
+    strict = rows_ok & ~C.any(1)
+    return {
+        "shards": len(paths),
+        "samples": n_samples,
+        "candidates": int(len(L)),
+        "attempts": attempts,
+        "simulator_failures": int((L == -1).sum()),
+        "collided_before_execution": {n: int(C[:, i].sum()) for i, n in enumerate(names)},
+        "train_objects": len(objs - test),
+        "test_objects": len(objs & test),
+        "train_candidates": int(sum(o not in test for o in oids)),
+        "test_candidates": int(sum(o in test for o in oids)),
+        "positive_rate": pos,
+        "positive_rate_simulated": pos_sim,
+        "type_disagreement": disagree,
+        "strict_candidates": int(strict.sum()),
+        "type_disagreement_strict": float((L[strict].min(1) != L[strict].max(1)).mean()) if strict.any() else None,
+        "paper_positive_rate": dict(zip(names, [0.79, 0.43, 0.81, 0.73, 0.58])) if len(names) == 5 else None,
+        "gripper_hash": metas[0]["gripper_hash"],
+        "seed": metas[0]["seed"],
+        "sim": metas[0]["sim"],
+        "code_versions": sorted({m["code_version"] for m in metas}),
+    }
+
+
+def write_card(shard_dir: str | Path, json_path: str | Path, readme_path: str | Path | None = None) -> dict:
+    card = dataset_card(shard_dir)
+    Path(json_path).write_text(json.dumps(card, indent=2) + "\n")
+    if readme_path:
+        Path(readme_path).write_text(_readme(card, shard_dir))
+    return card
+
+
+def _readme(card: dict, shard_dir) -> str:
+    rows = "\n".join(
+        f"| {n} | {card['positive_rate'][n]:.1%} | {card['positive_rate_simulated'][n]:.1%} | "
+        f"{card['collided_before_execution'][n]} | {(card['paper_positive_rate'] or {}).get(n, float('nan')):.0%} |"
+        for n in card["positive_rate"]
+    )
+    return f"""# multigrasp grasp dataset (simulated labels)
+
+Generated by `multigrasp datagen` (`multigrasp.sim`); this card by `multigrasp datagen --card`
+from the shards in `{shard_dir}` — do not edit it by hand.
+
+| figure | value |
+|---|---|
+| shards | {card['shards']} |
+| samples (object pose + view pair, with ≥ 1 kept candidate) | {card['samples']} |
+| candidates | {card['candidates']} |
+| simulated grasp attempts | {card['attempts']} |
+| simulator failures (label −1) | {card['simulator_failures']} |
+| training objects / test objects | {card['train_objects']} / {card['test_objects']} |
+| candidates on training / test objects | {card['train_candidates']} / {card['test_candidates']} |
+| type disagreement (candidates whose n labels are not all equal) | {card['type_disagreement']:.1%} |
+| candidates passing the paper's strict rule (no type collides) | {card['strict_candidates']} |
+
+| type | positive rate | among simulated attempts | collided before execution (labelled 0) | paper |
+|---|---|---|---|---|
+{rows}
+
+## How it was made
+Each sample: one object from the `pybullet_data` catalogue (`multigrasp.sim.objects`: the
+procedurally generated `random_urdfs` plus named household-like models and primitives),
+rescaled to small (2–6 cm) / medium (6–15 cm) / large (15–30 cm), mass = convex-part volume ×
+a log-uniform density of 150–1200 kg/m³, dropped on a plane (half the time starting upright)
+and left to settle. Two 640×480 depth views 54° apart in azimuth (EGL renderer), with axial,
+lateral and dropout noise, merged by `multigrasp.cloud.assemble` with the table plane
+removed (3 mm voxels); `multigrasp.gen.generate` proposes 100 candidates; up to 8 are kept
+where at least one type's open hand is collision-free on its approach (the others are
+labelled 0 and flagged in `cand_collided`); each collision-free type is executed in PyBullet
+(under-actuated close, support plane removed, hold): 1 held, 0 dropped, −1 simulator failure.
+Physics: dt {card['sim']['dt']:.5f} s, {card['sim']['solver_iterations']} solver iterations.
+Object split: `service/multigrasp/sim/object_split.json` (fixed, by object id).
+
+Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card['seed']},
+gripper spec hash {card['gripper_hash']}, code {', '.join(card['code_versions'])}.
+Reproduce/extend: `multigrasp datagen --out data/shards --workers N --seed {card['seed']} --shards M`
+(resumes; shard i is a pure function of seed and i).
+"""
+
+
+__all__ = ["DatagenConfig", "code_version", "dataset_card", "make_shard", "pending", "run", "write_card"]

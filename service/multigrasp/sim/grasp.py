@@ -1,0 +1,264 @@
+"""One grasp attempt in PyBullet, as the paper labels it (Sec. IV-B).
+
+Protocol per (candidate, type): the object rests on the support plane (state restored from
+a snapshot, so every attempt starts from bit-identical physics); the hand, open in the
+type's mode, is at the pre-grasp and moves in along the approach to the palm pose
+c − a·d (or is placed there directly: the path is checked collision-free first, so the
+free-space steps change nothing); the fingers close under-actuated; the support plane is
+removed; after a hold the label is 1 if the object is still between the fingers.
+
+Labels: 1 held, 0 dropped, −1 the *simulator* failed (NaN state, an object flung away,
+the hand's base torn off its constraint, the object deep inside the hand at the start).
+−1 is recorded, never folded into 0, so training can drop those attempts.
+
+Cost: ``SimParams.fast()`` (dt 1/240, 150 solver iterations — the converged solver, kept —
+but no stepped approach, the fingers' free-space travel skipped kinematically, a shorter
+hold, and an early exit once the object's COM has fallen ``drop_m``) is compared
+against ``SimParams.converged()`` in tests/test_sim_agreement.py.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from multigrasp.gripper import GripperSpec
+from multigrasp.sim.hand import J_LIMITS, Hand, UnderactuatedClose
+from multigrasp.sim.world import SimParams, add_plane, connect, set_body_collisions
+
+PARK = np.eye(4)
+PARK[:3, 3] = [20.0, 20.0, 20.0]  # where the hand waits, out of every camera's view
+COLLISION_TOL = 5e-4  # penetration (m) below which a touch is not a collision
+HELD, DROPPED, SIM_FAILURE = 1, 0, -1
+
+
+@dataclass
+class AttemptResult:
+    label: int
+    steps: int
+    seconds: float
+    reason: str  # held | dropped | slipped | sim_failure:<why>
+
+
+class GraspWorld:
+    """A client with plane, hand and (later) one object; ``snapshot()`` freezes the object's
+    resting state, ``attempt()`` restores it before every trial."""
+
+    def __init__(self, spec: GripperSpec, params: SimParams | None = None, render: bool = True):
+        self.spec = spec
+        self.params = params or SimParams.fast()
+        self.p = connect(self.params, render=render)
+        self.plane = add_plane(self.p)
+        self.hand = Hand.spawn(self.p, spec, PARK)
+        self.obj: int | None = None
+        self.state: int | None = None
+
+    def close(self) -> None:
+        try:
+            self.p.disconnect()
+        except Exception:
+            pass
+
+    # ---- scene ------------------------------------------------------------------------
+    def set_object(self, body: int) -> None:
+        if self.obj is not None and self.obj != body:
+            self.p.removeBody(self.obj)
+        self.obj = body
+        self.state = None
+
+    def snapshot(self) -> None:
+        """Save the current (resting) state; every attempt restores it."""
+        self.hand.teleport(PARK)
+        self.hand.open("basic")
+        self.state = self.p.saveState()
+
+    def restore(self) -> None:
+        self.p.restoreState(self.state)
+        set_body_collisions(self.p, self.plane, self.obj, True)
+        set_body_collisions(self.p, self.plane, self.hand.body, True)
+
+    # ---- checks -----------------------------------------------------------------------
+    def _collides(self, others: list[int]) -> bool:
+        p, b = self.p, self.hand.body
+        for other in others:
+            for c in p.getClosestPoints(b, other, distance=0.0):
+                if c[8] < -COLLISION_TOL:
+                    return True
+        return False
+
+    def pregrasp_collision(self, position: np.ndarray, rotation: np.ndarray, type_index: int,
+                           path_samples: int = 4) -> bool:
+        """Does the open hand of this type collide with the object or the plane anywhere on
+        the straight approach from the pre-grasp to the palm pose? (no physics steps)"""
+        mode = self.spec.grasp_types[type_index].mode
+        self.hand.open(mode)
+        palm = self.spec.palm_pose(position, rotation, type_index)
+        pre = self.spec.pregrasp_pose(position, rotation, type_index)
+        try:
+            for s in np.linspace(1.0, 0.0, path_samples + 1):
+                pose = palm.copy()
+                pose[:3, 3] = s * palm[:3, 3] + (1 - s) * pre[:3, 3]
+                self.hand.teleport(pose)
+                self.p.performCollisionDetection()
+                if self._collides([self.obj, self.plane]):
+                    return True
+            return False
+        finally:
+            self.hand.teleport(PARK)
+
+    def collision_free(self, position: np.ndarray, rotation: np.ndarray) -> bool:
+        """Paper Sec. IV-B: keep a candidate only if *no* type collides before execution."""
+        return not any(self.pregrasp_collision(position, rotation, i) for i in range(self.spec.n_types))
+
+    # ---- the attempt ------------------------------------------------------------------
+    def _touching(self) -> tuple[dict[int, set[int]], set[int]]:
+        """Finger → stages of its links touching anything; and the set of hand parts
+        (−1 palm, finger index) touching the object."""
+        h = self.hand
+        touching: dict[int, set[int]] = {}
+        on_object: set[int] = set()
+        for c in self.p.getContactPoints(bodyA=h.body):
+            link, other = c[3], c[2]
+            if other == h.body:
+                continue
+            f = h.finger_of_link.get(link, -1)
+            if link in h.stage_of_link:
+                touching.setdefault(f, set()).add(h.stage_of_link[link])
+            if other == self.obj:
+                on_object.add(f)
+        return touching, on_object
+
+    def _failed(self, target: np.ndarray) -> str | None:
+        pos, _ = self.p.getBasePositionAndOrientation(self.obj)
+        lin, _ = self.p.getBaseVelocity(self.obj)
+        if not np.all(np.isfinite(pos)) or not np.all(np.isfinite(lin)):
+            return "nan"
+        if lin[2] > 3.0 or np.linalg.norm(lin[:2]) > 3.0 or lin[2] < -15.0:  # free fall is not a failure
+            return "object_flung"
+        base = self.p.getBasePositionAndOrientation(self.hand.body)[0]
+        if np.linalg.norm(np.asarray(base) - target[:3, 3]) > 0.02:
+            return "hand_off_constraint"
+        return None
+
+    def skip_free_space(self, step: float = 0.02, margin: float = 0.004) -> bool:
+        """Advance every finger kinematically along its free-space stage-0 path (j1 turning,
+        j2 straight, j3 keeping the distal link parallel to the approach) to just before the
+        first finger would touch anything, with the motor's joint velocities.
+
+        Why exact enough: until the first contact nothing but the fingers moves and each
+        finger's stage-0 motion is a fixed function of time, so stepping it costs physics
+        steps and changes nothing. Returns False when no finger would touch anything before
+        j1 reaches its limit (the hand closes on air; the fingers are then left just
+        before the limit and the dynamic close curls them, as it would)."""
+        h, p = self.hand, self.p
+        q_open = self.spec.open_joints
+        speed = self.spec.actuation["close_speed"]
+        lo, hi = float(q_open[0]), J_LIMITS[0][1]
+        finger_links = [j for js in h.joints for j in js]
+        others = [self.obj, self.plane]
+
+        def set_all(q1: float, vel: bool) -> None:
+            for js in h.joints:
+                p.resetJointState(h.body, js[0], q1, speed if vel else 0.0)
+                p.resetJointState(h.body, js[1], float(q_open[1]), 0.0)
+                p.resetJointState(h.body, js[2], float(-(q1 + q_open[1])), -speed if vel else 0.0)
+
+        def touches() -> bool:
+            for other in others:
+                for link in finger_links:
+                    if p.getClosestPoints(h.body, other, distance=margin, linkIndexA=link):
+                        return True
+            return False
+
+        q1 = lo
+        while q1 + step <= hi:
+            set_all(q1 + step, False)
+            if touches():
+                set_all(q1, True)
+                return True
+            q1 += step
+        set_all(q1, True)  # closes on air: let the dynamic close finish the curl
+        return False
+
+    def attempt(self, position: np.ndarray, rotation: np.ndarray, type_index: int) -> AttemptResult:
+        """Execute grasp type ``type_index`` at candidate (position, rotation)."""
+        t0 = time.perf_counter()
+        prm, p, hand = self.params, self.p, self.hand
+        self.restore()
+        mode = self.spec.grasp_types[type_index].mode
+        palm = self.spec.palm_pose(position, rotation, type_index)
+        steps = 0
+
+        def result(label: int, reason: str) -> AttemptResult:
+            return AttemptResult(label, steps, time.perf_counter() - t0, reason)
+
+        hand.open(mode)
+        if prm.approach:
+            pre = self.spec.pregrasp_pose(position, rotation, type_index)
+            hand.teleport(pre)
+            n = max(1, int(prm.approach_s / prm.dt))
+            for s in range(1, n + 1):
+                target = palm.copy()
+                a = s / n
+                target[:3, 3] = (1 - a) * pre[:3, 3] + a * palm[:3, 3]
+                hand.drive_to(target)
+                p.stepSimulation()
+                steps += 1
+            for _ in range(int(0.05 / prm.dt)):  # let the base catch up with the target
+                p.stepSimulation()
+                steps += 1
+        else:
+            hand.teleport(palm)
+        p.performCollisionDetection()
+        for c in p.getContactPoints(bodyA=hand.body, bodyB=self.obj):
+            if c[8] < -0.01:
+                return result(SIM_FAILURE, "sim_failure:start_penetration")
+
+        if prm.skip_free_space:
+            self.skip_free_space()
+        closer = UnderactuatedClose(hand)
+        settle_left = int(prm.close_settle_s / prm.dt)
+        for _ in range(int(prm.close_max_s / prm.dt)):
+            touching, _ = self._touching()
+            done = closer.step(touching)
+            p.stepSimulation()
+            steps += 1
+            if done and prm.close_until_settled:
+                settle_left -= 1
+                if settle_left <= 0:
+                    break
+        why = self._failed(palm)
+        if why:
+            return result(SIM_FAILURE, f"sim_failure:{why}")
+        # No early exit when the object is untouched here: fingers pressed on the plane
+        # snap shut once it is removed and can still catch the falling object (measured:
+        # 5 of 81 trials), so only the fall itself ends a trial early.
+
+        # remove the support plane
+        set_body_collisions(p, self.plane, self.obj, False)
+        set_body_collisions(p, self.plane, hand.body, False)
+        z0 = p.getBasePositionAndOrientation(self.obj)[0][2]
+        for i in range(int(prm.hold_s / prm.dt)):
+            touching, _ = self._touching()
+            closer.step(touching)
+            p.stepSimulation()
+            steps += 1
+            if prm.early_exit and i % 4 == 3:
+                z = p.getBasePositionAndOrientation(self.obj)[0][2]
+                if z0 - z > prm.drop_m:
+                    return result(DROPPED, "dropped")
+        why = self._failed(palm)
+        if why:
+            return result(SIM_FAILURE, f"sim_failure:{why}")
+        z = p.getBasePositionAndOrientation(self.obj)[0][2]
+        _, on_object = self._touching()
+        if z0 - z > prm.drop_m:
+            return result(DROPPED, "dropped")
+        if len(on_object) < 2:
+            return result(DROPPED, "slipped")
+        return result(HELD, "held")
+
+
+__all__ = ["AttemptResult", "GraspWorld", "HELD", "DROPPED", "SIM_FAILURE", "PARK"]

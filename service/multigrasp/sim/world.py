@@ -1,0 +1,100 @@
+"""A PyBullet world for labelling: physics settings, the support plane, one client per worker.
+
+Why the settings are a dataclass recorded in every shard: labels only mean something for
+the solver settings that produced them (at PyBullet's default 50 iterations the finger
+motors deliver 40–70 % of their torque in contact-rich grips and fingertip grasps fail
+spuriously — ``shared/notes/pybullet-grasping.md``), so the settings travel with the data.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pybullet
+import pybullet_data
+from pybullet_utils import bullet_client
+
+PLANE_FRICTION = 1.0
+OBJECT_FRICTION = 0.5  # Bullet multiplies: hand 1.0 × object 0.5 = μ 0.5
+
+
+@dataclass(frozen=True)
+class SimParams:
+    """Physics and trial-phase settings. ``converged()`` is the slow reference; ``fast()`` the
+    production setting whose labels are tested to agree with it (tests/test_sim_agreement.py)."""
+
+    dt: float = 1 / 240
+    solver_iterations: int = 150
+    approach: bool = False  # step the free-space approach from the pre-grasp (else teleport)
+    approach_s: float = 0.4
+    close_max_s: float = 1.5  # close phase ends earlier once every finger has stopped…
+    close_until_settled: bool = True  # …unless False: the slow reference always closes close_max_s
+    close_settle_s: float = 0.25  # keep squeezing after the fingers stopped
+    hold_s: float = 0.6  # after the support plane is removed
+    drop_m: float = 0.03  # object COM fall (since plane removal) that counts as dropped
+    early_exit: bool = True  # stop the hold once the object has dropped
+    skip_free_space: bool = True  # jump the fingers to just before their first contact
+
+    @classmethod
+    def converged(cls) -> "SimParams":
+        return cls(approach=True, close_max_s=1.5, close_until_settled=False, hold_s=1.0, early_exit=False,
+                   skip_free_space=False)
+
+    @classmethod
+    def fast(cls) -> "SimParams":
+        return cls()
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def connect(params: SimParams, render: bool = True) -> bullet_client.BulletClient:
+    """A headless (``p.DIRECT``) client with the labelling solver settings. ``render`` loads
+    the EGL renderer now: bodies created before the plugin loads are invisible to it."""
+    p = bullet_client.BulletClient(connection_mode=pybullet.DIRECT)
+    if render:
+        from multigrasp.sim.camera import enable_egl
+
+        enable_egl(p)
+    p.setAdditionalSearchPath(pybullet_data.getDataPath())
+    p.setGravity(0, 0, -9.81)
+    p.setPhysicsEngineParameter(
+        fixedTimeStep=params.dt,
+        numSolverIterations=params.solver_iterations,
+        deterministicOverlappingPairs=1,
+        numSubSteps=0,
+    )
+    return p
+
+
+def add_plane(p) -> int:
+    """The support plane (table top at z = 0)."""
+    shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=[1.0, 1.0, 0.05])
+    visual = p.createVisualShape(p.GEOM_BOX, halfExtents=[1.0, 1.0, 0.05], rgbaColor=[0.6, 0.6, 0.6, 1])
+    body = p.createMultiBody(0, shape, visual, basePosition=[0, 0, -0.05])
+    p.changeDynamics(body, -1, lateralFriction=PLANE_FRICTION, restitution=0.0)
+    return body
+
+
+def set_body_collisions(p, a: int, b: int, enabled: bool) -> None:
+    """Enable/disable every link pair between bodies ``a`` and ``b`` (removing the plane
+    without removing a body keeps ``saveState``/``restoreState`` valid)."""
+    for la in range(-1, p.getNumJoints(a)):
+        for lb in range(-1, p.getNumJoints(b)):
+            p.setCollisionFilterPair(a, b, la, lb, int(enabled))
+
+
+def settle(p, body: int, max_s: float = 2.0, dt: float = 1 / 240, tol: float = 2e-3) -> bool:
+    """Step until ``body`` is at rest (linear and angular speed below ``tol``). Returns
+    whether it settled within ``max_s``."""
+    for i in range(int(max_s / dt)):
+        p.stepSimulation()
+        if i % 10 == 9:
+            lin, ang = p.getBaseVelocity(body)
+            if np.linalg.norm(lin) < tol and np.linalg.norm(ang) < 10 * tol:
+                return True
+    return False
+
+
+__all__ = ["SimParams", "add_plane", "connect", "set_body_collisions", "settle"]

@@ -1,0 +1,157 @@
+"""Datagen: deterministic shards, atomic writes, resume after a kill, retry after a crash, card."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from multigrasp.errors import InputError
+from multigrasp.sim.datagen import CRASH_ENV, DatagenConfig, dataset_card, make_shard, run
+from multigrasp.sim.shards import ShardError, list_shards, load_shard, shard_name
+
+TINY = dict(seed=3, shards=3, candidates_per_shard=2, max_samples_per_shard=4, k=40, max_kept=2)
+ARRAYS = ("points", "point_offsets", "point_view", "camera_poses", "object_id", "object_scale", "object_mass",
+          "cand_positions", "cand_rotations", "cand_sample", "labels", "cand_collided")
+
+
+def _same(a: dict, b: dict) -> bool:
+    return all(np.array_equal(a[k], b[k]) for k in ARRAYS)
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """Shards 0..2 of the tiny config, made in this process."""
+    out = tmp_path_factory.mktemp("ref")
+    cfg = DatagenConfig(out=str(out), **TINY)
+    run(cfg, workers=0, progress=False, log=lambda m: None)
+    return {i: load_shard(p) for i, p in list_shards(out).items()}
+
+
+def test_shards_have_the_documented_format(reference):
+    assert sorted(reference) == [0, 1, 2]
+    for d in reference.values():
+        n = len(d["meta_dict"]["type_names"])
+        assert d["points"].dtype == np.float16 and d["labels"].shape[1] == n
+        assert set(np.unique(d["labels"])) <= {-1, 0, 1}
+        assert d["point_offsets"][-1] == len(d["points"])
+        # a collided type is never labelled held
+        assert not np.any(d["cand_collided"] & (d["labels"] == 1))
+        rot = d["cand_rotations"].astype(float)
+        np.testing.assert_allclose(rot @ rot.transpose(0, 2, 1), np.broadcast_to(np.eye(3), rot.shape), atol=1e-5)
+
+
+def test_labelling_is_deterministic_for_a_seed(reference, tmp_path):
+    cfg = DatagenConfig(out=str(tmp_path), **TINY)
+    _, data, _ = make_shard(1, cfg, "test")
+    path = tmp_path / "again.npz"
+    path.write_bytes(data)
+    assert _same(load_shard(path), reference[1])
+
+
+def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(reference, tmp_path):
+    out = tmp_path / "shards"
+    cmd = [sys.executable, "-m", "multigrasp.cli", "datagen", "--out", str(out), "--workers", "1", "--quiet",
+           "--seed", "3", "--shards", "3", "--candidates-per-shard", "2", "--max-samples-per-shard", "4"]
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        deadline = time.time() + 240
+        while not list_shards(out) and time.time() < deadline:
+            time.sleep(0.2)
+        assert list_shards(out), "no shard appeared"
+    finally:
+        os.killpg(proc.pid, signal.SIGKILL)  # driver and worker die mid-run
+        proc.wait()
+    first = {i: p.stat().st_mtime_ns for i, p in list_shards(out).items()}
+    for p in list_shards(out).values():
+        load_shard(p)  # whatever landed is whole
+    # resume (through the API, same settings as the CLI run)
+    cfg = DatagenConfig(out=str(out), seed=3, shards=3, candidates_per_shard=2, max_samples_per_shard=4)
+    run(cfg, workers=1, progress=False, log=lambda m: None)
+    final = list_shards(out)
+    assert sorted(final) == [0, 1, 2]
+    assert not list(out.glob(".*.tmp"))
+    for i, mtime in first.items():
+        assert final[i].stat().st_mtime_ns == mtime  # finished shards are not redone
+    # resuming gives exactly what an uninterrupted run gives
+    ref_dir = tmp_path / "uninterrupted"
+    run(DatagenConfig(out=str(ref_dir), seed=3, shards=3, candidates_per_shard=2, max_samples_per_shard=4),
+        workers=0, progress=False, log=lambda m: None)
+    for i, path in list_shards(ref_dir).items():
+        assert _same(load_shard(path), load_shard(final[i]))
+
+
+def test_a_crashed_worker_loses_only_its_shard_and_it_is_retried(reference, tmp_path, monkeypatch):
+    marker = tmp_path / "crashed"
+    monkeypatch.setenv(CRASH_ENV, f"1:{marker}")
+    logs: list[str] = []
+    out = tmp_path / "shards"
+    totals = run(DatagenConfig(out=str(out), **TINY), workers=1, progress=False, log=logs.append)
+    assert marker.exists()  # the worker really died once
+    assert any("retrying" in m for m in logs)
+    assert totals["failed_shards"] == []
+    got = list_shards(out)
+    assert sorted(got) == [0, 1, 2]
+    for i, path in got.items():
+        assert _same(load_shard(path), reference[i])
+
+
+def test_dataset_card_adds_up(reference, tmp_path):
+    src = tmp_path / "card"
+    run(DatagenConfig(out=str(src), **{**TINY, "shards": 2}), workers=0, progress=False, log=lambda m: None)
+    card = dataset_card(src)
+    assert card["shards"] == 2
+    assert card["candidates"] == sum(len(load_shard(p)["labels"]) for p in list_shards(src).values())
+    assert card["attempts"] <= 5 * card["candidates"]
+    assert 0.0 <= card["type_disagreement"] <= 1.0
+    assert set(card["positive_rate"]) == set(reference[0]["meta_dict"]["type_names"])
+    assert card["train_objects"] + card["test_objects"] >= 1
+
+
+def test_corrupt_shard_is_a_clear_error_naming_the_file(tmp_path):
+    bad = tmp_path / shard_name(0)
+    bad.write_bytes(b"PK\x03\x04 not really a zip")
+    with pytest.raises(ShardError, match=str(bad)):
+        load_shard(bad)
+    with pytest.raises(ShardError, match=str(bad)):
+        dataset_card(tmp_path)
+    proc = subprocess.run([sys.executable, "-m", "multigrasp.cli", "datagen", "--card", "--out", str(tmp_path),
+                           "--card-json", str(tmp_path / "c.json"), "--card-readme", str(tmp_path / "c.md")],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and str(bad) in proc.stderr
+
+
+def test_shard_missing_a_key_is_a_clear_error(tmp_path):
+    path = tmp_path / shard_name(4)
+    np.savez_compressed(path, points=np.zeros((0, 3), np.float16))
+    with pytest.raises(ShardError, match="lacks"):
+        load_shard(path)
+
+
+def test_unknown_object_id_names_the_catalogue():
+    from multigrasp.sim.objects import UnknownObjectError, get_model
+
+    with pytest.raises(UnknownObjectError, match="object_split.json") as info:
+        get_model("random_1234")
+    assert isinstance(info.value, InputError) and info.value.field == "object_id"
+    with pytest.raises(UnknownObjectError):
+        get_model("random_168")  # its mesh in pybullet_data is NaN
+
+
+def test_shards_from_other_settings_are_refused(reference, tmp_path):
+    import shutil
+
+    out = tmp_path / "mixed"
+    out.mkdir()
+    shutil.copy(list_shards(Path(reference[0]["meta_dict"]["out"]))[0], out / shard_name(0))
+    for change in ({"seed": 4}, {"k": 30}):
+        with pytest.raises(InputError, match=shard_name(0)):
+            run(DatagenConfig(out=str(out), **{**TINY, **change}), workers=0, progress=False, log=lambda m: None)
