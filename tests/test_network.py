@@ -88,6 +88,24 @@ def test_paper_forward_shape_and_compact_is_small():
     assert count_parameters(build_model("compact", 5)) < 0.05 * count_parameters(model)
 
 
+@pytest.mark.parametrize("config", ["compact", "paper"])
+def test_fused_inference_path_equals_training_graph(config):
+    """Inference folds batch norm, moves the first layers before grouping and evaluates the
+    DensityNet piecewise; the logits must be those of the plain eval-mode graph."""
+    torch.manual_seed(4)
+    model = build_model(config, 5)
+    crops, _ = box_scene(6, model.config.n_points, seed=4)
+    x = torch.from_numpy(crops)
+    with torch.no_grad():
+        model.train()
+        for _ in range(3):  # non-trivial batch-norm statistics
+            model(x)
+        model.eval()
+        plain = model(x)
+        fused = model.fuse_()(x)
+    assert torch.allclose(plain, fused, atol=1e-4, rtol=1e-4)
+
+
 def test_crop_box_agrees_with_encode():
     assert np.allclose(np.array(CROP_BOX).T, encode.CROP_BOX)
 
@@ -199,7 +217,6 @@ def test_batched_scoring_equals_one_by_one_and_validates_input(tmp_path):
     assert batched.shape == (len(crops), 5) and batched.dtype == np.float32
     assert np.allclose(batched, single, atol=1e-5)
     assert ((batched >= 0) & (batched <= 1)).all()
-    # a longer crop of the same seed: its first 256 points are the 256-point crop
     assert scorer.score(np.zeros((0, 256, 3), np.float32)).shape == (0, 5)
     with pytest.raises(InputError) as err:
         scorer.score(crops[:, :100])

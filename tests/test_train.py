@@ -94,10 +94,10 @@ def test_auc_and_metrics_hand_checked():
 
 
 def test_dataset_crops_cache_and_splits(shard, tmp_path):
-    ds = load_dataset(shard, cache_dir=tmp_path, progress=False)
-    assert ds.crops.shape[1:] == (1024, 3) and len(ds) == len(ds.labels) > 0
+    ds = load_dataset(shard, 256, cache_dir=tmp_path, progress=False)
+    assert ds.crops.shape[1:] == (256, 3) and len(ds) == len(ds.labels) > 0
     assert np.abs(ds.crops.astype(np.float32)).max() < 0.16  # inside the crop box
-    again = load_dataset(shard, cache_dir=tmp_path, progress=False)  # from the cache file
+    again = load_dataset(shard, 256, cache_dir=tmp_path, progress=False)  # from the cache file
     assert again.hash == ds.hash and np.array_equal(again.crops, ds.crops)
     assert len(list(tmp_path.glob("crops-*.npz"))) == 1
     obj = make_split(ds, "object", seed=0)
@@ -113,7 +113,7 @@ def test_dataset_crops_cache_and_splits(shard, tmp_path):
 
 def test_train_learns_writes_card_and_resumes(shard, tmp_path):
     out = tmp_path / "m.pt"
-    opts = TrainOptions(config="compact", split="random", seed=0, data=str(shard), out=str(out), epochs=12,
+    opts = TrainOptions(config="compact", split="random", seed=0, data=str(shard), out=str(out), epochs=12, batch_size=16,
                         patience=100, cache_dir=str(tmp_path / "cache"), progress=False, threads=1)
     card = train(opts)
     m = card["metrics"]["random"]

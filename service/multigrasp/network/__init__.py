@@ -6,7 +6,16 @@
 
 from .io import ModelFileError, load_model, read_model_file, save_model
 from .loss import class_weights_from_labels, summed_cross_entropy
-from .model import CONFIGS, CROP_BOX, GraspTypeNet, NetConfig, SeparateNets, build_model, count_parameters
+from .model import (
+    CONFIGS,
+    CROP_BOX,
+    GraspTypeNet,
+    NetConfig,
+    SeparateNets,
+    build_model,
+    count_parameters,
+    resolve_config,
+)
 from .scorer import Scorer
 
 __all__ = [
@@ -22,6 +31,7 @@ __all__ = [
     "count_parameters",
     "load_model",
     "read_model_file",
+    "resolve_config",
     "save_model",
     "summed_cross_entropy",
 ]

@@ -155,6 +155,8 @@ class GraspTypeNet(nn.Module):
         for mod in self.modules():
             if isinstance(mod, LinearBN):
                 mod.fuse_()
+            if isinstance(mod, PointConv):
+                mod._dtab = mod._ftab = None
         return self
 
 

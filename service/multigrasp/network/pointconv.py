@@ -30,6 +30,7 @@ over the last dimension; batch norm is folded into the preceding linear layer at
 from __future__ import annotations
 
 import itertools
+import math
 
 import torch
 from torch import nn
@@ -127,24 +128,29 @@ def _part1by2(v: torch.Tensor) -> torch.Tensor:
     return v
 
 
+_MORTON_LUT = _part1by2(torch.arange(1024, dtype=torch.int64)).to(torch.int32)
+
+
 def morton_order(xyz: torch.Tensor, lo: torch.Tensor, hi: torch.Tensor) -> torch.Tensor:
-    """(B×N) permutation putting each crop's points in Z-order over the box [lo, hi]."""
-    q = ((xyz - lo) / (hi - lo) * 1023.0).clamp_(0, 1023).to(torch.int64)
-    code = _part1by2(q[..., 0]) | (_part1by2(q[..., 1]) << 1) | (_part1by2(q[..., 2]) << 2)
+    """(B×N) permutation putting each crop's points in Z-order over the box [lo, hi]
+    (10 bits per axis; the bit interleave is a 1024-entry table lookup, not 15 bit ops)."""
+    q = ((xyz - lo) * (1023.0 / (hi - lo))).clamp_(0, 1023).to(torch.int64)
+    lut = _MORTON_LUT.to(xyz.device)
+    code = lut[q[..., 0]] | (lut[q[..., 1]] << 1) | (lut[q[..., 2]] << 2)
     return code.argsort(dim=-1)
 
 
-def serial_windows(length: int, stride: int, k: int, device=None) -> tuple[torch.Tensor, torch.Tensor]:
-    """Centre positions (M,) and window indices (M×K) for a Z-ordered sequence: centre m sits
-    at ``m·stride + stride//2``; its window is the K consecutive points around it, shifted to
-    stay inside the sequence (always K distinct points, the centre among them)."""
+def serial_windows(length: int, stride: int, k: int, device=None) -> tuple[torch.Tensor, torch.Tensor, int]:
+    """Centre positions (M,), window indices (M×K) and left padding for a Z-ordered
+    sequence: centre m sits at ``m·stride + stride//2`` and its window is the K consecutive
+    positions around it, with positions beyond either end replaced by the end point
+    (replicate padding, like a ball query's repeats). So the windows are exactly
+    ``pad(sequence).unfold(K, stride)`` — what the inference path uses instead of a gather."""
     m = max(1, length // stride)
-    centres = torch.arange(m, device=device) * stride + stride // 2
-    centres = centres.clamp_(max=length - 1)
-    k = min(k, length)
-    start = (centres - k // 2).clamp_(0, length - k)
-    windows = start[:, None] + torch.arange(k, device=device)[None]
-    return centres, windows
+    pad_left = k // 2 - stride // 2
+    centres = (torch.arange(m, device=device) * stride + stride // 2).clamp_(max=length - 1)
+    windows = (torch.arange(m, device=device)[:, None] * stride - pad_left + torch.arange(k, device=device)[None])
+    return centres, windows.clamp_(0, length - 1), pad_left
 
 
 def serial_density(xyz: torch.Tensor, half_window: int, sigma: float) -> torch.Tensor:
@@ -196,28 +202,39 @@ class PointConv(nn.Module):
         self.density_out = nn.Linear(density_hidden, 1)
         self.c_mid, self.weight_dim, self.c_out = widths[-1], weight_dim, mlp[-1]
         self.out = LinearBN(self.c_mid * weight_dim, mlp[-1])
+        self._dtab: tuple[torch.Tensor, torch.Tensor, torch.Tensor] | None = None
+        self._ftab: tuple | None = None
+
+    def train(self, mode: bool = True) -> PointConv:
+        self._dtab = self._ftab = None  # density tables follow the (re)fused weights
+        return super().train(mode)
 
     def _group_knn(self, xyz: torch.Tensor):
         n = xyz.shape[1]
         sq = square_distance(xyz, xyz)
-        kern = torch.exp(sq * (-0.5 / (self.sigma * self.sigma)))
-        if self.radius is not None:
-            kern = kern.masked_fill_(sq > self.radius * self.radius, 0.0)
-        density = kern.sum(-1)  # ≥ 1: each point counts itself
-        del kern
         centres = farthest_point_sample(sq, self.npoint)  # (B×M)
         k = min(self.k, n)
         rows = batched_gather(sq, centres)  # (B×M×N): the centres' rows, no second search
         nbr = rows.topk(k, dim=-1, largest=False, sorted=False).indices
+        del rows
+        # Gaussian kernel density of every input point within the radius, computed in place
+        # on the distance matrix (no longer needed): scale, exp, zero beyond the radius
+        c = -0.5 / (self.sigma * self.sigma)
+        kern = sq.mul_(c).exp_()
+        if self.radius is not None:
+            kern = torch.nn.functional.threshold_(kern, math.exp(c * self.radius * self.radius), 0.0)
+        density = kern.sum(-1)  # ≥ 1: each point counts itself
         return centres, nbr, density
 
     def _group_serial(self, xyz: torch.Tensor):
         bsz, n, _ = xyz.shape
-        centres, windows = serial_windows(n, self.stride, self.k, xyz.device)
-        density = serial_density(xyz, self.k // 2, self.sigma)
+        centres, windows, _ = serial_windows(n, self.stride, self.k, xyz.device)
+        density = serial_density(xyz, max(1, self.k // 4), self.sigma)
         return centres.expand(bsz, -1), windows.expand(bsz, -1, -1), density
 
     def forward(self, xyz: torch.Tensor, feats: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
+        if self._fused_ready():
+            return self._forward_fused(xyz, feats)
         if self.grouping == "knn":
             centres, nbr, density = self._group_knn(xyz)
             new_xyz = batched_gather(xyz, centres)
@@ -246,7 +263,114 @@ class PointConv(nn.Module):
         scale = torch.sigmoid(self.density_out(self.density_in(scale)))
         x = x * scale
         w = self.weightnet(rel)  # (B×M×K×W)
-        bsz, m = x.shape[:2]
-        agg = torch.matmul(x.transpose(2, 3), w)  # (B×M×C×W): the weighted sum over neighbours
-        y = self.out(agg.reshape(bsz, m, self.c_mid * self.weight_dim))
+        y = self.out(self._weighted_sum(x, w))
         return new_xyz, y
+
+    def _weighted_sum(self, x: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
+        """Σ_k w_k ⊗ x_k per centre → (B×M×W·C): one bmm of (W×K)@(K×C) per centre. W-major
+        (not C-major as in the authors' code — a fixed permutation of the next layer's
+        weights) because that orientation runs about 2× faster for these tiny matrices."""
+        bsz, m, k, c = x.shape
+        agg = torch.bmm(w.reshape(bsz * m, k, -1).transpose(1, 2), x.reshape(bsz * m, k, c))
+        return agg.view(bsz, m, -1)
+
+    def _fused_ready(self) -> bool:
+        return (
+            not self.training
+            and len(self.mlp) > 0
+            and all(l._fused is not None for l in (*self.mlp, self.weightnet, self.density_in, self.out))
+        )
+
+    def _forward_fused(self, xyz: torch.Tensor, feats: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
+        """Inference path, identical arithmetic to :meth:`forward`'s training graph: the first
+        per-neighbour linear layer and the WeightNet's linear commute with grouping
+        (``W·[p_j − c, f_j] = W·[p_j, f_j] − W_xyz·c``), so both run as one matmul per
+        *point* (each point sits in several windows) and the grouped tensor is one gather
+        of their pre-activations; the centre's term is one small matmul per centre."""
+        bsz, n, _ = xyz.shape
+        wp, wcen, bc, h = self._fused_tables(xyz.dtype, xyz.device, same_feats=feats is xyz)
+        pts = xyz if (feats is None or feats is xyz) else torch.cat([xyz, feats], dim=-1)
+        per_point = torch.matmul(pts, wp)  # B×N×(h+W)
+        if self.grouping == "knn":
+            centres, nbr, density = self._group_knn(xyz)
+            new_xyz = batched_gather(xyz, centres)
+            g = batched_gather(per_point, nbr)  # B×M×K×(h+W)
+            g_dens = batched_gather(density.unsqueeze(-1), nbr).squeeze(-1)
+        else:
+            centres, nbr, density = self._group_serial(xyz)
+            c0, w0 = centres[0], nbr[0].reshape(-1)
+            m, k = nbr.shape[1:]
+            new_xyz = xyz.index_select(1, c0)
+            g_dens = density.index_select(1, w0).view(bsz, m, k)
+            # windows as an overlapping view of the padded per-point tensor: the gather and
+            # the centre subtraction become one pass writing the grouped tensor
+            pad_left = k // 2 - self.stride // 2
+            right = (m - 1) * self.stride - pad_left + k - n
+            pad_idx = torch.arange(-pad_left, n + max(right, 0), device=xyz.device).clamp_(0, n - 1)
+            win = per_point.index_select(1, pad_idx).unfold(1, k, self.stride)[:, :m]  # B×M×C×K
+        shift = torch.matmul(new_xyz, wcen).sub_(bc)  # B×M×(h+W): the centre's term − bias
+        if self.grouping == "knn":
+            act = torch.relu_(g.sub_(shift.unsqueeze(2)))
+        else:
+            act = torch.empty(bsz, m, k, per_point.shape[-1], dtype=xyz.dtype, device=xyz.device)
+            torch.relu_(torch.sub(win.transpose(2, 3), shift.unsqueeze(2), out=act))
+        x = act[..., :h]
+        for layer in self.mlp[1:]:
+            x = layer(x)
+        scale = g_dens.amin(dim=2, keepdim=True) / g_dens  # inverse density / its max
+        # the density scale multiplies a neighbour's features; applied to its W weights
+        # instead (Σ_k w_k ⊗ (d_k x_k) = Σ_k (d_k w_k) ⊗ x_k), the narrower of the two
+        w = act[..., h:].mul_(self._density_fused(scale).unsqueeze(-1))
+        y = self.out(self._weighted_sum(x, w))
+        return new_xyz, y
+
+    def _fused_tables(self, dtype, device, same_feats: bool) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, int]:
+        """(per-point matrix, centre matrix, bias, h): [first MLP layer | WeightNet] as one
+        (3+C)×(h+W) matrix acting on [p_j, f_j] (WeightNet rows beyond xyz are zero), the
+        3×(h+W) matrix of the centre's term −W_xyz·c, and the joint bias. When the point
+        features are the xyz themselves (layer 1) the xyz and feature rows are summed, so
+        the per-point matmul takes 3 inputs."""
+        key = (dtype, device, same_feats)
+        cache = getattr(self, "_ftab", None)
+        if cache is not None and cache[0] == key:
+            return cache[1]
+        w1, b1 = self.mlp[0]._fused
+        ww, bw = self.weightnet._fused
+        h = w1.shape[1]
+        wc = torch.zeros(w1.shape[0], h + ww.shape[1])
+        wc[:, :h] = w1
+        wc[:3, h:] = ww
+        centre = wc[:3].clone()
+        if same_feats:
+            wc = wc[:3] + wc[3:6]
+        to = {"dtype": dtype, "device": device}
+        tab = (wc.to(**to), centre.to(**to), torch.cat([b1, bw]).to(**to), h)
+        self._ftab = (key, tab)
+        return tab
+
+    @torch.no_grad()
+    def _density_tables(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """The DensityNet (1→16 ReLU →1, then sigmoid) is a function of one scalar: inside
+        the sigmoid it is piecewise linear with a kink where each hidden unit turns on. Its
+        exact form — sorted kinks and each interval's slope and intercept — replaces a
+        16-wide hidden layer per neighbour by one ``bucketize`` and a multiply-add."""
+        u, v = self.density_in._fused  # (1×16), (16,)
+        u = u[0]
+        a, c = self.density_out.weight[0], self.density_out.bias[0]
+        moving = u != 0
+        kinks = -v[moving] / u[moving]
+        kinks = torch.sort(kinks[(kinks > 0) & (kinks < 1)]).values  # the scale lies in (0, 1]
+        # one probe point inside each interval of (0, 1] the kinks cut it into
+        edges = torch.cat([torch.zeros(1), kinks, torch.ones(1)])
+        probes = (edges[1:] + edges[:-1]) / 2
+        on = (u[None] * probes[:, None] + v[None]) > 0  # intervals × 16
+        slope = (on * (a * u)[None]).sum(1)
+        icpt = (on * (a * v)[None]).sum(1) + c
+        return kinks.contiguous(), slope, icpt
+
+    def _density_fused(self, s: torch.Tensor) -> torch.Tensor:
+        if getattr(self, "_dtab", None) is None:
+            self._dtab = self._density_tables()
+        kinks, slope, icpt = self._dtab
+        seg = torch.bucketize(s, kinks)
+        return torch.sigmoid_(torch.take(slope, seg).mul_(s).add_(torch.take(icpt, seg)))

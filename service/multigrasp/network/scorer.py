@@ -93,15 +93,12 @@ class Scorer:
 
     def _validate(self, crops: Any) -> np.ndarray:
         arr = np.asarray(crops)
-        if arr.ndim != 3 or arr.shape[2] != 3 or arr.shape[1] < self.n_points:
+        if arr.ndim != 3 or arr.shape[1:] != (self.n_points, 3):
             raise InputError(
-                f"crops must be k×N×3 with N ≥ {self.n_points} (this model's input size), "
-                f"got shape {arr.shape}; crop with n_points={self.n_points}",
+                f"crops must be k×{self.n_points}×3 (this model's input size), got shape {arr.shape}; "
+                f"crop with encode.crop(..., n_points={self.n_points})",
                 field="crops",
             )
-        # encode.resample shuffles each crop and repeats cyclically, so the first n points of
-        # an N-point crop are exactly the n-point crop of the same seed: slicing is exact.
-        arr = arr[:, : self.n_points]
         if not np.issubdtype(arr.dtype, np.floating):
             raise InputError(f"crops must be float32, got {arr.dtype}", field="crops")
         arr = np.ascontiguousarray(arr, dtype=np.float32)

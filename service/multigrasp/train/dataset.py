@@ -3,11 +3,10 @@ frame, cached on disk, and split by candidate (random) or by object.
 
 Why crop once and cache: TF on thousands of candidates costs seconds to minutes and is the
 same every epoch; the cache file is keyed by the shards' content hash, the crop size and
-seed, so a changed shard or crop rebuilds it and nothing stale is ever reused. Crops are
-cached at :data:`CACHE_POINTS` (1024, the paper's input) in float16 (≈0.1 mm resolution in
-the 0.24 m box); a model with a smaller input takes the first n points, which is exactly
-``encode.crop(n_points=n)`` of the same seed (the resample is a seeded shuffle, repeated
-cyclically).
+the crop code's version, so a changed shard or crop rebuilds it and nothing stale is ever
+reused. Crops are made at the model's input size by ``encode.crop(n_points=N)`` — exactly
+what the service feeds the model — and cached in float16 (≈0.1 mm resolution in the
+0.24 m box).
 """
 
 from __future__ import annotations
@@ -24,15 +23,14 @@ from .. import encode
 from ..errors import InputError
 from ..gen import Candidates
 
-CACHE_POINTS = 1024
-CROP_VERSION = 1  # bump when the way crops are made changes
+CROP_VERSION = 2  # bump when the way crops are made changes
 SPLIT_FILE = Path(__file__).resolve().parent.parent / "sim" / "object_split.json"
 TEST_FRACTION = 0.15
 
 
 @dataclass
 class CropDataset:
-    """All usable candidates of a set of shards: ``crops`` (M×1024×3 float16), ``labels``
+    """All usable candidates of a set of shards: ``crops`` (M×N×3 float16), ``labels``
     (M×n int8; 1 held, 0 dropped, −1 simulator failure), ``object_id`` (M str), ``sample``
     (M int, a global cloud index: candidates of one cloud share it), the shards' type names,
     gripper hash and a content ``hash``."""
@@ -91,7 +89,7 @@ def data_hash(paths: list[Path]) -> str:
     return h.hexdigest()[:16]
 
 
-def _crop_shard(path: Path, sample_base: int) -> dict:
+def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
     with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["meta"]))
         pts = z["points"].astype(np.float64)
@@ -99,13 +97,13 @@ def _crop_shard(path: Path, sample_base: int) -> dict:
         obj = z["object_id"].astype(str)
         pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
         cs, labels = z["cand_sample"].astype(np.int64), z["labels"].astype(np.int8)
-    crops = np.zeros((len(labels), CACHE_POINTS, 3), np.float16)
+    crops = np.zeros((len(labels), n_points, 3), np.float16)
     valid = np.zeros(len(labels), bool)
     for s in np.unique(cs):
         sel = np.nonzero(cs == s)[0]
         cloud = pts[offs[s] : offs[s + 1]]
         # seed per cloud, so a candidate's crop does not depend on which shards are loaded
-        got, ok = encode.crop(cloud, Candidates(pos[sel], rot[sel], np.full(len(sel), -1, np.int64)), n_points=CACHE_POINTS, seed=int(s))
+        got, ok = encode.crop(cloud, Candidates(pos[sel], rot[sel], np.full(len(sel), -1, np.int64)), n_points=n_points, seed=int(s))
         crops[sel] = got.astype(np.float16)
         valid[sel] = ok
     keep = valid & (labels >= 0).any(1)
@@ -119,14 +117,16 @@ def _crop_shard(path: Path, sample_base: int) -> dict:
     }
 
 
-def load_dataset(data: str | Path, cache_dir: str | Path | None = None, progress: bool = True) -> CropDataset:
-    """Crop every candidate of the shards in ``data`` (cached under ``cache_dir``, default
-    ``<data>/../cache``)."""
+def load_dataset(
+    data: str | Path, n_points: int, cache_dir: str | Path | None = None, progress: bool = True
+) -> CropDataset:
+    """Crop every candidate of the shards in ``data`` to ``n_points`` (cached under
+    ``cache_dir``, default ``<data>/../cache``)."""
     paths = shard_paths(data)
     dhash = data_hash(paths)
     root = Path(data) if Path(data).is_dir() else Path(data).parent
     cache_dir = Path(cache_dir) if cache_dir else root.parent / "cache"
-    cache = cache_dir / f"crops-{dhash}-n{CACHE_POINTS}-v{CROP_VERSION}.npz"
+    cache = cache_dir / f"crops-{dhash}-n{n_points}-v{CROP_VERSION}.npz"
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as z:
             return CropDataset(
@@ -135,7 +135,7 @@ def load_dataset(data: str | Path, cache_dir: str | Path | None = None, progress
             )
     parts, base, types, ghash = [], 0, None, None
     for p in tqdm(paths, desc="cropping shards", unit="shard", disable=not progress):
-        part = _crop_shard(p, base)
+        part = _crop_shard(p, base, n_points)
         base += part["n_samples"]
         meta = part["meta"]
         t, g = list(meta.get("type_names", [])), str(meta.get("gripper_hash", ""))

@@ -121,9 +121,9 @@ def write_json(path: str | Path, data: dict) -> None:
 
 
 def evaluate_scorer(scorer, crops: np.ndarray, labels: np.ndarray, type_names: list[str]) -> dict:
-    """Score cached crops (float16, ≥ the model's points) with a Scorer and tabulate."""
+    """Score cached crops (float16, the model's input size) with a Scorer and tabulate."""
     probs = np.concatenate(
-        [scorer.score(crops[s : s + 512, : scorer.n_points].astype(np.float32)) for s in range(0, len(crops), 512)]
+        [scorer.score(crops[s : s + 512].astype(np.float32)) for s in range(0, len(crops), 512)]
     ) if len(crops) else np.zeros((0, len(type_names)), np.float32)
     return metrics_table(probs, labels, type_names)
 
@@ -146,7 +146,7 @@ def evaluate_model_file(model_path: str | Path, data: str | Path, split: str | N
             f"split would test on its training data — train a model with --split {split}",
             field="split",
         )
-    ds = load_dataset(data, cache_dir=cache_dir, progress=False)
+    ds = load_dataset(data, card["n_points"], cache_dir=cache_dir, progress=False)
     if card["type_names"] != ds.type_names:
         ds = ds.select_types(card["type_names"])
     sp = split_from_card(ds, info)

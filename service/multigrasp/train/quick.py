@@ -14,7 +14,7 @@ import numpy as np
 import torch
 
 from ..gripper import load_gripper
-from ..network import build_model, save_model, summed_cross_entropy
+from ..network import build_model, resolve_config, save_model, summed_cross_entropy
 from ..network.loss import class_weights_from_labels
 from .dataset import load_dataset
 from .evaluate import evaluate_scorer
@@ -36,10 +36,10 @@ def train_quick(
     torch.manual_seed(seed)
     spec = load_gripper()
     out_path = Path(out_path)
-    ds = load_dataset(shard_path, cache_dir=cache_dir or out_path.parent / ".crop-cache", progress=False)
+    n_points = resolve_config(config).n_points
+    ds = load_dataset(shard_path, n_points, cache_dir=cache_dir or out_path.parent / ".crop-cache", progress=False)
     ds = ds.select_types(types or ds.type_names)
     model = build_model(config, len(ds.type_names))
-    n_points = model.config.n_points
     weights = class_weights_from_labels(torch.from_numpy(ds.labels))
     optim = torch.optim.Adam(model.parameters(), lr=3e-3)
     rng = np.random.default_rng(seed)
@@ -47,7 +47,7 @@ def train_quick(
     model.train()
     for _ in range(steps):
         sel = rng.choice(len(ds), min(32, len(ds)), replace=False)
-        x = augment(torch.from_numpy(ds.crops[sel]), n_points, 0.001, gen)
+        x = augment(torch.from_numpy(ds.crops[sel]), 0.001, gen)
         y = torch.from_numpy(ds.labels[sel].astype(np.int64))
         loss = summed_cross_entropy(model(x), y, weights)
         optim.zero_grad(set_to_none=True)

@@ -9,8 +9,9 @@ the learning rate halves when validation loss stalls for 3 epochs; early stop af
 epochs without improvement. Class imbalance: per-type class weights (the rarer class of
 each type weighted #common/#rare, capped at 5), since positive rates differ from 40 to 80 %
 between types. Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ) and a fresh
-random choice of which cached points form the crop — no rotations: the crop is in the
-gripper frame, and turning it would change which grasp it shows.
+random order of the crop's points (the crop's content is unchanged; FPS starts elsewhere) —
+no rotations: the crop is in the gripper frame, and turning it would change which grasp it
+shows.
 """
 
 from __future__ import annotations
@@ -26,7 +27,14 @@ from tqdm import tqdm
 
 from ..errors import InputError
 from ..gripper import load_gripper
-from ..network import build_model, count_parameters, load_model, save_model, summed_cross_entropy
+from ..network import (
+    build_model,
+    count_parameters,
+    load_model,
+    resolve_config,
+    save_model,
+    summed_cross_entropy,
+)
 from ..network.loss import class_weights_from_labels
 from .dataset import CropDataset, Split, load_dataset, make_split
 from .evaluate import evaluate_scorer, write_json
@@ -62,12 +70,11 @@ def pick_device(name: str = "auto") -> torch.device:
     return torch.device(name)
 
 
-def augment(crops: torch.Tensor, n_points: int, jitter: float, gen: torch.Generator) -> torch.Tensor:
-    """A fresh n-point resample of each cached crop plus clipped Gaussian jitter (float32)."""
+def augment(crops: torch.Tensor, jitter: float, gen: torch.Generator) -> torch.Tensor:
+    """Each crop's points in a fresh random order, plus clipped Gaussian jitter (float32)."""
     b, m, _ = crops.shape
-    if m > n_points:
-        pick = torch.rand(b, m, generator=gen).argsort(dim=1)[:, :n_points]
-        crops = torch.gather(crops, 1, pick.unsqueeze(-1).expand(-1, -1, 3))
+    order = torch.rand(b, m, generator=gen).argsort(dim=1)
+    crops = torch.gather(crops, 1, order.unsqueeze(-1).expand(-1, -1, 3))
     x = crops.float()
     if jitter > 0:
         x = x + (torch.randn(x.shape, generator=gen) * jitter).clamp_(-3 * jitter, 3 * jitter)
@@ -81,7 +88,7 @@ def _batches(n: int, size: int, rng: np.random.Generator | None):
 
 
 @torch.no_grad()
-def _validate(model, ds: CropDataset, idx: np.ndarray, n_points: int, weights, device) -> tuple[float, float]:
+def _validate(model, ds: CropDataset, idx: np.ndarray, weights, device) -> tuple[float, float]:
     """(validation loss, mean per-type accuracy) in eval mode."""
     model.eval()
     if len(idx) == 0:
@@ -89,7 +96,7 @@ def _validate(model, ds: CropDataset, idx: np.ndarray, n_points: int, weights, d
     losses, correct, count = [], 0.0, 0.0
     for b in _batches(len(idx), 256, None):
         sel = idx[b]
-        x = torch.from_numpy(ds.crops[sel, :n_points].astype(np.float32)).to(device)
+        x = torch.from_numpy(ds.crops[sel].astype(np.float32)).to(device)
         y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(device)
         logits = model(x)
         losses.append(summed_cross_entropy(logits, y, weights).item() * len(sel))
@@ -109,7 +116,8 @@ def train(opts: TrainOptions) -> dict:
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
     spec = load_gripper()
-    ds = load_dataset(opts.data, cache_dir=opts.cache_dir, progress=opts.progress)
+    n_points = resolve_config(opts.config).n_points
+    ds = load_dataset(opts.data, n_points, cache_dir=opts.cache_dir, progress=opts.progress)
     if ds.gripper_hash and ds.gripper_hash != spec.hash:
         raise InputError(
             f"the shards in {opts.data} were simulated for gripper hash {ds.gripper_hash}, "
@@ -123,7 +131,6 @@ def train(opts: TrainOptions) -> dict:
         raise InputError("no training candidates after the split", field="data")
     torch.manual_seed(opts.seed)
     model = build_model(opts.config, len(types), opts.arch).to(device)
-    n_points = model.config.n_points
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
     optim = torch.optim.Adam(model.parameters(), lr=lr)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, factor=0.5, patience=3)
@@ -158,7 +165,7 @@ def train(opts: TrainOptions) -> dict:
             sel = split.train[b]
             if len(sel) < 2:
                 continue  # batch norm needs two examples
-            x = augment(torch.from_numpy(ds.crops[sel]), n_points, opts.jitter, gen).to(device)
+            x = augment(torch.from_numpy(ds.crops[sel]), opts.jitter, gen).to(device)
             y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(device)
             logits = model(x)
             loss = summed_cross_entropy(logits, y, weights)
@@ -173,7 +180,7 @@ def train(opts: TrainOptions) -> dict:
                 bar.set_postfix(loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}")
             if opts.max_steps and state["steps"] >= opts.max_steps:
                 break
-        val_loss, val_acc = _validate(model, ds, split.val, n_points, weights, device)
+        val_loss, val_acc = _validate(model, ds, split.val, weights, device)
         state["epoch"] += 1
         state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss, "val_acc": val_acc})
         if not np.isnan(val_loss):

@@ -1,0 +1,142 @@
+"""Benchmark of the score stage (EVAL): 400 crops through each network config, against the
+machine's own matmul peak measured in the same run (so the ratio holds on a noisy, shared
+host — read ratios, not absolutes).
+
+    .venv/bin/python bench/score.py [--configs compact,paper] [--k 400] [--threads 2]
+
+Prints a table and writes ``bench/results/score.json``. Timings are medians of
+``--repeats`` calls of ``Scorer.score`` (fused batch norm, inference mode, the Scorer's chunk
+size), after warm-up. FLOPs are the network's matmul FLOPs counted by
+``torch.utils.flop_counter`` (elementwise work, neighbour search and sampling are extra, so
+the ratio to peak is a lower bound on how busy the cores are). Crops are
+``scorer.probe_crops``: box-face point sets inside the crop box; timing does not depend on
+the values.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+
+# Settings that must exist before torch (OpenMP) and glibc (malloc) start: re-exec once.
+_ENV = {
+    "OMP_WAIT_POLICY": "PASSIVE",
+    "MALLOC_MMAP_THRESHOLD_": str(1 << 30),
+    "MALLOC_TRIM_THRESHOLD_": str(1 << 30),
+}
+if any(os.environ.get(k) != v for k, v in _ENV.items()) and not os.environ.get("_SCORE_BENCH_REEXEC"):
+    os.environ.update(_ENV, _SCORE_BENCH_REEXEC="1")
+    os.execv(sys.executable, [sys.executable, *sys.argv])
+
+import argparse
+import json
+import platform
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+from multigrasp.network import build_model, count_parameters
+from multigrasp.network.scorer import Scorer, cpu_has_amx, probe_crops
+from torch.utils.flop_counter import FlopCounterMode
+
+RESULTS = Path(__file__).parent / "results" / "score.json"
+
+
+def matmul_peak(dtype: torch.dtype, size: int = 1024, repeats: int = 8) -> float:
+    """Best-of GFLOP/s of a size² matmul (the machine's practical dense peak right now)."""
+    a, b = torch.randn(size, size, dtype=dtype), torch.randn(size, size, dtype=dtype)
+    for _ in range(2):
+        a @ b
+    best = float("inf")
+    for _ in range(repeats):
+        t = time.perf_counter()
+        a @ b
+        best = min(best, time.perf_counter() - t)
+    return 2 * size**3 / best / 1e9
+
+
+def make_scorer(config: str, bf16: bool) -> Scorer:
+    """A network with realistic batch-norm statistics (a few train-mode passes), fused."""
+    torch.manual_seed(0)
+    model = build_model(config, 5)
+    with torch.no_grad():
+        x = torch.from_numpy(probe_crops(model.config.n_points, 32, seed=1))
+        for _ in range(2):
+            model(x)
+    card = {"n_points": model.config.n_points, "type_names": [f"t{i}" for i in range(5)],
+            "config": model.config.to_dict(), "arch": "combined", "params": count_parameters(model)}
+    return Scorer(model, card, bf16=bf16)
+
+
+def matmul_flops(scorer: Scorer, crops: np.ndarray) -> float:
+    with FlopCounterMode(display=False) as fc, torch.inference_mode():
+        scorer.model(torch.from_numpy(crops))
+    return float(fc.get_total_flops())
+
+
+def time_score(scorer: Scorer, crops: np.ndarray, repeats: int) -> list[float]:
+    scorer.score(crops[: min(len(crops), 64)])
+    scorer.score(crops)
+    out = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        scorer.score(crops)
+        out.append(time.perf_counter() - t)
+    return out
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--configs", default="compact,paper")
+    ap.add_argument("--k", type=int, default=400, help="crops per call")
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--paper-repeats", type=int, default=2)
+    ap.add_argument("--out", default=str(RESULTS))
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    amx = cpu_has_amx()
+    peak32 = matmul_peak(torch.float32)
+    peak16 = matmul_peak(torch.bfloat16, size=1024 if amx else 256, repeats=8 if amx else 2)
+    rows = []
+    for config in args.configs.split(","):
+        modes = [False, True] if amx else [False]
+        for bf16 in modes:
+            scorer = make_scorer(config, bf16)
+            crops = probe_crops(scorer.n_points, args.k, seed=2)
+            flops = matmul_flops(scorer, crops)
+            reps = args.repeats if config == "compact" else args.paper_repeats
+            ts = time_score(scorer, crops, reps)
+            med = float(np.median(ts))
+            peak = peak16 if bf16 else peak32
+            rows.append({
+                "config": config, "dtype": "bf16" if bf16 else "fp32", "k": args.k,
+                "n_points": scorer.n_points, "params": scorer.card["params"],
+                "median_ms": med * 1000, "min_ms": min(ts) * 1000, "us_per_crop": med / args.k * 1e6,
+                "gflop": flops / 1e9, "gflops": flops / med / 1e9, "peak_gflops": peak,
+                "fraction_of_peak": flops / med / 1e9 / peak, "repeats": reps, "chunk": scorer.chunk,
+            })
+    peak32_after = matmul_peak(torch.float32)
+    print(f"threads {args.threads}; AMX {amx}; matmul peak fp32 {peak32:.0f} (after: {peak32_after:.0f}) "
+          f"GFLOP/s, bf16 {peak16:.1f} GFLOP/s")
+    print("| config | dtype | params | input pts | k | median ms | µs/crop | GFLOP | GFLOP/s | of peak |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r['config']} | {r['dtype']} | {r['params']:,} | {r['n_points']} | {r['k']} | {r['median_ms']:.0f} | "
+              f"{r['us_per_crop']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} |")
+    result = {
+        "machine": {"cpu": platform.processor() or platform.machine(), "threads": args.threads, "amx": amx,
+                    "torch": torch.__version__, "capability": torch.backends.cpu.get_cpu_capability()},
+        "peak_fp32_gflops": peak32, "peak_fp32_gflops_after": peak32_after, "peak_bf16_gflops": peak16,
+        "rows": rows,
+    }
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(result, indent=1) + "\n")
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
