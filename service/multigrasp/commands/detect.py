@@ -141,4 +141,13 @@ def _plot(clouds: list[np.ndarray], poses: list[np.ndarray], result, path: Path)
     rotations = np.array([g.matrix[:3, :3] for g in result]).reshape(-1, 3, 3)
     types = np.array([g.type_index for g in result], dtype=int)
     probs = np.array([g.probability for g in result])
-    plot_grasps(world, positions, rotations, types, spec, path, probabilities=probs)
+    plot_grasps(
+        world,
+        positions,
+        rotations,
+        types,
+        spec,
+        path,
+        probabilities=probs,
+        title=f"top {len(result)} grasps (request {result.request_id[:8]}, model {result.model_name})",
+    )

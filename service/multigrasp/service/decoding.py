@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import base64
 import binascii
+import io
 import json
 from typing import Any
 
@@ -312,6 +313,9 @@ def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) 
 
     name = filename.lower()
     if name.endswith(".npy") or content_type in ("application/x-npy", "application/npy"):
+        fast = _npy_fast_path(data)
+        if fast is not None:
+            return fast
         reader = cloud_io.read_npy_bytes
     elif name.endswith(".ply"):
         reader = cloud_io.read_ply_bytes
@@ -347,3 +351,21 @@ def _npy_is_complex(data: bytes) -> bool:
     except Exception:  # noqa: BLE001
         return False
     return np.issubdtype(dtype, np.complexfloating)
+
+
+def _npy_fast_path(data: bytes) -> np.ndarray | None:
+    """The common case — a float N×3 (or H×W×3) array with only finite points — without
+    ``cloud_io``'s per-row finiteness filter (14 ms + 14 ms per 640×480 cloud for the row-wise
+    reduction and the boolean copy; one whole-array ``isfinite().all()`` is 0.15 ms:
+    bench/wire_formats.py). Anything else (NaN pixels to drop, bad shapes, corrupt files) goes
+    to ``cloud_io.read_npy_bytes``, which has the same result and the error messages."""
+    try:
+        arr = np.load(io.BytesIO(data), allow_pickle=False)
+    except Exception:  # noqa: BLE001 — the slow path reports it properly
+        return None
+    if not isinstance(arr, np.ndarray) or arr.dtype.kind != "f" or arr.shape[-1:] != (3,) or arr.ndim not in (2, 3):
+        return None
+    flat = arr.reshape(-1, 3)
+    if len(flat) == 0 or not np.isfinite(flat).all():
+        return None
+    return np.ascontiguousarray(flat, dtype=np.float64)
