@@ -160,7 +160,7 @@ def _encoded_array(value: dict[str, Any], field: str) -> np.ndarray:
         raise InputError(f"unknown keys {sorted(unknown)}; expected data, shape, dtype", field=field)
     data, shape, dtype = value.get("data"), value.get("shape"), value.get("dtype", "float32")
     dtypes = {"float32": "<f4", "<f4": "<f4", "float64": "<f8", "<f8": "<f8"}
-    if dtype not in dtypes:
+    if not isinstance(dtype, str) or dtype not in dtypes:  # a list or dict here is unhashable
         raise InputError(f"dtype must be one of {sorted(dtypes)} (little-endian)", field=f"{field}.dtype")
     if (
         not isinstance(shape, list)
