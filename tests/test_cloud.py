@@ -207,3 +207,23 @@ def test_load_scene_errors(tmp_path):
     np.savez(tmp_path / "bad.npz", cloud=np.zeros((3, 3)))
     with pytest.raises(InputError, match="expected points_0"):
         load_scene(tmp_path / "bad.npz")
+
+
+def test_binary_compressed_pcd_written_by_open3d(tmp_path):
+    import open3d as o3d
+
+    rng = np.random.default_rng(1)
+    pts = rng.normal(size=(3000, 3)).astype(np.float32)
+    pts[:1000] = np.round(pts[:1000], 1)  # repetitive data, so the LZF stream has back-references
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts.astype(np.float64)))
+    pc.colors = o3d.utility.Vector3dVector(rng.random((3000, 3)))
+    o3d.io.write_point_cloud(str(tmp_path / "c.pcd"), pc, compressed=True)
+    data = (tmp_path / "c.pcd").read_bytes()
+    assert b"DATA binary_compressed" in data
+    assert np.array_equal(read_pcd_bytes(data), pts.astype(np.float64))
+    head, _, body = data.partition(b"DATA binary_compressed\n")
+    broken = head + b"DATA binary_compressed\n" + body[:8] + bytes(len(body) - 8)
+    with pytest.raises(InputError, match="corrupt|LZF"):
+        read_pcd_bytes(broken)
+    with pytest.raises(InputError, match="truncated"):
+        read_pcd_bytes(data[: len(data) // 2])

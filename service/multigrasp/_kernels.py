@@ -14,6 +14,21 @@ import os
 
 import numpy as np
 
+def _cache_dir() -> None:
+    """Compiled kernels are cached next to this file; where that is read-only (an installed
+    package in a container) use ``$XDG_CACHE_HOME/multigrasp/numba`` instead, so a process
+    loads them in ~1 s instead of compiling for ~20 s."""
+    if "NUMBA_CACHE_DIR" in os.environ:
+        return
+    here = os.path.dirname(os.path.abspath(__file__))
+    if os.access(here, os.W_OK):
+        return
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    os.environ["NUMBA_CACHE_DIR"] = os.path.join(base, "multigrasp", "numba")
+
+
+_cache_dir()
+
 try:  # numba is a pinned dependency; the numpy paths still work without it
     import numba as nb
 
@@ -409,3 +424,42 @@ def voxel_hash(points, lo, voxel, dims, cam, mask, use_mask):  # pragma: no cove
         if use_mask and mask[j]:
             any_mask[v] = True
     return sums[:nv], counts[:nv], first_cam[:nv], any_mask[:nv], keys[:nv]
+
+
+@_njit(parallel=False)
+def lzf_decompress(src, out_len):  # pragma: no cover - compiled
+    """LZF (liblzf) decompression, as PCL's ``DATA binary_compressed`` uses. Returns the
+    output, or an empty array when the stream is corrupt or does not fill ``out_len``."""
+    out = np.empty(out_len, np.uint8)
+    ip, op, n = 0, 0, src.shape[0]
+    while ip < n:
+        ctrl = np.int64(src[ip])
+        ip += 1
+        if ctrl < 32:  # literal run of ctrl + 1 bytes
+            run = ctrl + 1
+            if ip + run > n or op + run > out_len:
+                return np.empty(0, np.uint8)
+            out[op:op + run] = src[ip:ip + run]
+            ip += run
+            op += run
+        else:  # back reference
+            length = ctrl >> 5
+            ref = op - ((ctrl & 0x1F) << 8) - 1
+            if length == 7:
+                if ip >= n:
+                    return np.empty(0, np.uint8)
+                length += np.int64(src[ip])
+                ip += 1
+            if ip >= n:
+                return np.empty(0, np.uint8)
+            ref -= np.int64(src[ip])
+            ip += 1
+            length += 2
+            if ref < 0 or op + length > out_len:
+                return np.empty(0, np.uint8)
+            for t in range(length):  # byte by byte: the source may overlap the output
+                out[op + t] = out[ref + t]
+            op += length
+    if op != out_len:
+        return np.empty(0, np.uint8)
+    return out

@@ -173,8 +173,11 @@ def read_pcd_with_viewpoint(data: bytes, field: str = "cloud") -> tuple[np.ndarr
                              field)
         rec = np.frombuffer(data, dtype=dtype, count=npts, offset=body)
         pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    elif mode == "binary_compressed":
+        pts = _pcd_compressed(data[body:], npts, fields, sizes, count, dtype, field)
     else:
-        raise InputError(f"PCD DATA {mode!r} is not supported; save it as ascii or binary", field)
+        raise InputError(f"PCD DATA {mode!r} is not supported; save it as ascii, binary or binary_compressed",
+                         field)
     pose = None
     if "VIEWPOINT" in head:
         try:
@@ -189,6 +192,31 @@ def read_pcd_with_viewpoint(data: bytes, field: str = "cloud") -> tuple[np.ndarr
         pose[:3, :3] = Rotation.from_quat([qx, qy, qz, qw]).as_matrix()
         pose[:3, 3] = (tx, ty, tz)
     return _finite(pts, field), pose
+
+
+def _pcd_compressed(body: bytes, npts: int, fields, sizes, count, dtype, field: str) -> np.ndarray:
+    """PCL's binary_compressed: uint32 compressed size, uint32 raw size, an LZF stream of
+    the fields one after another (all x, then all y, …)."""
+    from multigrasp import _kernels
+
+    if len(body) < 8:
+        raise InputError("truncated binary_compressed PCD (no size header)", field)
+    comp, raw = (int(v) for v in np.frombuffer(body, "<u4", 2))
+    if raw != npts * dtype.itemsize:
+        raise InputError(f"binary_compressed PCD holds {raw} bytes, header promises {npts * dtype.itemsize}", field)
+    if len(body) - 8 < comp:
+        raise InputError(f"truncated: {comp} compressed bytes promised, file holds {len(body) - 8}", field)
+    out = _kernels.lzf_decompress(np.frombuffer(body, np.uint8, comp, 8), raw)
+    if len(out) != raw:
+        raise InputError("corrupt binary_compressed PCD (the LZF stream does not decode)", field)
+    cols, offset = {}, 0
+    for name, size, t, c in zip(fields, sizes, dtype.descr, count):
+        width = size * c * npts
+        if name in "xyz":
+            col = np.frombuffer(out[offset:offset + width].tobytes(), np.dtype(t[1]) if len(t) == 2 else t[1])
+            cols[name] = col.reshape(npts, c)[:, 0].astype(np.float64)
+        offset += width
+    return np.stack([cols[a] for a in "xyz"], axis=1)
 
 
 def write_pcd(path: str | Path, points: np.ndarray, binary: bool = True) -> None:

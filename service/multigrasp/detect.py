@@ -244,4 +244,18 @@ def detect(
     return DetectionResult(grasps, prop, timings, counts)
 
 
+def warm_up(spec: GripperSpec | None = None) -> float:
+    """Load (or compile) the compiled kernels and rasterise the gripper once, so the first
+    real request is not the slow one. Call at service start-up; returns seconds taken."""
+    t0 = time.perf_counter()
+    rng = np.random.default_rng(0)
+    top = rng.uniform([-0.05, -0.05, 0.0], [0.05, 0.05, 0.0], (3000, 3))
+    side = rng.uniform([-0.02, -0.02, 0.0], [0.02, 0.02, 0.06], (600, 3))
+    cloud = np.concatenate([top, side]) + [0.0, 0.0, 0.6]
+    pose = np.eye(4)
+    propose([cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=(0.0, 0.0, 1.0, 0.005),
+                                                         max_retries=0), spec)
+    return time.perf_counter() - t0
+
+
 __all__ = ["DetectOptions", "DetectionResult", "Grasp", "Proposal", "Scorer", "detect", "propose", "rank"]
