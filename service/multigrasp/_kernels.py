@@ -14,6 +14,7 @@ import os
 
 import numpy as np
 
+
 def _cache_dir() -> None:
     """Compiled kernels are cached next to this file; where that is read-only (an installed
     package in a container) use ``$XDG_CACHE_HOME/multigrasp/numba`` instead, so a process
