@@ -134,3 +134,17 @@ def test_propose_command_writes_candidates_and_a_plot(tmp_path, capsys):
     bad.write_bytes(b"ply\nformat ascii 1.0\n")
     assert cli.main(["propose", str(bad), "--out", str(out)]) == 2
     assert "error" in capsys.readouterr().err
+
+
+def test_propose_command_respects_declared_obstacles(tmp_path):
+    scene = tmp_path / "scene.npz"
+    np.savez(scene, points_0=CLOUDS[0], points_1=CLOUDS[1], camera_pose_0=POSES[0], camera_pose_1=POSES[1])
+    slab = [{"type": "box", "center": [0.0, 0.0, 0.3], "half_extents": [0.5, 0.5, 0.01]}]  # a shelf above
+    (tmp_path / "obst.json").write_text(json.dumps(slab))
+    base = ["propose", str(scene), "--k", "60", "--table", "0,0,1,0"]
+    assert cli.main([*base, "--out", str(tmp_path / "a.json")]) == 0
+    assert cli.main([*base, "--out", str(tmp_path / "b.json"), "--obstacles", str(tmp_path / "obst.json")]) == 0
+    free = json.loads((tmp_path / "a.json").read_text())["counts"]["after_scene"]
+    shelf = json.loads((tmp_path / "b.json").read_text())
+    assert shelf["counts"]["after_scene"] < free
+    assert any("scene_collision" in why for r in shelf["candidates"] for why in r["infeasible_because"].values())

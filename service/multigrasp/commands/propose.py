@@ -30,6 +30,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--types", nargs="+", help="grasp types allowed (default: all)")
     parser.add_argument("--voxel", type=float, default=0.003, help="voxel size in metres")
     parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
+    parser.add_argument("--obstacles", type=Path, metavar="JSON",
+                        help="static obstacles the hand must miss: a JSON list of {type: box, center, half_extents, "
+                        "quaternion} / {type: mesh, vertices, faces}")
 
 
 def _table(text: str):
@@ -83,11 +86,17 @@ def main(args: argparse.Namespace) -> int:
         spec = load_gripper(args.gripper)
         clouds, file_poses = load_scene(args.scene)
         poses = _poses(args.camera_pose, len(clouds), file_poses)
+        obstacles = None
+        if args.obstacles is not None:
+            try:
+                obstacles = json.loads(args.obstacles.read_text())
+            except (OSError, ValueError) as exc:
+                raise InputError(f"cannot read obstacles JSON ({exc})", "--obstacles") from None
         options = DetectOptions(
             num_candidates=args.k, seed=args.seed, table=_table(args.table), voxel_size=args.voxel,
             workspace=None if args.workspace is None else np.reshape(args.workspace, (2, 3)),
             target_box=None if args.target is None else np.reshape(args.target, (2, 3)),
-            grasp_types=args.types, max_retries=0,
+            grasp_types=args.types, max_retries=0, obstacles=obstacles,
         )
         prop = propose(clouds, poses, options, spec)
     except InputError as exc:
