@@ -439,6 +439,13 @@ def scene_collision_pybullet(
             p.setCollisionFilterGroupMask(body, -1, 2, 1, physicsClientId=cid)
         shapes: dict[tuple, int] = {}
         body_of: dict[int, int] = {}
+        # unused bodies wait far above the table (along its normal), spread out sideways
+        up = np.asarray(table_plane, float)[:3] if table_plane is not None else np.array([0.0, 0.0, 1.0])
+        side = np.cross(up, [1.0, 0, 0] if abs(up[0]) < 0.9 else [0, 1.0, 0])
+        side /= np.linalg.norm(side)
+
+        def park(b: int) -> list[float]:
+            return (1000.0 * up + 10.0 * b * side).tolist()
         # create bodies lazily per distinct half extents (types share shapes)
         all_halves = {tuple(np.round(h, 9)) for i in range(n) for h in spec.collision_boxes(i).half_extents}
         for h in all_halves:
@@ -448,7 +455,7 @@ def scene_collision_pybullet(
         def bodies_for(h, count):
             lst = pool_bodies[h]
             while len(lst) < count:
-                b = p.createMultiBody(1.0, shapes[h], basePosition=[0, 0, -100.0 - len(body_of)], physicsClientId=cid)
+                b = p.createMultiBody(1.0, shapes[h], basePosition=park(len(body_of)), physicsClientId=cid)
                 p.setCollisionFilterGroupMask(b, -1, 1, 2, physicsClientId=cid)
                 body_of[b] = -1
                 lst.append(b)
@@ -478,10 +485,10 @@ def scene_collision_pybullet(
                                                       physicsClientId=cid)
                     owner[b] = slot
                     parked.discard(b)
-            for h, lst in pool_bodies.items():  # park unused bodies far apart, far away
+            for h, lst in pool_bodies.items():  # park unused bodies far apart, high above
                 for b in lst[used[h]:]:
                     if b not in parked:
-                        p.resetBasePositionAndOrientation(b, [10.0 * b, 0, -1000.0], [0, 0, 0, 1], physicsClientId=cid)
+                        p.resetBasePositionAndOrientation(b, park(b), [0, 0, 0, 1], physicsClientId=cid)
                         parked.add(b)
             p.performCollisionDetection(physicsClientId=cid)
             hit = set()
