@@ -148,3 +148,17 @@ def test_propose_command_respects_declared_obstacles(tmp_path):
     shelf = json.loads((tmp_path / "b.json").read_text())
     assert shelf["counts"]["after_scene"] < free
     assert any("scene_collision" in why for r in shelf["candidates"] for why in r["infeasible_because"].values())
+
+
+def test_plots_of_ranked_grasps_in_both_call_forms(tmp_path):
+    from multigrasp.plot import plot_grasps
+
+    res = detect(CLOUDS, POSES, DetectOptions(num_candidates=60, table=TABLE_PLANE, top_k=4), SPEC, centred_scorer)
+    pts = res.proposal.scene.points
+    a = plot_grasps(pts, res.grasps, SPEC, tmp_path / "a.png", title="top grasps")
+    g = res.grasps
+    b = plot_grasps(pts, np.array([x.position for x in g]), np.array([x.rotation for x in g]),
+                    np.array([x.type_index for x in g]), SPEC, tmp_path / "b.png",
+                    probabilities=np.array([x.probability for x in g]))
+    for png in (a, b):
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000
