@@ -23,7 +23,7 @@ from .. import encode
 from ..errors import InputError
 from ..gen import Candidates
 
-CROP_VERSION = 2  # bump when the way crops are made changes
+CROP_VERSION = 3  # bump when the way crops are made changes
 SPLIT_FILE = Path(__file__).resolve().parent.parent / "sim" / "object_split.json"
 TEST_FRACTION = 0.15
 
@@ -31,9 +31,9 @@ TEST_FRACTION = 0.15
 @dataclass
 class CropDataset:
     """All usable candidates of a set of shards: ``crops`` (M×N×3 float16), ``labels``
-    (M×n int8; 1 held, 0 dropped, −1 simulator failure), ``object_id`` (M str), ``sample``
-    (M int, a global cloud index: candidates of one cloud share it), the shards' type names,
-    gripper hash and a content ``hash``."""
+    (M×n int8; 1 held, 0 dropped, −1 unknown: simulator failure or collided before execution),
+    ``object_id`` (M str), ``sample`` (M int, a global cloud index: candidates of one cloud
+    share it), the shards' type names, gripper hash and a content ``hash``."""
 
     crops: np.ndarray
     labels: np.ndarray
@@ -97,6 +97,11 @@ def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
         obj = z["object_id"].astype(str)
         pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
         cs, labels = z["cand_sample"].astype(np.int64), z["labels"].astype(np.int8)
+        if "cand_collided" in z.files:
+            # a type whose open hand collided was labelled 0 without simulation; the service's
+            # filters remove such (candidate, type) pairs before scoring, so the network
+            # should not spend capacity on them: they count as unlabelled (−1) for that type
+            labels[z["cand_collided"].astype(bool)] = -1
     crops = np.zeros((len(labels), n_points, 3), np.float16)
     valid = np.zeros(len(labels), bool)
     for s in np.unique(cs):
