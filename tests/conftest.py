@@ -130,7 +130,7 @@ def server(model_path, tmp_path_factory):
     srv = start_server(
         model_path,
         tmp_path_factory.mktemp("server"),
-        env={"MULTIGRASP_MAX_BODY_BYTES": str(4 * 2**20), "MULTIGRASP_MAX_POINTS": "150000"},
+        env={"MULTIGRASP_MAX_BODY_BYTES": str(16 * 2**20), "MULTIGRASP_MAX_POINTS": "350000"},
     )
     yield srv
     srv.stop()
@@ -191,6 +191,26 @@ def tabletop_scene(seed: int = 0, spacing: float = 0.004) -> dict[str, list[np.n
         clouds.append(((p - pose[:3, 3]) @ pose[:3, :3]).astype(np.float32))
         poses.append(pose)
     return {"clouds": clouds, "poses": poses}
+
+
+GUARD_KEY = "k" * 32
+
+
+@pytest.fixture(scope="session")
+def guarded(model_path, tmp_path_factory):
+    """A server with an API key and no queue: one request at a time, the next gets 503."""
+    srv = start_server(
+        model_path,
+        tmp_path_factory.mktemp("guarded"),
+        env={
+            "MULTIGRASP_API_KEY": GUARD_KEY,
+            "MULTIGRASP_CONCURRENCY": "1",
+            "MULTIGRASP_MAX_QUEUE": "0",
+            "MULTIGRASP_RETRY_AFTER_S": "2",
+        },
+    )
+    yield srv
+    srv.stop()
 
 
 @pytest.fixture(scope="session")

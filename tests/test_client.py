@@ -7,7 +7,7 @@ import threading
 
 import numpy as np
 import pytest
-from conftest import free_port, start_server
+from conftest import GUARD_KEY, free_port
 from multigrasp_client import (
     AsyncGraspClient,
     ConnectionFailed,
@@ -18,7 +18,6 @@ from multigrasp_client import (
 )
 
 OPTS = {"num_candidates": 60, "top_k": 8, "seed": 5}
-KEY = "c" * 40
 
 
 def test_round_trip_gives_typed_grasps(server, scene):
@@ -95,28 +94,27 @@ def test_connection_errors_are_retried_then_raised():
     client.close()
 
 
-@pytest.fixture(scope="module")
-def busy(model_path, tmp_path_factory):
-    srv = start_server(
-        model_path,
-        tmp_path_factory.mktemp("busy"),
-        env={"MULTIGRASP_API_KEY": KEY, "MULTIGRASP_CONCURRENCY": "1", "MULTIGRASP_MAX_QUEUE": "0"},
-    )
-    yield srv
-    srv.stop()
-
-
-def test_503_is_retried_until_served(busy, scene):
+def test_503_is_retried_until_served(guarded, scene):
     """Four robots at once on a one-slot service without a queue: every client gets its
     grasps, because the SDK backs off and retries on 503 (the server counted the rejections)."""
     import httpx
     from prometheus_client.parser import text_string_to_metric_families
 
+    def overloads() -> float:
+        text = httpx.get(f"{guarded.url}/metrics", headers={"Authorization": f"Bearer {GUARD_KEY}"}).text
+        return sum(
+            s.value
+            for fam in text_string_to_metric_families(text)
+            for s in fam.samples
+            if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload"
+        )
+
+    before = overloads()
     results, errors = [], []
 
     def robot():
         try:
-            with GraspClient(busy.url, api_key=KEY, retries=30, backoff=0.05, max_backoff=0.5) as client:
+            with GraspClient(guarded.url, api_key=GUARD_KEY, retries=30, backoff=0.05, max_backoff=0.5) as client:
                 results.append(client.detect(scene["clouds"], scene["poses"], num_candidates=200, seed=1))
         except Exception as exc:  # noqa: BLE001 — collected and asserted below
             errors.append(exc)
@@ -128,19 +126,11 @@ def test_503_is_retried_until_served(busy, scene):
         t.join()
     assert not errors and len(results) == 4
     assert len({tuple(g.probability for g in r) for r in results}) == 1
-    text = httpx.get(f"{busy.url}/metrics", headers={"Authorization": f"Bearer {KEY}"}).text
-    rejected = {
-        s.labels.get("reason"): s.value
-        for fam in text_string_to_metric_families(text)
-        if fam.name == "multigrasp_rejected_requests"
-        for s in fam.samples
-        if s.name.endswith("_total")
-    }
-    assert rejected.get("overload", 0) >= 1
+    assert overloads() - before >= 1  # some tries were refused, and retried
 
 
-def test_wrong_key_raises_unauthorized(busy, scene):
-    with GraspClient(busy.url, api_key="x" * 20) as client, pytest.raises(Unauthorized):
+def test_wrong_key_raises_unauthorized(guarded, scene):
+    with GraspClient(guarded.url, api_key="x" * 20) as client, pytest.raises(Unauthorized):
         client.detect(scene["clouds"], scene["poses"], **OPTS)
 
 
@@ -210,3 +200,27 @@ def test_detect_verb_writes_grasps_and_a_plot(server, scene, tmp_path):
         check=False,
     )
     assert bad.returncode == 2 and "missing.npz" in bad.stderr
+
+
+def test_readme_example_runs_against_the_live_service(server, capsys):
+    """The snippet in client/README.md, verbatim but for the URL, on the bundled example scene."""
+    import re
+
+    from conftest import ROOT
+
+    text = (ROOT / "client" / "README.md").read_text()
+    code = re.search(r"```python\n(.*?)```", text, re.DOTALL).group(1)
+    code = code.replace("http://127.0.0.1:8000", server.url)
+    namespace: dict = {}
+    import os
+
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        exec(compile(code, "client/README.md", "exec"), namespace)  # noqa: S102 — our own README
+    finally:
+        os.chdir(cwd)
+    result = namespace["result"]
+    assert 0 < len(result) <= 5 and namespace["best"] is result[0]
+    printed = capsys.readouterr().out.splitlines()
+    assert len(printed) == len(result) and printed[0].startswith(result[0].type)

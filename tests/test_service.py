@@ -13,7 +13,7 @@ import httpx
 import msgpack
 import numpy as np
 import pytest
-from conftest import ROOT, json_request, start_server
+from conftest import GUARD_KEY, ROOT, json_request, start_server
 from multigrasp.gripper import load_gripper
 
 SPEC = load_gripper()
@@ -230,12 +230,12 @@ def test_invalid_fields_are_422_naming_the_field(server, scene):
 
 
 def test_over_limits_are_413(server, scene):
-    big = np.zeros((160_000, 3), np.float32)  # over MULTIGRASP_MAX_POINTS=150000 of the test server
+    big = np.zeros((360_000, 3), np.float32)  # over MULTIGRASP_MAX_POINTS=350000 of the test server
     r = httpx.post(f"{server.url}/grasps", timeout=60, **multipart({"clouds": [big], "poses": [np.eye(4)]}, {}))
     assert r.status_code == 413 and error_of(r)["field"] == "clouds"
     r = httpx.post(
         f"{server.url}/grasps",
-        content=b"x" * (5 * 2**20),  # over MULTIGRASP_MAX_BODY_BYTES=4 MiB
+        content=b"x" * (17 * 2**20),  # over MULTIGRASP_MAX_BODY_BYTES=16 MiB
         headers={"Content-Type": "application/json"},
         timeout=60,
     )
@@ -306,26 +306,9 @@ def test_readyz_is_false_before_the_model_loads(model_path):
 
 
 # --------------------------------------------------------------- overload and access
-@pytest.fixture(scope="module")
-def guarded(model_path, tmp_path_factory):
-    """A server with an API key and no queue: one request at a time, the rest get 503."""
-    srv = start_server(
-        model_path,
-        tmp_path_factory.mktemp("guarded"),
-        env={
-            "MULTIGRASP_API_KEY": "k" * 32,
-            "MULTIGRASP_CONCURRENCY": "1",
-            "MULTIGRASP_MAX_QUEUE": "0",
-            "MULTIGRASP_RETRY_AFTER_S": "2",
-        },
-    )
-    yield srv
-    srv.stop()
-
-
 def test_overload_answers_503_with_retry_after(guarded, scene):
     body = json_request(scene, num_candidates=200, seed=1)
-    auth = {"Authorization": "Bearer " + "k" * 32}
+    auth = {"Authorization": "Bearer " + GUARD_KEY}
     results: list[httpx.Response] = []
 
     def fire():
@@ -349,10 +332,10 @@ def test_api_key_required_and_compared(guarded, scene):
     assert r.status_code == 401 and r.headers["www-authenticate"] == "Bearer"
     assert error_of(r)["field"] == "Authorization"
     assert post_json(guarded, body, headers={"Authorization": "Bearer wrong"}).status_code == 401
-    assert post_json(guarded, body, headers={"Authorization": "Bearer " + "k" * 32}).status_code == 200
+    assert post_json(guarded, body, headers={"Authorization": "Bearer " + GUARD_KEY}).status_code == 200
     # defaults: /metrics needs the key, /healthz and /readyz do not
     assert httpx.get(f"{guarded.url}/metrics").status_code == 401
-    assert httpx.get(f"{guarded.url}/metrics", headers={"Authorization": "Bearer " + "k" * 32}).status_code == 200
+    assert httpx.get(f"{guarded.url}/metrics", headers={"Authorization": "Bearer " + GUARD_KEY}).status_code == 200
     assert httpx.get(f"{guarded.url}/healthz").status_code == 200
     assert httpx.get(f"{guarded.url}/model").status_code == 401
 
