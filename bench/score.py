@@ -43,6 +43,17 @@ from torch.utils.flop_counter import FlopCounterMode
 RESULTS = Path(__file__).parent / "results" / "score.json"
 
 
+def cpu_name() -> str:
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
 def matmul_peak(dtype: torch.dtype, size: int = 1024, repeats: int = 8) -> float:
     """Best-of GFLOP/s of a size² matmul (the machine's practical dense peak right now)."""
     a, b = torch.randn(size, size, dtype=dtype), torch.randn(size, size, dtype=dtype)
@@ -126,7 +137,7 @@ def main() -> int:
         print(f"| {r['config']} | {r['dtype']} | {r['params']:,} | {r['n_points']} | {r['k']} | {r['median_ms']:.0f} | "
               f"{r['us_per_crop']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} |")
     result = {
-        "machine": {"cpu": platform.processor() or platform.machine(), "threads": args.threads, "amx": amx,
+        "machine": {"cpu": cpu_name(), "load_avg": os.getloadavg(), "threads": args.threads, "amx": amx,
                     "torch": torch.__version__, "capability": torch.backends.cpu.get_cpu_capability()},
         "peak_fp32_gflops": peak32, "peak_fp32_gflops_after": peak32_after, "peak_bf16_gflops": peak16,
         "rows": rows,
