@@ -52,7 +52,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-attempts", type=int, default=60, help="safety cap per trial (reported if hit)")
     parser.add_argument("--api-key", help="bearer key of the service(s)")
     parser.add_argument("--smoke", action="store_true",
-                        help="1 trial, 1 large + 2 pile objects, first system only: checks the whole path")
+                        help="1 trial, 1 large + 2 pile objects, first system only, at most 15 attempts: checks the whole path")
     parser.add_argument("--no-progress", action="store_true")
 
 
@@ -64,6 +64,7 @@ def main(args: argparse.Namespace) -> int:
     systems = [s.strip() for s in args.systems.split(",") if s.strip()]
     if args.smoke:
         systems, args.trials, args.large, args.pile = systems[:1], 1, 1, 2
+        args.max_attempts = min(args.max_attempts, 15)
     urls = _pairs(args.url, systems, "url")
     models = _pairs(args.model, systems, "model")
     if urls and models:

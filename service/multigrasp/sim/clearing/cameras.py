@@ -41,7 +41,7 @@ def camera_poses() -> list[np.ndarray]:
 
 def overview_pose() -> np.ndarray:
     """A camera above the table for the report's pictures (not used for detection)."""
-    return camera.look_at(np.array([-0.35, 0.0, 0.95]), np.array([0.0, 0.0, 0.0]))
+    return camera.look_at(np.array([-0.28, 0.0, 0.78]), np.array([0.02, 0.0, 0.0]))
 
 
 @dataclass
@@ -105,4 +105,4 @@ def project(points: np.ndarray, pose: np.ndarray, K: camera.Intrinsics | None = 
     return np.stack([K.fx * cam[:, 0] / z + K.cx, K.fy * cam[:, 1] / z + K.cy], axis=1)
 
 
-__all__ = ["Capture", "TABLE_PLANE", "camera_poses", "capture", "overview_pose", "project", "render_rgb", "robot_side"]
+__all__ = ["TABLE_PLANE", "Capture", "camera_poses", "capture", "overview_pose", "project", "render_rgb", "robot_side"]

@@ -86,15 +86,20 @@ class ClearingWorld:
         self.hand = Hand.spawn(self.p, spec, PARK)
         self.scene = scene
         self.bodies = spawn_scene(self.p, scene)  # index = scene object index
+        for b in self.bodies:
+            # Bullet's island sleeping: an object at rest for 2 s stops being integrated until
+            # something touches it. The mesh objects carry up to ~80 convex parts each, and a
+            # resting 13-object pile costs ~12 ms per step at 150 solver iterations awake vs
+            # ~1 ms asleep; objects the hand (or a falling object) touches wake up and move
+            # with the full physics, so grasps see the same solver as the labelling.
+            self.p.changeDynamics(b, -1, activationState=self.p.ACTIVATION_STATE_ENABLE_SLEEPING)
         self.alive = [True] * len(self.bodies)
         settle_all(self.p, self.bodies, 0.5, self.params.dt)
         self._last_inside = {i: np.array(self.position(i)) for i in range(len(self.bodies))}
 
     def close(self) -> None:
-        try:
+        if self.p.isConnected():
             self.p.disconnect()
-        except Exception:
-            pass
 
     # ---- state ------------------------------------------------------------------------
     def remaining(self) -> list[int]:
@@ -313,4 +318,4 @@ class ClearingWorld:
         return moved
 
 
-__all__ = ["BIN_POSITION", "ClearingWorld", "DROPPED", "EMPTY", "ExecParams", "ExecResult", "SIM_FAILURE", "SUCCESS"]
+__all__ = ["BIN_POSITION", "DROPPED", "EMPTY", "SIM_FAILURE", "SUCCESS", "ClearingWorld", "ExecParams", "ExecResult"]

@@ -38,7 +38,7 @@ def summarise(results: list[dict]) -> dict[str, dict]:
         removed = sum(r["removed"] for r in rs)
         log = [a for r in rs for a in r["attempt_log"]]
         lat = [x for r in rs for x in r["latency_ms"]]
-        srv = [x for r in rs for x in r["server_ms"] if x == x]
+        srv = [x for r in rs for x in r["server_ms"] if np.isfinite(x)]
         out[system] = {
             "trials": len(rs),
             "success_rate": successes / attempts if attempts else 0.0,
@@ -81,8 +81,8 @@ def table_markdown(summary: dict[str, dict]) -> str:
 
 
 def details_markdown(summary: dict[str, dict]) -> str:
-    lines = ["| system | types executed (succeeded) | multi-object picks | failures by cause | stops | "
-             "planning failures | put back | mean latency (ms) | model |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = [("| system | types executed (succeeded) | multi-object picks | failures by cause | stops | "
+             "planning failures | put back | mean latency (ms) | model |"), "|---|---|---|---|---|---|---|---|---|"]
     for system, s in summary.items():
         types = ", ".join(f"{t} {n} ({s['types_succeeded'].get(t, 0)})" for t, n in s["types_executed"].items()) or "—"
         causes = ", ".join(f"{c} {n}" for c, n in s["failures_by_cause"].items()) or "—"
@@ -101,18 +101,17 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
     summary = summarise(results)
     with open(out / "attempts.jsonl", "w") as fh:
         for r in results:
-            for a in r["attempt_log"]:
-                fh.write(json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n")
+            fh.writelines(json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n" for a in r["attempt_log"])
     per_trial = [{k: v for k, v in r.items() if k not in ("attempt_log", "scene", "latency_ms", "server_ms")}
                  for r in results]
     (out / "report.json").write_text(json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1))
     md = [
         "# Clearing benchmark (paper Table II protocol, simulated)", "",
-        f"{meta.get('trials')} trial(s) per system, seed {meta.get('seed')}, "
-        f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split.", "",
+        (f"{meta.get('trials')} trial(s) per system, seed {meta.get('seed')}, "
+        f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split."), "",
         table_markdown(summary), "", "## Failure analysis", "", details_markdown(summary), "",
-        "Per-attempt log: `attempts.jsonl`; per-trial pictures: `trials/*.png` (initial scene, executed grasps "
-        "coloured by outcome: green success, red empty grasp, orange dropped in transit, grey simulator failure).",
+        ("Per-attempt log: `attempts.jsonl`; per-trial pictures: `trials/*.png` (initial scene, executed grasps "
+        "coloured by outcome: green success, red empty grasp, orange dropped in transit, grey simulator failure)."),
     ]
     (out / "report.md").write_text("\n".join(md) + "\n")
     return summary
@@ -136,10 +135,10 @@ def trial_png(path: Path, rgb: np.ndarray, pose: np.ndarray, result: dict, spec)
         tail = c - 0.07 * np.asarray(a["approach"])
         (u, v), (ut, vt) = project(np.stack([c, tail]), pose)
         colour = CAUSE_COLOURS.get(a["cause"], "k")
-        ax.annotate("", xy=(u, v), xytext=(ut, vt), arrowprops=dict(arrowstyle="->", color=colour, lw=1.6))
+        ax.annotate("", xy=(u, v), xytext=(ut, vt), arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.6})
         ax.plot(u, v, "o", ms=5, color=colour, mec="k", mew=0.5)
         ax.text(u + 4, v - 4, f"{a['attempt']}:{SHORT.get(a['type'], a['type'])}", color=colour, fontsize=7,
-                bbox=dict(facecolor="white", alpha=0.6, lw=0, pad=0.5))
+                bbox={"facecolor": "white", "alpha": 0.6, "lw": 0, "pad": 0.5})
     handles = [Line2D([0], [0], marker="o", color=c, lw=0, label=k) for k, c in CAUSE_COLOURS.items()]
     ax.legend(handles=handles, loc="lower right", fontsize=7, framealpha=0.8)
     ax.set_title(f"{result['system']} trial {result['trial']}: removed {result['removed']}/{result['initial_objects']}, "

@@ -95,6 +95,7 @@ def _types_served(card: dict) -> list[str]:
 
 def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     """One trial of ``system`` on scene ``trial``; returns its result (and writes its PNG)."""
+    import pybullet
     from multigrasp_client import GraspClient
 
     from multigrasp.gripper import load_gripper
@@ -165,7 +166,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                     outcome, cause, held, lifted, touched, put = (res_x.outcome, res_x.cause, res_x.held,
                                                                   res_x.lifted, res_x.touched, res_x.put_back)
                     sim_s = res_x.seconds
-                except Exception as exc:  # a PyBullet error inside one attempt: a simulator failure
+                except pybullet.error as exc:  # a PyBullet error inside one attempt: a simulator failure
                     outcome, cause, held, lifted, touched, put, sim_s = "failure", SIM_FAILURE, [], [], [], [], 0.0
                     print(f"trial {trial} {system}: execution raised {exc!r}", file=sys.stderr)
                 put_backs += len(put)
@@ -274,4 +275,4 @@ def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     return [results[(s, t)] for s in cfg.systems for t in range(cfg.trials)]
 
 
-__all__ = ["ClearConfig", "SYSTEMS", "load_done", "run", "run_trial", "trial_seed"]
+__all__ = ["SYSTEMS", "ClearConfig", "load_done", "run", "run_trial", "trial_seed"]

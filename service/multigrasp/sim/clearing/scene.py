@@ -73,7 +73,7 @@ class ClearingScene:
         }
 
     @classmethod
-    def from_json(cls, data: dict) -> "ClearingScene":
+    def from_json(cls, data: dict) -> ClearingScene:
         objs = [SceneObject(**{**o, "color": tuple(o["color"])}) for o in data["objects"]]
         return cls(int(data["seed"]), objs, np.array(data["positions"], float), np.array(data["quaternions"], float),
                    dict(data.get("notes", {})))
@@ -142,10 +142,11 @@ def settle_all(p, bodies: list[int], max_s: float = 3.0, dt: float = 1 / 240, to
     """Step until every body is at rest (all linear speeds < ``tol`` m/s)."""
     for i in range(int(max_s / dt)):
         p.stepSimulation()
-        if i % 10 == 9:
-            if all(np.linalg.norm(p.getBaseVelocity(b)[0]) < tol and np.linalg.norm(p.getBaseVelocity(b)[1]) < 10 * tol
-                   for b in bodies):
-                return True
+        if i % 10 == 9 and all(
+            np.linalg.norm(p.getBaseVelocity(b)[0]) < tol and np.linalg.norm(p.getBaseVelocity(b)[1]) < 10 * tol
+            for b in bodies
+        ):
+            return True
     return False
 
 
@@ -269,4 +270,4 @@ def spawn_scene(p, scene: ClearingScene) -> list[int]:
             for o, pos, q in zip(scene.objects, scene.positions, scene.quaternions)]
 
 
-__all__ = ["ClearingScene", "SceneObject", "WORKSPACE", "choose_objects", "make_scene", "settle_all", "spawn_scene"]
+__all__ = ["WORKSPACE", "ClearingScene", "SceneObject", "choose_objects", "make_scene", "settle_all", "spawn_scene"]

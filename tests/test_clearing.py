@@ -1,0 +1,255 @@
+"""The clearing benchmark (paper Sec. VI / Table II): scenes, executor, protocol, and one
+whole trial through the live service.
+
+Real components only: real PyBullet worlds, the real ``multigrasp serve`` (conftest's
+``server``: a model trained on the fixture shard), the real client over HTTP.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from multigrasp.gripper import load_gripper
+from multigrasp.sim.clearing.protocol import (
+    ATTEMPT_CAP,
+    CLEARED,
+    NO_REACHABLE,
+    REPEATED_FAILURE,
+    Rules,
+    TrialProtocol,
+    choose_reachable,
+)
+from multigrasp.sim.objects import load_split, make_instance
+
+SPEC = load_gripper()
+
+
+# ---- protocol: scripted sequences -----------------------------------------------------------
+def test_three_identical_failures_in_a_row_stop_the_trial():
+    proto = TrialProtocol()
+    for _ in range(2):
+        proto.record_attempt(4, "pincher", "empty_grasp")
+        assert proto.stop_reason(remaining_objects=5) is None
+    proto.record_attempt(4, "pincher", "empty_grasp")
+    assert proto.stop_reason(remaining_objects=5) == REPEATED_FAILURE
+
+
+@pytest.mark.parametrize("third", [(4, "basic_power", "empty_grasp"), (5, "pincher", "empty_grasp"),
+                                   (4, "pincher", "dropped_in_transit"), (4, "pincher", "success")])
+def test_a_different_object_type_or_cause_breaks_the_streak(third):
+    proto = TrialProtocol()
+    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(*third)
+    assert proto.stop_reason(remaining_objects=5) is None
+    # and the streak restarts: two more identical failures are not yet three in a row
+    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(4, "pincher", "empty_grasp")
+    assert proto.stop_reason(remaining_objects=5) is None
+    proto.record_attempt(4, "pincher", "empty_grasp")
+    assert proto.stop_reason(remaining_objects=5) == REPEATED_FAILURE
+
+
+def test_three_successes_on_one_object_type_do_not_stop():
+    proto = TrialProtocol()
+    for _ in range(3):
+        proto.record_attempt(1, "wide_power", "success")
+    assert proto.stop_reason(remaining_objects=3) is None
+
+
+def test_three_consecutive_planning_failures_stop_and_an_attempt_resets_the_count():
+    proto = TrialProtocol()
+    proto.record_no_reachable()
+    proto.record_no_reachable()
+    proto.record_attempt(0, "pincher", "success")
+    proto.record_no_reachable()
+    proto.record_no_reachable()
+    assert proto.stop_reason(remaining_objects=2) is None
+    proto.record_no_reachable()
+    assert proto.stop_reason(remaining_objects=2) == NO_REACHABLE
+    assert proto.planning_failures == 5
+
+
+def test_clear_table_and_the_attempt_cap():
+    proto = TrialProtocol(Rules(max_attempts=4))
+    assert proto.stop_reason(remaining_objects=0) == CLEARED
+    for i in range(4):
+        proto.record_attempt(i, "pincher", "empty_grasp")
+    assert proto.stop_reason(remaining_objects=3) == ATTEMPT_CAP
+
+
+def test_candidate_rounds_double_k_twice():
+    assert Rules().candidate_rounds() == [400, 800, 1600]
+
+
+def test_only_the_top_25_are_tried_for_reachability():
+    grasps = list(range(30))
+    checked = []
+
+    def reach(g):
+        checked.append(g)
+        return (g == 27, "approach_collision")
+
+    chosen, rejected = choose_reachable(grasps, reach, top_n=25)
+    assert chosen is None and len(rejected) == 25 and checked == list(range(25))
+    chosen, rejected = choose_reachable(grasps, lambda g: (g == 3, "pregrasp_collision"), top_n=25)
+    assert chosen == 3 and rejected == ["pregrasp_collision"] * 3
+
+
+# ---- scenes ------------------------------------------------------------------------------------
+def test_same_seed_gives_the_same_scene_and_another_seed_another():
+    from multigrasp.sim.clearing.scene import WORKSPACE, make_scene
+
+    a = make_scene(11, n_large=1, n_pile=2)
+    b = make_scene(11, n_large=1, n_pile=2)
+    c = make_scene(12, n_large=1, n_pile=2)
+    assert [o.object_id for o in a.objects] == [o.object_id for o in b.objects]
+    np.testing.assert_allclose(a.positions, b.positions, atol=1e-9)
+    np.testing.assert_allclose(a.quaternions, b.quaternions, atol=1e-9)
+    assert [o.object_id for o in a.objects] != [o.object_id for o in c.objects] or \
+        not np.allclose(a.positions, c.positions, atol=1e-3)
+    test = set(load_split()["test"])
+    assert all(o.object_id in test for o in a.objects + c.objects)  # never a training object
+    assert sorted(o.role for o in a.objects) == ["large", "pile", "pile"]
+    assert all(o.size_class in ("small", "medium") for o in a.objects if o.role == "pile")
+    # everything rests on the table inside the workspace
+    assert np.all(a.positions[:, 2] > 0) and np.all(a.positions[:, 2] < 0.3)
+    assert np.all(np.abs(a.positions[:, :2]) < WORKSPACE[1][:2])
+
+
+def test_a_scene_round_trips_through_json(tmp_path):
+    from multigrasp.sim.clearing.scene import ClearingScene, make_scene
+
+    a = make_scene(3, n_large=0, n_pile=2)
+    b = ClearingScene.from_json(json.loads(a.save(tmp_path / "s.json").read_text()))
+    assert b.objects == a.objects
+    np.testing.assert_array_equal(b.positions, a.positions)
+
+
+# ---- executor -----------------------------------------------------------------------------------
+def _cube_world(size=0.08, mass=0.3):
+    from multigrasp.sim.clearing.executor import ClearingWorld
+    from multigrasp.sim.clearing.scene import ClearingScene, SceneObject
+
+    inst = make_instance("cube", size, mass)
+    obj = SceneObject("cube", "pile", "medium", inst.scale, mass, (0.4, 0.5, 0.9, 1.0))
+    scene = ClearingScene(0, [obj], np.array([[0.0, 0.0, size / 2]]), np.array([[0.0, 0.0, 0.0, 1.0]]))
+    return ClearingWorld(SPEC, scene, render=False)
+
+
+TOP_DOWN = np.array([[1.0, 0, 0], [0, -1.0, 0], [0, 0, -1.0]])  # approach −z, closing along +x
+
+
+def test_a_top_down_precision_grasp_removes_a_cube_and_an_air_grasp_does_not():
+    world = _cube_world()
+    try:
+        t = SPEC.type_index("basic_precision")
+        air = np.array([0.2, 0.2, 0.08])
+        palm, pre = SPEC.palm_pose(air, TOP_DOWN, t), SPEC.pregrasp_pose(air, TOP_DOWN, t)
+        assert world.reachable(palm, pre, t) == (True, "ok")
+        miss = world.execute(palm, pre, t)
+        assert (miss.outcome, miss.cause, miss.held) == ("failure", "empty_grasp", [])
+        assert world.remaining() == [0]
+        c = np.array([0.0, 0.0, 0.08])
+        palm, pre = SPEC.palm_pose(c, TOP_DOWN, t), SPEC.pregrasp_pose(c, TOP_DOWN, t)
+        hit = world.execute(palm, pre, t)
+        assert (hit.outcome, hit.cause, hit.held) == ("success", "success", [0])
+        assert world.remaining() == []
+    finally:
+        world.close()
+
+
+def test_reachability_rejects_approaches_from_below_and_through_objects():
+    world = _cube_world()
+    try:
+        t = SPEC.type_index("pincher")
+        up = TOP_DOWN @ np.diag([1.0, -1.0, -1.0])  # approach +z: from under the table
+        c = np.array([0.0, 0.0, 0.0])
+        assert world.reachable(SPEC.palm_pose(c, up, t), SPEC.pregrasp_pose(c, up, t), t) == (False, "from_below")
+        # palm pose inside the cube
+        c = np.array([0.0, 0.0, 0.04 - SPEC.palm_offsets[t]])
+        ok, why = world.reachable(SPEC.palm_pose(c, TOP_DOWN, t), SPEC.pregrasp_pose(c, TOP_DOWN, t), t)
+        assert not ok and why == "approach_collision"
+        # power grasps on a small object on the table: the long open fingers hit the table
+        b = SPEC.type_index("basic_power")
+        c = np.array([0.0, 0.0, 0.08])
+        ok, why = world.reachable(SPEC.palm_pose(c, TOP_DOWN, b), SPEC.pregrasp_pose(c, TOP_DOWN, b), b)
+        assert not ok
+    finally:
+        world.close()
+
+
+def test_objects_knocked_out_of_the_workspace_go_back_near_where_they_left():
+    world = _cube_world(size=0.05)
+    try:
+        b = world.bodies[0]
+        world.p.resetBasePositionAndOrientation(b, [0.25, 0.1, 0.025], [0, 0, 0, 1])
+        assert world.restore_workspace() == []  # still inside: nothing moves
+        world.p.resetBasePositionAndOrientation(b, [0.6, 0.3, 0.025], [0, 0, 0, 1])  # knocked off
+        assert world.restore_workspace() == [0]
+        pos = world.position(0)
+        lo, hi = world.workspace
+        assert np.all(pos[:2] > lo[:2]) and np.all(pos[:2] < hi[:2])
+        assert np.linalg.norm(pos[:2] - [0.25, 0.1]) < 0.08  # near the exit, not the centre
+        assert 0.0 < pos[2] < 0.05  # resting on the table again
+    finally:
+        world.close()
+
+
+# ---- one whole trial through the live service --------------------------------------------------
+def test_a_smoke_trial_through_the_live_service_writes_a_consistent_report(server, tmp_path, capsys):
+    from multigrasp.cli import main
+
+    out = tmp_path / "clear"
+    assert main(["clear-table", "--url", server.url, "--smoke", "--seed", "3", "--out", str(out),
+                 "--no-progress"]) == 0
+    printed = capsys.readouterr().out
+    assert "| 5type | 1 |" in printed and "0.808" in printed  # our row next to the paper's
+
+    report = json.loads((out / "report.json").read_text())
+    s = report["summary"]["5type"]
+    (trial,) = report["trials"]
+    assert trial["initial_objects"] == 3 and s["trials"] == 1
+    assert s["attempts"] == s["successes"] + s["failures"] == trial["attempts"]
+    assert s["removal_rate"] == pytest.approx(s["removed"] / s["initial_objects"])
+    assert s["success_rate"] == pytest.approx(s["successes"] / s["attempts"] if s["attempts"] else 0.0)
+    assert sum(s["types_executed"].values()) == s["attempts"]
+    assert sum(s["failures_by_cause"].values()) == s["failures"]
+    assert trial["stop_reason"] in (CLEARED, REPEATED_FAILURE, NO_REACHABLE, ATTEMPT_CAP)
+    assert s["service_requests"] >= 1 and s["mean_service_latency_ms"] > 0  # grasps came over HTTP
+    assert s["model_types"] == SPEC.type_names and not s["masked"]
+
+    log = [json.loads(line) for line in (out / "attempts.jsonl").read_text().splitlines()]
+    assert len(log) == s["attempts"]
+    # every removed object left in exactly one successful grasp's hand
+    removed = [i for a in log for i in a["held"]]
+    assert len(removed) == len(set(removed)) == s["removed"]
+    assert all(a["outcome"] == "success" for a in log if a["held"])
+    for a in log:
+        assert a["type"] in SPEC.type_names and 0.0 <= a["probability"] <= 1.0
+        assert np.isclose(np.linalg.norm(a["quaternion"]), 1.0)
+    if trial["stop_reason"] == CLEARED:
+        assert s["removed"] == 3
+    png = out / "trials" / "5type-trial00.png"
+    assert png.stat().st_size > 20_000 and png.read_bytes()[:4] == b"\x89PNG"
+    assert "| 5type |" in (out / "report.md").read_text()
+
+    # a second run with the same settings resumes: nothing is re-run, the same report comes back
+    stamp = (out / "trials" / "5type-trial00.json").stat().st_mtime_ns
+    assert main(["clear-table", "--url", server.url, "--smoke", "--seed", "3", "--out", str(out),
+                 "--no-progress"]) == 0
+    again = json.loads((out / "report.json").read_text())["summary"]["5type"]
+    assert again["attempts"] == s["attempts"] and again["removed"] == s["removed"]
+    assert (out / "trials" / "5type-trial00.json").stat().st_mtime_ns == stamp
+
+
+def test_config_errors_name_the_problem(server, tmp_path):
+    from multigrasp.errors import InputError
+    from multigrasp.sim.clearing.runner import ClearConfig
+
+    with pytest.raises(InputError, match="unknown system"):
+        ClearConfig(urls={"3type": server.url}, out=str(tmp_path), systems=["3type"]).validate()
+    with pytest.raises(InputError, match="no service URL"):
+        ClearConfig(urls={"5type": server.url}, out=str(tmp_path), systems=["5type", "1type"]).validate()
