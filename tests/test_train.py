@@ -162,3 +162,22 @@ def test_cli_train_and_evaluate(shard, tmp_path):
     refused = subprocess.run(env_py + ["evaluate", str(out), "--data", str(shard), "--split", "random"],
                              check=False, capture_output=True, text=True, timeout=300)
     assert refused.returncode == 2 and "trained on the 'object' split" in refused.stderr
+
+
+def test_combined_vs_separate_table(shard, tmp_path, capsys):
+    from multigrasp.cli import main as cli
+
+    common = {"split": "object", "data": str(shard), "epochs": 1, "cache_dir": str(tmp_path / "c"),
+              "progress": False, "threads": 1}
+    comb = tmp_path / "combined.pt"
+    sep = tmp_path / "separate.pt"
+    train(TrainOptions(out=str(comb), **common))
+    card = train(TrainOptions(out=str(sep), arch="separate", **common))
+    from multigrasp.network import build_model, count_parameters
+
+    assert card["arch"] == "separate" and card["params"] == 5 * count_parameters(build_model("compact", 1))
+    assert load_model(sep).score(np.zeros((3, 256, 3), np.float32)).shape == (3, 5)
+    assert cli(["evaluate", str(comb), str(sep), "--data", str(shard), "--out", str(tmp_path / "t1")]) == 0
+    table = (tmp_path / "t1.md").read_text()
+    assert "COMBINED" in table and "SEPARATE" in table
+    assert table.count("\n| ") >= 4  # header, two models, majority row
