@@ -155,3 +155,16 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
     for change in ({"seed": 4}, {"k": 30}):
         with pytest.raises(InputError, match=shard_name(0)):
             run(DatagenConfig(out=str(out), **{**TINY, **change}), workers=0, progress=False, log=lambda m: None)
+
+
+def test_ray_runs_the_same_shard_tasks(reference, tmp_path):
+    ray = pytest.importorskip("ray")
+    out = tmp_path / "ray"
+    try:
+        totals = run(DatagenConfig(out=str(out), **{**TINY, "shards": 2}), workers=1, ray_address="local",
+                     progress=False, log=lambda m: None)
+    finally:
+        ray.shutdown()
+    assert totals["shards"] == 2 and totals["failed_shards"] == []
+    for i, path in list_shards(out).items():
+        assert _same(load_shard(path), reference[i])

@@ -240,6 +240,7 @@ class GraspWorld:
         set_body_collisions(p, self.plane, self.obj, False)
         set_body_collisions(p, self.plane, hand.body, False)
         z0 = p.getBasePositionAndOrientation(self.obj)[0][2]
+        still = 0
         for i in range(int(prm.hold_s / prm.dt)):
             touching, _ = self._touching()
             closer.step(touching)
@@ -249,6 +250,14 @@ class GraspWorld:
                 z = p.getBasePositionAndOrientation(self.obj)[0][2]
                 if z0 - z > prm.drop_m:
                     return result(DROPPED, "dropped")
+                if prm.held_after_s is not None:
+                    # at rest in the hand for 3 checks in a row after held_after_s: held
+                    speed = np.linalg.norm(p.getBaseVelocity(self.obj)[0])
+                    still = still + 1 if speed < prm.still_speed and z0 - z < 0.005 else 0
+                    if (i + 1) * prm.dt >= prm.held_after_s and still >= 3:
+                        _, on_object = self._touching()
+                        if len(on_object) >= 2 and not self._failed(palm):
+                            return result(HELD, "held")
         why = self._failed(palm)
         if why:
             return result(SIM_FAILURE, f"sim_failure:{why}")

@@ -66,12 +66,12 @@ class Sample:
     cand_positions: np.ndarray  # K×3
     cand_rotations: np.ndarray  # K×3×3
     labels: np.ndarray  # K×n int8
-    timings: dict[str, float]
+    timings: dict[str, float]  # CPU seconds of this process per stage (the machine is shared)
     generated: int = 0
     collided: np.ndarray | None = None  # K×n bool: type collides before execution (label 0, not simulated)
 
 
-def choose_object(rng: np.random.Generator, pool: list[str], named_fraction: float = 0.3) -> str:
+def choose_object(rng: np.random.Generator, pool: list[str], named_fraction: float = 0.4) -> str:
     """An object id from ``pool``: the named household-like models are a few dozen of a
     thousand ids, so they are drawn ``named_fraction`` of the time, not 3 %."""
     named = [i for i in pool if not i.startswith("random_")]
@@ -124,14 +124,14 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
     settings = settings or LabelSettings()
     spec: GripperSpec = world.spec
     t = {"setup": 0.0, "render": 0.0, "gen": 0.0, "collision": 0.0, "physics": 0.0}
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     inst = sample_instance(object_id, rng)
     body = place_object(world, inst, rng)
     target = np.array(world.p.getBasePositionAndOrientation(body)[0])
-    t1 = time.perf_counter()
+    t1 = time.process_time()
     t["setup"] = t1 - t0
     clouds, poses = render_views(world, target, rng, settings)
-    t2 = time.perf_counter()
+    t2 = time.process_time()
     t["render"] = t2 - t1
     n = spec.n_types
     empty = Sample(object_id, inst.scale, inst.mass, np.zeros((0, 3)), np.zeros(0, np.uint8), np.array(poses),
@@ -142,7 +142,7 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
     if len(scene.points) < 20:
         return empty
     cands = generate(scene, settings.k, seed=int(rng.integers(1 << 31)))
-    t3 = time.perf_counter()
+    t3 = time.process_time()
     t["gen"] = t3 - t2
     keep, collided = [], []
     for i in rng.permutation(len(cands)):
@@ -155,7 +155,7 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
     order = np.argsort(keep)
     keep = np.array(keep, dtype=int)[order]
     collided = np.array(collided, dtype=bool).reshape(-1, n)[order]
-    t4 = time.perf_counter()
+    t4 = time.process_time()
     t["collision"] = t4 - t3
     labels = np.zeros((len(keep), n), np.int8)
     for row, i in enumerate(keep):
@@ -166,7 +166,7 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
                 labels[row, ti] = world.attempt(cands.positions[i], cands.rotations[i], ti).label
             except Exception:  # a PyBullet error inside one attempt is a simulator failure
                 labels[row, ti] = SIM_FAILURE
-    t["physics"] = time.perf_counter() - t4
+    t["physics"] = time.process_time() - t4
     return Sample(
         object_id, inst.scale, inst.mass, scene.points, scene.camera_index.astype(np.uint8), np.array(poses),
         cands.positions[keep] if len(keep) else np.zeros((0, 3)),

@@ -30,15 +30,17 @@ class SimParams:
     approach_s: float = 0.4
     close_max_s: float = 1.5  # close phase ends earlier once every finger has stopped…
     close_until_settled: bool = True  # …unless False: the slow reference always closes close_max_s
-    close_settle_s: float = 0.25  # keep squeezing after the fingers stopped
+    close_settle_s: float = 0.4  # keep squeezing after the fingers stopped
     hold_s: float = 0.6  # after the support plane is removed
     drop_m: float = 0.03  # object COM fall (since plane removal) that counts as dropped
-    early_exit: bool = True  # stop the hold once the object has dropped
+    early_exit: bool = True  # stop the hold once the object has dropped…
+    held_after_s: float | None = 0.3  # …or, after this long, once it rests in the hand (None: never)
+    still_speed: float = 0.005  # m/s: "at rest"
     skip_free_space: bool = True  # jump the fingers to just before their first contact
 
     @classmethod
     def converged(cls) -> "SimParams":
-        return cls(approach=True, close_max_s=1.5, close_until_settled=False, hold_s=1.0, early_exit=False,
+        return cls(approach=True, close_max_s=1.5, close_until_settled=False, hold_s=1.0, early_exit=False, held_after_s=None,
                    skip_free_space=False)
 
     @classmethod
