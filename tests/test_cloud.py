@@ -227,3 +227,15 @@ def test_binary_compressed_pcd_written_by_open3d(tmp_path):
         read_pcd_bytes(broken)
     with pytest.raises(InputError, match="truncated"):
         read_pcd_bytes(data[: len(data) // 2])
+
+
+def test_a_damaged_npy_header_is_an_input_error():
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, np.zeros((4, 3)))
+    raw = bytearray(buf.getvalue())
+    raw[20:30] = b"{'descr': "[:10]  # garble the header dict: numpy raises SyntaxError inside
+    for data in (bytes(raw), bytes(raw[:40]), b"\x93NUMPY\x01\x00\x10\x00{'descr': '<f8', 'fortran_o"):
+        with pytest.raises(InputError):
+            read_npy_bytes(data)

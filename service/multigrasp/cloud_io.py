@@ -14,7 +14,6 @@ then already in the world frame, the camera at the origin).
 from __future__ import annotations
 
 import io
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -246,8 +245,10 @@ def read_npy_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
     """An N×3 (or H×W×3) array saved with ``np.save`` (no pickles)."""
     try:
         arr = np.load(io.BytesIO(data), allow_pickle=False)
-    except (ValueError, OSError, EOFError) as exc:
-        raise InputError(f"is not a readable .npy array ({exc}); save it with np.save", field) from None
+    except Exception as exc:  # noqa: BLE001 - numpy's header parser on damaged bytes raises
+        # SyntaxError, tokenize.TokenError, TypeError… as well as ValueError: all mean "not an .npy"
+        raise InputError(f"is not a readable .npy array ({type(exc).__name__}: {exc}); save it with np.save",
+                         field) from None
     return _as_points(arr, field)
 
 
@@ -258,8 +259,8 @@ def read_npz_bytes(data: bytes, field: str = "scene") -> tuple[list[np.ndarray],
         npz = np.load(io.BytesIO(data), allow_pickle=False)
         keys = set(npz.files)
         get = {k: npz[k] for k in keys}
-    except (ValueError, OSError, EOFError, zipfile.BadZipFile) as exc:
-        raise InputError(f"is not a readable .npz archive ({exc})", field) from None
+    except Exception as exc:  # noqa: BLE001 - as above, plus zipfile's errors for a damaged archive
+        raise InputError(f"is not a readable .npz archive ({type(exc).__name__}: {exc})", field) from None
     clouds, poses = [], []
     if "points_0" in keys:
         i = 0
