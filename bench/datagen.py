@@ -19,14 +19,13 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
-import numpy as np  # noqa: E402
-
-from multigrasp.gripper import load_gripper  # noqa: E402
-from multigrasp.sim.agreement import fixed_trials, label_trials  # noqa: E402
-from multigrasp.sim.grasp import GraspWorld  # noqa: E402
-from multigrasp.sim.label import LabelSettings, choose_object, label_sample  # noqa: E402
-from multigrasp.sim.objects import catalogue_ids  # noqa: E402
-from multigrasp.sim.world import SimParams  # noqa: E402
+import numpy as np
+from multigrasp.gripper import load_gripper
+from multigrasp.sim.agreement import fixed_trials, label_trials
+from multigrasp.sim.grasp import GraspWorld
+from multigrasp.sim.label import LabelSettings, choose_object, label_sample
+from multigrasp.sim.objects import catalogue_ids
+from multigrasp.sim.world import SimParams
 
 OUT = Path(__file__).parent / "results" / "datagen.json"
 
@@ -75,7 +74,7 @@ def main() -> int:
         "trial_steps": {"fast": fast_cost["steps_per_attempt"], "converged": slow_cost["steps_per_attempt"]},
         "trial_speedup": slow_cost["cpu_s_per_attempt"] / fast_cost["cpu_s_per_attempt"],
         "agreement": agreement,
-        "agreement_attempts": int(len(fast)),
+        "agreement_attempts": len(fast),
         "positive_rate_fast": float((fast == 1).mean()),
         "positive_rate_converged": float((slow == 1).mean()),
         "sim_fast": SimParams.fast().as_dict(),

@@ -12,7 +12,6 @@ half the physics steps. (Wall-clock speed is measured by bench/datagen.py, not h
 from __future__ import annotations
 
 import pytest
-
 from multigrasp.gripper import load_gripper
 from multigrasp.sim.agreement import fixed_trials, label_trials
 from multigrasp.sim.world import SimParams

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from multigrasp.sim import camera
 from multigrasp.sim.world import SimParams, add_plane, connect
 
@@ -43,7 +42,7 @@ def test_egl_renderer_loads_headless(scene):
 
 
 def test_noise_free_points_lie_on_the_object_surface(scene):
-    p, plane, box = scene
+    p, _, box = scene
     for eye in [(0.5, -0.3, 0.45), (-0.3, -0.5, 0.5)]:
         pose, depth, seg = _view(p, eye)
         pts = camera.depth_to_points(depth, pose, mask=seg == box)
@@ -53,7 +52,7 @@ def test_noise_free_points_lie_on_the_object_surface(scene):
 
 
 def test_plane_is_a_plane(scene):
-    p, plane, box = scene
+    p, plane, _ = scene
     pose, depth, seg = _view(p, (0.5, -0.3, 0.45))
     pts = camera.depth_to_points(depth, pose, mask=seg == plane)
     assert len(pts) > 50_000
@@ -67,7 +66,7 @@ def test_plane_is_a_plane(scene):
 
 
 def test_noise_is_realistic_not_destructive(scene):
-    p, plane, box = scene
+    p, _, box = scene
     pose, depth, seg = _view(p, (0.5, -0.3, 0.45))
     noisy = camera.add_noise(depth, np.random.default_rng(1))
     obj = seg == box

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import os
 import signal
 import subprocess
@@ -12,12 +11,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
 from multigrasp.errors import InputError
 from multigrasp.sim.datagen import CRASH_ENV, DatagenConfig, dataset_card, make_shard, run
 from multigrasp.sim.shards import ShardError, list_shards, load_shard, shard_name
 
-TINY = dict(seed=3, shards=3, candidates_per_shard=2, max_samples_per_shard=4, k=40, max_kept=2)
+TINY = {"seed": 3, "shards": 3, "candidates_per_shard": 2, "max_samples_per_shard": 4, "k": 40, "max_kept": 2}
 ARRAYS = ("points", "point_offsets", "point_view", "camera_poses", "object_id", "object_scale", "object_mass",
           "cand_positions", "cand_rotations", "cand_sample", "labels", "cand_collided")
 
@@ -125,7 +123,7 @@ def test_corrupt_shard_is_a_clear_error_naming_the_file(tmp_path):
         dataset_card(tmp_path)
     proc = subprocess.run([sys.executable, "-m", "multigrasp.cli", "datagen", "--card", "--out", str(tmp_path),
                            "--card-json", str(tmp_path / "c.json"), "--card-readme", str(tmp_path / "c.md")],
-                          capture_output=True, text=True, timeout=120)
+                          capture_output=True, text=True, timeout=120, check=False)
     assert proc.returncode == 2 and str(bad) in proc.stderr
 
 

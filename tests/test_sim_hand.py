@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from multigrasp.gripper import load_gripper
 from multigrasp.sim.grasp import DROPPED, HELD, GraspWorld
 from multigrasp.sim.hand import Hand

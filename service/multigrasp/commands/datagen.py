@@ -36,7 +36,7 @@ def main(args: argparse.Namespace) -> int:
     from multigrasp.errors import InputError
     from multigrasp.sim.datagen import DatagenConfig, run, write_card
 
-    log = lambda msg: print(msg, file=sys.stderr, flush=True)  # noqa: E731
+    log = lambda msg: print(msg, file=sys.stderr, flush=True)
     try:
         if args.card:
             card = write_card(args.out, args.card_json, args.card_readme)

@@ -16,7 +16,7 @@ import numpy as np
 
 from multigrasp.gripper import GripperSpec
 from multigrasp.sim.grasp import GraspWorld
-from multigrasp.sim.label import LabelSettings, choose_object, place_object, render_views, TABLE_PLANE
+from multigrasp.sim.label import TABLE_PLANE, LabelSettings, choose_object, place_object, render_views
 from multigrasp.sim.objects import ObjectInstance, sample_instance, spawn
 from multigrasp.sim.world import SimParams
 

@@ -19,6 +19,7 @@ import pkgutil
 from dataclasses import dataclass
 
 import numpy as np
+import pybullet
 
 _EGL: dict[int, int] = {}  # client id -> plugin id (-1: fell back to TINY)
 
@@ -58,7 +59,7 @@ class Noise:
     edge_dropout: float = 0.5
 
     @classmethod
-    def none(cls) -> "Noise":
+    def none(cls) -> Noise:
         return cls(0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
 
 
@@ -71,7 +72,7 @@ def enable_egl(p) -> bool:
             loader = pkgutil.get_loader("eglRenderer")
             if loader is not None:
                 plugin = p.loadPlugin(loader.get_filename(), "_eglRendererPlugin")
-        except Exception:  # no libEGL on this machine
+        except pybullet.error:  # no libEGL on this machine
             plugin = -1
         _EGL[cid] = plugin
     return _EGL[cid] >= 0

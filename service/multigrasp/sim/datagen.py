@@ -70,8 +70,8 @@ def code_version() -> str:
         h.update((here / name).read_bytes())
     try:
         commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True,
-                                text=True, timeout=5).stdout.strip()
-    except Exception:
+                                text=True, timeout=5, check=False).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
         commit = ""
     return f"{multigrasp.__version__}+sim{h.hexdigest()[:10]}" + (f".git{commit}" if commit else "")
 
@@ -238,7 +238,7 @@ def _run_local(cfg, todo, version, workers, done, totals, log) -> None:
                     except BrokenProcessPool:
                         broken = True
                         _retry(i, retries, queue, cfg, totals, log, "worker process died")
-                    except Exception as exc:  # a bug or a PyBullet crash inside one shard
+                    except Exception as exc:  # noqa: BLE001 — whatever killed one shard, retry it
                         _retry(i, retries, queue, cfg, totals, log, repr(exc))
             if broken:  # every in-flight shard of a broken pool is lost: resubmit them
                 for fut, i in futures.items():
@@ -278,7 +278,7 @@ def _run_ray(cfg, todo, version, address, workers, done, totals, log) -> None:
             i = in_flight.pop(ref)
             try:
                 done(*ray.get(ref))
-            except Exception as exc:
+            except Exception as exc:  # noqa: BLE001 — Ray already retried; record and go on
                 log(f"shard {i}: failed on the cluster after retries ({exc!r})")
                 totals["failed_shards"].append(i)
 
@@ -316,7 +316,7 @@ def dataset_card(shard_dir: str | Path) -> dict:
     return {
         "shards": len(paths),
         "samples": n_samples,
-        "candidates": int(len(L)),
+        "candidates": len(L),
         "attempts": attempts,
         "simulator_failures": int((L == -1).sum()),
         "collided_before_execution": {n: int(C[:, i].sum()) for i, n in enumerate(names)},

@@ -19,10 +19,12 @@ against ``SimParams.converged()`` in tests/test_sim_agreement.py.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from dataclasses import dataclass
 
 import numpy as np
+import pybullet
 
 from multigrasp.gripper import GripperSpec
 from multigrasp.sim.hand import J_LIMITS, Hand, UnderactuatedClose
@@ -56,10 +58,8 @@ class GraspWorld:
         self.state: int | None = None
 
     def close(self) -> None:
-        try:
+        with contextlib.suppress(pybullet.error):
             self.p.disconnect()
-        except Exception:
-            pass
 
     # ---- scene ------------------------------------------------------------------------
     def set_object(self, body: int) -> None:
@@ -270,4 +270,4 @@ class GraspWorld:
         return result(HELD, "held")
 
 
-__all__ = ["AttemptResult", "GraspWorld", "HELD", "DROPPED", "SIM_FAILURE", "PARK"]
+__all__ = ["DROPPED", "HELD", "PARK", "SIM_FAILURE", "AttemptResult", "GraspWorld"]

@@ -136,7 +136,7 @@ class Hand:
     palm_pose: np.ndarray = field(default_factory=lambda: np.eye(4))
 
     @classmethod
-    def spawn(cls, p, spec: GripperSpec, pose: np.ndarray | None = None) -> "Hand":
+    def spawn(cls, p, spec: GripperSpec, pose: np.ndarray | None = None) -> Hand:
         pose = np.eye(4) if pose is None else pose
         pos, quat = _pose_to_pq(pose)
         body = p.loadURDF(str(urdf_path(spec)), pos, quat, useFixedBase=False)

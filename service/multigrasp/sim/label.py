@@ -28,6 +28,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+import pybullet
 from scipy.spatial.transform import Rotation
 
 from multigrasp.cloud import assemble
@@ -164,7 +165,7 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
                 continue  # the hand cannot even be placed: a failure, no physics needed
             try:
                 labels[row, ti] = world.attempt(cands.positions[i], cands.rotations[i], ti).label
-            except Exception:  # a PyBullet error inside one attempt is a simulator failure
+            except pybullet.error:  # a PyBullet error inside one attempt is a simulator failure
                 labels[row, ti] = SIM_FAILURE
     t["physics"] = time.process_time() - t4
     return Sample(
@@ -175,4 +176,4 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
     )
 
 
-__all__ = ["LabelSettings", "Sample", "TABLE_PLANE", "label_sample", "place_object", "render_views"]
+__all__ = ["TABLE_PLANE", "LabelSettings", "Sample", "label_sample", "place_object", "render_views"]

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 import pybullet_data
-from scipy.spatial import ConvexHull
+from scipy.spatial import ConvexHull, QhullError
 
 from multigrasp.errors import InputError
 
@@ -146,7 +146,7 @@ def get_model(object_id: str) -> ObjectModel:
             if len(part) >= 4:
                 try:
                     vol += ConvexHull(part).volume
-                except Exception:  # degenerate (flat) part: no volume
+                except QhullError:  # degenerate (flat) part: no volume
                     pass
         return ObjectModel(object_id, kind, _mesh_file(object_id), hi - lo, (hi + lo) / 2, vol)
     if kind == "box":
@@ -231,8 +231,8 @@ def make_split(seed: int = 2021, test_fraction: float = 0.15) -> dict:
     rng = np.random.default_rng(seed)
     randoms = [i for i in ids if i.startswith("random_")]
     named = [i for i in ids if not i.startswith("random_")]
-    test = set(rng.choice(randoms, int(round(test_fraction * len(randoms))), replace=False).tolist())
-    test |= set(rng.choice(named, max(2, int(round(test_fraction * len(named)))), replace=False).tolist())
+    test = set(rng.choice(randoms, round(test_fraction * len(randoms)), replace=False).tolist())
+    test |= set(rng.choice(named, max(2, round(test_fraction * len(named))), replace=False).tolist())
     return {
         "description": "Fixed train/test split of the multigrasp.sim object catalogue by object id "
         f"(multigrasp.sim.objects.make_split(seed={seed}, test_fraction={test_fraction})). "
@@ -265,6 +265,16 @@ def split_of(object_id: str) -> str:
 
 
 __all__ = [
-    "ObjectInstance", "ObjectModel", "SIZE_CLASSES", "UnknownObjectError", "catalogue_ids", "get_model",
-    "load_split", "make_instance", "make_split", "sample_instance", "spawn", "split_of",
+    "SIZE_CLASSES",
+    "ObjectInstance",
+    "ObjectModel",
+    "UnknownObjectError",
+    "catalogue_ids",
+    "get_model",
+    "load_split",
+    "make_instance",
+    "make_split",
+    "sample_instance",
+    "spawn",
+    "split_of",
 ]

@@ -70,7 +70,7 @@ def pack(samples: list, meta: dict, n_types: int, max_points: int, rng: np.rando
         csmp.append(np.full(len(s.labels), s_i))
         labels.append(s.labels)
         coll.append(s.collided if s.collided is not None else np.zeros(s.labels.shape, bool))
-    cat = lambda xs, shape, dt: np.concatenate(xs).astype(dt) if xs else np.zeros(shape, dt)  # noqa: E731
+    cat = lambda xs, shape, dt: np.concatenate(xs).astype(dt) if xs else np.zeros(shape, dt)
     arrays = {
         "points": cat(pts, (0, 3), np.float16),
         "point_offsets": np.array(offsets, np.int64),

@@ -39,12 +39,12 @@ class SimParams:
     skip_free_space: bool = True  # jump the fingers to just before their first contact
 
     @classmethod
-    def converged(cls) -> "SimParams":
+    def converged(cls) -> SimParams:
         return cls(approach=True, close_max_s=1.5, close_until_settled=False, hold_s=1.0, early_exit=False, held_after_s=None,
                    skip_free_space=False)
 
     @classmethod
-    def fast(cls) -> "SimParams":
+    def fast(cls) -> SimParams:
         return cls()
 
     def as_dict(self) -> dict:
