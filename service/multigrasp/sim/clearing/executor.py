@@ -50,13 +50,13 @@ class ExecParams:
     close_max_s: float = 1.5
     close_settle_s: float = 0.25
     lift_m: float = 0.25
-    lift_s: float = 1.0
-    carry_s: float = 1.2
-    hold_s: float = 0.3
+    lift_s: float = 0.8
+    carry_s: float = 1.0
+    hold_s: float = 0.25
     lifted_clearance: float = 0.02  # an object is off the table when its lowest point is this high
     path_samples: int = 6  # poses checked on the straight approach
     max_up: float = 0.0  # approach·z above this = from below the table
-    settle_s: float = 2.0  # let the scene come to rest after an attempt
+    settle_s: float = 1.5  # let the scene come to rest after an attempt
 
 
 @dataclass

@@ -111,7 +111,9 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
         f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split."), "",
         table_markdown(summary), "", "## Failure analysis", "", details_markdown(summary), "",
         ("Per-attempt log: `attempts.jsonl`; per-trial pictures: `trials/*.png` (initial scene, executed grasps "
-        "coloured by outcome: green success, red empty grasp, orange dropped in transit, grey simulator failure)."),
+        "coloured by outcome: green success, red empty grasp, orange dropped in transit, grey simulator failure; "
+         "each marker is where that grasp was aimed, on the objects as they lay at the time, which may have moved "
+         "since the picture)."),
     ]
     (out / "report.md").write_text("\n".join(md) + "\n")
     return summary
