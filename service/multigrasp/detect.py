@@ -251,10 +251,11 @@ def warm_up(spec: GripperSpec | None = None) -> float:
     rng = np.random.default_rng(0)
     top = rng.uniform([-0.05, -0.05, 0.0], [0.05, 0.05, 0.0], (3000, 3))
     side = rng.uniform([-0.02, -0.02, 0.0], [0.02, 0.02, 0.06], (600, 3))
-    cloud = np.concatenate([top, side]) + [0.0, 0.0, 0.6]
+    cloud = np.concatenate([top, side])  # world frame: table patch at z = 0
     pose = np.eye(4)
-    propose([cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=(0.0, 0.0, 1.0, 0.005),
-                                                         max_retries=0), spec)
+    pose[2, 3] = 0.6  # a camera 60 cm above a table patch with a small box on it
+    for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # RANSAC (imports open3d) and the fused known-plane pass
+        propose([cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec)
     return time.perf_counter() - t0
 
 

@@ -98,6 +98,9 @@ def main(args: argparse.Namespace) -> int:
             target_box=None if args.target is None else np.reshape(args.target, (2, 3)),
             grasp_types=args.types, max_retries=0, obstacles=obstacles,
         )
+        from multigrasp.detect import warm_up
+
+        startup_s = warm_up(spec)  # load the compiled kernels first, so the timings are the steady state
         prop = propose(clouds, poses, options, spec)
     except InputError as exc:
         print(f"multigrasp propose: error: {exc}", file=sys.stderr)
@@ -147,7 +150,7 @@ def main(args: argparse.Namespace) -> int:
     print(f"{c['points_in']} points -> {c['after_voxel']} after workspace/table/voxel; "
           f"{c.get('candidates', 0)} candidates, {c.get('feasible_candidates', 0)} with a feasible type; "
           f"{c.get('after_scene', 0)} feasible (candidate, type) pairs of {c.get('generated', 0)} "
-          f"in {prop.timings['proposal_ms']:.0f} ms -> {args.out}")
+          f"in {prop.timings['proposal_ms']:.0f} ms (+ {startup_s:.1f} s start-up) -> {args.out}")
     if args.plot is not None:
         from multigrasp.plot import plot_grasps
 
