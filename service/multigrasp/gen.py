@@ -81,7 +81,8 @@ def local_frames(
     mean_n = normals.sum(axis=1)
     normal *= np.where(np.einsum("pi,pi->p", normal, mean_n) < 0, -1.0, 1.0)[:, None]
     approach = -normal
-    # closing x along greatest curvature, made exactly ⟂ approach; sign fixed for determinism
+    # closing x along greatest curvature, made exactly ⟂ approach. Its sign (which side the
+    # thumb is on) is the eigen-solver's, as in GPD: deterministic, but not chosen.
     x = curv - np.einsum("pi,pi->p", curv, approach)[:, None] * approach
     bad = np.linalg.norm(x, axis=1) < 1e-9  # degenerate (isolated point): any ⟂ direction
     if np.any(bad):
