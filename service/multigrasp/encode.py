@@ -1,10 +1,11 @@
 """TF: the cloud in every candidate's gripper frame, cropped and resampled for the network.
 
-Why one dense product instead of a KD-tree per candidate: with ~10 k scene points and 400
-candidates, one float32 matrix product (3k × 3) @ (3 × N) gives every point in every frame
-in a few milliseconds, while ball queries return Python lists whose flattening alone costs
-more. :func:`local_points` keeps only the (candidate, point) pairs inside a box, so the
-collision filters and the crop share one pass (``multigrasp.detect`` does that).
+Two paths with identical output. The compiled one (``_kernels.crop_resample``) walks, per
+candidate, the coarse buckets of points that can reach its crop box and transforms only
+those. The numpy reference (:func:`local_points` + :func:`resample`) transforms every point
+into every frame with one matrix product per chunk of candidates and keeps the
+(candidate, point) pairs inside the box — simple, exact, and ~10× slower. Both see the
+points in the same (bucketed) order, so their resamples agree point for point.
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from multigrasp import _kernels as _k
 # |x| < 0.09, |y| < 0.076, −0.085 < z < 0.155 (authors' code; FACTS.md)
 CROP_BOX = np.array([[-0.09, -0.076, -0.085], [0.09, 0.076, 0.155]])
 DEFAULT_POINTS = 1024
-_CHUNK_ELEMS = 1_500_000  # candidates × points per chunk: bounds the float32 temporaries
+_CHUNK_ELEMS = 1_500_000  # candidates × points per chunk: bounds the temporaries
 
 
 @dataclass(frozen=True)
