@@ -29,10 +29,22 @@ RUN apt-get update \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --user-group --home-dir /app --shell /usr/sbin/nologin multigrasp
 COPY --from=build /opt/venv /opt/venv
+# Compile the numba kernels once at build time (the cache is reused when the host CPU matches,
+# recompiled into the same writable directory when it does not).
+RUN NUMBA_CACHE_DIR=/opt/numba-cache /opt/venv/bin/python -c "from multigrasp.detect import warm_up; warm_up()" \
+ && chown -R 10001:10001 /opt/numba-cache
 WORKDIR /app
 COPY --chown=root:root models/ /app/models/
+# numba's kernel cache and matplotlib need writable directories for the non-root user;
+# passive OpenMP waiting and high malloc thresholds for CPU inference
+# (multigrasp.network.scorer.recommended_env, ../shared/notes/pointconv-cpu.md).
 ENV PATH=/opt/venv/bin:$PATH \
     PYTHONUNBUFFERED=1 \
+    NUMBA_CACHE_DIR=/opt/numba-cache \
+    MPLCONFIGDIR=/tmp/matplotlib \
+    OMP_WAIT_POLICY=PASSIVE \
+    MALLOC_MMAP_THRESHOLD_=1073741824 \
+    MALLOC_TRIM_THRESHOLD_=1073741824 \
     MULTIGRASP_HOST=0.0.0.0 \
     MULTIGRASP_PORT=8000 \
     MULTIGRASP_MODEL_PATH=/app/models/default.pt \

@@ -132,7 +132,8 @@ def test_dashboard_queries_use_exported_metrics(server):
 
 def test_image_entrypoint_runs_outside_a_container(model_path, scene, tmp_path):
     """ENTRYPOINT + the image's ENV, run here with two workers (MULTIGRASP_WORKERS, as a
-    compose file sets it); only the model path and port are mapped to this machine."""
+    compose file sets it); only the model path, port and numba cache directory are mapped
+    to this machine."""
     entry = next(json.loads(rest) for word, rest in instructions() if word == "ENTRYPOINT")
     assert entry[0] == "multigrasp"
     argv = [str(Path(sys.executable).parent / entry[0]), *entry[1:]]
@@ -141,6 +142,7 @@ def test_image_entrypoint_runs_outside_a_container(model_path, scene, tmp_path):
     env.update(
         {"MULTIGRASP_MODEL_PATH": str(model_path), "MULTIGRASP_HOST": "127.0.0.1", "MULTIGRASP_WORKERS": "2"}
     )
+    env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache")  # the image's /opt/numba-cache, here
     srv = start_server(None, tmp_path, env=env, argv=argv)
     try:
         for seed in range(4):  # spread over both workers; metrics must add up across them
