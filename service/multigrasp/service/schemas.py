@@ -31,6 +31,14 @@ class PoseIn(_Strict):
     position: Vec3
     quaternion: Vec4 = Field(description="x, y, z, w")
 
+    @field_validator("quaternion")
+    @classmethod
+    def _normalisable(cls, value: list[float]) -> list[float]:
+        # components near 1e200 overflow the norm to inf, and q / |q| to zeros: a 500 deep in scipy
+        if not sum(v * v for v in value) < 1e300:
+            raise ValueError("quaternion components too large (or not finite); give a unit quaternion x, y, z, w")
+        return value
+
 
 class EncodedArray(_Strict):
     """A binary array inside JSON: ``data`` is base64 of the raw little-endian bytes."""
