@@ -114,7 +114,9 @@ def test_503_is_retried_until_served(guarded, scene):
 
     def robot():
         try:
-            with GraspClient(guarded.url, api_key=GUARD_KEY, retries=30, backoff=0.05, max_backoff=0.5) as client:
+            with GraspClient(
+                guarded.url, api_key=GUARD_KEY, retries=30, backoff=0.05, max_backoff=0.5
+            ) as client:
                 results.append(client.detect(scene["clouds"], scene["poses"], num_candidates=200, seed=1))
         except Exception as exc:  # noqa: BLE001 — collected and asserted below
             errors.append(exc)
@@ -224,3 +226,54 @@ def test_readme_example_runs_against_the_live_service(server, capsys):
     assert 0 < len(result) <= 5 and namespace["best"] is result[0]
     printed = capsys.readouterr().out.splitlines()
     assert len(printed) == len(result) and printed[0].startswith(result[0].type)
+
+
+def test_client_needs_only_numpy_and_httpx(tmp_path):
+    """``pip install ./client`` on a robot: importing and using the SDK pulls in neither the
+    server package nor torch, open3d, fastapi or pydantic; and it builds as its own wheel."""
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    code = (
+        "import sys, numpy as np, multigrasp_client as m\n"
+        "m.encode_request([np.zeros((3, 3))], [np.eye(4)], m.build_options(top_k=1, table='auto'))\n"
+        "bad = sorted(k for k in sys.modules if k.split('.')[0] in "
+        "('multigrasp', 'torch', 'open3d', 'fastapi', 'pydantic', 'scipy', 'msgpack'))\n"
+        "print(','.join(bad))\n"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=False)
+    assert r.returncode == 0 and r.stdout.strip() == "", r.stdout + r.stderr
+    w = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "wheel",
+            "--no-deps",
+            "--no-build-isolation",
+            "-q",
+            "-w",
+            str(tmp_path),
+            str(ROOT / "client"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert w.returncode == 0, w.stderr
+    wheels = list(tmp_path.glob("multigrasp_client-*.whl"))
+    assert len(wheels) == 1
+    import zipfile
+
+    names = zipfile.ZipFile(wheels[0]).namelist()
+    assert "multigrasp_client/client.py" in names and not any(n.startswith("multigrasp/") for n in names)
+    meta = next(n for n in names if n.endswith("METADATA"))
+    requires = [
+        ln
+        for ln in zipfile.ZipFile(wheels[0]).read(meta).decode().splitlines()
+        if ln.startswith("Requires-Dist")
+    ]
+    assert sorted(r.split()[1].split(">")[0] for r in requires) == ["httpx", "numpy"]
