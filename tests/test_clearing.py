@@ -253,3 +253,17 @@ def test_config_errors_name_the_problem(server, tmp_path):
         ClearConfig(urls={"3type": server.url}, out=str(tmp_path), systems=["3type"]).validate()
     with pytest.raises(InputError, match="no service URL"):
         ClearConfig(urls={"5type": server.url}, out=str(tmp_path), systems=["5type", "1type"]).validate()
+
+
+def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_and_model(tmp_path):
+    from multigrasp.sim.clearing.runner import ClearConfig, load_done
+
+    cfg = ClearConfig(urls={"5type": "http://127.0.0.1:1"}, out=str(tmp_path), systems=["5type"], trials=2)
+    (tmp_path / "trials").mkdir()
+    (tmp_path / "trials" / "5type-trial00.json").write_text(
+        json.dumps({"fingerprint": cfg.fingerprint(), "model_id": "A"}))
+    (tmp_path / "trials" / "5type-trial01.json").write_text(json.dumps({"fingerprint": "other", "model_id": "A"}))
+    assert list(load_done(cfg, {"5type": "A"})) == [("5type", 0)]
+    assert load_done(cfg, {"5type": "B"}) == {}  # another model: everything runs again
+    more_objects = ClearConfig(urls=cfg.urls, out=str(tmp_path), systems=["5type"], trials=2, n_pile=5)
+    assert load_done(more_objects, {"5type": "A"}) == {}

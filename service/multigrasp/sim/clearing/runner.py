@@ -85,6 +85,24 @@ def _request_seed(seed: int, trial: int, iteration: int, rnd: int) -> int:
     return int(np.random.default_rng([seed, trial, iteration, rnd, 7]).integers(1 << 32))
 
 
+def model_id(card: dict) -> str:
+    """Identity of the model a service runs (its card minus the file path): a resumed run
+    keeps only trials made with the same model."""
+    body = {k: v for k, v in card.items() if k != "scorer"}
+    return hashlib.sha256(json.dumps(body, sort_keys=True, default=str).encode()).hexdigest()[:12]
+
+
+def service_models(cfg: ClearConfig) -> dict[str, str]:
+    """system → :func:`model_id` of the service it is pointed at."""
+    from multigrasp_client import GraspClient
+
+    out = {}
+    for system in cfg.systems:
+        with GraspClient(cfg.urls[system], api_key=cfg.api_key, timeout=cfg.timeout_s) as client:
+            out[system] = model_id(client.model_card())
+    return out
+
+
 def _types_served(card: dict) -> list[str]:
     for key in ("scorer", "model"):
         names = card.get(key, {}).get("type_names")
@@ -96,7 +114,7 @@ def _types_served(card: dict) -> list[str]:
 def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     """One trial of ``system`` on scene ``trial``; returns its result (and writes its PNG)."""
     import pybullet
-    from multigrasp_client import GraspClient
+    from multigrasp_client import GraspClient, InvalidRequest
 
     from multigrasp.gripper import load_gripper
     from multigrasp.sim.clearing import cameras, report
@@ -131,18 +149,24 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             while (reason := proto.stop_reason(len(world.remaining()))) is None:
                 cap = world.capture(np.random.default_rng([cfg.seed, trial, iteration, 3]))
                 chosen, rejected, rounds_used, service_rounds = None, Counter(), 0, []
+                funnel: dict = {}
                 if sum(len(c) for c in cap.clouds) >= 20:
                     for rnd, k in enumerate(rules.candidate_rounds()):
                         t0 = time.perf_counter()
-                        res = client.detect(
-                            cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=WORKSPACE,
-                            num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2,
-                            seed=_request_seed(cfg.seed, trial, iteration, rnd),
-                        )
+                        try:
+                            res = client.detect(
+                                cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=WORKSPACE,
+                                num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2,
+                                seed=_request_seed(cfg.seed, trial, iteration, rnd),
+                            )
+                        except InvalidRequest as exc:  # e.g. too few points left: the scene's fault, not the run's
+                            rejected[f"service_4xx:{exc.code}"] += 1
+                            break
                         latencies.append((time.perf_counter() - t0) * 1e3)
                         server_ms.append(float(res.timings_ms.get("total", np.nan)))
                         rounds_used = rnd + 1
                         service_rounds.append(res.rounds)
+                        funnel = res.counts
                         g, why = choose_reachable(
                             res.grasps, lambda g: world.reachable(g.matrix, g.pregrasp_matrix, g.type_index), rules.top_n)
                         rejected.update(why)
@@ -157,7 +181,8 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                 if chosen is None:
                     proto.record_no_reachable()
                     planning.append({"iteration": iteration, "client_rounds": rounds_used,
-                                     "service_rounds": service_rounds, "rejected": dict(rejected)})
+                                     "service_rounds": service_rounds, "rejected": dict(rejected),
+                                     "points_sent": int(sum(len(c) for c in cap.clouds)), "service_counts": funnel})
                     iteration += 1
                     continue
                 target = world.target_object(chosen.contact_point, cap)
@@ -190,7 +215,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
         n_ok = sum(a["outcome"] == "success" for a in attempts)
         result = {
             "system": system, "trial": trial, "seed": cfg.seed, "scene_seed": scene.seed,
-            "fingerprint": cfg.fingerprint(), "model": card.get("name"), "model_types": served, "masked": masked,
+            "fingerprint": cfg.fingerprint(), "model": card.get("name"), "model_id": model_id(card), "model_types": served, "masked": masked,
             "initial_objects": len(scene), "removed": removed, "removal_rate": removed / len(scene),
             "attempts": len(attempts), "successes": n_ok, "failures": len(attempts) - n_ok,
             "stop_reason": reason, "planning_failures": len(planning), "put_backs": put_backs,
@@ -226,8 +251,9 @@ def _task(cfg: ClearConfig, system: str, trial: int) -> dict:
     return result
 
 
-def load_done(cfg: ClearConfig) -> dict[tuple[str, int], dict]:
-    """Trials already finished with this configuration (the resume)."""
+def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tuple[str, int], dict]:
+    """Trials already finished with this configuration and, given ``models`` (system →
+    model id), with the same model (the resume)."""
     done = {}
     for system in cfg.systems:
         for trial in range(cfg.trials):
@@ -237,7 +263,8 @@ def load_done(cfg: ClearConfig) -> dict[tuple[str, int], dict]:
                     data = json.loads(path.read_text())
                 except ValueError:
                     continue
-                if data.get("fingerprint") == cfg.fingerprint():
+                same_model = models is None or data.get("model_id") == models.get(system)
+                if data.get("fingerprint") == cfg.fingerprint() and same_model:
                     done[(system, trial)] = data
     return done
 
@@ -248,7 +275,7 @@ def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
 
     cfg.validate()
     Path(cfg.out).mkdir(parents=True, exist_ok=True)
-    done = load_done(cfg)
+    done = load_done(cfg, service_models(cfg))
     todo = [(s, t) for t in range(cfg.trials) for s in cfg.systems if (s, t) not in done]
     if done:
         log(f"resuming: {len(done)} trials already in {cfg.out}/trials, {len(todo)} to run")
