@@ -669,6 +669,13 @@ CASES = [
         "clouds[0].camera_pose.quaternion",
         None,
     ),
+    (  # found by schemathesis: |q| overflowed to inf and q/|q| to zeros inside scipy (a 500)
+        "pose-quaternion-overflows",
+        lambda s: _pose(s, 0, {"position": [0, 0, 0.5], "quaternion": [1e200, 0, 0, 1]}),
+        422,
+        "clouds[0].camera_pose",
+        None,
+    ),
     (
         "pose-short-quaternion",
         lambda s: _pose(s, 0, {"position": [0, 0, 0.5], "quaternion": [0, 0, 1]}),
