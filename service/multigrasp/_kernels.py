@@ -385,11 +385,21 @@ def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos
 
 
 @_njit(parallel=False)
-def voxel_hash(points, lo, voxel, dims, cam, mask, use_mask):  # pragma: no cover - compiled
+def voxel_hash(points, voxel, cam, mask, use_mask):  # pragma: no cover - compiled
     """Voxel centroids with an open-addressing hash of the voxel keys (O(N), no sort):
     (sums per voxel in first-seen order, counts, camera of the voxel's first point, OR of
-    the mask, voxel keys)."""
+    the mask, voxel keys). Keys are those of ``cloud.voxel_downsample``'s numpy path: the
+    grid starts at the cloud's minimum corner."""
     n = points.shape[0]
+    lo = np.full(3, np.inf)
+    hi = np.full(3, -np.inf)
+    for j in range(n):
+        for a in range(3):
+            lo[a] = min(lo[a], points[j, a])
+            hi[a] = max(hi[a], points[j, a])
+    dims = np.empty(3, np.int64)
+    for a in range(3):
+        dims[a] = int(np.floor((hi[a] - lo[a]) / voxel)) + 1
     size = 1
     while size < 2 * n:
         size *= 2

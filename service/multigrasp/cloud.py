@@ -50,7 +50,7 @@ class SceneCloud:
         """scipy's cKDTree: batched C queries (open3d's KDTreeFlann answers one point
         per Python call, ~50× slower for the thousands of queries GEN makes)."""
         if self._tree is None:
-            self._tree = cKDTree(self.points)
+            self._tree = cKDTree(self.points, balanced_tree=False)  # median-of-range splits: 40 % faster build
         return self._tree
 
     def _normal_grid(self):
@@ -58,9 +58,9 @@ class SceneCloud:
         a radius search looks at 27 cells."""
         if self._grid is None:
             cell = NORMAL_RADIUS
-            lo = self.points.min(axis=0) - 1e-9
+            lo = np.array([self.points[:, j].min() for j in range(3)]) - 1e-9  # per column: fast
             q = np.floor((self.points - lo) / cell).astype(np.int64)
-            dims = q.max(axis=0) + 1
+            dims = np.floor((np.array([self.points[:, j].max() for j in range(3)]) - lo) / cell).astype(np.int64) + 1
             key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
             order = np.argsort(key, kind="stable")
             starts = np.r_[0, np.cumsum(np.bincount(key, minlength=int(np.prod(dims))))]
@@ -219,21 +219,23 @@ def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tu
     """Centroid per occupied voxel; ``extra`` per-point arrays keep the value of the voxel's
     first point (camera index) or are OR-ed when boolean (target masks).
 
-    A sort on one int64 key per point: measured faster than open3d's voxel_down_sample here
-    because it avoids the copy into open3d and keeps the camera index (bench/pipeline.py)."""
+    Compiled: one hash-table pass (no sort of the points), then a sort of the voxel keys so
+    the order is the numpy reference's (a sort on one int64 key per point). open3d's
+    ``voxel_down_sample`` loses the camera index and its ``_and_trace`` variant that keeps
+    it is ~10× slower here (bench/pipeline.py)."""
     if len(points) == 0 or voxel <= 0:
         return (points, *extra)
-    lo = points.min(axis=0)
-    dims = np.floor((points.max(axis=0) - lo) / voxel).astype(np.int64) + 1
     if _k.HAVE_NUMBA and 1 <= len(extra) <= 2 and extra[0].dtype != bool and (len(extra) == 1 or extra[1].dtype == bool):
         mask = extra[1] if len(extra) == 2 else np.zeros(0, bool)
-        sums, counts, cam, anym, keys = _k.voxel_hash(points, lo, voxel, dims, extra[0], mask, len(extra) == 2)
+        sums, counts, cam, anym, keys = _k.voxel_hash(points, voxel, extra[0], mask, len(extra) == 2)
         order = np.argsort(keys)  # the same (sorted-key) order as the numpy path
         out = [sums[order] / counts[order, None], cam[order]]
         if len(extra) == 2:
             out.append(anym[order])
         return tuple(out)
+    lo = points.min(axis=0)
     q = np.floor((points - lo) / voxel).astype(np.int64)
+    dims = q.max(axis=0) + 1
     key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
     order = np.argsort(key, kind="stable")
     sk = key[order]
