@@ -83,10 +83,6 @@ class Engine:
         from multigrasp.network import load_model
 
         spec = load_gripper(settings.gripper)
-        if settings.device != "cpu":
-            log.warning(
-                "only the CPU device is supported by this build; using cpu", extra={"device": settings.device}
-            )
         scorer = load_model(settings.model_path, spec, threads=settings.torch_threads or None)
         return cls(settings, metrics, spec, scorer)
 

@@ -33,7 +33,7 @@ class Settings(BaseSettings):
     # --- model and compute -----------------------------------------------------------------
     model_path: Path = Field(DEFAULT_MODEL, description="model file loaded at start-up")
     gripper: str = Field("robotiq_3f", description="gripper spec name or path to a .toml")
-    device: Literal["cpu", "cuda", "auto"] = Field("cpu", description="torch device for scoring")
+    device: Literal["cpu"] = Field("cpu", description="torch device for scoring (the Scorer runs on the CPU only)")
     torch_threads: int = Field(0, ge=0, le=256, description="torch intra-op threads (0 = torch default)")
     warmup: bool = Field(True, description="score one dummy batch before reporting ready")
 
