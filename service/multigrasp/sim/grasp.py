@@ -56,6 +56,7 @@ class GraspWorld:
         self.hand = Hand.spawn(self.p, spec, PARK)
         self.obj: int | None = None
         self.state: int | None = None
+        self._cid = self.p._client  # raw pybullet calls in the per-step loop (no wrapper overhead)
 
     def close(self) -> None:
         with contextlib.suppress(pybullet.error):
@@ -119,7 +120,7 @@ class GraspWorld:
         h = self.hand
         touching: dict[int, set[int]] = {}
         on_object: set[int] = set()
-        for c in self.p.getContactPoints(bodyA=h.body):
+        for c in pybullet.getContactPoints(bodyA=h.body, physicsClientId=self._cid):
             link, other = c[3], c[2]
             if other == h.body:
                 continue
@@ -223,7 +224,7 @@ class GraspWorld:
         for _ in range(int(prm.close_max_s / prm.dt)):
             touching, _ = self._touching()
             done = closer.step(touching)
-            p.stepSimulation()
+            pybullet.stepSimulation(physicsClientId=self._cid)
             steps += 1
             if done and prm.close_until_settled:
                 settle_left -= 1
@@ -244,7 +245,7 @@ class GraspWorld:
         for i in range(int(prm.hold_s / prm.dt)):
             touching, _ = self._touching()
             closer.step(touching)
-            p.stepSimulation()
+            pybullet.stepSimulation(physicsClientId=self._cid)
             steps += 1
             if prm.early_exit and i % 4 == 3:
                 z = p.getBasePositionAndOrientation(self.obj)[0][2]

@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import pybullet
 
 from multigrasp.gripper import GripperSpec, GripperSpecError
 
@@ -259,15 +260,33 @@ class UnderactuatedClose:
         self.history: list[list[np.ndarray]] = [[] for _ in range(n)]
         self.stalled = np.zeros((n, 3), bool)
         self.settled_steps = 0
+        self._last: dict[int, tuple] = {}
+        self._cid = hand.p._client
+        self._all = [j for js in hand.joints for j in js]
+
+    def _send(self, joint: int, mode: int, target: float, force: float) -> None:
+        """Set a joint motor, skipping the call when the command is unchanged: PyBullet keeps
+        a motor's command across steps, and the calls were ~20 % of a trial's CPU time."""
+        cmd = (mode, target, force)
+        if self._last.get(joint) == cmd:
+            return
+        self._last[joint] = cmd
+        if mode == pybullet.VELOCITY_CONTROL:
+            pybullet.setJointMotorControl2(self.hand.body, joint, mode, targetVelocity=target, force=force,
+                                           physicsClientId=self._cid)
+        else:
+            pybullet.setJointMotorControl2(self.hand.body, joint, mode, targetPosition=target, force=force,
+                                           physicsClientId=self._cid)
 
     def step(self, touching: dict[int, set[int]]) -> bool:
         """Apply motor commands for one physics step. ``touching[f]`` = stages of finger f's
         links that touch anything. Returns True once every finger has stopped moving."""
-        h, p = self.hand, self.hand.p
+        h = self.hand
+        vel, pos = pybullet.VELOCITY_CONTROL, pybullet.POSITION_CONTROL
+        states = pybullet.getJointStates(h.body, self._all, physicsClientId=self._cid)
         moving = False
         for f, js in enumerate(h.joints):
-            states = p.getJointStates(h.body, js)
-            q = np.array([s[0] for s in states])
+            q = np.array([s[0] for s in states[3 * f: 3 * f + 3]])
             hist = self.history[f]
             hist.append(q)
             if len(hist) > self.STALL_STEPS:
@@ -277,7 +296,7 @@ class UnderactuatedClose:
             st = self.stage[f]
             if st == 0 and not self.tip_locked[f] and t == {2}:
                 self.tip_locked[f] = True
-                self.locked_at[f] = (q[1], q[2])
+                self.locked_at[f] = (float(q[1]), float(q[2]))
             if not self.tip_locked[f]:
                 if st == 0 and (t & {0, 1} or self.stalled[f, 0]):
                     st = 1
@@ -286,19 +305,20 @@ class UnderactuatedClose:
                 self.stage[f] = st
             torq = self.torques[f]
             # j1 always pushes inward at its torque limit.
-            p.setJointMotorControl2(h.body, js[0], p.VELOCITY_CONTROL, targetVelocity=self.speed, force=torq[0])
+            self._send(js[0], vel, self.speed, torq[0])
             if self.tip_locked[f]:
                 q2, q3 = self.locked_at[f]
-                p.setJointMotorControlArray(h.body, js[1:], p.POSITION_CONTROL, targetPositions=[q2, q3], forces=[torq[1], torq[2]])
+                self._send(js[1], pos, q2, torq[1])
+                self._send(js[2], pos, q3, torq[2])
             else:
                 if st >= 1:
-                    p.setJointMotorControl2(h.body, js[1], p.VELOCITY_CONTROL, targetVelocity=self.speed, force=torq[1])
+                    self._send(js[1], vel, self.speed, torq[1])
                 else:
-                    p.setJointMotorControl2(h.body, js[1], p.POSITION_CONTROL, targetPosition=float(h.spec.open_joints[1]), force=torq[1])
+                    self._send(js[1], pos, float(h.spec.open_joints[1]), torq[1])
                 if st >= 2:
-                    p.setJointMotorControl2(h.body, js[2], p.VELOCITY_CONTROL, targetVelocity=self.speed, force=torq[2])
+                    self._send(js[2], vel, self.speed, torq[2])
                 else:
-                    p.setJointMotorControl2(h.body, js[2], p.POSITION_CONTROL, targetPosition=float(-(q[0] + q[1])), force=torq[2])
+                    self._send(js[2], pos, float(-(q[0] + q[1])), torq[2])
             active = [0] + ([1] if st >= 1 and not self.tip_locked[f] else []) + ([2] if st >= 2 and not self.tip_locked[f] else [])
             if not all(self.stalled[f, a] for a in active):
                 moving = True
