@@ -7,7 +7,8 @@ loop); when it reaches EVAL it hands its crops to :class:`MicroBatcher` and bloc
 The scorer thread takes the first waiting job, waits up to ``wait_ms`` for more (up to
 ``max_candidates`` crops in all), scores the concatenation once and hands each job its rows.
 
-A failing model call fails only the jobs in that batch; the thread keeps serving.
+A failing model call is retried job by job, so it fails only the request whose crops broke it;
+the thread keeps serving.
 """
 
 from __future__ import annotations
@@ -127,6 +128,11 @@ class MicroBatcher:
             if probs.shape[0] != len(crops):
                 raise RuntimeError(f"scorer returned {probs.shape[0]} rows for {len(crops)} crops")
         except BaseException as exc:  # hand the failure to the waiting requests, keep serving
+            if len(jobs) > 1:  # whose crops broke it? score each alone: only that request fails
+                log.warning("model call failed; scoring the batch's requests one by one", extra={"error": repr(exc)})
+                for job in jobs:
+                    self._score_jobs([job])
+                return
             log.exception("model call failed", extra={"request_ids": [j.request_id for j in jobs]})
             for job in jobs:
                 job.future.set_exception(exc)
