@@ -93,3 +93,20 @@ def test_view_pair_is_54_degrees_apart_in_azimuth():
     for pose in poses:  # optical axis points at the target
         ray = CENTRE - pose[:3, 3]
         assert np.dot(ray / np.linalg.norm(ray), pose[:3, 2]) == pytest.approx(1.0, abs=1e-9)
+
+
+def test_table_scene_is_what_a_robot_sends():
+    from multigrasp.cloud import assemble
+    from multigrasp.sim.scenes import render_table_scene
+
+    scene = render_table_scene(seed=1, n_objects=3, max_points_per_view=40_000)
+    assert sorted(scene) == ["camera_pose_0", "camera_pose_1", "points_0", "points_1"]
+    clouds = [scene["points_0"], scene["points_1"]]
+    poses = [scene["camera_pose_0"], scene["camera_pose_1"]]
+    for cloud, pose in zip(clouds, poses):
+        assert cloud.dtype == np.float32 and cloud.shape[1] == 3
+        assert np.all(cloud[:, 2] > 0)  # camera frame: in front of the camera
+        world = cloud @ pose[:3, :3].T + pose[:3, 3]
+        assert np.percentile(world[:, 2], 1) > -0.01  # nothing below the table
+    merged = assemble(clouds, poses, table="auto")
+    assert abs(merged.table_plane[2]) > 0.999 and len(merged.points) > 1000  # table found, objects left
