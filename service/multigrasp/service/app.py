@@ -289,6 +289,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     async def lifespan(app: FastAPI):
         # Load in the background so /healthz answers at once and /readyz tells the truth.
         loader = asyncio.get_running_loop().run_in_executor(None, state.load)
+        if settings.workers > 1:
+            # Under the supervisor a worker that is still loading would take its share of the
+            # shared socket's connections only to answer 503: a restarted worker must not
+            # accept before it can serve (uvicorn listens once lifespan startup returns).
+            await loader
         try:
             yield
         finally:
