@@ -29,6 +29,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--threads", type=int, help="torch CPU threads (default: every core)")
     parser.add_argument("--max-minutes", type=float, help="stop (and save the best epoch) after this long")
     parser.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint")
+    parser.add_argument("--checkpoint", help="checkpoint file (default: OUT.ckpt beside the model)")
     parser.add_argument("--device", default="auto", help="auto (CUDA when present), cpu or cuda")
 
 
@@ -41,7 +42,7 @@ def main(args: argparse.Namespace) -> int:
         config=args.config, arch=args.arch, split=args.split, seed=args.seed, data=args.data, out=args.out,
         types=[t.strip() for t in args.types.split(",")] if args.types else None, epochs=args.epochs,
         batch_size=args.batch_size, lr=args.lr, patience=args.patience, threads=args.threads,
-        resume=not args.no_resume, device=args.device, max_minutes=args.max_minutes,
+        resume=not args.no_resume, device=args.device, max_minutes=args.max_minutes, checkpoint=args.checkpoint,
     )
     try:
         card = train(opts)

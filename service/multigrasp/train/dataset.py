@@ -67,12 +67,19 @@ class CropDataset:
         )
 
 
-def shard_paths(data: str | Path) -> list[Path]:
-    """The shard files of ``data`` (one ``.npz`` or a folder of them), sorted by name."""
+def shard_paths(data: str | Path, names: list[str] | None = None) -> list[Path]:
+    """The shard files of ``data`` (one ``.npz`` or a folder of them), sorted by name; with
+    ``names``, exactly those files of the folder (a model's card lists the shards it was
+    trained on, so evaluation rebuilds its split while datagen keeps adding shards)."""
     data = Path(data)
     if data.is_file():
         return [data]
-    paths = sorted(p for p in data.glob("*.npz") if not p.name.startswith("."))
+    if names is not None:
+        missing = [n for n in names if not (data / n).is_file()]
+        if missing:
+            raise InputError(f"shards {missing[:3]} (of {len(names)}) are missing from {data}", field="data")
+        return [data / n for n in sorted(names)]
+    paths = sorted(p for p in data.glob("*.npz") if not p.name.startswith(".") and ".tmp" not in p.name)
     if not paths:
         raise InputError(f"no shards (*.npz) in {data}; run `multigrasp datagen` first", field="data")
     return paths
@@ -123,14 +130,18 @@ def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
 
 
 def load_dataset(
-    data: str | Path, n_points: int, cache_dir: str | Path | None = None, progress: bool = True
+    data: str | Path,
+    n_points: int,
+    cache_dir: str | Path | None = None,
+    progress: bool = True,
+    names: list[str] | None = None,
 ) -> CropDataset:
     """Crop every candidate of the shards in ``data`` to ``n_points`` (cached under
-    ``cache_dir``, default ``<data>/../cache``)."""
-    paths = shard_paths(data)
+    ``cache_dir``, default ``<data>/../work/crop-cache``, which git ignores)."""
+    paths = shard_paths(data, names)
     dhash = data_hash(paths)
     root = Path(data) if Path(data).is_dir() else Path(data).parent
-    cache_dir = Path(cache_dir) if cache_dir else root.parent / "cache"
+    cache_dir = Path(cache_dir) if cache_dir else root.parent / "work" / "crop-cache"
     cache = cache_dir / f"crops-{dhash}-n{n_points}-v{CROP_VERSION}.npz"
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as z:

@@ -146,7 +146,8 @@ def evaluate_model_file(model_path: str | Path, data: str | Path, split: str | N
             f"split would test on its training data — train a model with --split {split}",
             field="split",
         )
-    ds = load_dataset(data, card["n_points"], cache_dir=cache_dir, progress=False)
+    names = card.get("shards") if Path(data).is_dir() else None
+    ds = load_dataset(data, card["n_points"], cache_dir=cache_dir, progress=False, names=names)
     if card["type_names"] != ds.type_names:
         ds = ds.select_types(card["type_names"])
     sp = split_from_card(ds, info)

@@ -60,6 +60,7 @@ class TrainOptions:
     max_minutes: float | None = None
     max_steps: int | None = None
     cache_dir: str | None = None
+    checkpoint: str | None = None  # default: <out>.ckpt beside the model file
     progress: bool = True
     extra: dict = field(default_factory=dict)
 
@@ -136,7 +137,8 @@ def train(opts: TrainOptions) -> dict:
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, factor=0.5, patience=3)
     weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device)
     out = Path(opts.out)
-    ckpt_path = _checkpoint_path(out)
+    ckpt_path = Path(opts.checkpoint) if opts.checkpoint else _checkpoint_path(out)
+    ckpt_path.parent.mkdir(parents=True, exist_ok=True)
     state = {"epoch": 0, "best_val": float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0}
     best_state = None
     if opts.resume and ckpt_path.is_file():
@@ -215,6 +217,7 @@ def train(opts: TrainOptions) -> dict:
     model = model.cpu().eval()
     extra = {
         "split": split.describe(),
+        "shards": ds.shards,
         "arch_params": count_parameters(model),
         "trained_epochs": state["epoch"],
         "best_epoch": state["best_epoch"],
