@@ -74,7 +74,7 @@ def main() -> int:
     summary = report.write(args.out, results, meta)
     report.print_summary(summary)
     keys = ("success_rate", "attempts", "removal_rate", "types_executed", "successes", "failures", "removed",
-            "initial_objects", "types_succeeded", "multi_object_picks", "failures_by_cause", "stop_reasons",
+            "initial_objects", "types_succeeded", "multi_object_picks", "multi_object_contacts", "failures_by_cause", "stop_reasons",
             "planning_failures", "put_backs", "service_requests", "mean_service_latency_ms",
             "p50_service_latency_ms", "mean_server_total_ms", "model", "model_types", "masked")
     out = {

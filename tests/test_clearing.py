@@ -30,25 +30,25 @@ SPEC = load_gripper()
 def test_three_identical_failures_in_a_row_stop_the_trial():
     proto = TrialProtocol()
     for _ in range(2):
-        proto.record_attempt(4, "pincher", "empty_grasp")
+        proto.record_attempt(4, "pincher", "not_lifted")
         assert proto.stop_reason(remaining_objects=5) is None
-    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(4, "pincher", "not_lifted")
     assert proto.stop_reason(remaining_objects=5) == REPEATED_FAILURE
 
 
-@pytest.mark.parametrize("third", [(4, "basic_power", "empty_grasp"), (5, "pincher", "empty_grasp"),
+@pytest.mark.parametrize("third", [(4, "basic_power", "not_lifted"), (5, "pincher", "not_lifted"),
                                    (4, "pincher", "dropped_in_transit"), (4, "pincher", "success")])
 def test_a_different_object_type_or_cause_breaks_the_streak(third):
     proto = TrialProtocol()
-    proto.record_attempt(4, "pincher", "empty_grasp")
-    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(4, "pincher", "not_lifted")
+    proto.record_attempt(4, "pincher", "not_lifted")
     proto.record_attempt(*third)
     assert proto.stop_reason(remaining_objects=5) is None
     # and the streak restarts: two more identical failures are not yet three in a row
-    proto.record_attempt(4, "pincher", "empty_grasp")
-    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(4, "pincher", "not_lifted")
+    proto.record_attempt(4, "pincher", "not_lifted")
     assert proto.stop_reason(remaining_objects=5) is None
-    proto.record_attempt(4, "pincher", "empty_grasp")
+    proto.record_attempt(4, "pincher", "not_lifted")
     assert proto.stop_reason(remaining_objects=5) == REPEATED_FAILURE
 
 
@@ -76,7 +76,7 @@ def test_clear_table_and_the_attempt_cap():
     proto = TrialProtocol(Rules(max_attempts=4))
     assert proto.stop_reason(remaining_objects=0) == CLEARED
     for i in range(4):
-        proto.record_attempt(i, "pincher", "empty_grasp")
+        proto.record_attempt(i, "pincher", "not_lifted")
     assert proto.stop_reason(remaining_objects=3) == ATTEMPT_CAP
 
 
@@ -150,12 +150,12 @@ def test_a_top_down_precision_grasp_removes_a_cube_and_an_air_grasp_does_not():
         palm, pre = SPEC.palm_pose(air, TOP_DOWN, t), SPEC.pregrasp_pose(air, TOP_DOWN, t)
         assert world.reachable(palm, pre, t) == (True, "ok")
         miss = world.execute(palm, pre, t)
-        assert (miss.outcome, miss.cause, miss.held) == ("failure", "empty_grasp", [])
+        assert (miss.outcome, miss.cause, miss.held, miss.touched) == ("failure", "missed", [], [])
         assert world.remaining() == [0]
         c = np.array([0.0, 0.0, 0.08])
         palm, pre = SPEC.palm_pose(c, TOP_DOWN, t), SPEC.pregrasp_pose(c, TOP_DOWN, t)
         hit = world.execute(palm, pre, t)
-        assert (hit.outcome, hit.cause, hit.held) == ("success", "success", [0])
+        assert (hit.outcome, hit.cause, hit.held, hit.touched) == ("success", "success", [0], [0])
         assert world.remaining() == []
     finally:
         world.close()
@@ -212,6 +212,7 @@ def test_a_smoke_trial_through_the_live_service_writes_a_consistent_report(serve
     s = report["summary"]["5type"]
     (trial,) = report["trials"]
     assert trial["initial_objects"] == 3 and s["trials"] == 1
+    assert s["attempts"] >= 1  # grasps were executed, so the counts below are not vacuous
     assert s["attempts"] == s["successes"] + s["failures"] == trial["attempts"]
     assert s["removal_rate"] == pytest.approx(s["removed"] / s["initial_objects"])
     assert s["success_rate"] == pytest.approx(s["successes"] / s["attempts"] if s["attempts"] else 0.0)

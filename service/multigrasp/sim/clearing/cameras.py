@@ -41,7 +41,7 @@ def camera_poses() -> list[np.ndarray]:
 
 def overview_pose() -> np.ndarray:
     """A camera above the table for the report's pictures (not used for detection)."""
-    return camera.look_at(np.array([-0.28, 0.0, 0.78]), np.array([0.02, 0.0, 0.0]))
+    return camera.look_at(np.array([-0.3, 0.0, 0.88]), np.array([0.02, 0.0, 0.0]))
 
 
 @dataclass

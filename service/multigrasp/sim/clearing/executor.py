@@ -37,7 +37,8 @@ BIN_POSITION = np.array([0.0, 0.62, 0.40])  # palm position above the bin (outsi
 
 SUCCESS = "success"
 # failure causes
-EMPTY = "empty_grasp"  # nothing left the table with the hand
+MISSED = "missed"  # the fingers closed without touching any object
+NOT_LIFTED = "not_lifted"  # touched something, but nothing left the table with the hand
 DROPPED = "dropped_in_transit"  # something was lifted but fell before the bin
 SIM_FAILURE = "sim_failure"  # NaN state, hand torn off its constraint, …
 
@@ -62,10 +63,10 @@ class ExecParams:
 @dataclass
 class ExecResult:
     outcome: str  # success | failure
-    cause: str  # success | empty_grasp | dropped_in_transit | sim_failure
+    cause: str  # success | missed | not_lifted | dropped_in_transit | sim_failure
     held: list[int]  # scene object indices removed (in the bin)
     lifted: list[int]  # object indices off the table after the lift
-    touched: list[int]  # object indices the hand touched at the end of the close
+    touched: list[int]  # object indices the hand touched while closing
     steps: int
     seconds: float
     put_back: list[int] = field(default_factory=list)
@@ -224,8 +225,10 @@ class ClearingWorld:
         steps += n + int(0.05 / dt)
         closer = UnderactuatedClose(hand)
         settle_left = int(xp.close_settle_s / dt)
+        touched: set[int] = set()  # every object the hand touched while closing
         for _ in range(int(xp.close_max_s / dt)):
-            touching, _ = self._touching()
+            touching, objs = self._touching()
+            touched |= objs
             done = closer.step(touching)
             p.stepSimulation()
             steps += 1
@@ -233,7 +236,6 @@ class ClearingWorld:
                 settle_left -= 1
                 if settle_left <= 0:
                     break
-        _, touched = self._touching()
 
         def finish(cause: str, held: list[int], lifted: list[int]) -> ExecResult:
             for i in held:  # in the bin
@@ -257,7 +259,7 @@ class ClearingWorld:
         _, in_hand = self._touching()
         lifted = [i for i in in_hand if self._off_table(i)]
         if not lifted:
-            return finish(EMPTY, [], [])
+            return finish(NOT_LIFTED if touched else MISSED, [], [])
         carry = lift.copy()
         carry[:3, 3] = BIN_POSITION
         steps += self._move(closer, lift, carry, xp.carry_s)
@@ -318,4 +320,4 @@ class ClearingWorld:
         return moved
 
 
-__all__ = ["BIN_POSITION", "DROPPED", "EMPTY", "SIM_FAILURE", "SUCCESS", "ClearingWorld", "ExecParams", "ExecResult"]
+__all__ = ["BIN_POSITION", "DROPPED", "MISSED", "NOT_LIFTED", "SIM_FAILURE", "SUCCESS", "ClearingWorld", "ExecParams", "ExecResult"]

@@ -16,12 +16,14 @@ import numpy as np
 
 # Paper Table II (real robot, 10 trials of 13 objects).
 PAPER = {
-    "5type": {"success_rate": 0.808, "attempts": 125, "removal_rate": 0.808},
+    "5type": {"success_rate": 0.808, "attempts": 125, "removal_rate": 0.808,
+              "types_executed": {"wide_power": 3, "wide_precision": 33, "basic_power": 6, "basic_precision": 38,
+                                 "pincher": 45}},
     "2type": {"success_rate": 0.692, "attempts": 120, "removal_rate": 0.654},
     "1type": {"success_rate": 0.825, "attempts": 114, "removal_rate": 0.723},
 }
-CAUSE_COLOURS = {"success": "#2ca02c", "empty_grasp": "#d62728", "dropped_in_transit": "#ff7f0e",
-                 "sim_failure": "#7f7f7f"}
+CAUSE_COLOURS = {"success": "#2ca02c", "missed": "#9467bd", "not_lifted": "#d62728",
+                 "dropped_in_transit": "#ff7f0e", "sim_failure": "#7f7f7f"}
 SHORT = {"wide_power": "WPw", "wide_precision": "WPr", "basic_power": "BPw", "basic_precision": "BPr", "pincher": "Pin"}
 
 
@@ -51,6 +53,7 @@ def summarise(results: list[dict]) -> dict[str, dict]:
             "types_executed": dict(sorted(Counter(a["type"] for a in log).items())),
             "types_succeeded": dict(sorted(Counter(a["type"] for a in log if a["outcome"] == "success").items())),
             "multi_object_picks": sum(a["multi_object"] for a in log),
+            "multi_object_contacts": sum(len(a["touched"]) > 1 for a in log),
             "failures_by_cause": dict(sorted(Counter(a["cause"] for a in log if a["outcome"] != "success").items())),
             "stop_reasons": dict(sorted(Counter(r["stop_reason"] for r in rs).items())),
             "planning_failures": sum(r["planning_failures"] for r in rs),
@@ -81,7 +84,7 @@ def table_markdown(summary: dict[str, dict]) -> str:
 
 
 def details_markdown(summary: dict[str, dict]) -> str:
-    lines = [("| system | types executed (succeeded) | multi-object picks | failures by cause | stops | "
+    lines = [("| system | types executed (succeeded) | multi-object picks (grasps touching >1) | failures by cause | stops | "
              "planning failures | put back | mean latency (ms) | model |"), "|---|---|---|---|---|---|---|---|---|"]
     for system, s in summary.items():
         types = ", ".join(f"{t} {n} ({s['types_succeeded'].get(t, 0)})" for t, n in s["types_executed"].items()) or "—"
@@ -89,7 +92,7 @@ def details_markdown(summary: dict[str, dict]) -> str:
         stops = ", ".join(f"{c} {n}" for c, n in s["stop_reasons"].items())
         lat = f"{s['mean_service_latency_ms']:.0f}" if s["mean_service_latency_ms"] is not None else "—"
         model = f"{s['model']} ({'masked to ' + system if s['masked'] else 'own types'})"
-        lines.append(f"| {system} | {types} | {s['multi_object_picks']} | {causes} | {stops} | "
+        lines.append(f"| {system} | {types} | {s['multi_object_picks']} ({s['multi_object_contacts']}) | {causes} | {stops} | "
                      f"{s['planning_failures']} | {s['put_backs']} | {lat} | {model} |")
     return "\n".join(lines)
 
@@ -110,8 +113,10 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
         (f"{meta.get('trials')} trial(s) per system, seed {meta.get('seed')}, "
         f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split."), "",
         table_markdown(summary), "", "## Failure analysis", "", details_markdown(summary), "",
+        "Paper, 5Type over its 10 trials: " + ", ".join(f"{t} {n}" for t, n in PAPER["5type"]["types_executed"].items())
+        + " grasps executed.", "",
         ("Per-attempt log: `attempts.jsonl`; per-trial pictures: `trials/*.png` (initial scene, executed grasps "
-        "coloured by outcome: green success, red empty grasp, orange dropped in transit, grey simulator failure; "
+        "coloured by outcome: green success, purple missed, red not lifted, orange dropped in transit, grey simulator failure; "
          "each marker is where that grasp was aimed, on the objects as they lay at the time, which may have moved "
          "since the picture)."),
     ]

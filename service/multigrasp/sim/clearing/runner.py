@@ -120,15 +120,15 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     from multigrasp.sim.clearing import cameras, report
     from multigrasp.sim.clearing.executor import SIM_FAILURE, ClearingWorld
     from multigrasp.sim.clearing.protocol import Rules, TrialProtocol, choose_reachable
-    from multigrasp.sim.clearing.scene import WORKSPACE, make_scene
+    from multigrasp.sim.clearing.scene import WORKSPACE
 
     t_start = time.perf_counter()
     spec = load_gripper(cfg.gripper)
     rules = Rules(top_n=cfg.top_n, rounds=cfg.rounds, k=cfg.k, max_attempts=cfg.max_attempts)
     types = SYSTEMS[system]
-    scene = make_scene(trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile)
-    world = ClearingWorld(spec, scene)
     out = Path(cfg.out)
+    scene = _scene(out, trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile)
+    world = ClearingWorld(spec, scene)
     try:
         rgb0 = cameras.render_rgb(world.p, cameras.overview_pose())
         proto = TrialProtocol(rules)
@@ -231,6 +231,18 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
         return result
     finally:
         world.close()
+
+
+def _scene(out: Path, seed: int, n_large: int, n_pile: int):
+    """The trial's scene, made once and shared by every system (``OUT/scenes/*.json``)."""
+    from multigrasp.sim.clearing.scene import ClearingScene, make_scene
+
+    path = out / "scenes" / f"scene-{seed}-{n_large}L{n_pile}P.json"
+    if path.exists():
+        return ClearingScene.from_json(json.loads(path.read_text()))
+    scene = make_scene(seed, n_large, n_pile)
+    _write_atomic(path, scene.to_json())
+    return scene
 
 
 def _trial_path(cfg: ClearConfig, system: str, trial: int) -> Path:
