@@ -76,6 +76,7 @@ def run(clouds, poses, options, spec, repeats):
         cpu.append((time.process_time() - c0) * 1e3)
         rows.append(prop.timings)
     med = {k: statistics.median(r.get(k, 0.0) for r in rows) for k, _ in STAGES}
+    med["proposal_best_ms"] = min(r["proposal_ms"] for r in rows)  # the least disturbed run
     return med, statistics.median(cpu), prop
 
 
@@ -143,6 +144,7 @@ def main() -> int:
         print(f"{'stage':<55} {'ms':>8}")
         for key, label in STAGES:
             print(f"{label:<55} {med[key]:8.1f}")
+        print(f"{'whole proposal, best run':<55} {med['proposal_best_ms']:8.1f}")
         print(f"{'whole proposal, CPU time (all threads)':<55} {cpu_ms:8.1f}")
         c = prop.counts
         print(f"points {c['points_in']} → workspace {c['after_workspace']} → table {c['after_table']} → voxel "
