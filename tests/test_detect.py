@@ -103,7 +103,8 @@ def test_target_mask_and_box_select_one_object():
 @pytest.mark.parametrize(
     ("options", "field"),
     [({"grasp_types": ["claw"]}, "grasp_types"), ({"top_k": 0}, "top_k"), ({"num_candidates": 1}, "num_candidates"),
-     ({"min_probability": 2.0}, "min_probability"), ({"obstacles": [{"type": "cone"}]}, "obstacles[0]")],
+     ({"min_probability": 2.0}, "min_probability"), ({"obstacles": [{"type": "cone"}]}, "obstacles[0]"),
+     ({"n_points": 0}, "n_points"), ({"max_retries": -1}, "max_retries")],
 )
 def test_bad_options_are_input_errors(options, field):
     with pytest.raises(InputError) as err:

@@ -54,6 +54,8 @@ class DetectOptions:
             raise InputError("must be between 0 and 1", "min_probability")
         if not isinstance(self.max_retries, (int, np.integer)) or not 0 <= self.max_retries <= 5:
             raise InputError("must be an integer between 0 and 5", "max_retries")
+        if not isinstance(self.n_points, (int, np.integer)) or not 1 <= self.n_points <= 65536:
+            raise InputError("must be an integer between 1 and 65536", "n_points")
         if self.grasp_types is not None:
             unknown = [t for t in self.grasp_types if t not in spec.type_names]
             if unknown or len(self.grasp_types) == 0:
