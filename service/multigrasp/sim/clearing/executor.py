@@ -213,16 +213,22 @@ class ClearingWorld:
         p, hand, xp, dt = self.p, self.hand, self.xp, self.params.dt
         steps = 0
         hand.open(self.spec.grasp_types[type_index].mode)
-        hand.teleport(pregrasp)
-        n = max(1, int(xp.approach_s / dt))
-        for s in range(1, n + 1):
-            target = palm.copy()
-            target[:3, 3] = (1 - s / n) * pregrasp[:3, 3] + (s / n) * palm[:3, 3]
-            hand.drive_to(target)
-            p.stepSimulation()
-        for _ in range(int(0.05 / dt)):
-            p.stepSimulation()
-        steps += n + int(0.05 / dt)
+        if self.params.approach:  # step the straight approach from the pre-grasp
+            hand.teleport(pregrasp)
+            n = max(1, int(xp.approach_s / dt))
+            for s in range(1, n + 1):
+                target = palm.copy()
+                target[:3, 3] = (1 - s / n) * pregrasp[:3, 3] + (s / n) * palm[:3, 3]
+                hand.drive_to(target)
+                p.stepSimulation()
+            for _ in range(int(0.05 / dt)):
+                p.stepSimulation()
+            steps += n + int(0.05 / dt)
+        else:
+            # the labelling's fast setting: the approach was checked collision-free against the
+            # true scene (``reachable``), so stepping the open hand through free space changes
+            # nothing and the hand is placed at the palm pose directly
+            hand.teleport(palm)
         closer = UnderactuatedClose(hand)
         settle_left = int(xp.close_settle_s / dt)
         touched: set[int] = set()  # every object the hand touched while closing
