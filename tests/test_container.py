@@ -11,6 +11,7 @@
 from __future__ import annotations
 
 import json
+import os
 import re
 import shlex
 import shutil
@@ -115,7 +116,9 @@ def test_promtool_accepts_the_prometheus_config():
     assert r.returncode == 0, r.stdout + r.stderr
 
 
-def test_dashboard_queries_use_exported_metrics(server):
+def test_dashboard_queries_use_exported_metrics(server, scene):
+    r = httpx.post(f"{server.url}/grasps", json=json_request(scene, num_candidates=40, top_k=3), timeout=120)
+    assert r.status_code == 200 and r.json()["grasps"]  # so every labelled series has samples
     dash = json.loads(DASHBOARD.read_text())
     titles = " ".join(p["title"].lower() for p in dash["panels"])
     for topic in ("latency", "throughput", "error", "funnel", "type"):
@@ -143,6 +146,18 @@ def test_image_entrypoint_runs_outside_a_container(model_path, scene, tmp_path):
         {"MULTIGRASP_MODEL_PATH": str(model_path), "MULTIGRASP_HOST": "127.0.0.1", "MULTIGRASP_WORKERS": "2"}
     )
     env["NUMBA_CACHE_DIR"] = str(tmp_path / "numba-cache")  # the image's /opt/numba-cache, here
+    # the image's build step that compiles the kernels into that cache, run the same way
+    build_step = next(rest for word, rest in instructions() if word == "RUN" and "warm_up" in rest)
+    snippet = re.search(r'python -c "([^"]+)"', build_step).group(1)
+    r = subprocess.run(
+        [sys.executable, "-c", snippet],
+        env={**os.environ, **env},
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    assert r.returncode == 0, r.stderr
     srv = start_server(None, tmp_path, env=env, argv=argv)
     try:
         for seed in range(4):  # spread over both workers; metrics must add up across them
