@@ -78,6 +78,11 @@ def enable_egl(p) -> bool:
     return _EGL[cid] >= 0
 
 
+def forget_client(p) -> None:
+    """Drop the plugin record of a client about to disconnect (PyBullet reuses client ids)."""
+    _EGL.pop(p._client, None)
+
+
 def look_at(eye: np.ndarray, target: np.ndarray, up=(0.0, 0.0, 1.0)) -> np.ndarray:
     """camera→world pose (OpenCV optical axes) of a camera at ``eye`` looking at ``target``."""
     eye, target, up = np.asarray(eye, float), np.asarray(target, float), np.asarray(up, float)
@@ -172,4 +177,4 @@ def view_pair(target: np.ndarray, rng: np.random.Generator, distance=(0.45, 0.75
     return poses
 
 
-__all__ = ["Intrinsics", "Noise", "add_noise", "depth_to_points", "enable_egl", "look_at", "render_depth", "view_pair"]
+__all__ = ["Intrinsics", "Noise", "add_noise", "depth_to_points", "enable_egl", "forget_client", "look_at", "render_depth", "view_pair"]

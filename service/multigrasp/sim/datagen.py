@@ -85,26 +85,30 @@ def object_pool(which: str) -> list[str]:
 
 
 # ---- the worker side ------------------------------------------------------------------
-_WORLD = None  # one GraspWorld per worker process, reused across shards
+def _new_world(cfg: DatagenConfig):
+    """A fresh world per shard: PyBullet's state (body ids, caches) after earlier shards
+    would otherwise leak into this one, and shard i must not depend on which worker made
+    it or what that worker made before."""
+    from multigrasp.gripper import load_gripper
+    from multigrasp.sim.grasp import GraspWorld
+    from multigrasp.sim.world import SimParams
 
-
-def _world(cfg: DatagenConfig):
-    global _WORLD
-    if _WORLD is None:
-        from multigrasp.gripper import load_gripper
-        from multigrasp.sim.grasp import GraspWorld
-        from multigrasp.sim.world import SimParams
-
-        _WORLD = GraspWorld(load_gripper(cfg.gripper), SimParams(**{**asdict(SimParams.fast()), **cfg.sim}))
-    return _WORLD
+    return GraspWorld(load_gripper(cfg.gripper), SimParams(**{**asdict(SimParams.fast()), **cfg.sim}))
 
 
 def make_shard(index: int, cfg: DatagenConfig, version: str) -> tuple[int, bytes, dict]:
     """Generate shard ``index``: samples until it holds ``candidates_per_shard`` candidates
     (samples with none are not stored: their clouds teach nothing). Returns the npz bytes."""
+    world = _new_world(cfg)
+    try:
+        return _fill_shard(index, cfg, version, world)
+    finally:
+        world.close()
+
+
+def _fill_shard(index: int, cfg: DatagenConfig, version: str, world) -> tuple[int, bytes, dict]:
     from multigrasp.sim.label import LabelSettings, choose_object, label_sample
 
-    world = _world(cfg)
     rng = np.random.default_rng([cfg.seed, index])
     pool = object_pool(cfg.objects)
     settings = LabelSettings(k=cfg.k, max_kept=cfg.max_kept)

@@ -59,6 +59,9 @@ class GraspWorld:
         self._cid = self.p._client  # raw pybullet calls in the per-step loop (no wrapper overhead)
 
     def close(self) -> None:
+        from multigrasp.sim.camera import forget_client
+
+        forget_client(self.p)
         with contextlib.suppress(pybullet.error):
             self.p.disconnect()
 

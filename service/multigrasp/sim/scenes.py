@@ -63,6 +63,7 @@ def render_table_scene(seed: int = 0, n_objects: int = 8, max_points_per_view: i
             out[f"camera_pose_{j}"] = pose.astype(np.float64)
         return out
     finally:
+        camera.forget_client(p)
         p.disconnect()
 
 
