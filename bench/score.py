@@ -86,15 +86,18 @@ def matmul_flops(scorer: Scorer, crops: np.ndarray) -> float:
     return float(fc.get_total_flops())
 
 
-def time_score(scorer: Scorer, crops: np.ndarray, repeats: int) -> list[float]:
+def time_score(scorer: Scorer, crops: np.ndarray, repeats: int) -> tuple[list[float], list[float]]:
+    """(wall seconds, process CPU seconds) per call. CPU time is the load-robust figure on a
+    shared host: other processes stretch the wall clock, not the work this one does."""
     scorer.score(crops[: min(len(crops), 64)])
     scorer.score(crops)
-    out = []
+    wall, cpu = [], []
     for _ in range(repeats):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         scorer.score(crops)
-        out.append(time.perf_counter() - t)
-    return out
+        wall.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
+    return wall, cpu
 
 
 def main() -> int:
@@ -118,28 +121,38 @@ def main() -> int:
             crops = probe_crops(scorer.n_points, args.k, seed=2)
             flops = matmul_flops(scorer, crops)
             reps = args.repeats if config == "compact" else args.paper_repeats
-            ts = time_score(scorer, crops, reps)
+            ts, cpu = time_score(scorer, crops, reps)
             med = float(np.median(ts))
             peak = peak16 if bf16 else peak32
             rows.append({
                 "config": config, "dtype": "bf16" if bf16 else "fp32", "k": args.k,
                 "n_points": scorer.n_points, "params": scorer.card["params"],
-                "median_ms": med * 1000, "min_ms": min(ts) * 1000, "us_per_crop": med / args.k * 1e6,
+                "median_ms": med * 1000, "min_ms": min(ts) * 1000, "cpu_ms": float(np.median(cpu)) * 1000,
+                "gflops_per_cpu_s": flops / float(np.median(cpu)) / 1e9, "us_per_crop": med / args.k * 1e6,
                 "gflop": flops / 1e9, "gflops": flops / med / 1e9, "peak_gflops": peak,
                 "fraction_of_peak": flops / med / 1e9 / peak, "repeats": reps, "chunk": scorer.chunk,
             })
     peak32_after = matmul_peak(torch.float32)
+    torch.set_num_threads(1)
+    peak32_1t = matmul_peak(torch.float32)  # one core: compare with GFLOP per CPU-second
+    torch.set_num_threads(args.threads)
     print(f"threads {args.threads}; AMX {amx}; matmul peak fp32 {peak32:.0f} (after: {peak32_after:.0f}) "
           f"GFLOP/s, bf16 {peak16:.1f} GFLOP/s")
-    print("| config | dtype | params | input pts | k | median ms | µs/crop | GFLOP | GFLOP/s | of peak |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; one-thread fp32 peak "
+          f"{peak32_1t:.0f} GFLOP/s (compare with GFLOP per CPU-second, which other load does not stretch)")
+    print("| config | dtype | params | input pts | k | median ms | CPU ms | µs/crop | GFLOP | GFLOP/s | of peak "
+          "| GFLOP/CPU-s | of 1-core peak |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['config']} | {r['dtype']} | {r['params']:,} | {r['n_points']} | {r['k']} | {r['median_ms']:.0f} | "
-              f"{r['us_per_crop']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} |")
+              f"{r['cpu_ms']:.0f} | "
+              f"{r['us_per_crop']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} | "
+              f"{r['gflops_per_cpu_s']:.1f} | {r['gflops_per_cpu_s'] / peak32_1t:.0%} |")
     result = {
         "machine": {"cpu": cpu_name(), "load_avg": os.getloadavg(), "threads": args.threads, "amx": amx,
                     "torch": torch.__version__, "capability": torch.backends.cpu.get_cpu_capability()},
         "peak_fp32_gflops": peak32, "peak_fp32_gflops_after": peak32_after, "peak_bf16_gflops": peak16,
+        "peak_fp32_gflops_1thread": peak32_1t,
         "rows": rows,
     }
     out = Path(args.out)

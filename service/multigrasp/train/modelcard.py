@@ -84,15 +84,19 @@ def render(models: list[Path], notes: str = "", bench: Path | None = None) -> st
             "",
             (f"Machine: {b['machine']['cpu']}, {b['machine']['threads']} threads, AMX {b['machine']['amx']}; "
             f"fp32 matmul peak measured in the same run {b['peak_fp32_gflops']:.0f} GFLOP/s "
-            f"(after: {b['peak_fp32_gflops_after']:.0f}), bf16 {b['peak_bf16_gflops']:.1f} GFLOP/s."),
+            f"(after: {b['peak_fp32_gflops_after']:.0f}; one thread {b.get('peak_fp32_gflops_1thread', 0):.0f}), "
+            f"bf16 {b['peak_bf16_gflops']:.1f} GFLOP/s; load average {b['machine'].get('load_avg', ['?'])[0]} "
+            "(other jobs shared the 2 cores: CPU ms is the load-robust figure)."),
             "",
-            "| config | dtype | params | input pts | crops | median ms | GFLOP | GFLOP/s | of fp32 peak |",
-            "|---|---|---|---|---|---|---|---|---|",
+            "| config | dtype | params | input pts | crops | median wall ms | CPU ms | GFLOP | GFLOP/CPU-s | of 1-core peak |",
+            "|---|---|---|---|---|---|---|---|---|---|",
         ]
         for r in b["rows"]:
             parts.append(
                 f"| {r['config']} | {r['dtype']} | {r['params']:,} | {r['n_points']} | {r['k']} | "
-                f"{r['median_ms']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} |"
+                f"{r['median_ms']:.0f} | {r.get('cpu_ms', float('nan')):.0f} | {r['gflop']:.2f} | "
+                f"{r.get('gflops_per_cpu_s', float('nan')):.1f} | "
+                f"{r.get('gflops_per_cpu_s', float('nan')) / b.get('peak_fp32_gflops_1thread', float('nan')):.0%} |"
             )
         parts.append("")
     return "\n".join(parts)
