@@ -126,6 +126,10 @@ def test_train_learns_writes_card_and_resumes(shard, tmp_path):
     assert {"params", "trained_epochs", "dataset_hash"} <= summary.keys()
     scorer = load_model(out, load_gripper())
     assert scorer.score(np.zeros((2, 256, 3), np.float32)).shape == (2, 5)
+    from multigrasp.train.modelcard import render
+
+    readme = render([out])
+    assert "Test metrics, random split" in readme and f"{m['avg_acc']:.3f}" in readme
     # a longer run resumes from the checkpoint instead of starting over
     opts.epochs = 13
     card2 = train(opts)
