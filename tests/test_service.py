@@ -393,3 +393,16 @@ def test_corrupt_model_keeps_readyz_false_with_the_file_named(tmp_path):
         assert g.status_code == 503 and str(bad) in g.json()["error"]["message"]
     finally:
         srv.stop()
+
+
+def test_static_obstacles_prune_grasps(server, scene, baseline):
+    """A shelf board declared over the objects blocks the approaches that pass through it."""
+    shelf = {"type": "box", "center": [0.0, 0.0, 0.3], "half_extents": [0.4, 0.4, 0.05]}
+    r = post_json(server, json_request(scene, **{**SMALL, "obstacles": [shelf]}))
+    assert r.status_code == 200, r.text
+    counts = r.json()["counts"]
+    assert counts["after_approach"] == baseline["counts"]["after_approach"]  # same candidates
+    assert counts["after_scene"] < baseline["counts"]["after_scene"]
+    bad = {"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "faces": [[0, 1, 7]]}
+    r = post_json(server, json_request(scene, **{**SMALL, "obstacles": [bad]}))
+    assert r.status_code == 422 and error_of(r)["field"] == "obstacles[0]"
