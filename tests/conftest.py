@@ -51,12 +51,7 @@ def model_path(tmp_path_factory) -> Path:
     from multigrasp.train.quick import train_quick
 
     out = tmp_path_factory.mktemp("model") / "quick.pt"
-    shard = FIXTURE_SHARD
-    if not shard.is_file():  # before the simulation's fixture shard exists: the network
-        from test_train import write_box_shard  # tests' box shard (labels from geometry)
-
-        shard = write_box_shard(out.parent / "box-shard.npz")
-    train_quick(shard, out, 0, QUICK_STEPS)
+    train_quick(FIXTURE_SHARD, out, 0, QUICK_STEPS)
     assert out.is_file()
     return out
 
