@@ -406,3 +406,23 @@ def test_static_obstacles_prune_grasps(server, scene, baseline):
     bad = {"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "faces": [[0, 1, 7]]}
     r = post_json(server, json_request(scene, **{**SMALL, "obstacles": [bad]}))
     assert r.status_code == 422 and error_of(r)["field"] == "obstacles[0]"
+
+
+def test_cors_when_configured_allows_only_the_listed_origins(model_path):
+    import asyncio
+
+    from multigrasp.service.app import create_app
+    from multigrasp.service.settings import load_settings
+
+    app = create_app(load_settings(model_path=model_path, cors_origins="http://cell-hmi.local"))
+
+    async def preflight(origin: str) -> httpx.Response:
+        async with httpx.AsyncClient(transport=httpx.ASGITransport(app=app), base_url="http://svc") as client:
+            return await client.options(
+                "/grasps", headers={"Origin": origin, "Access-Control-Request-Method": "POST"}
+            )
+
+    ok = asyncio.run(preflight("http://cell-hmi.local"))
+    assert ok.headers["access-control-allow-origin"] == "http://cell-hmi.local"
+    other = asyncio.run(preflight("http://evil.example"))
+    assert "access-control-allow-origin" not in other.headers
