@@ -239,3 +239,20 @@ def test_a_damaged_npy_header_is_an_input_error():
     for data in (bytes(raw), bytes(raw[:40]), b"\x93NUMPY\x01\x00\x10\x00{'descr': '<f8', 'fortran_o"):
         with pytest.raises(InputError):
             read_npy_bytes(data)
+
+
+def test_normals_face_the_camera_and_both_paths_agree(monkeypatch):
+    clouds, poses = views([SPHERE], EYES)
+    scene = assemble(clouds, poses, table=(0, 0, 1, 0))
+    idx = np.arange(len(scene))
+    fast = scene.normals_at(idx)
+    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
+    ref = scene.normals_at(idx)
+    assert np.allclose(np.abs(np.einsum("ij,ij->i", fast, ref)), np.linalg.norm(fast, axis=1) ** 2, atol=1e-9)
+    defined = np.linalg.norm(fast, axis=1) > 0
+    assert defined.mean() > 0.95  # zero only where < 3 neighbours or all on a line
+    outward = (scene.points - SPHERE.center) / SPHERE.radius
+    assert np.median(np.einsum("ij,ij->i", fast[defined], outward[defined])) > 0.99
+    # a lone pair of points has no surface: its normal is undefined (zero), not invented
+    pair = assemble([np.array([[0.0, 0, 1], [0.001, 0, 1]])], [np.eye(4)], voxel_size=0)
+    assert not pair.normals_at(np.arange(2)).any()

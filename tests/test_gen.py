@@ -29,7 +29,9 @@ def test_cylinder_closing_is_perpendicular_to_its_axis_and_hand_axis_parallel():
     cyl = Cylinder((0.0, 0.0), 0.04, 0.2)
     clouds, poses = views([cyl], eyes=[(0.6, 0.15, 0.1), (0.45, -0.4, 0.12)], target=(0, 0, 0.1), table=False)
     scene = assemble(clouds, poses)
-    cands = generate(scene, 120, seed=1, target_box=((-1, -1, 0.04), (1, 1, 0.16)))
+    # the side both cameras face (azimuth within ±68°): neighbourhoods there are complete; at a
+    # silhouette they are one-sided and the frame tilts by up to ~25° (as in GPD)
+    cands = generate(scene, 120, seed=1, target_box=((0.015, -1, 0.04), (1, 1, 0.16)))
     first, turned = cands.rotations[0::2], cands.rotations[1::2]
     axis = np.array([0.0, 0.0, 1.0])
     assert np.all(np.abs(first[:, :, 0] @ axis) < 0.1)  # closing around the circumference
@@ -37,7 +39,7 @@ def test_cylinder_closing_is_perpendicular_to_its_axis_and_hand_axis_parallel():
     radial = cands.positions[0::2].copy()
     radial[:, 2] = 0
     radial /= np.linalg.norm(radial, axis=1, keepdims=True)
-    assert np.all(np.einsum("ki,ki->k", first[:, :, 2], radial) < -0.95)  # approach into the surface (≤ 18° off at silhouettes)
+    assert np.all(np.einsum("ki,ki->k", first[:, :, 2], radial) < -0.97)  # approach into the surface
     # the second candidate of each pair is the first turned 90° about the approach
     assert np.allclose(turned[:, :, 2], first[:, :, 2])
     assert np.allclose(turned[:, :, 0], first[:, :, 1]) and np.allclose(turned[:, :, 1], -first[:, :, 0])

@@ -54,6 +54,7 @@ _prange = nb.prange if nb is not None else range
 # other processes and cost more than they gain (bench/pipeline.py measured it);
 # MULTIGRASP_PARALLEL=1 compiles the per-candidate loops with prange threads instead.
 PARALLEL = os.environ.get("MULTIGRASP_PARALLEL", "") == "1"
+DEGENERATE = 1e-3  # middle/largest covariance eigenvalue below this: the neighbours lie on a line
 
 
 @_njit()
@@ -265,22 +266,28 @@ def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_
 
 
 @_njit()
-def _smallest_eigvec(a00, a01, a02, a11, a12, a22):  # pragma: no cover - compiled
-    """Unit eigenvector of the smallest eigenvalue of a symmetric 3×3 matrix: eigenvalues
-    in closed form (trigonometric method), the vector as the largest cross product of two
-    rows of A − λI (robust when two eigenvalues are close)."""
+def _eigvals3(a00, a01, a02, a11, a12, a22):  # pragma: no cover - compiled
+    """Eigenvalues (ascending) of a symmetric 3×3 matrix, closed form (trigonometric)."""
     p1 = a01 * a01 + a02 * a02 + a12 * a12
     q = (a00 + a11 + a22) / 3.0
     p2 = (a00 - q) ** 2 + (a11 - q) ** 2 + (a22 - q) ** 2 + 2.0 * p1
     if p2 <= 1e-300:
-        return 0.0, 0.0, 1.0
+        return q, q, q
     p = np.sqrt(p2 / 6.0)
     b00, b11, b22 = (a00 - q) / p, (a11 - q) / p, (a22 - q) / p
     b01, b02, b12 = a01 / p, a02 / p, a12 / p
     r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) / 2.0
     r = min(1.0, max(-1.0, r))
     phi = np.arccos(r) / 3.0
-    lam = q + 2.0 * p * np.cos(phi + 2.0 * np.pi / 3.0)  # the smallest eigenvalue
+    big = q + 2.0 * p * np.cos(phi)
+    small = q + 2.0 * p * np.cos(phi + 2.0 * np.pi / 3.0)
+    return small, 3.0 * q - big - small, big
+
+
+@_njit()
+def _eigvec3(a00, a01, a02, a11, a12, a22, lam):  # pragma: no cover - compiled
+    """Unit eigenvector for eigenvalue ``lam``: the largest cross product of two rows of
+    A − λI (robust unless λ is (nearly) repeated — callers treat that case themselves)."""
     r0 = (a00 - lam, a01, a02)
     r1 = (a01, a11 - lam, a12)
     r2 = (a02, a12, a22 - lam)
@@ -299,44 +306,11 @@ def _smallest_eigvec(a00, a01, a02, a11, a12, a22):  # pragma: no cover - compil
 
 
 @_njit(parallel=PARALLEL)
-def pca_normals(points, index, nn, cam_pos):  # pragma: no cover - compiled
-    """Normals at ``points[index]`` from their kNN rows ``nn`` (PCA: smallest-eigenvalue
-    eigenvector of the neighbours' covariance), flipped toward ``cam_pos`` (one row each)."""
-    m, k = nn.shape
-    out = np.empty((m, 3))
-    for i in _prange(m):
-        mx = my = mz = 0.0
-        for j in range(k):
-            p = nn[i, j]
-            mx += points[p, 0]
-            my += points[p, 1]
-            mz += points[p, 2]
-        mx /= k
-        my /= k
-        mz /= k
-        c00 = c01 = c02 = c11 = c12 = c22 = 0.0
-        for j in range(k):
-            p = nn[i, j]
-            dx, dy, dz = points[p, 0] - mx, points[p, 1] - my, points[p, 2] - mz
-            c00 += dx * dx
-            c01 += dx * dy
-            c02 += dx * dz
-            c11 += dy * dy
-            c12 += dy * dz
-            c22 += dz * dz
-        x, y, z = _smallest_eigvec(c00, c01, c02, c11, c12, c22)
-        q = index[i]
-        if x * (cam_pos[i, 0] - points[q, 0]) + y * (cam_pos[i, 1] - points[q, 1]) + z * (cam_pos[i, 2] - points[q, 2]) < 0:
-            x, y, z = -x, -y, -z
-        out[i, 0], out[i, 1], out[i, 2] = x, y, z
-    return out
-
-
-@_njit(parallel=PARALLEL)
 def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos):  # pragma: no cover
     """PCA normals at ``points[index]`` from all points within ``radius`` (a grid of
     ``cell`` ≥ radius: the 27 cells around a point hold its whole ball), flipped toward
-    ``cam_pos`` (one row per index). Fewer than 3 neighbours: the direction to the camera."""
+    ``cam_pos`` (one row per index). Zero where undefined (fewer than 3 neighbours, or
+    neighbours on a line, as at a sparse silhouette)."""
     m = index.shape[0]
     out = np.empty((m, 3))
     r2 = radius * radius
@@ -369,15 +343,14 @@ def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos
                             syz += dy * dz
                             szz += dz * dz
         vx, vy, vz = cam_pos[i, 0] - qx, cam_pos[i, 1] - qy, cam_pos[i, 2] - qz
+        x = y = z = 0.0  # undefined: fewer than 3 neighbours, or all of them on a line
         if n >= 3:
             mx, my, mz = sx / n, sy / n, sz / n  # covariance about the neighbourhood mean
-            x, y, z = _smallest_eigvec(
-                sxx / n - mx * mx, sxy / n - mx * my, sxz / n - mx * mz,
-                syy / n - my * my, syz / n - my * mz, szz / n - mz * mz,
-            )
-        else:
-            s = 1.0 / max(np.sqrt(vx * vx + vy * vy + vz * vz), 1e-12)
-            x, y, z = vx * s, vy * s, vz * s
+            c00, c01, c02 = sxx / n - mx * mx, sxy / n - mx * my, sxz / n - mx * mz
+            c11, c12, c22 = syy / n - my * my, syz / n - my * mz, szz / n - mz * mz
+            small, mid, big = _eigvals3(c00, c01, c02, c11, c12, c22)
+            if mid > DEGENERATE * big:
+                x, y, z = _eigvec3(c00, c01, c02, c11, c12, c22, small)
         if x * vx + y * vy + z * vz < 0:
             x, y, z = -x, -y, -z
         out[i, 0], out[i, 1], out[i, 2] = x, y, z

@@ -70,8 +70,11 @@ class SceneCloud:
     def normals_at(self, index: np.ndarray, radius: float = NORMAL_RADIUS) -> np.ndarray:
         """Unit normals (len(index)×3) at the given points, flipped toward the camera that
         saw each point: PCA of all points within ``radius`` (the smallest-eigenvalue
-        eigenvector of their covariance), as PCL/GPD estimate them. Computed only where
-        asked — GEN needs them on the neighbourhoods of its samples, not everywhere."""
+        eigenvector of their covariance), as PCL/GPD estimate them. Where that is undefined
+        — fewer than 3 neighbours, or all on a line (a sparse silhouette) — the normal is
+        zero, so it adds nothing to GEN's M = Σ n nᵀ (the camera direction, the obvious
+        stand-in, is 90° off exactly at silhouettes). Computed only where asked: GEN needs
+        them on the neighbourhoods of its samples, not everywhere."""
         index = np.asarray(index, dtype=np.int64)
         if len(index) == 0:
             return np.zeros((0, 3))
@@ -90,11 +93,11 @@ class SceneCloud:
         prod = np.einsum("pi,pj->pij", d, d).reshape(-1, 9)
         second = np.stack([np.bincount(owner, prod[:, j], len(index)) for j in range(9)], axis=1) / n
         cov = second.reshape(-1, 3, 3) - np.einsum("pi,pj->pij", mean, mean)
-        _, vecs = np.linalg.eigh(cov)
+        vals, vecs = np.linalg.eigh(cov)
         normals = vecs[:, :, 0]
         to_cam = cams - self.points[index]
-        few = counts < 3
-        normals[few] = to_cam[few] / np.maximum(np.linalg.norm(to_cam[few], axis=1, keepdims=True), 1e-12)
+        undefined = (counts < 3) | ~(vals[:, 1] > _k.DEGENERATE * vals[:, 2])
+        normals[undefined] = 0.0
         flip = np.einsum("pi,pi->p", normals, to_cam) < 0
         normals[flip] *= -1
         return normals

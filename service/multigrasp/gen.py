@@ -76,10 +76,14 @@ def local_frames(
         timings["normals_ms"] = (time.perf_counter() - t0) * 1e3
         timings["normals_points"] = len(uniq)
     big_m = np.einsum("pki,pkj->pij", normals, normals)
-    _, vecs = np.linalg.eigh(big_m)  # ascending eigenvalues
+    vals, vecs = np.linalg.eigh(big_m)  # ascending eigenvalues
     normal, curv = vecs[:, :, 2], vecs[:, :, 1]
     mean_n = normals.sum(axis=1)
     normal *= np.where(np.einsum("pi,pi->p", normal, mean_n) < 0, -1.0, 1.0)[:, None]
+    lost = vals[:, 2] < 1e-9  # no neighbour has a defined normal: approach along the view ray
+    if np.any(lost):
+        view = scene.camera_positions[scene.camera_index[index[lost]]] - scene.points[index[lost]]
+        normal[lost] = view / np.maximum(np.linalg.norm(view, axis=1, keepdims=True), 1e-12)
     approach = -normal
     # closing x along greatest curvature, made exactly ⟂ approach. Its sign (which side the
     # thumb is on) is the eigen-solver's, as in GPD: deterministic, but not chosen.
