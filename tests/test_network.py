@@ -9,6 +9,7 @@ approach), so a network that learns them is learning from geometry, not noise.
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -125,8 +126,24 @@ def test_loss_is_sum_of_per_type_binary_cross_entropies_hand_computed():
     assert summed_cross_entropy(logits, labels, w).item() == pytest.approx(t0w + t1, rel=1e-6)
 
 
-def test_compact_overfits_64_examples():
-    crops, labels = box_scene(64, CONFIGS["compact"].n_points, seed=2)
+FIXTURE = Path(__file__).parent / "fixtures" / "shard-fixture.npz"
+
+
+def _overfit_set(tmp_path) -> tuple[np.ndarray, np.ndarray]:
+    """64 real crops of the simulation's fixture shard (real PyBullet labels) when it
+    exists, else 64 box crops with geometric labels."""
+    n = CONFIGS["compact"].n_points
+    if FIXTURE.is_file():
+        from multigrasp.train.dataset import load_dataset
+
+        ds = load_dataset(FIXTURE, n, cache_dir=tmp_path, progress=False)
+        if len(ds) >= 64:
+            return ds.crops[:64].astype(np.float32), ds.labels[:64].astype(np.int64)
+    return box_scene(64, n, seed=2)
+
+
+def test_compact_overfits_64_examples(tmp_path):
+    crops, labels = _overfit_set(tmp_path)
     torch.manual_seed(0)
     model = build_model("compact", 5)
     opt = torch.optim.Adam(model.parameters(), lr=3e-3)
@@ -138,7 +155,8 @@ def test_compact_overfits_64_examples():
         opt.step()
     model.eval()
     with torch.inference_mode():
-        acc = (model(x).argmax(-1) == y).float().mean().item()
+        ok = y >= 0
+        acc = ((model(x).argmax(-1) == y) & ok).sum().item() / ok.sum().item()
     assert acc >= 0.95, f"training accuracy {acc:.3f} after 300 steps"
 
 

@@ -75,10 +75,15 @@ def write_box_shard(path: Path, n_samples: int = 48, per_sample: int = 6, seed: 
 
 
 @pytest.fixture(scope="module")
-def shard(tmp_path_factory) -> Path:
-    if FIXTURE.is_file():
-        return FIXTURE
+def box_shard(tmp_path_factory) -> Path:
+    """Labels that are a fixed function of geometry: generalisation is checkable."""
     return write_box_shard(tmp_path_factory.mktemp("shards") / "boxes-000.npz")
+
+
+@pytest.fixture(scope="module")
+def shard(box_shard) -> Path:
+    """The simulation's fixture shard (real PyBullet labels) when it exists."""
+    return FIXTURE if FIXTURE.is_file() else box_shard
 
 
 def test_auc_and_metrics_hand_checked():
@@ -111,15 +116,15 @@ def test_dataset_crops_cache_and_splits(shard, tmp_path):
     assert two.labels.shape[1] == 2 and two.type_names == ["basic_power", "basic_precision"]
 
 
-def test_train_learns_writes_card_and_resumes(shard, tmp_path):
+def test_train_learns_writes_card_and_resumes(box_shard, tmp_path):
     out = tmp_path / "m.pt"
-    opts = TrainOptions(config="compact", split="random", seed=0, data=str(shard), out=str(out), epochs=12, batch_size=16,
+    opts = TrainOptions(config="compact", split="random", seed=0, data=str(box_shard), out=str(out), epochs=6, batch_size=16,
                         patience=100, cache_dir=str(tmp_path / "cache"), progress=False, threads=1)
     card = train(opts)
     m = card["metrics"]["random"]
     # learned from geometry: clearly better than predicting each type's majority class
     assert m["avg_auc"] > 0.75 and m["avg_acc"] > m["majority_acc"]
-    assert card["trained_epochs"] == 12 and card["dataset_hash"] and card["split"]["kind"] == "random"
+    assert card["trained_epochs"] == 6 and card["dataset_hash"] and card["split"]["kind"] == "random"
     summary = json.loads(out.with_suffix(".json").read_text())
     for key in ("avg_acc", "avg_precision", "avg_f1", "majority_acc", "types"):
         assert key in summary["splits"]["random"]
@@ -131,10 +136,10 @@ def test_train_learns_writes_card_and_resumes(shard, tmp_path):
     readme = render([out])
     assert "Test metrics, random split" in readme and f"{m['avg_acc']:.3f}" in readme
     # a longer run resumes from the checkpoint instead of starting over
-    opts.epochs = 13
+    opts.epochs = 7
     card2 = train(opts)
-    assert card2["trained_epochs"] == 13 and len(card2["history"]) == 13
-    assert card2["history"][:12] == card["history"]
+    assert card2["trained_epochs"] == 7 and len(card2["history"]) == 7
+    assert card2["history"][:6] == card["history"]
 
 
 def test_two_type_training(shard, tmp_path):

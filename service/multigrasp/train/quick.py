@@ -18,7 +18,7 @@ from ..network import build_model, resolve_config, save_model, summed_cross_entr
 from ..network.loss import class_weights_from_labels
 from .dataset import load_dataset
 from .evaluate import evaluate_scorer
-from .trainer import augment
+from .trainer import augment, recalibrate_batch_norm
 
 
 def train_quick(
@@ -53,7 +53,7 @@ def train_quick(
         optim.zero_grad(set_to_none=True)
         loss.backward()
         optim.step()
-    model.eval()
+    recalibrate_batch_norm(model, ds.crops[rng.permutation(len(ds))[:1024]], torch.device("cpu"))
     common = {"type_names": ds.type_names, "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}
     extra = {"quick": True, "trained_steps": steps, "trained_epochs": 0, "split": None}
     save_model(out_path, model, **common, extra=extra)

@@ -59,6 +59,7 @@ class TrainOptions:
     device: str = "auto"
     max_minutes: float | None = None
     max_steps: int | None = None
+    bn_recal: int | None = None  # crops for precise BN before each validation (None: 1024 compact, 256 paper)
     cache_dir: str | None = None
     checkpoint: str | None = None  # default: <out>.ckpt beside the model file
     progress: bool = True
@@ -80,6 +81,38 @@ def augment(crops: torch.Tensor, jitter: float, gen: torch.Generator) -> torch.T
     if jitter > 0:
         x = x + (torch.randn(x.shape, generator=gen) * jitter).clamp_(-3 * jitter, 3 * jitter)
     return x
+
+
+@torch.no_grad()
+def recalibrate_batch_norm(model, crops: np.ndarray, device, batch: int = 64) -> None:
+    """Recompute every batch-norm layer's running statistics as exact averages over
+    ``crops`` with the current weights ("precise BN").
+
+    Why: with momentum 0.1 the running statistics trail the weights; early in training on
+    a small dataset they lag so far that eval-mode predictions are near chance while the
+    train-mode ones are 90 % right (measured on the test shard). Validation, early stopping
+    and the saved model all use eval mode, so they get statistics that match their weights.
+    """
+    bns = [m for m in model.modules() if isinstance(m, torch.nn.modules.batchnorm._BatchNorm)]
+    if not bns or len(crops) < 2:
+        return
+    saved = [m.momentum for m in bns]
+    for m in bns:
+        m.reset_running_stats()
+        m.momentum = None  # cumulative average over the passes below
+    model.train()
+    for s in range(0, len(crops) - 1, batch):
+        part = crops[s : s + batch]
+        if len(part) >= 2:
+            model(torch.from_numpy(part.astype(np.float32)).to(device))
+    for m, mom in zip(bns, saved, strict=True):
+        m.momentum = mom
+    model.eval()
+
+
+def _recal_crops(ds: CropDataset, idx: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarray:
+    pick = idx if len(idx) <= n else rng.choice(idx, n, replace=False)
+    return ds.crops[np.sort(pick)]
 
 
 def _batches(n: int, size: int, rng: np.random.Generator | None):
@@ -136,6 +169,7 @@ def train(opts: TrainOptions) -> dict:
     optim = torch.optim.Adam(model.parameters(), lr=lr)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, factor=0.5, patience=3)
     weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device)
+    n_recal = opts.bn_recal or (1024 if opts.config == "compact" else 256)
     out = Path(opts.out)
     ckpt_path = Path(opts.checkpoint) if opts.checkpoint else _checkpoint_path(out)
     ckpt_path.parent.mkdir(parents=True, exist_ok=True)
@@ -182,6 +216,7 @@ def train(opts: TrainOptions) -> dict:
                 bar.set_postfix(loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}")
             if opts.max_steps and state["steps"] >= opts.max_steps:
                 break
+        recalibrate_batch_norm(model, _recal_crops(ds, split.train, n_recal, rng), device)
         val_loss, val_acc = _validate(model, ds, split.val, weights, device)
         state["epoch"] += 1
         state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss, "val_acc": val_acc})
