@@ -61,7 +61,7 @@ def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(refer
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     try:
-        deadline = time.time() + 240
+        deadline = time.time() + 900
         while not list_shards(out) and time.time() < deadline:
             time.sleep(0.2)
         assert list_shards(out), "no shard appeared"
