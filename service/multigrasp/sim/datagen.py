@@ -338,6 +338,8 @@ def dataset_card(shard_dir: str | Path) -> dict:
         "seed": metas[0]["seed"],
         "sim": metas[0]["sim"],
         "code_versions": sorted({m["code_version"] for m in metas}),
+        "config": metas[0].get("config", {}),
+        "shard_bytes": int(sum(p.stat().st_size for p in paths)),
     }
 
 
@@ -392,9 +394,21 @@ Object split: `service/multigrasp/sim/object_split.json` (fixed, by object id).
 
 Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card['seed']},
 gripper spec hash {card['gripper_hash']}, code {', '.join(card['code_versions'])}.
-Reproduce/extend: `multigrasp datagen --out data/shards --workers N --seed {card['seed']} --shards M`
-(resumes; shard i is a pure function of seed and i).
+Shards take {card['shard_bytes'] / 1e6:.1f} MB. Reproduce/extend (resumes; shard i is a pure function
+of the seed, the settings and i, whichever worker makes it):
+
+    {_command(card)}
 """
+
+
+def _command(card: dict) -> str:
+    c = card.get("config", {})
+    flags = [f"--seed {card['seed']}"]
+    for key, default in (("candidates_per_shard", 64), ("max_samples_per_shard", 60), ("max_points", 3000),
+                         ("objects", "all"), ("gripper", "robotiq_3f")):
+        if key in c and c[key] != default:
+            flags.append(f"--{key.replace('_', '-')} {c[key]}")
+    return f"multigrasp datagen --out data/shards --workers N --shards M {' '.join(flags)}"
 
 
 __all__ = ["DatagenConfig", "code_version", "dataset_card", "make_shard", "pending", "run", "write_card"]
