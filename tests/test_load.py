@@ -1,0 +1,208 @@
+"""Bounded load test: robots hammering one live service through the client SDK.
+
+Two phases against ``multigrasp serve`` (1 worker, ``concurrency`` 2 + ``max_queue`` 8 = a
+bound of 10 admitted requests):
+
+1. **below the bound** — 8 concurrent SDK clients for ``MG_LOAD_SECONDS`` (default 30 s,
+   at most 60): every request must succeed; retries are off, so not even a 503 is hidden;
+2. **above the bound** — 16 clients for a third of that: answers are only 200 or 503 with
+   ``Retry-After`` (the service sheds, it does not queue without limit or fail otherwise).
+
+Reported (printed and written to ``bench/results/load.json``): requests served, errors,
+latency p50/p95/p99, throughput, the server's RSS before/after and its growth, how many
+requests shared a model call. Latency is reported, never asserted (a shared 2-core machine);
+what is asserted is what a robot notices: errors, and the kinds of answers.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import platform
+import threading
+import time
+from pathlib import Path
+
+import httpx
+import numpy as np
+import pytest
+from conftest import ROOT, start_server
+from multigrasp_client import GraspClient
+from multigrasp_client.errors import ServiceUnavailable
+from prometheus_client.parser import text_string_to_metric_families
+
+SECONDS = min(60.0, float(os.environ.get("MG_LOAD_SECONDS", "30")))
+OPTIONS = {"num_candidates": 100, "top_k": 5}
+RESULTS = ROOT / "bench" / "results" / "load.json"
+CONCURRENCY, MAX_QUEUE = 2, 8
+
+
+def rss_mib(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    raise RuntimeError("no VmRSS")
+
+
+@pytest.fixture(scope="module")
+def loaded_server(model_path, tmp_path_factory):
+    srv = start_server(
+        model_path,
+        tmp_path_factory.mktemp("load"),
+        env={
+            "MULTIGRASP_CONCURRENCY": str(CONCURRENCY),
+            "MULTIGRASP_MAX_QUEUE": str(MAX_QUEUE),
+            "MULTIGRASP_RETRY_AFTER_S": "1",
+            "MULTIGRASP_LOG_LEVEL": "warning",  # no access line per request: the log is not the test
+        },
+    )
+    yield srv
+    srv.stop()
+
+
+def run_clients(url: str, scene: dict, clients: int, seconds: float) -> dict:
+    """``clients`` threads, each its own GraspClient (retries off), for ``seconds``."""
+    stop = time.monotonic() + seconds
+    latencies: list[float] = []
+    shed: list[str] = []
+    errors: list[str] = []
+    lock = threading.Lock()
+
+    def robot(i: int) -> None:
+        with GraspClient(url, timeout=120, retries=0) as client:
+            n = 0
+            while time.monotonic() < stop:
+                t0 = time.perf_counter()
+                try:
+                    result = client.detect(scene["clouds"], scene["poses"], seed=i * 1000 + n, **OPTIONS)
+                    ok = len(result.grasps) > 0
+                    with lock:
+                        (latencies if ok else errors).append(time.perf_counter() - t0 if ok else "no grasps")
+                except ServiceUnavailable as exc:
+                    with lock:
+                        shed.append(f"{exc.code}:{exc.status}")
+                    time.sleep(0.05)
+                except Exception as exc:  # noqa: BLE001 — anything else is an error the robot sees
+                    with lock:
+                        errors.append(repr(exc)[:300])
+                n += 1
+
+    threads = [threading.Thread(target=robot, args=(i,)) for i in range(clients)]
+    t0 = time.monotonic()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(seconds + 180)
+    wall = time.monotonic() - t0
+    lat = np.array(latencies) * 1000 if latencies else np.zeros(1)
+    return {
+        "clients": clients,
+        "seconds": round(wall, 1),
+        "served": len(latencies),
+        "shed_503": len(shed),
+        "shed_codes": sorted(set(shed)),
+        "errors": len(errors),
+        "error_samples": errors[:5],
+        "throughput_rps": round(len(latencies) / wall, 2),
+        "latency_ms": {
+            q: round(float(np.percentile(lat, p)), 1) for q, p in (("p50", 50), ("p95", 95), ("p99", 99))
+        }
+        | {"max": round(float(lat.max()), 1)},
+    }
+
+
+def batch_sharing(url: str) -> dict:
+    text = httpx.get(f"{url}/metrics", timeout=10).text
+    values = {
+        s.name: s.value for f in text_string_to_metric_families(text) for s in f.samples if not s.labels
+    }
+    calls = values.get("multigrasp_batch_requests_count", 0.0)
+    merged = values.get("multigrasp_batch_requests_sum", 0.0)
+    return {"model_calls": int(calls), "requests_per_model_call": round(merged / calls, 2) if calls else None}
+
+
+def test_load_below_and_above_the_queue_bound(loaded_server, scene):
+    srv = loaded_server
+    pid = srv.proc.pid
+    with GraspClient(srv.url, timeout=120) as client:  # warm every path once
+        for seed in range(4):
+            client.detect(scene["clouds"], scene["poses"], seed=seed, **OPTIONS)
+    rss_start = rss_mib(pid)
+
+    below = run_clients(srv.url, scene, clients=8, seconds=SECONDS)
+    rss_after_below = rss_mib(pid)
+    above = run_clients(srv.url, scene, clients=16, seconds=max(5.0, SECONDS / 3))
+    rss_end = rss_mib(pid)
+    # after the storm: a plain request still works
+    with GraspClient(srv.url, timeout=120) as client:
+        assert client.detect(scene["clouds"], scene["poses"], seed=1, **OPTIONS).grasps
+
+    report = {
+        "what": "8 SDK clients (below the bound), then 16 (above it), against one `multigrasp serve` worker",
+        "bound": {
+            "concurrency": CONCURRENCY,
+            "max_queue": MAX_QUEUE,
+            "admitted_max": CONCURRENCY + MAX_QUEUE,
+        },
+        "request": {
+            "points": int(sum(len(c) for c in scene["clouds"])),
+            "clouds": len(scene["clouds"]),
+            "encoding": "multipart .npy (SDK default)",
+            **OPTIONS,
+        },
+        "below_bound": below,
+        "above_bound": above,
+        "rss_mib": {
+            "start": round(rss_start, 1),
+            "after_below": round(rss_after_below, 1),
+            "end": round(rss_end, 1),
+            "growth_below": round(rss_after_below - rss_start, 1),
+            "growth_total": round(rss_end - rss_start, 1),
+        },
+        "micro_batching": batch_sharing(srv.url),
+        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "torch_threads": 1},
+        "model": "tiny test model (multigrasp.train.quick), not the shipped one",
+    }
+    RESULTS.parent.mkdir(parents=True, exist_ok=True)
+    RESULTS.write_text(json.dumps(report, indent=2) + "\n")
+    print("\n" + _table(report))
+
+    # below the bound: nothing fails, nothing is shed
+    assert below["errors"] == 0, below["error_samples"]
+    assert below["shed_503"] == 0, below
+    assert below["served"] >= 8
+    # above the bound: only 200s and 503 overloaded, never another failure
+    assert above["errors"] == 0, above["error_samples"]
+    assert above["shed_503"] > 0 and above["served"] > 0, above
+    assert above["shed_codes"] == ["overloaded:503"], above["shed_codes"]
+    # a leak of even 1 kB per request would show over hundreds of requests; the bound is generous
+    # because allocator arenas of the worker threads settle during the first minute
+    assert rss_end - rss_start < 300, report["rss_mib"]
+
+
+def _table(r: dict) -> str:
+    rows = [("phase", "clients", "served", "503", "errors", "req/s", "p50 ms", "p95 ms", "p99 ms")]
+    for name in ("below_bound", "above_bound"):
+        p = r[name]
+        lat = p["latency_ms"]
+        rows.append(
+            (
+                name,
+                p["clients"],
+                p["served"],
+                p["shed_503"],
+                p["errors"],
+                p["throughput_rps"],
+                lat["p50"],
+                lat["p95"],
+                lat["p99"],
+            )
+        )
+    width = [max(len(str(row[i])) for row in rows) for i in range(len(rows[0]))]
+    lines = ["  ".join(str(v).rjust(w) for v, w in zip(row, width)) for row in rows]
+    m = r["rss_mib"]
+    lines.append(
+        f"RSS MiB: start {m['start']}, end {m['end']}, growth {m['growth_total']}; "
+        f"micro-batching: {r['micro_batching']}"
+    )
+    return "\n".join(lines)
