@@ -151,17 +151,7 @@ def test_any_bytes_after_a_valid_magic(fmt, data):
     decodes_or_input_error(READERS[fmt], prefix + data)
 
 
-NPY_HEADER_LEAK = pytest.mark.xfail(
-    strict=True,
-    reason="cloud_io.read_npy_bytes lets numpy's header parser raise SyntaxError/tokenize.TokenError "
-    "for a damaged .npy header (it catches only ValueError/OSError/EOFError); the service's reader "
-    "turns it into a 400 (test below). Remove this mark once cloud_io catches them.",
-)
-
-
-@pytest.mark.parametrize(
-    "encoder", [pytest.param(e, marks=NPY_HEADER_LEAK) if e == "npy" else e for e in sorted(ENCODERS)]
-)
+@pytest.mark.parametrize("encoder", sorted(ENCODERS))
 @FAST
 @given(data=st.data())
 def test_damaged_files_give_points_or_input_error(encoder, data):
