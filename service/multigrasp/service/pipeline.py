@@ -144,7 +144,13 @@ class Engine:
         decode_ms = (time.perf_counter() - t0) * 1e3
         out = self.detect(request, arrays, request_id=request_id)
         out["timings_ms"]["decode"] = decode_ms
-        return json.dumps(out, separators=(",", ":"), allow_nan=False).encode()
+        # the grasp list is the bulk of the bytes: encode it first so that its cost is part of
+        # the reported ``serialise`` time, then splice it into the (small) envelope
+        t1 = time.perf_counter()
+        grasps = json.dumps(out.pop("grasps"), separators=(",", ":"), allow_nan=False)
+        out["timings_ms"]["serialise"] = out["timings_ms"].get("serialise", 0.0) + (time.perf_counter() - t1) * 1e3
+        rest = json.dumps(out, separators=(",", ":"), allow_nan=False)
+        return ('{"grasps":' + grasps + "," + rest[1:]).encode()
 
     def _check(self, request: GraspRequest, arrays: list[np.ndarray]) -> None:
         s = self.settings
@@ -232,7 +238,9 @@ class Engine:
             raise
         check_target_hit(request, result)  # a target holding no points is the caller's mistake: 422
         total_ms = (time.perf_counter() - t0) * 1e3
+        t1 = time.perf_counter()
         out = self.response(result, request, request_id, total_ms)
+        out["timings_ms"]["serialise"] = (time.perf_counter() - t1) * 1e3  # handle() adds the JSON encoding
         if record:
             self.metrics.observe_detection(
                 out["timings_ms"], out["counts"], out["rounds"], [g["type"] for g in out["grasps"]]
