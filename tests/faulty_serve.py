@@ -6,7 +6,8 @@ yet the service must survive them. Everything else is the product: the real app,
 uvicorn, real model, real micro-batcher; only two functions are wrapped:
 
 * ``Engine.detect`` raises ``RuntimeError`` when the request id starts with ``fault-raise``
-  (and ``MemoryError`` for ``fault-memory``), i.e. a bug inside one request's thread;
+  (``MemoryError`` for ``fault-memory``), i.e. a bug inside one request's thread, and sleeps
+  ``MG_FAULT_SLOW_S`` for ``fault-slow`` (a request far over its time budget);
 * the batcher's model call raises when its batch holds a job whose request id starts with
   ``fault-model``, i.e. the model failing on one request's crops.
 
@@ -16,6 +17,7 @@ The port comes from ``MULTIGRASP_PORT``, like the container's entrypoint.
 from __future__ import annotations
 
 import os
+import time
 
 import uvicorn
 from multigrasp.service import batching, pipeline
@@ -32,6 +34,8 @@ def detect(self, request, arrays, request_id=None, record=True):
         raise RuntimeError("injected fault: a bug inside this request's pipeline")
     if rid.startswith("fault-memory"):
         raise MemoryError("injected fault: this request ran out of memory")
+    if rid.startswith("fault-slow"):  # a computation that takes far longer than its budget
+        time.sleep(float(os.environ.get("MG_FAULT_SLOW_S", "12")))
     return _detect(self, request, arrays, request_id=request_id, record=record)
 
 

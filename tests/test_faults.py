@@ -34,6 +34,7 @@ from multigrasp_client.client import encode_request
 from prometheus_client.parser import text_string_to_metric_families
 
 SMALL = {"num_candidates": 60, "seed": 3, "top_k": 5}
+BUDGET_S, SLOW_S = 8.0, 14.0  # the faulty server's time budget; how long a fault-slow request works
 
 
 def scene_kwargs(scene, **options) -> dict:
@@ -118,6 +119,8 @@ def faulty(model_path, tmp_path_factory):
             "MULTIGRASP_MODEL_PATH": str(model_path),
             "MULTIGRASP_CONCURRENCY": "4",
             "MULTIGRASP_BATCH_WAIT_MS": "400",  # let concurrent requests share a model call
+            "MULTIGRASP_REQUEST_TIMEOUT_S": str(BUDGET_S),
+            "MG_FAULT_SLOW_S": str(SLOW_S),
         },
         argv=[sys.executable, str(ROOT / "tests" / "faulty_serve.py")],
     )
@@ -197,6 +200,71 @@ def test_a_failed_model_call_retries_its_batch_mates_alone(faulty, scene):
         if any(e.get("msg", "").startswith("model call failed; scoring the batch") for e in faulty.logs()):
             return
     pytest.fail("the poisoned request never shared a model call with another one")
+
+
+def test_time_budget_answers_instead_of_abandoning(faulty, scene):
+    """Four requests stuck far beyond the budget fill every slot: each is answered 504 at the
+    budget; a fifth, waiting for a slot that never frees in time, gets 503 + Retry-After; a
+    body that never finishes arriving gets 408. Then the service serves normally again."""
+    kwargs = scene_kwargs(scene)
+    results: dict[str, httpx.Response] = {}
+    slow = [f"fault-slow-{i}" for i in range(4)]  # CONCURRENCY=4 on this server
+    threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid)) for rid in slow]
+    for t in threads:
+        t.start()
+    time.sleep(1.0)  # the four hold the slots
+    waiting = threading.Thread(target=_store, args=(results, faulty.url, kwargs, "queued-1"))
+    waiting.start()
+    trickle = _slow_body(faulty.url)
+    for t in [*threads, waiting]:
+        t.join(60)
+    for rid in slow:
+        r = results[rid]
+        assert r.status_code == 504, (rid, r.text)
+        assert (
+            r.json()["error"]["code"] == "timeout"
+            and "MULTIGRASP_REQUEST_TIMEOUT_S" in r.json()["error"]["message"]
+        )
+    q = results["queued-1"]
+    assert q.status_code == 503 and q.json()["error"]["code"] == "overloaded", q.text
+    assert "processing slot" in q.json()["error"]["message"] and q.headers["retry-after"]
+    status, body = trickle.result()
+    assert status == 408 and body["error"]["code"] == "body_timeout", (status, body)
+    # the late threads finish in the background (holding their slots meanwhile); then all is normal
+    deadline = time.monotonic() + SLOW_S + 60
+    while True:
+        r = post(faulty.url, kwargs, "ok-after-budget")
+        if r.status_code == 200:
+            break
+        assert r.status_code == 503 and time.monotonic() < deadline, r.text
+        time.sleep(0.5)
+    assert r.json()["grasps"]
+
+
+def _slow_body(url: str):
+    """Send the headers and a first byte of a 1000-byte body, then nothing (in a thread)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    def run():
+        import json
+        import socket
+
+        host, port = url.removeprefix("http://").split(":")
+        with socket.create_connection((host, int(port)), timeout=BUDGET_S + 30) as sock:
+            sock.sendall(
+                b"POST /grasps HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                b"Content-Length: 1000\r\n\r\n{"
+            )
+            data = b""
+            while not data.rstrip().endswith(b"}"):
+                chunk = sock.recv(65536)
+                if not chunk:
+                    break
+                data += chunk
+        head, _, body = data.partition(b"\r\n\r\n")
+        return int(head.split()[1]), json.loads(body)
+
+    return ThreadPoolExecutor(1).submit(run)
 
 
 # ------------------------------------------------------------ workers: kill, then SIGTERM
