@@ -55,6 +55,10 @@ class Capture:
     world_points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     world_bodies: np.ndarray = field(default_factory=lambda: np.zeros(0, int))
 
+    @property
+    def n_points(self) -> int:
+        return int(sum(len(c) for c in self.clouds))
+
 
 def robot_side(points_cam: np.ndarray, pose: np.ndarray, workspace: np.ndarray) -> np.ndarray:
     """Mask of points to send: inside the workspace and above the known table plane."""

@@ -111,16 +111,72 @@ def _types_served(card: dict) -> list[str]:
     return list(card.get("gripper", {}).get("types", []))
 
 
+@dataclass
+class Plan:
+    """What one planning step found: the grasp to execute (or None) and why the ones before
+    it were passed over (``rejected``: reason → count), with the service's timings."""
+
+    grasp: object | None = None
+    rejected: Counter = field(default_factory=Counter)
+    client_rounds: int = 0
+    service_rounds: list[int] = field(default_factory=list)
+    service_counts: dict = field(default_factory=dict)
+    latency_ms: list[float] = field(default_factory=list)
+    server_ms: list[float] = field(default_factory=list)
+
+    def log(self) -> dict:
+        return {"client_rounds": self.client_rounds, "service_rounds": self.service_rounds,
+                "rejected": dict(self.rejected), "service_counts": self.service_counts}
+
+
+def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[int]) -> Plan:
+    """Ask the service for grasps and take the best reachable one of its top ``rules.top_n``;
+    if none is, ask again with twice the candidates (``rules.candidate_rounds``). When the
+    service returns nothing it has already regenerated itself (``max_retries=2``), so the
+    step ends there."""
+    from multigrasp_client import InvalidRequest
+
+    from multigrasp.sim.clearing import cameras
+    from multigrasp.sim.clearing.protocol import choose_reachable
+
+    plan = Plan()
+    if cap.n_points < 20:
+        plan.rejected["no_points"] += 1
+        return plan
+    for rnd, k in enumerate(rules.candidate_rounds()):
+        t0 = time.perf_counter()
+        try:
+            res = client.detect(cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=world.workspace,
+                                num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2, seed=seeds[rnd])
+        except InvalidRequest as exc:  # e.g. too few points left: the scene's fault, not the run's
+            plan.rejected[f"service_4xx:{exc.code}"] += 1
+            return plan
+        plan.latency_ms.append((time.perf_counter() - t0) * 1e3)
+        plan.server_ms.append(float(res.timings_ms.get("total", np.nan)))
+        plan.client_rounds = rnd + 1
+        plan.service_rounds.append(res.rounds)
+        plan.service_counts = res.counts
+        g, why = choose_reachable(res.grasps, lambda g: world.reachable(g.matrix, g.pregrasp_matrix, g.type_index),
+                                  rules.top_n)
+        plan.rejected.update(why)
+        if g is not None:
+            plan.grasp = g
+            return plan
+        if not res.grasps:  # nothing feasible even after the service's own regenerations
+            plan.rejected["nothing_feasible"] += 1
+            return plan
+    return plan
+
+
 def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     """One trial of ``system`` on scene ``trial``; returns its result (and writes its PNG)."""
     import pybullet
-    from multigrasp_client import GraspClient, InvalidRequest
+    from multigrasp_client import GraspClient
 
     from multigrasp.gripper import load_gripper
     from multigrasp.sim.clearing import cameras, report
-    from multigrasp.sim.clearing.executor import SIM_FAILURE, ClearingWorld
-    from multigrasp.sim.clearing.protocol import Rules, TrialProtocol, choose_reachable
-    from multigrasp.sim.clearing.scene import WORKSPACE
+    from multigrasp.sim.clearing.executor import SIM_FAILURE, ClearingWorld, ExecResult
+    from multigrasp.sim.clearing.protocol import Rules, TrialProtocol
 
     t_start = time.perf_counter()
     spec = load_gripper(cfg.gripper)
@@ -148,54 +204,24 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             masked = set(served) != set(wanted)
             while (reason := proto.stop_reason(len(world.remaining()))) is None:
                 cap = world.capture(np.random.default_rng([cfg.seed, trial, iteration, 3]))
-                chosen, rejected, rounds_used, service_rounds = None, Counter(), 0, []
-                funnel: dict = {}
-                if sum(len(c) for c in cap.clouds) >= 20:
-                    for rnd, k in enumerate(rules.candidate_rounds()):
-                        t0 = time.perf_counter()
-                        try:
-                            res = client.detect(
-                                cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=WORKSPACE,
-                                num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2,
-                                seed=_request_seed(cfg.seed, trial, iteration, rnd),
-                            )
-                        except InvalidRequest as exc:  # e.g. too few points left: the scene's fault, not the run's
-                            rejected[f"service_4xx:{exc.code}"] += 1
-                            break
-                        latencies.append((time.perf_counter() - t0) * 1e3)
-                        server_ms.append(float(res.timings_ms.get("total", np.nan)))
-                        rounds_used = rnd + 1
-                        service_rounds.append(res.rounds)
-                        funnel = res.counts
-                        g, why = choose_reachable(
-                            res.grasps, lambda g: world.reachable(g.matrix, g.pregrasp_matrix, g.type_index), rules.top_n)
-                        rejected.update(why)
-                        if g is not None:
-                            chosen = g
-                            break
-                        if not res.grasps:  # nothing feasible even after the service's own regenerations
-                            rejected["nothing_feasible"] += 1
-                            break
-                else:
-                    rejected["no_points"] += 1
+                plan = plan_grasp(client, world, cap, types, rules,
+                                  [_request_seed(cfg.seed, trial, iteration, r) for r in range(rules.rounds)])
+                latencies += plan.latency_ms
+                server_ms += plan.server_ms
+                chosen = plan.grasp
                 if chosen is None:
                     proto.record_no_reachable()
-                    planning.append({"iteration": iteration, "client_rounds": rounds_used,
-                                     "service_rounds": service_rounds, "rejected": dict(rejected),
-                                     "points_sent": int(sum(len(c) for c in cap.clouds)), "service_counts": funnel})
+                    planning.append({"iteration": iteration, **plan.log(), "points_sent": cap.n_points})
                     iteration += 1
                     continue
                 target = world.target_object(chosen.contact_point, cap)
                 try:
-                    res_x = world.execute(chosen.matrix, chosen.pregrasp_matrix, chosen.type_index)
-                    outcome, cause, held, lifted, touched, put = (res_x.outcome, res_x.cause, res_x.held,
-                                                                  res_x.lifted, res_x.touched, res_x.put_back)
-                    sim_s = res_x.seconds
+                    done = world.execute(chosen.matrix, chosen.pregrasp_matrix, chosen.type_index)
                 except pybullet.error as exc:  # a PyBullet error inside one attempt: a simulator failure
-                    outcome, cause, held, lifted, touched, put, sim_s = "failure", SIM_FAILURE, [], [], [], [], 0.0
+                    done = ExecResult("failure", SIM_FAILURE, [], [], [], 0, 0.0)
                     print(f"trial {trial} {system}: execution raised {exc!r}", file=sys.stderr)
-                put_backs += len(put)
-                proto.record_attempt(target, chosen.type, cause)
+                put_backs += len(done.put_back)
+                proto.record_attempt(target, chosen.type, done.cause)
                 obj = scene.objects[target] if target is not None else None
                 attempts.append({
                     "system": system, "trial": trial, "attempt": len(attempts), "iteration": iteration,
@@ -204,18 +230,19 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                     "type": chosen.type, "type_index": chosen.type_index, "probability": chosen.probability,
                     "rank": int(chosen.id), "position": chosen.position.tolist(), "quaternion": chosen.quaternion.tolist(),
                     "contact_point": chosen.contact_point.tolist(), "approach": chosen.approach.tolist(),
-                    "outcome": outcome, "cause": cause, "held": held,
-                    "held_ids": [scene.objects[i].object_id for i in held], "multi_object": len(held) > 1,
-                    "lifted": lifted, "touched": touched, "put_back": put,
-                    "client_rounds": rounds_used, "service_rounds": service_rounds, "rejected_before": dict(rejected),
-                    "sim_seconds": round(sim_s, 3),
+                    "outcome": done.outcome, "cause": done.cause, "held": done.held,
+                    "held_ids": [scene.objects[i].object_id for i in done.held], "multi_object": len(done.held) > 1,
+                    "lifted": done.lifted, "touched": done.touched, "put_back": done.put_back,
+                    **{k: v for k, v in plan.log().items() if k != "service_counts"},
+                    "sim_seconds": round(done.seconds, 3),
                 })
                 iteration += 1
         removed = len(scene) - len(world.remaining())
         n_ok = sum(a["outcome"] == "success" for a in attempts)
         result = {
             "system": system, "trial": trial, "seed": cfg.seed, "scene_seed": scene.seed,
-            "fingerprint": cfg.fingerprint(), "model": card.get("name"), "model_id": model_id(card), "model_types": served, "masked": masked,
+            "fingerprint": cfg.fingerprint(), "model": card.get("name"), "model_id": model_id(card),
+            "model_types": served, "masked": masked,
             "initial_objects": len(scene), "removed": removed, "removal_rate": removed / len(scene),
             "attempts": len(attempts), "successes": n_ok, "failures": len(attempts) - n_ok,
             "stop_reason": reason, "planning_failures": len(planning), "put_backs": put_backs,
