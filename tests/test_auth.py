@@ -158,7 +158,7 @@ def test_key_is_compared_in_constant_time():
     assert "== key" not in check and "key ==" not in check and "startswith" not in check
 
 
-def test_cors_only_for_configured_origins(keyed, server):
+def test_cors_only_for_configured_origins(keyed):
     pre = {
         "Access-Control-Request-Method": "POST",
         "Access-Control-Request-Headers": "authorization,content-type",
@@ -170,6 +170,4 @@ def test_cors_only_for_configured_origins(keyed, server):
     assert "access-control-allow-origin" not in other.headers
     simple = httpx.get(f"{keyed.url}/metrics", headers={"Origin": "http://evil.example"}, timeout=10)
     assert "access-control-allow-origin" not in simple.headers
-    # the default (shared) server: CORS off, no origin gets CORS headers
-    default = httpx.options(f"{server.url}/grasps", headers={"Origin": ORIGIN, **pre}, timeout=10)
-    assert "access-control-allow-origin" not in default.headers
+    # CORS off by default (no origins configured): tests/test_service.py::test_cors_off_by_default

@@ -27,6 +27,7 @@ import httpx
 import msgpack
 import numpy as np
 import pytest
+from conftest import start_server
 from multigrasp.service.schemas import ErrorResponse
 
 TIMEOUT = 60
@@ -34,6 +35,22 @@ SMALL = {"num_candidates": 40, "seed": 0, "top_k": 5}
 
 
 # ------------------------------------------------------------------------------- fixtures
+LIMITS = {  # explicit, so the 413/422 cases below do not depend on the shared server's settings
+    "MULTIGRASP_MAX_BODY_BYTES": str(4 * 2**20),
+    "MULTIGRASP_MAX_POINTS": "150000",
+    "MULTIGRASP_MAX_CLOUDS": "8",
+    "MULTIGRASP_MAX_CANDIDATES": "4000",
+}
+
+
+@pytest.fixture(scope="module")
+def server(model_path, tmp_path_factory):
+    """This module's live service, with the limits above (overrides conftest's ``server``)."""
+    srv = start_server(model_path, tmp_path_factory.mktemp("validation"), env=LIMITS)
+    yield srv
+    srv.stop()
+
+
 @pytest.fixture(scope="module")
 def small(scene) -> dict:
     """The conftest scene thinned to ~1/8 of its points: cheap requests, same geometry."""
@@ -298,7 +315,7 @@ def _too_many_clouds(small):
     return {"json": {"clouds": clouds}}
 
 
-def _too_many_points(small):  # the shared test server allows 150 000 points
+def _too_many_points(small):  # LIMITS: 150 000 points
     big = np.zeros((150_001, 3), np.float32)
     return {"json": {"clouds": [{"points": b64(big), "camera_pose": np.eye(4).tolist()}]}}
 
@@ -805,7 +822,7 @@ def test_organised_npy_cloud_is_flattened(server, small):
 
 # ------------------------------------------------------------------ 413 before reading
 def test_oversized_body_refused_from_its_header_before_it_is_sent(server):
-    """Content-Length over MULTIGRASP_MAX_BODY_BYTES (4 MiB on the test server): the answer
+    """Content-Length over MULTIGRASP_MAX_BODY_BYTES (4 MiB here): the answer
     comes back although not one byte of the body was sent."""
     host, port = server.url.removeprefix("http://").split(":")
     with socket.create_connection((host, int(port)), timeout=10) as sock:
