@@ -1,0 +1,549 @@
+"""End-to-end latency of ``POST /grasps``: client → live ``multigrasp serve`` → client.
+
+    .venv/bin/python bench/latency.py [--model models/default.pt] [--requests 20]
+    .venv/bin/python bench/latency.py --config paper --requests 5 --clients 1   # paper-size timing
+
+Starts ``multigrasp serve`` on 127.0.0.1 (a free port) with the container's runtime
+environment (``OMP_WAIT_POLICY=PASSIVE``, high malloc thresholds: the Dockerfile's ``ENV``),
+waits for ``/readyz``, then sends the standard scene (``service/multigrasp/examples/scene.npz``:
+two simulated depth cameras over a cluttered table, 300 000 points, sent as the float32 the
+file holds, as a depth camera gives them; k = 400, the table plane given, no retries) through :class:`multigrasp_client.GraspClient`, as a robot would:
+
+* p50 / p95 over ``--requests`` sequential requests (after one cold request, reported apart:
+  it shows whether start-up warm-up works);
+* the per-stage split from the response's ``timings_ms`` (decode, preprocess, normals, GEN,
+  filters, TF, score, serialise) plus the client's own share (encoding the upload; transport
+  and parsing = the rest of the wall clock);
+* the score stage's achieved GFLOP/s — the model's matmul FLOPs per crop (counted with
+  ``torch.utils.flop_counter`` on the loaded model) × crops scored / score time — against a
+  2048² matmul peak (bf16 and fp32, 2 threads, best of several) measured in this run, while
+  the service is idle, so the ratio holds on a shared, noisy host;
+* throughput with 1, 2 and 4 concurrent clients, and the service's peak RSS under that load.
+
+Without a model file a quick model is trained on the committed fixture shard (labelled
+``quick`` in the output: latency does not depend on how well a model was trained). With
+``--config paper`` a paper-size network is built and trained for one step — timing only.
+
+Prints a table and writes ``bench/results/latency.json`` (``--out``). The machine is shared:
+the load average is recorded before and after; read ratios, not absolutes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "bench" / "results" / "latency.json"
+SCENE = ROOT / "service" / "multigrasp" / "examples" / "scene.npz"
+FIXTURE = ROOT / "tests" / "fixtures" / "shard-fixture.npz"
+# what the Dockerfile sets for the running service
+CONTAINER_ENV = {
+    "OMP_WAIT_POLICY": "PASSIVE",
+    "MALLOC_MMAP_THRESHOLD_": str(1 << 30),
+    "MALLOC_TRIM_THRESHOLD_": str(1 << 30),
+}
+# the standard request (bench/_scenes.py's table and workspace; no retries so that every
+# request does the same work)
+TABLE_PLANE = (0.0, 0.0, 1.0, 0.0)
+WORKSPACE = ((-0.35, -0.35, -0.05), (0.35, 0.35, 0.5))
+# response timing keys → the stage names of the issue, in pipeline order
+STAGES = [
+    ("decode", "decode (multipart .npy → arrays, request validation)"),
+    ("preprocess", "preprocess (merge, workspace, table, voxel, KD-tree)"),
+    ("normals", "  normals (inside GEN)"),
+    ("gen", "GEN (incl. normals)"),
+    ("filters", "filters (collision, points between fingers, scene)"),
+    ("encode", "TF (crops of feasible candidates)"),
+    ("score", "score (EVAL, incl. micro-batch wait)"),
+    ("serialise", "serialise (response → JSON bytes)"),
+]
+
+
+# ------------------------------------------------------------------------------ machine
+def matmul_peak(dtype, size: int = 2048, threads: int = 2, repeats: int = 5, budget_s: float = 40.0) -> float:
+    """Best-of GFLOP/s of a size² matmul on ``threads`` threads: the machine's practical dense
+    peak right now. Stops early after ``budget_s`` (bf16 without AMX is emulated: ~10 s a call)."""
+    import torch
+
+    old = torch.get_num_threads()
+    torch.set_num_threads(threads)
+    try:
+        a = torch.randn(size, size).to(dtype)
+        b = torch.randn(size, size).to(dtype)
+        t0 = time.perf_counter()
+        a @ b  # warm-up
+        best = time.perf_counter() - t0
+        if best > budget_s / 2:  # emulated bf16 (no AMX): one 2048² call already took seconds
+            return 2 * size**3 / best / 1e9
+        start = time.perf_counter()
+        for _ in range(repeats):
+            t = time.perf_counter()
+            a @ b
+            best = min(best, time.perf_counter() - t)
+            if time.perf_counter() - start > budget_s:
+                break
+        return 2 * size**3 / best / 1e9
+    finally:
+        torch.set_num_threads(old)
+
+
+def cpu_name() -> str:
+    try:
+        with open("/proc/cpuinfo") as fh:
+            for line in fh:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def flops_per_crop(model_path: Path) -> tuple[float, dict]:
+    """Matmul FLOPs of one crop through the loaded (fused, eval) model, and its card."""
+    import torch
+    from multigrasp.network import load_model
+    from multigrasp.network.scorer import probe_crops
+    from torch.utils.flop_counter import FlopCounterMode
+
+    scorer = load_model(model_path)
+    n = 4
+    crops = torch.from_numpy(probe_crops(scorer.n_points, n, seed=3))
+    with FlopCounterMode(display=False) as fc, torch.inference_mode():
+        scorer.model(crops)
+    return float(fc.get_total_flops()) / n, scorer.describe()
+
+
+# ------------------------------------------------------------------------------- service
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+class Service:
+    """``multigrasp serve`` in a subprocess, with an RSS sampler on its process tree."""
+
+    def __init__(self, model: Path, env: dict[str, str], log_path: Path):
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        exe = Path(sys.executable).parent / "multigrasp"
+        cmd = [
+            str(exe),
+            "serve",
+            "--host",
+            "127.0.0.1",
+            "--port",
+            str(self.port),
+            "--model",
+            str(model),
+            "--log-level",
+            "warning",
+        ]
+        self.log = open(log_path, "wb")  # noqa: SIM115 — closed in stop()
+        self.t_start = time.perf_counter()
+        self.proc = subprocess.Popen(cmd, env=env, stdout=self.log, stderr=subprocess.STDOUT, cwd=ROOT)
+        self.rss_peak = 0.0
+        self._sampling = threading.Event()
+        self._stop = threading.Event()
+        self._sampler = threading.Thread(target=self._sample, daemon=True)
+        self._sampler.start()
+
+    def rss_mb(self) -> float:
+        import psutil
+
+        try:
+            p = psutil.Process(self.proc.pid)
+            procs = [p, *p.children(recursive=True)]
+            return sum(q.memory_info().rss for q in procs) / 2**20
+        except psutil.Error:
+            return 0.0
+
+    def cpu_s(self) -> float:
+        """CPU seconds the service has used (all threads): per request, the load-robust figure."""
+        import psutil
+
+        t = psutil.Process(self.proc.pid).cpu_times()
+        return t.user + t.system
+
+    def hwm_mb(self) -> float:
+        """VmHWM: the kernel's peak RSS of the server process since it started (warm-up included)."""
+        try:
+            for line in Path(f"/proc/{self.proc.pid}/status").read_text().splitlines():
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024
+        except OSError:
+            pass
+        return 0.0
+
+    def _sample(self) -> None:
+        while not self._stop.wait(0.05):
+            if self._sampling.is_set():
+                self.rss_peak = max(self.rss_peak, self.rss_mb())
+
+    def measure_rss(self, on: bool) -> None:
+        if on:
+            self.rss_peak = 0.0
+            self._sampling.set()
+        else:
+            self._sampling.clear()
+
+    def wait_ready(self, timeout: float) -> float:
+        import httpx
+
+        deadline = time.perf_counter() + timeout
+        while time.perf_counter() < deadline:
+            if self.proc.poll() is not None:
+                raise RuntimeError(
+                    f"multigrasp serve exited with {self.proc.returncode}; see {self.log.name}"
+                )
+            try:
+                if httpx.get(self.url + "/readyz", timeout=2).status_code == 200:
+                    return time.perf_counter() - self.t_start
+            except httpx.HTTPError:
+                pass
+            time.sleep(0.2)
+        raise TimeoutError(f"service not ready after {timeout} s; see {self.log.name}")
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+        self.log.close()
+
+
+# ------------------------------------------------------------------------------- requests
+def standard_request(k: int, seed: int) -> dict:
+    return {"num_candidates": k, "table": TABLE_PLANE, "workspace": WORKSPACE, "max_retries": 0, "seed": seed}
+
+
+def one_request(client, clouds, poses, options) -> tuple[float, dict, float]:
+    """(client wall ms, response body, client-side upload encoding ms)."""
+    from multigrasp_client.client import build_options, encode_request
+
+    t = time.perf_counter()
+    encode_request(clouds, poses, build_options(**options), client.encoding)  # the client's own encode cost
+    enc_ms = (time.perf_counter() - t) * 1e3
+    t = time.perf_counter()
+    result = client.detect(clouds, poses, **options)
+    wall = (time.perf_counter() - t) * 1e3
+    return wall, result.raw, enc_ms
+
+
+def throughput(url: str, clouds, poses, options, clients: int, per_client: int) -> dict:
+    """Requests per second with ``clients`` concurrent blocking clients (one thread each)."""
+    from multigrasp_client import GraspClient
+
+    walls: list[float] = []
+    errors: list[str] = []
+    barrier = threading.Barrier(clients + 1)
+
+    def worker() -> None:
+        with GraspClient(url, timeout=600) as c:
+            barrier.wait()
+            for _ in range(per_client):
+                t = time.perf_counter()
+                try:
+                    c.detect(clouds, poses, **options)
+                except Exception as exc:  # noqa: BLE001 — counted and reported
+                    errors.append(repr(exc))
+                    continue
+                walls.append((time.perf_counter() - t) * 1e3)
+
+    threads = [threading.Thread(target=worker) for _ in range(clients)]
+    for th in threads:
+        th.start()
+    barrier.wait()
+    t0 = time.perf_counter()
+    for th in threads:
+        th.join()
+    elapsed = time.perf_counter() - t0
+    return {
+        "clients": clients,
+        "requests": len(walls),
+        "errors": len(errors),
+        "error_examples": errors[:3],
+        "seconds": elapsed,
+        "rps": len(walls) / elapsed,
+        "latency_p50_ms": float(np.percentile(walls, 50)) if walls else None,
+    }
+
+
+# ---------------------------------------------------------------------------------- model
+def resolve_model(args, tmp: Path) -> tuple[Path, str]:
+    """(model path, label). Quick models are trained here and labelled as such."""
+    if args.config == "paper" and args.model is None:
+        from multigrasp.train.quick import train_quick
+
+        path = tmp / "paper-timing.pt"
+        print(
+            "building a paper-size network (1 training step on the fixture shard; timing only) …", flush=True
+        )
+        train_quick(FIXTURE, path, seed=0, steps=1, config="paper", cache_dir=tmp / "cache")
+        return path, "paper-size network, 1 training step (timing only, not a trained model)"
+    model = Path(args.model or "models/default.pt")
+    if not model.is_absolute():
+        model = ROOT / model
+    if model.is_file():
+        return model, model.name
+    from multigrasp.train.quick import train_quick
+
+    path = tmp / "quick-compact.pt"
+    print(f"{model} does not exist: training a quick compact model on {FIXTURE.name} …", flush=True)
+    train_quick(FIXTURE, path, seed=0, config="compact", cache_dir=tmp / "cache")
+    return path, f"quick compact model (train_quick on {FIXTURE.name}; {model.name} was absent)"
+
+
+def pct(values, q) -> float:
+    return float(np.percentile(values, q)) if len(values) else float("nan")
+
+
+# ----------------------------------------------------------------------------------- main
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", help="model file (default models/default.pt; a quick model if absent)")
+    ap.add_argument(
+        "--config",
+        choices=["compact", "paper"],
+        default="compact",
+        help="paper: build a paper-size network for timing (when --model is not given)",
+    )
+    ap.add_argument("--requests", type=int, default=20, help="sequential timed requests (after one cold one)")
+    ap.add_argument("--k", type=int, default=400)
+    ap.add_argument("--clients", default="1,2,4", help="client counts for the throughput runs ('' = none)")
+    ap.add_argument("--per-client", type=int, default=6, help="requests per client in a throughput run")
+    ap.add_argument(
+        "--torch-threads", type=int, default=0, help="MULTIGRASP_TORCH_THREADS (0 = torch default)"
+    )
+    ap.add_argument("--bare-env", action="store_true", help="run the service without the container's env")
+    ap.add_argument("--env", action="append", default=[], metavar="VAR=VALUE", help="extra service env")
+    ap.add_argument("--no-peak", action="store_true", help="skip the matmul peaks (quick A/B runs)")
+    ap.add_argument(
+        "--out", default=None, help=f"result file (default {RESULTS.relative_to(ROOT)}; '-' = none)"
+    )
+    args = ap.parse_args()
+    from multigrasp.cloud_io import load_scene
+    from multigrasp_client import GraspClient
+    from tqdm import tqdm
+
+    out_path = (
+        None
+        if args.out == "-"
+        else Path(args.out)
+        if args.out
+        else (RESULTS if args.config == "compact" else RESULTS.with_name("latency-paper.json"))
+    )
+    load_before = os.getloadavg()
+    tmp = Path(tempfile.mkdtemp(prefix="multigrasp-latency-"))
+    try:
+        model, label = resolve_model(args, tmp)
+        flops, desc = flops_per_crop(model)
+        peaks = {}
+        if not args.no_peak:
+            import torch
+
+            print("measuring the 2048² matmul peaks (2 threads, best of several) …", flush=True)
+            peaks["fp32"] = matmul_peak(torch.float32)
+            peaks["bf16"] = matmul_peak(torch.bfloat16, repeats=4, budget_s=25.0)
+        env = dict(os.environ)
+        if not args.bare_env:
+            env.update(CONTAINER_ENV)
+        if args.torch_threads:
+            env["MULTIGRASP_TORCH_THREADS"] = str(args.torch_threads)
+        env.update(kv.split("=", 1) for kv in args.env)
+        env["MULTIGRASP_REQUEST_TIMEOUT_S"] = "3600"  # paper-size requests are slow; measure, don't 504
+        env.setdefault("MULTIGRASP_LOG_JSON", "true")
+        clouds, poses = load_scene(SCENE)
+        clouds = [np.asarray(c, dtype=np.float32) for c in clouds]  # the file's (and a camera's) dtype
+        options = standard_request(args.k, seed=0)
+
+        svc = Service(model, env, tmp / "serve.log")
+        try:
+            ready_s = svc.wait_ready(timeout=1800)
+            with GraspClient(svc.url, timeout=3600) as client:
+                t = time.perf_counter()
+                _, _cold_body, _ = one_request(client, clouds, poses, options)
+                cold_ms = (time.perf_counter() - t) * 1e3
+                walls, encs, bodies = [], [], []
+                cpu0 = svc.cpu_s()
+                for _ in tqdm(range(args.requests), desc="requests", unit="req"):
+                    wall, body, enc = one_request(client, clouds, poses, options)
+                    walls.append(wall)
+                    encs.append(enc)
+                    bodies.append(body)
+                cpu_per_request_ms = (svc.cpu_s() - cpu0) / args.requests * 1e3
+            runs = []
+            counts = [int(c) for c in args.clients.split(",") if c.strip()]
+            for n in counts:
+                if n == max(counts):
+                    svc.measure_rss(True)
+                runs.append(throughput(svc.url, clouds, poses, options, n, args.per_client))
+                print(f"  {n} client(s): {runs[-1]['rps']:.2f} req/s", flush=True)
+            svc.measure_rss(False)
+            rss_load = svc.rss_peak
+            hwm = svc.hwm_mb()
+            rss_idle = svc.rss_mb()
+        finally:
+            svc.stop()
+            log_tail = (tmp / "serve.log").read_text(errors="replace")[-2000:]
+
+        # ------------------------------------------------------------------ figures
+        timings = [b["timings_ms"] for b in bodies]
+        stage = {key: float(np.median([t.get(key, 0.0) for t in timings])) for key, _ in STAGES}
+        all_keys = sorted({k for t in timings for k in t})
+        stage_all = {k: float(np.median([t.get(k, 0.0) for t in timings])) for k in all_keys}
+        server_total = float(
+            np.median([t["total"] + t.get("decode", 0) + t.get("serialise", 0) for t in timings])
+        )
+        p50 = pct(walls, 50)
+        crops = [b["counts"].get("cropped_candidates", 0) for b in bodies]
+        score_ms = [t["score"] for t in timings]
+        gflops = [flops * c / (s / 1e3) / 1e9 for c, s in zip(crops, score_ms) if s > 0]
+        score_gflops = float(np.median(gflops)) if gflops else 0.0
+        proposal = [
+            t.get("proposal", t["preprocess"] + t["gen"] + t["filters"] + t["encode"]) for t in timings
+        ]
+        result = {
+            "model": label,
+            "model_path": str(model) if model.is_relative_to(ROOT) else model.name,
+            "model_config": desc.get("config"),
+            "model_params": desc.get("params"),
+            "model_bf16": desc.get("bf16"),
+            "n_points": desc.get("n_points"),
+            "p50_ms": p50,
+            "p95_ms": pct(walls, 95),
+            "min_ms": float(np.min(walls)),
+            "service_cpu_ms_per_request": cpu_per_request_ms,
+            "cold_first_request_ms": cold_ms,
+            "ready_s": ready_s,
+            "proposal_ms": float(np.median(proposal)),
+            "score_ms": float(np.median(score_ms)),
+            "score_gflops": score_gflops,
+            "peak_bf16_gflops": peaks.get("bf16"),
+            "peak_fp32_gflops": peaks.get("fp32"),
+            "score_fraction_of_bf16_peak": score_gflops / peaks["bf16"] if peaks else None,
+            "score_fraction_of_fp32_peak": score_gflops / peaks["fp32"] if peaks else None,
+            "gflop_per_crop": flops / 1e9,
+            "crops_scored": int(np.median(crops)),
+            "stages_ms": stage,
+            "server_timings_ms": stage_all,
+            "client_encode_ms": float(np.median(encs)),
+            "client_transport_other_ms": p50 - server_total - float(np.median(encs)),
+            "throughput_rps": {str(r["clients"]): r["rps"] for r in runs},
+            "throughput_runs": runs,
+            "rss_mb": rss_load,
+            "rss_idle_after_mb": rss_idle,
+            "rss_hwm_mb": hwm,
+            "counts": bodies[-1]["counts"],
+            "grasps_returned": len(bodies[-1]["grasps"]),
+            "requests": args.requests,
+            "k": args.k,
+            "scene": f"{SCENE.relative_to(ROOT)} ({sum(len(c) for c in clouds)} points, {len(clouds)} views), "
+            "table plane given, workspace, max_retries 0",
+            "service_env": {
+                k: env[k]
+                for k in sorted(env)
+                if k.startswith(("MULTIGRASP_", "OMP_", "MALLOC_", "NUMBA_")) and "KEY" not in k
+            },
+            "machine": {
+                "cpu": cpu_name(),
+                "cores": os.cpu_count(),
+                "load_avg_before": load_before,
+                "load_avg_after": os.getloadavg(),
+                "torch_threads_service": desc.get("threads"),
+            },
+            "goals": {
+                "p50_ms": 250 if args.config == "compact" else 3000,
+                "proposal_ms": 80,
+                "score_fraction_of_bf16_peak": 0.40,
+                "rss_mb": 1536,
+            },
+        }
+        if any(r["errors"] for r in runs):
+            result["service_log_tail"] = log_tail
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+    # --------------------------------------------------------------------- table
+    print(
+        f"\nmodel: {label}  ({result['model_config']}, {result['model_params']:,} params, "
+        f"{result['n_points']} pts/crop, bf16 {result['model_bf16']})"
+    )
+    print(
+        f"machine: {result['machine']['cpu']}, {os.cpu_count()} cores, load average "
+        f"{load_before[0]:.1f} → {result['machine']['load_avg_after'][0]:.1f} (shared host: read ratios)"
+    )
+    print(f"ready after {ready_s:.1f} s; first request {cold_ms:.0f} ms\n")
+    print("| stage | median ms |\n|---|---|")
+    for key, name in STAGES:
+        print(f"| {name} | {stage[key]:.1f} |")
+    print(f"| client: encode upload (.npy multipart) | {result['client_encode_ms']:.1f} |")
+    print(f"| client: transport, HTTP, parse (rest of wall) | {result['client_transport_other_ms']:.1f} |")
+    print(f"| **end to end p50 / p95** | **{p50:.0f} / {result['p95_ms']:.0f}** |")
+    print(
+        f"| service CPU per request (all threads; not stretched by other load) | {cpu_per_request_ms:.0f} |\n"
+    )
+    g = result["goals"]
+    rows = [
+        ("p50 end to end", f"{p50:.0f} ms", f"≤ {g['p50_ms']} ms"),
+        ("proposal (preprocess → TF)", f"{result['proposal_ms']:.0f} ms", "≤ 80 ms"),
+        (
+            "score",
+            (
+                f"{result['score_ms']:.0f} ms for {result['crops_scored']} crops, "
+                f"{score_gflops:.1f} GFLOP/s ({flops / 1e6:.0f} MFLOP/crop)"
+            ),
+            "",
+        ),
+    ]
+    if peaks:
+        rows.append(
+            (
+                "score / matmul peak",
+                (
+                    f"{result['score_fraction_of_bf16_peak']:.0%} of bf16 "
+                    f"{peaks['bf16']:.1f}, {result['score_fraction_of_fp32_peak']:.0%} of fp32 {peaks['fp32']:.0f} "
+                    "GFLOP/s"
+                ),
+                "≥ 40 % of bf16",
+            )
+        )
+    for r in runs:
+        rows.append(
+            (
+                f"throughput, {r['clients']} client(s)",
+                (f"{r['rps']:.2f} req/s (p50 {r['latency_p50_ms']:.0f} ms, {r['errors']} errors)"),
+                "",
+            )
+        )
+    rows.append(("peak RSS under load", f"{rss_load:.0f} MB (VmHWM {hwm:.0f} MB)", "≤ 1536 MB"))
+    print("| figure | measured | goal |\n|---|---|---|")
+    for row in rows:
+        print("| " + " | ".join(row) + " |")
+    if out_path is not None:
+        out_path.parent.mkdir(parents=True, exist_ok=True)
+        out_path.write_text(json.dumps(result, indent=1) + "\n")
+        print(f"wrote {out_path.relative_to(ROOT) if out_path.is_relative_to(ROOT) else out_path}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
