@@ -85,15 +85,21 @@ def object_pool(which: str) -> list[str]:
 
 
 # ---- the worker side ------------------------------------------------------------------
+def sim_params(cfg: DatagenConfig):
+    """The trial settings a shard is made with: ``SimParams.fast()`` plus ``cfg.sim``."""
+    from multigrasp.sim.world import SimParams
+
+    return SimParams(**{**asdict(SimParams.fast()), **cfg.sim})
+
+
 def _new_world(cfg: DatagenConfig):
     """A fresh world per shard: PyBullet's state (body ids, caches) after earlier shards
     would otherwise leak into this one, and shard i must not depend on which worker made
     it or what that worker made before."""
     from multigrasp.gripper import load_gripper
     from multigrasp.sim.grasp import GraspWorld
-    from multigrasp.sim.world import SimParams
 
-    return GraspWorld(load_gripper(cfg.gripper), SimParams(**{**asdict(SimParams.fast()), **cfg.sim}))
+    return GraspWorld(load_gripper(cfg.gripper), sim_params(cfg))
 
 
 def make_shard(index: int, cfg: DatagenConfig, version: str) -> tuple[int, bytes, dict]:
@@ -175,9 +181,11 @@ def pending(cfg: DatagenConfig, log=print) -> list[int]:
             log(f"warning: {exc}; regenerating it")
             path.rename(path.with_suffix(".npz.corrupt"))
             continue
-        if meta.get("gripper_hash") != spec_hash or meta.get("config") != cfg.identity():
-            raise InputError(f"shard {path} was made with other settings ({meta.get('config')}, gripper "
-                             f"{meta.get('gripper_hash')}) than this run ({cfg.identity()}, gripper {spec_hash}): "
+        if (meta.get("gripper_hash") != spec_hash or meta.get("config") != cfg.identity()
+                or meta.get("sim") != sim_params(cfg).as_dict()):
+            raise InputError(f"shard {path} was made with other settings ({meta.get('config')}, trial "
+                             f"{meta.get('sim')}, gripper {meta.get('gripper_hash')}) than this run "
+                             f"({cfg.identity()}, trial {sim_params(cfg).as_dict()}, gripper {spec_hash}): "
                              "resume with the same settings or use another --out directory", field="out")
         have.add(i)
     return [i for i in range(cfg.shards) if i not in have]
