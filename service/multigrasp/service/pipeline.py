@@ -48,12 +48,17 @@ def api_field(field: str | None) -> str | None:
     return field
 
 
-def _pose_json(matrix: np.ndarray) -> dict[str, Any]:
-    return {
-        "position": matrix[:3, 3].tolist(),
-        "quaternion": Rotation.from_matrix(matrix[:3, :3]).as_quat().tolist(),
-        "matrix": matrix.tolist(),
-    }
+def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
+    """m×4×4 poses → JSON dicts. One ``Rotation.from_matrix`` over the whole stack: per-matrix
+    calls cost ≈ 0.16 ms each (20 per response at top_k 10), the stacked call as much as one,
+    with bit-identical quaternions (bench/latency.py)."""
+    matrices = np.asarray(matrices, dtype=np.float64).reshape(-1, 4, 4)
+    if not len(matrices):
+        return []
+    quats = Rotation.from_matrix(matrices[:, :3, :3]).as_quat().tolist()
+    return [
+        {"position": m[:3, 3].tolist(), "quaternion": q, "matrix": m.tolist()} for m, q in zip(matrices, quats)
+    ]
 
 
 class Engine:
@@ -252,6 +257,8 @@ class Engine:
     ) -> dict[str, Any]:
         names = list(self.spec.type_names)
         grasps = []
+        # palm and pre-grasp poses of all grasps in one conversion (see _poses_json)
+        poses = _poses_json([(g.palm_pose, g.pregrasp_pose) for g in result.grasps])
         for rank, g in enumerate(result.grasps):
             rot = np.asarray(g.rotation, dtype=np.float64)
             grasps.append(
@@ -261,8 +268,8 @@ class Engine:
                     "type_index": int(g.type_index),
                     "probability": float(g.probability),
                     "probabilities": {n: float(p) for n, p in zip(names, np.asarray(g.probabilities))},
-                    "pose": _pose_json(np.asarray(g.palm_pose, dtype=np.float64)),
-                    "pregrasp": _pose_json(np.asarray(g.pregrasp_pose, dtype=np.float64)),
+                    "pose": poses[2 * rank],
+                    "pregrasp": poses[2 * rank + 1],
                     "contact_point": np.asarray(g.position, dtype=np.float64).tolist(),
                     "approach": rot[:, 2].tolist(),
                     "closing": rot[:, 0].tolist(),
