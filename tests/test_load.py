@@ -160,7 +160,12 @@ def test_load_below_and_above_the_queue_bound(loaded_server, scene):
             "growth_total": round(rss_end - rss_start, 1),
         },
         "micro_batching": batch_sharing(srv.url),
-        "machine": {"cpus": os.cpu_count(), "python": platform.python_version(), "torch_threads": 1},
+        "machine": {
+            "cpus": os.cpu_count(),
+            "load_average_1m": round(os.getloadavg()[0], 2),  # the machine is shared: read figures with it
+            "python": platform.python_version(),
+            "torch_threads": 1,
+        },
         "model": "tiny test model (multigrasp.train.quick), not the shipped one",
     }
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
