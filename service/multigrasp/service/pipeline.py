@@ -57,7 +57,8 @@ def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
         return []
     quats = Rotation.from_matrix(matrices[:, :3, :3]).as_quat().tolist()
     return [
-        {"position": m[:3, 3].tolist(), "quaternion": q, "matrix": m.tolist()} for m, q in zip(matrices, quats)
+        {"position": m[:3, 3].tolist(), "quaternion": q, "matrix": m.tolist()}
+        for m, q in zip(matrices, quats)
     ]
 
 
@@ -101,12 +102,19 @@ class Engine:
     # ---- warm-up and card ------------------------------------------------------------------
     def warmup(self) -> None:
         """One real detection on a synthetic box-on-a-table scene: compiles the numba kernels,
-        builds the gripper grids and runs the model once, so ``/readyz`` means *fast*."""
+        builds the gripper grids and runs the model once, so ``/readyz`` means *fast*.
+
+        The scene and the uploaded body are camera-sized (≈ 100 000 points, k = 400; a
+        2 × 150 000-point multipart ``.npy`` body through the decoder): with a small scene the
+        first real request still paid ≈ 60 ms for first-time imports and heap growth (decode
+        24 ms instead of 3 ms, GEN, normals and voxelling ≈ 1.5× their usual time:
+        bench/latency.py ``cold_first_request_timings_ms``)."""
+        self._warm_decode()
         rng = np.random.default_rng(0)
-        g = np.linspace(-0.2, 0.2, 80)
+        g = np.linspace(-0.2, 0.2, 300)
         xx, yy = np.meshgrid(g, g)
         table = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
-        u = rng.uniform(-1, 1, (4000, 3)) * [0.03, 0.04, 0.05]
+        u = rng.uniform(-1, 1, (20000, 3)) * [0.03, 0.04, 0.05]
         face = rng.integers(0, 3, len(u))
         u[np.arange(len(u)), face] = np.sign(u[np.arange(len(u)), face]) * np.array([0.03, 0.04, 0.05])[face]
         box = u + [0, 0, 0.05]
@@ -125,9 +133,31 @@ class Engine:
             },
         ):
             request = GraspRequest.model_validate(
-                {"clouds": [{"camera_pose": cam.tolist()}], "num_candidates": 40, **extra}
+                {
+                    "clouds": [{"camera_pose": cam.tolist()}],
+                    "num_candidates": 400 if not extra else 40,
+                    **extra,
+                }
             )
             self.detect(request, [local], record=False)
+
+    def _warm_decode(self, clouds: int = 2, points: int = 150_000) -> None:
+        """A client-shaped multipart ``.npy`` body through :func:`decode_request` (imports,
+        the multipart parser, the npy fast path, buffers of a real upload's size)."""
+        import io
+
+        points = max(1, min(points, self.settings.max_points // clouds))
+        buf = io.BytesIO()
+        np.save(buf, np.full((points, 3), 0.5, np.float32), allow_pickle=False)
+        entries = json.dumps({"clouds": [{"camera_pose": np.eye(4).tolist()}] * clouds}).encode()
+        head = b'--warmup\r\nContent-Disposition: form-data; name="%s"; filename="%s"\r\nContent-Type: %s\r\n\r\n'
+        body = head % (b"request", b"request.json", b"application/json") + entries + b"\r\n"
+        for i in range(clouds):
+            body += head % (b"cloud", b"cloud_%d.npy" % i, b"application/x-npy") + buf.getvalue() + b"\r\n"
+        payload, _ = decode_request(
+            "multipart/form-data; boundary=warmup", body + b"--warmup--\r\n", self.settings.max_points
+        )
+        GraspRequest.model_validate(payload)
 
     def card_json(self) -> dict[str, Any]:
         card = dict(self.scorer.card)
@@ -153,7 +183,9 @@ class Engine:
         # the reported ``serialise`` time, then splice it into the (small) envelope
         t1 = time.perf_counter()
         grasps = json.dumps(out.pop("grasps"), separators=(",", ":"), allow_nan=False)
-        out["timings_ms"]["serialise"] = out["timings_ms"].get("serialise", 0.0) + (time.perf_counter() - t1) * 1e3
+        out["timings_ms"]["serialise"] = (
+            out["timings_ms"].get("serialise", 0.0) + (time.perf_counter() - t1) * 1e3
+        )
         rest = json.dumps(out, separators=(",", ":"), allow_nan=False)
         return ('{"grasps":' + grasps + "," + rest[1:]).encode()
 
