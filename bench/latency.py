@@ -336,6 +336,7 @@ def main() -> int:
     ap.add_argument("--bare-env", action="store_true", help="run the service without the container's env")
     ap.add_argument("--env", action="append", default=[], metavar="VAR=VALUE", help="extra service env")
     ap.add_argument("--no-peak", action="store_true", help="skip the matmul peaks (quick A/B runs)")
+    ap.add_argument("--no-bf16-peak", action="store_true", help="skip the bf16 peak (minutes without AMX)")
     ap.add_argument(
         "--out", default=None, help=f"result file (default {RESULTS.relative_to(ROOT)}; '-' = none)"
     )
@@ -362,7 +363,8 @@ def main() -> int:
 
             print("measuring the 2048² matmul peaks (2 threads, best of several) …", flush=True)
             peaks["fp32"] = matmul_peak(torch.float32)
-            peaks["bf16"] = matmul_peak(torch.bfloat16, repeats=4, budget_s=25.0)
+            if not args.no_bf16_peak:
+                peaks["bf16"] = matmul_peak(torch.bfloat16, repeats=4, budget_s=25.0)
         env = dict(os.environ)
         if not args.bare_env:
             env.update(CONTAINER_ENV)
@@ -380,7 +382,7 @@ def main() -> int:
             ready_s = svc.wait_ready(timeout=1800)
             with GraspClient(svc.url, timeout=3600) as client:
                 t = time.perf_counter()
-                _, _cold_body, _ = one_request(client, clouds, poses, options)
+                _, cold_body, _ = one_request(client, clouds, poses, options)
                 cold_ms = (time.perf_counter() - t) * 1e3
                 walls, encs, bodies = [], [], []
                 cpu0 = svc.cpu_s()
@@ -433,14 +435,15 @@ def main() -> int:
             "min_ms": float(np.min(walls)),
             "service_cpu_ms_per_request": cpu_per_request_ms,
             "cold_first_request_ms": cold_ms,
+            "cold_first_request_timings_ms": cold_body["timings_ms"],
             "ready_s": ready_s,
             "proposal_ms": float(np.median(proposal)),
             "score_ms": float(np.median(score_ms)),
             "score_gflops": score_gflops,
             "peak_bf16_gflops": peaks.get("bf16"),
             "peak_fp32_gflops": peaks.get("fp32"),
-            "score_fraction_of_bf16_peak": score_gflops / peaks["bf16"] if peaks else None,
-            "score_fraction_of_fp32_peak": score_gflops / peaks["fp32"] if peaks else None,
+            "score_fraction_of_bf16_peak": score_gflops / peaks["bf16"] if "bf16" in peaks else None,
+            "score_fraction_of_fp32_peak": score_gflops / peaks["fp32"] if "fp32" in peaks else None,
             "gflop_per_crop": flops / 1e9,
             "crops_scored": int(np.median(crops)),
             "stages_ms": stage,
@@ -515,17 +518,12 @@ def main() -> int:
         ),
     ]
     if peaks:
-        rows.append(
-            (
-                "score / matmul peak",
-                (
-                    f"{result['score_fraction_of_bf16_peak']:.0%} of bf16 "
-                    f"{peaks['bf16']:.1f}, {result['score_fraction_of_fp32_peak']:.0%} of fp32 {peaks['fp32']:.0f} "
-                    "GFLOP/s"
-                ),
-                "≥ 40 % of bf16",
+        parts = [f"{result['score_fraction_of_fp32_peak']:.0%} of fp32 {peaks['fp32']:.0f} GFLOP/s"]
+        if "bf16" in peaks:
+            parts.insert(
+                0, f"{result['score_fraction_of_bf16_peak']:.0%} of bf16 {peaks['bf16']:.2f} GFLOP/s"
             )
-        )
+        rows.append(("score / 2048² matmul peak", ", ".join(parts), "≥ 40 % of bf16"))
     for r in runs:
         rows.append(
             (
