@@ -24,8 +24,11 @@ Without a model file a quick model is trained on the committed fixture shard (la
 ``quick`` in the output: latency does not depend on how well a model was trained). With
 ``--config paper`` a paper-size network is built and trained for one step — timing only.
 
-Prints a table and writes ``bench/results/latency.json`` (``--out``). The machine is shared:
-the load average is recorded before and after; read ratios, not absolutes.
+Prints a table and writes ``bench/results/latency.json`` (``latency-paper.json`` with
+``--config paper``; ``--out``). The machine is shared: the load average is recorded before and
+after, and the service's CPU time per request (which other load does not stretch) with it;
+read ratios, not absolutes. On a CPU without AMX, bf16 matmul is emulated (far below fp32) and
+the Scorer runs fp32: the JSON's ``note`` says so and the fp32 ratio is the meaningful one.
 """
 
 from __future__ import annotations
@@ -480,6 +483,11 @@ def main() -> int:
                 "rss_mb": 1536,
             },
         }
+        if "bf16" in peaks and peaks["bf16"] < peaks["fp32"]:
+            result["note"] = (
+                f"bf16 matmul is emulated on this CPU ({peaks['bf16']:.2f} vs fp32 {peaks['fp32']:.0f} GFLOP/s: "
+                "no AMX): the Scorer runs fp32 here, so score_fraction_of_fp32_peak is the meaningful ratio"
+            )
         if any(r["errors"] for r in runs):
             result["service_log_tail"] = log_tail
     finally:
