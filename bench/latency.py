@@ -331,6 +331,13 @@ def main() -> int:
     )
     ap.add_argument("--requests", type=int, default=20, help="sequential timed requests (after one cold one)")
     ap.add_argument("--k", type=int, default=400)
+    ap.add_argument(
+        "--scene",
+        choices=["example", "analytic"],
+        default="example",
+        help="example: examples/scene.npz (the standard scene); analytic: bench/_scenes.py's full 2 × 640×480 "
+        "ray-cast table (more feasible candidates reach the network)",
+    )
     ap.add_argument("--clients", default="1,2,4", help="client counts for the throughput runs ('' = none)")
     ap.add_argument("--per-client", type=int, default=6, help="requests per client in a throughput run")
     ap.add_argument(
@@ -376,7 +383,15 @@ def main() -> int:
         env.update(kv.split("=", 1) for kv in args.env)
         env["MULTIGRASP_REQUEST_TIMEOUT_S"] = "3600"  # paper-size requests are slow; measure, don't 504
         env.setdefault("MULTIGRASP_LOG_JSON", "true")
-        clouds, poses = load_scene(SCENE)
+        if args.scene == "analytic":
+            sys.path.insert(0, str(ROOT / "bench"))
+            from _scenes import two_camera_scene
+
+            clouds, poses = two_camera_scene()
+            scene_name = "bench/_scenes.py analytic ray-cast, 2 × 640×480"
+        else:
+            clouds, poses = load_scene(SCENE)
+            scene_name = str(SCENE.relative_to(ROOT))
         clouds = [np.asarray(c, dtype=np.float32) for c in clouds]  # the file's (and a camera's) dtype
         options = standard_request(args.k, seed=0)
 
@@ -428,7 +443,7 @@ def main() -> int:
         ]
         result = {
             "model": label,
-            "model_path": str(model) if model.is_relative_to(ROOT) else model.name,
+            "model_path": str(model.relative_to(ROOT)) if model.is_relative_to(ROOT) else model.name,
             "model_config": desc.get("config"),
             "model_params": desc.get("params"),
             "model_bf16": desc.get("bf16"),
@@ -462,7 +477,7 @@ def main() -> int:
             "grasps_returned": len(bodies[-1]["grasps"]),
             "requests": args.requests,
             "k": args.k,
-            "scene": f"{SCENE.relative_to(ROOT)} ({sum(len(c) for c in clouds)} points, {len(clouds)} views), "
+            "scene": f"{scene_name} ({sum(len(c) for c in clouds)} points, {len(clouds)} views), "
             "table plane given, workspace, max_retries 0",
             "service_env": {
                 k: env[k]
