@@ -5,10 +5,11 @@ and the finished model written as a self-describing model file with its test met
 Choices for our data (a few thousand candidates, not the paper's 36 000): Adam at 1e-3
 (compact) / 3e-4 (paper) with batch 32 — the paper's 1e-5 / 16 is tuned for ten times the
 data and 200 epochs, and barely moves a fresh network in the epochs we can afford on a CPU;
-the learning rate halves when validation loss stalls for 3 epochs; early stop after 8
-epochs without improvement. Class imbalance: per-type class weights (the rarer class of
-each type weighted #common/#rare, capped at 5), since positive rates differ from 40 to 80 %
-between types. Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ) and a fresh
+the learning rate halves when validation accuracy stalls for 3 epochs; early stop after 8
+epochs without a better validation accuracy (the model kept is the best epoch's), with
+batch-norm statistics recomputed exactly before each validation. Class imbalance:
+per-type class weights (the rarer class of each type weighted #common/#rare, capped at 5),
+since positive rates differ from 40 to 80 % between types. Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ) and a fresh
 random order of the crop's points (the crop's content is unchanged; FPS starts elsewhere) —
 no rotations: the crop is in the gripper frame, and turning it would change which grasp it
 shows.
@@ -167,13 +168,13 @@ def train(opts: TrainOptions) -> dict:
     model = build_model(opts.config, len(types), opts.arch).to(device)
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
     optim = torch.optim.Adam(model.parameters(), lr=lr)
-    sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, factor=0.5, patience=3)
+    sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, mode="max", factor=0.5, patience=3)
     weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device)
     n_recal = opts.bn_recal or (1024 if opts.config == "compact" else 256)
     out = Path(opts.out)
     ckpt_path = Path(opts.checkpoint) if opts.checkpoint else _checkpoint_path(out)
     ckpt_path.parent.mkdir(parents=True, exist_ok=True)
-    state = {"epoch": 0, "best_val": float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0}
+    state = {"epoch": 0, "best_val": -float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0}
     best_state = None
     if opts.resume and ckpt_path.is_file():
         ck = torch.load(ckpt_path, map_location=device, weights_only=False)
@@ -220,10 +221,13 @@ def train(opts: TrainOptions) -> dict:
         val_loss, val_acc = _validate(model, ds, split.val, weights, device)
         state["epoch"] += 1
         state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss, "val_acc": val_acc})
-        if not np.isnan(val_loss):
-            sched.step(val_loss)
-        if np.isnan(val_loss) or val_loss < state["best_val"]:
-            state["best_val"], state["best_epoch"], state["bad"] = val_loss, state["epoch"], 0
+        # model selection on validation accuracy, not loss: on our small data the loss rises
+        # (over-confidence) for epochs while accuracy still improves (measured: best loss
+        # at epoch 2, best accuracy at epoch 7)
+        if not np.isnan(val_acc):
+            sched.step(val_acc)
+        if np.isnan(val_acc) or val_acc > state["best_val"]:
+            state["best_val"], state["best_epoch"], state["bad"] = val_acc, state["epoch"], 0
             best_state = {k: v.detach().clone() for k, v in model.state_dict().items()}
         else:
             state["bad"] += 1
