@@ -149,7 +149,13 @@ class GraspRequest(_Strict):
     target: Target | None = None
     top_k: int = Field(10, ge=1, le=10000, description="return at most this many grasps")
     min_probability: float = Field(0.0, ge=0.0, le=1.0)
-    max_retries: int = Field(2, ge=0, le=5, description="more rounds, doubling k, when nothing is feasible")
+    max_retries: int = Field(
+        2, ge=0, le=2,
+        description=(
+            "more rounds, doubling k, when nothing is feasible (the paper's protocol: at most 2; each "
+            "round doubles the work, so more is refused rather than risking a request that outlives its caller)"
+        ),
+    )
     seed: int = Field(0, ge=0, le=2**32 - 1)
     voxel_size: float = Field(0.003, ge=0.0, le=0.05, description="voxel downsampling (m); 0 = off")
     obstacles: list[Annotated[ObstacleBox | ObstacleMesh, Field(discriminator="type")]] = Field(
