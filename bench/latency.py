@@ -36,7 +36,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import shutil
 import signal
 import socket
@@ -48,6 +47,9 @@ import time
 from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from _machine import cpu_name, matmul_peak
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "latency.json"
@@ -77,44 +79,6 @@ STAGES = [
 
 
 # ------------------------------------------------------------------------------ machine
-def matmul_peak(dtype, size: int = 2048, threads: int = 2, repeats: int = 5, budget_s: float = 40.0) -> float:
-    """Best-of GFLOP/s of a size² matmul on ``threads`` threads: the machine's practical dense
-    peak right now. Stops early after ``budget_s`` (bf16 without AMX is emulated: ~10 s a call)."""
-    import torch
-
-    old = torch.get_num_threads()
-    torch.set_num_threads(threads)
-    try:
-        a = torch.randn(size, size).to(dtype)
-        b = torch.randn(size, size).to(dtype)
-        t0 = time.perf_counter()
-        a @ b  # warm-up
-        best = time.perf_counter() - t0
-        if best > budget_s / 2:  # emulated bf16 (no AMX): one 2048² call already took seconds
-            return 2 * size**3 / best / 1e9
-        start = time.perf_counter()
-        for _ in range(repeats):
-            t = time.perf_counter()
-            a @ b
-            best = min(best, time.perf_counter() - t)
-            if time.perf_counter() - start > budget_s:
-                break
-        return 2 * size**3 / best / 1e9
-    finally:
-        torch.set_num_threads(old)
-
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo") as fh:
-            for line in fh:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
 def flops_per_crop(model_path: Path) -> tuple[float, dict]:
     """Matmul FLOPs of one crop through the loaded (fused, eval) model, and its card."""
     import torch

@@ -30,7 +30,6 @@ if any(os.environ.get(k) != v for k, v in _ENV.items()) and not os.environ.get("
 
 import argparse
 import json
-import platform
 import time
 from pathlib import Path
 
@@ -40,31 +39,10 @@ from multigrasp.network import build_model, count_parameters
 from multigrasp.network.scorer import Scorer, cpu_has_amx, probe_crops
 from torch.utils.flop_counter import FlopCounterMode
 
+sys.path.insert(0, str(Path(__file__).parent))
+from _machine import cpu_name, matmul_peak
+
 RESULTS = Path(__file__).parent / "results" / "score.json"
-
-
-def cpu_name() -> str:
-    try:
-        with open("/proc/cpuinfo") as fh:
-            for line in fh:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
-def matmul_peak(dtype: torch.dtype, size: int = 1024, repeats: int = 8) -> float:
-    """Best-of GFLOP/s of a size² matmul (the machine's practical dense peak right now)."""
-    a, b = torch.randn(size, size, dtype=dtype), torch.randn(size, size, dtype=dtype)
-    for _ in range(2):
-        a @ b
-    best = float("inf")
-    for _ in range(repeats):
-        t = time.perf_counter()
-        a @ b
-        best = min(best, time.perf_counter() - t)
-    return 2 * size**3 / best / 1e9
 
 
 def make_scorer(config: str, bf16: bool) -> Scorer:
@@ -111,7 +89,7 @@ def main() -> int:
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
     amx = cpu_has_amx()
-    peak32 = matmul_peak(torch.float32)
+    peak32 = matmul_peak(torch.float32, size=1024, repeats=8)
     peak16 = matmul_peak(torch.bfloat16, size=1024 if amx else 256, repeats=8 if amx else 2)
     rows = []
     for config in args.configs.split(","):
@@ -132,9 +110,9 @@ def main() -> int:
                 "gflop": flops / 1e9, "gflops": flops / med / 1e9, "peak_gflops": peak,
                 "fraction_of_peak": flops / med / 1e9 / peak, "repeats": reps, "chunk": scorer.chunk,
             })
-    peak32_after = matmul_peak(torch.float32)
+    peak32_after = matmul_peak(torch.float32, size=1024, repeats=8)
     torch.set_num_threads(1)
-    peak32_1t = matmul_peak(torch.float32)  # one core: compare with GFLOP per CPU-second
+    peak32_1t = matmul_peak(torch.float32, size=1024, repeats=8)  # one core: compare with GFLOP per CPU-second
     torch.set_num_threads(args.threads)
     print(f"threads {args.threads}; AMX {amx}; matmul peak fp32 {peak32:.0f} (after: {peak32_after:.0f}) "
           f"GFLOP/s, bf16 {peak16:.1f} GFLOP/s")
