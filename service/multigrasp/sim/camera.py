@@ -16,12 +16,16 @@ and dropout at depth discontinuities (where the sensor sees mixed pixels).
 from __future__ import annotations
 
 import pkgutil
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
 import pybullet
 
-_EGL: dict[int, int] = {}  # client id -> plugin id (-1: fell back to TINY)
+# BulletClient -> plugin id (-1: fell back to TINY). Keyed by the client object, not its integer
+# id: PyBullet reuses ids after a disconnect, and a stale "already loaded" record made a new
+# client render without the plugin (other clouds, found by the full test suite's order).
+_EGL: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 @dataclass(frozen=True)
@@ -65,8 +69,7 @@ class Noise:
 
 def enable_egl(p) -> bool:
     """Load the EGL renderer plugin into client ``p`` once; False means TINY is used."""
-    cid = p._client
-    if cid not in _EGL:
+    if p not in _EGL:
         plugin = -1
         try:
             loader = pkgutil.get_loader("eglRenderer")
@@ -74,13 +77,13 @@ def enable_egl(p) -> bool:
                 plugin = p.loadPlugin(loader.get_filename(), "_eglRendererPlugin")
         except pybullet.error:  # no libEGL on this machine
             plugin = -1
-        _EGL[cid] = plugin
-    return _EGL[cid] >= 0
+        _EGL[p] = plugin
+    return _EGL[p] >= 0
 
 
 def forget_client(p) -> None:
-    """Drop the plugin record of a client about to disconnect (PyBullet reuses client ids)."""
-    _EGL.pop(p._client, None)
+    """Drop the plugin record of a client about to disconnect."""
+    _EGL.pop(p, None)
 
 
 def look_at(eye: np.ndarray, target: np.ndarray, up=(0.0, 0.0, 1.0)) -> np.ndarray:
