@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from multigrasp.cloud import look_at
 
 
 @dataclass(frozen=True)
@@ -33,20 +34,6 @@ class Cylinder:
 class Sphere:
     center: tuple[float, float, float]
     radius: float
-
-
-def look_at(eye, target=(0.0, 0.0, 0.0), up=(0.0, 0.0, 1.0)) -> np.ndarray:
-    """4×4 camera→world pose of an OpenCV camera at ``eye`` looking at ``target``."""
-    eye, target, up = (np.asarray(v, float) for v in (eye, target, up))
-    z = target - eye
-    z /= np.linalg.norm(z)
-    x = np.cross(z, up)
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    pose = np.eye(4)
-    pose[:3, :3] = np.stack([x, y, z], axis=1)
-    pose[:3, 3] = eye
-    return pose
 
 
 def _ray_dirs(width: int, height: int, fx: float) -> np.ndarray:

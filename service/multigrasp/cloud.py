@@ -418,4 +418,21 @@ def assemble(
     return scene
 
 
-__all__ = ["SceneCloud", "as_pose", "assemble", "fit_table_ransac", "pose_to_matrix", "voxel_downsample"]
+
+def look_at(eye, target=(0.0, 0.0, 0.0), up=(0.0, 0.0, 1.0)) -> np.ndarray:
+    """camera→world pose (OpenCV optical axes) of a camera at ``eye`` looking at ``target``."""
+    eye, target, up = np.asarray(eye, float), np.asarray(target, float), np.asarray(up, float)
+    z = target - eye
+    z /= np.linalg.norm(z)
+    x = np.cross(z, up)
+    if np.linalg.norm(x) < 1e-6:  # looking straight down: any x
+        x = np.cross(z, [0.0, 1.0, 0.0])
+    x /= np.linalg.norm(x)
+    y = np.cross(z, x)
+    pose = np.eye(4)
+    pose[:3, :3] = np.stack([x, y, z], axis=1)
+    pose[:3, 3] = eye
+    return pose
+
+
+__all__ = ["SceneCloud", "as_pose", "assemble", "fit_table_ransac", "look_at", "pose_to_matrix", "voxel_downsample"]

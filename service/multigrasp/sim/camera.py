@@ -22,6 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet
 
+from multigrasp.cloud import look_at
+
 # BulletClient -> plugin id (-1: fell back to TINY). Keyed by the client object, not its integer
 # id: PyBullet reuses ids after a disconnect, and a stale "already loaded" record made a new
 # client render without the plugin (other clouds, found by the full test suite's order).
@@ -84,22 +86,6 @@ def enable_egl(p) -> bool:
 def forget_client(p) -> None:
     """Drop the plugin record of a client about to disconnect."""
     _EGL.pop(p, None)
-
-
-def look_at(eye: np.ndarray, target: np.ndarray, up=(0.0, 0.0, 1.0)) -> np.ndarray:
-    """camera→world pose (OpenCV optical axes) of a camera at ``eye`` looking at ``target``."""
-    eye, target, up = np.asarray(eye, float), np.asarray(target, float), np.asarray(up, float)
-    z = target - eye
-    z /= np.linalg.norm(z)
-    x = np.cross(z, up)
-    if np.linalg.norm(x) < 1e-6:  # looking straight down: any x
-        x = np.cross(z, [0.0, 1.0, 0.0])
-    x /= np.linalg.norm(x)
-    y = np.cross(z, x)
-    pose = np.eye(4)
-    pose[:3, :3] = np.stack([x, y, z], axis=1)
-    pose[:3, 3] = eye
-    return pose
 
 
 def _gl_matrices(p, pose: np.ndarray, K: Intrinsics) -> tuple[list[float], list[float]]:
