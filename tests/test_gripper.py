@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from multigrasp.gripper import GRIPPER_DIR, GripperSpecError, load_gripper
 
 PAPER_TYPES = ["wide_power", "wide_precision", "basic_power", "basic_precision", "pincher"]
@@ -32,7 +31,7 @@ def test_robotiq_dimensions(spec):
     assert spec.link_lengths.sum() == pytest.approx(0.134)
     # Open fingers: ≈ 154 mm between the thumb's and the fingers' distal pads (notes).
     thumb, fb = spec.fingers[0], spec.fingers[1]
-    tip = lambda f: spec.finger_link_poses(f, "basic")[-1][0]  # noqa: E731  distal link start
+    tip = lambda f: spec.finger_link_poses(f, "basic")[-1][0]
     gap = (tip(fb)[0] - tip(thumb)[0]) - spec.link_thickness
     assert 0.14 < gap < 0.17
 

@@ -49,12 +49,12 @@ class Boxes:
     def __len__(self) -> int:
         return len(self.centers)
 
-    def shifted(self, dz: float) -> "Boxes":
+    def shifted(self, dz: float) -> Boxes:
         """The same boxes moved by ``dz`` along the frame's z axis."""
         return Boxes(self.centers + np.array([0.0, 0.0, dz]), self.rotations, self.half_extents)
 
     @staticmethod
-    def concat(parts: list["Boxes"]) -> "Boxes":
+    def concat(parts: list[Boxes]) -> Boxes:
         return Boxes(
             np.concatenate([b.centers for b in parts]),
             np.concatenate([b.rotations for b in parts]),
@@ -172,7 +172,7 @@ class GripperSpec:
     def _finger_boxes(self, mode: str) -> Boxes:
         centers, rots, halves = [], [], []
         for finger in self.fingers:
-            u, t, _ = self.finger_axes(finger, mode)
+            _, t, _ = self.finger_axes(finger, mode)
             for (start, d), length in zip(self.finger_link_poses(finger, mode), self.link_lengths):
                 perp = np.cross(t, d)  # in the closing plane, ⟂ to the link
                 centers.append(start + d * length / 2)
