@@ -13,17 +13,12 @@ random-weights stand-in.
 from __future__ import annotations
 
 import json
-import os
-import signal
 import socket
-import subprocess
-import sys
-import time
 from pathlib import Path
 
-import httpx
 import numpy as np
 import pytest
+from multigrasp.sim.clearing.servers import LocalServer
 
 ROOT = Path(__file__).resolve().parents[1]
 FIXTURE_SHARD = ROOT / "tests" / "fixtures" / "shard-fixture.npz"
@@ -56,11 +51,9 @@ def model_path(tmp_path_factory) -> Path:
     return out
 
 
-class Server:
-    """A ``multigrasp serve`` process on 127.0.0.1 and the file its logs go to."""
-
-    def __init__(self, proc: subprocess.Popen, url: str, log_path: Path):
-        self.proc, self.url, self.log_path = proc, url, log_path
+class Server(LocalServer):
+    """The real ``multigrasp serve`` process (``multigrasp.sim.clearing.servers.LocalServer``),
+    plus its JSON log lines for the tests that read them."""
 
     def logs(self) -> list[dict]:
         out = []
@@ -70,28 +63,6 @@ class Server:
             except ValueError:
                 pass  # non-JSON output (a library printing to stderr)
         return out
-
-    def wait_ready(self, timeout: float = 300.0) -> None:
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"server exited with {self.proc.returncode}:\n{self.log_path.read_text()[-4000:]}")
-            try:
-                if httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200:
-                    return
-            except httpx.HTTPError:
-                pass
-            time.sleep(0.2)
-        raise RuntimeError(f"server not ready after {timeout} s:\n{self.log_path.read_text()[-4000:]}")
-
-    def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGTERM)
-            try:
-                self.proc.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
 
 
 def start_server(
@@ -103,18 +74,8 @@ def start_server(
 ) -> Server:
     """Start ``multigrasp serve`` (or ``argv``) on a free port; waits for /readyz."""
     port = free_port()
-    full_env = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")}
-    full_env.update(SERVER_ENV)
-    full_env.update(env or {})
-    cmd = argv or [sys.executable, "-m", "multigrasp.cli", "serve", "--host", "127.0.0.1", "--port", str(port)]
-    if argv is None and model is not None:
-        cmd += ["--model", str(model)]
-    if argv is not None:  # e.g. the image's entrypoint: the port comes from the environment
-        full_env["MULTIGRASP_PORT"] = str(port)
-    log_path = log_dir / f"server-{port}.log"
-    with open(log_path, "wb") as log:
-        proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=full_env, cwd=ROOT)
-    server = Server(proc, f"http://127.0.0.1:{port}", log_path)
+    server = Server(model, log_dir / f"server-{port}.log", extra_env={**SERVER_ENV, **(env or {})},
+                    argv=argv, cwd=ROOT, port=port)
     if wait:
         try:
             server.wait_ready()

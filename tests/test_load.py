@@ -8,7 +8,9 @@ bound of 10 admitted requests):
 2. **above the bound** — 16 clients for a third of that: answers are only 200 or 503 with
    ``Retry-After`` (the service sheds, it does not queue without limit or fail otherwise).
 
-Reported (printed and written to ``bench/results/load.json``): requests served, errors,
+Reported (printed, and written to ``tests/work/load.json`` — or to the tracked
+``bench/results/load.json`` when ``MG_LOAD_RESULTS=bench`` is set, so a plain test run never
+dirties the work tree): requests served, errors,
 latency p50/p95/p99, throughput, the server's RSS before/after and its growth, how many
 requests shared a model call. Latency is reported, never asserted (a shared 2-core machine);
 what is asserted is what a robot notices: errors, and the kinds of answers.
@@ -33,7 +35,7 @@ from prometheus_client.parser import text_string_to_metric_families
 
 SECONDS = min(60.0, float(os.environ.get("MG_LOAD_SECONDS", "30")))
 OPTIONS = {"num_candidates": 100, "top_k": 5}
-RESULTS = ROOT / "bench" / "results" / "load.json"
+RESULTS = ROOT / ("bench/results" if os.environ.get("MG_LOAD_RESULTS") == "bench" else "tests/work") / "load.json"
 CONCURRENCY, MAX_QUEUE = 2, 8
 
 

@@ -26,21 +26,32 @@ def _free_port() -> int:
 
 
 class LocalServer:
-    """A ``multigrasp serve`` process on 127.0.0.1 with its log file."""
+    """A ``multigrasp serve`` process on 127.0.0.1 with its log file.
 
-    def __init__(self, model: str | Path, log_path: str | Path, threads: int = 1, extra_env: dict | None = None):
-        self.port = _free_port()
+    ``argv`` replaces the command (e.g. the image's entrypoint; the port then comes from
+    ``MULTIGRASP_PORT``); ``env`` is merged over a copy of this process's environment
+    without its ``MULTIGRASP_*`` variables, so a caller's settings never leak in by accident.
+    """
+
+    def __init__(self, model: str | Path | None, log_path: str | Path, threads: int = 1,
+                 extra_env: dict | None = None, argv: list[str] | None = None,
+                 cwd: str | Path | None = None, port: int | None = None):
+        self.port = port or _free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.log_path = Path(log_path)
         env = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")}
         env.update({"OMP_NUM_THREADS": str(threads), "MKL_NUM_THREADS": str(threads),
                     "MULTIGRASP_TORCH_THREADS": str(threads), "MULTIGRASP_LOG_LEVEL": "warning"})
         env.update(extra_env or {})
-        cmd = [sys.executable, "-m", "multigrasp.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port),
-               "--model", str(model)]
+        if argv is None:
+            cmd = [sys.executable, "-m", "multigrasp.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port)]
+            if model is not None:
+                cmd += ["--model", str(model)]
+        else:
+            cmd, env["MULTIGRASP_PORT"] = list(argv), str(self.port)
         self.log_path.parent.mkdir(parents=True, exist_ok=True)
         with open(self.log_path, "wb") as log:
-            self.proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+            self.proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env, cwd=cwd)
 
     def wait_ready(self, timeout: float = 300.0) -> None:
         deadline = time.monotonic() + timeout
@@ -54,7 +65,8 @@ class LocalServer:
             except httpx.HTTPError:
                 pass
             time.sleep(0.3)
-        raise RuntimeError(f"multigrasp serve not ready after {timeout:.0f} s; log: {self.log_path}")
+        raise RuntimeError(f"multigrasp serve not ready after {timeout:.0f} s; log {self.log_path}:\n"
+                           f"{self.log_path.read_text()[-3000:]}")
 
     def stop(self) -> None:
         if self.proc.poll() is None:
