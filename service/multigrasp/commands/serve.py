@@ -8,6 +8,13 @@ bad variable or a missing model file stops the command with a clear message and 
 With ``--workers N > 1`` uvicorn's supervisor runs N processes on one socket and replaces any
 that dies; Prometheus metrics then go through ``PROMETHEUS_MULTIPROC_DIR`` so that a scrape of
 any worker reports the whole service.
+
+CPU settings (``CPU_ENV``): passive OpenMP waiting, so idle torch threads do not spin against
+the proposal side and other processes, and glibc malloc thresholds high enough that big
+activations are not mmap'd and unmapped on every forward pass
+(``../shared/notes/pointconv-cpu.md``). glibc and OpenMP read them only at process start,
+so when one is missing the command re-executes itself (same pid) with it set; the image's
+``ENV`` sets them already, and a value the user set is never overridden.
 """
 
 from __future__ import annotations
@@ -18,6 +25,11 @@ import shutil
 import sys
 import tempfile
 
+CPU_ENV = {
+    "OMP_WAIT_POLICY": "PASSIVE",
+    "MALLOC_MMAP_THRESHOLD_": str(1 << 30),
+    "MALLOC_TRIM_THRESHOLD_": str(1 << 30),
+}
 ENV = {"host": "HOST", "port": "PORT", "model": "MODEL_PATH", "workers": "WORKERS", "log_level": "LOG_LEVEL"}
 
 
@@ -43,7 +55,18 @@ def _multiprocess_metrics_dir() -> str:
     return path
 
 
+def _reexec_with_cpu_env() -> None:
+    """Restart this very command with ``CPU_ENV`` in the environment, if something is
+    missing and we are the ``multigrasp serve`` process itself (not a caller importing it)."""
+    missing = {k: v for k, v in CPU_ENV.items() if k not in os.environ}
+    if not missing or os.environ.get("_MULTIGRASP_CPU_ENV_SET") or "serve" not in sys.argv[1:2]:
+        return
+    env = {**os.environ, **missing, "_MULTIGRASP_CPU_ENV_SET": "1"}
+    os.execve(sys.executable, [sys.executable, "-m", "multigrasp.cli", *sys.argv[1:]], env)
+
+
 def main(args: argparse.Namespace) -> int:
+    _reexec_with_cpu_env()
     for attr, var in ENV.items():
         value = getattr(args, attr, None)
         if value is not None:
