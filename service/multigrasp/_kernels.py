@@ -94,70 +94,138 @@ def _bucket_near(r, px, py, pz, bx, by, bz, lo0, lo1, lo2, hi0, hi1, hi2, rad): 
     return not (z < lo2 - rad or z > hi2 + rad)
 
 
+PROBE_STRIDE = 32  # gripper_bits' first pass looks at every 32nd point (bench/pipeline.py: A/B)
+
+
 @_njit(parallel=PARALLEL)
 def gripper_bits(
-    points, b_center, b_start, b_radius, positions, rotations, lo, cell, dims, packed,
+    xs, ys, zs, origin, points, b_center, b_start, b_half, positions, rotations, lo, cell, dims, packed,
+    sh_sw, sh_ic, sh_is, m_t, m_ic,
     pal_c, pal_c_start, pal_s, pal_s_start, cen_c, rot_c, half_c, type_c, cen_s, rot_s, half_s, type_s,
-    n_types,
+    n_types, stride,
 ):  # pragma: no cover - compiled
     """Per candidate: OR of the collision type bits of all points (k uint32) and, per type,
     the number of points inside its swept boxes (k×n int64; −1 for every type when all
     types collide — the scan stops there, the candidate is infeasible whatever the count).
 
-    ``points`` are sorted into coarse buckets (``b_start``, centres ``b_center``); a
-    bucket that cannot reach the grid's box in the candidate's frame is skipped whole.
-    ``packed`` holds one uint64 per grid cell — bits 0–7 types certainly colliding,
-    8–15 types certainly swept, 16–39 / 40–63 palette indices: palette entry e lists, in
-    ``pal[pal_start[e]:pal_start[e+1]]``, the boxes whose boundary crosses the cell — so
-    each point costs one memory read; points in boundary cells are then tested exactly
-    against just those boxes."""
+    ``points`` (float64, for the exact box tests) and ``xs/ys/zs`` (the same points minus
+    ``origin``, float32, for the grid lookup) are sorted into coarse cubic buckets
+    (``b_start``, centres ``b_center``, half size ``b_half``); a
+    bucket whose box cannot reach the grid's box in the candidate's frame is skipped whole.
+    ``packed`` holds one word per grid cell plus a trailing zero word (the lookup of every
+    point outside the grid): bits [0, n) types certainly colliding, [sh_sw, sh_sw + n)
+    types certainly swept, then the palette indices at ``sh_ic`` and ``sh_is``: palette
+    entry e lists, in ``pal[pal_start[e]:pal_start[e+1]]``, the boxes whose boundary
+    crosses the cell — so each point costs one memory read; points in boundary cells are
+    then tested exactly (float64) against just those boxes.
+
+    Why two passes: ~90 % of candidates collide for every type, but a scan in spatial order
+    meets the last type's colliding points only after half the points. A first pass over
+    every ``stride``-th point (collision bits only) finds "all types collide" for almost all
+    of them at 1/stride of the cost; the rest get the full scan. Either way the result is
+    the same: all-colliding gives (full, −1), anything else is counted over every point.
+    The grid lookup in float32 is exact too: the rasteriser's certainty margin has 10 µm of
+    slack, ~100× the float32 rounding of a point's grid coordinates."""
     k = positions.shape[0]
     nb_ = b_center.shape[0]
     collide = np.zeros(k, np.uint32)
     between = np.zeros((k, n_types), np.int64)
     d0, d1, d2 = dims[0], dims[1], dims[2]
+    sentinel = d0 * d1 * d2
     inv = 1.0 / cell
     full = np.uint32((1 << n_types) - 1)
     hi0, hi1, hi2 = lo[0] + d0 * cell, lo[1] + d1 * cell, lo[2] + d2 * cell
+    fd0, fd1, fd2 = np.float32(d0), np.float32(d1), np.float32(d2)
+    maxb = 1
+    for bk in range(nb_):
+        maxb = max(maxb, b_start[bk + 1] - b_start[bk])
     for c in _prange(k):
+        idx = np.empty(maxb, np.int64)
+        near = np.empty(nb_, np.int64)
         r = rotations[c]
         px, py, pz = positions[c, 0], positions[c, 1], positions[c, 2]
-        # grid coordinates as one affine map of the world point: (Rᵀ(p − c) − lo) / cell
-        a00, a01, a02 = r[0, 0] * inv, r[1, 0] * inv, r[2, 0] * inv
-        a10, a11, a12 = r[0, 1] * inv, r[1, 1] * inv, r[2, 1] * inv
-        a20, a21, a22 = r[0, 2] * inv, r[1, 2] * inv, r[2, 2] * inv
-        b0 = -(a00 * px + a01 * py + a02 * pz) - lo[0] * inv
-        b1 = -(a10 * px + a11 * py + a12 * pz) - lo[1] * inv
-        b2 = -(a20 * px + a21 * py + a22 * pz) - lo[2] * inv
-        acc = np.uint32(0)
-        hist = np.zeros(256, np.int64)  # points per swept-bits value: one add per point
+        # grid coordinates as one affine map of the bucket-relative point: (Rᵀ(p − c) − lo) / cell
+        a00, a01, a02 = np.float32(r[0, 0] * inv), np.float32(r[1, 0] * inv), np.float32(r[2, 0] * inv)
+        a10, a11, a12 = np.float32(r[0, 1] * inv), np.float32(r[1, 1] * inv), np.float32(r[2, 1] * inv)
+        a20, a21, a22 = np.float32(r[0, 2] * inv), np.float32(r[1, 2] * inv), np.float32(r[2, 2] * inv)
+        qx, qy, qz = px - origin[0], py - origin[1], pz - origin[2]
+        b0 = np.float32(-(r[0, 0] * qx + r[1, 0] * qy + r[2, 0] * qz) * inv - lo[0] * inv)
+        b1 = np.float32(-(r[0, 1] * qx + r[1, 1] * qy + r[2, 1] * qz) * inv - lo[1] * inv)
+        b2 = np.float32(-(r[0, 2] * qx + r[1, 2] * qy + r[2, 2] * qz) * inv - lo[2] * inv)
+        # a bucket's half-width projected on each gripper axis (box against box, not a ball)
+        e0 = b_half * (abs(r[0, 0]) + abs(r[1, 0]) + abs(r[2, 0]))
+        e1 = b_half * (abs(r[0, 1]) + abs(r[1, 1]) + abs(r[2, 1]))
+        e2 = b_half * (abs(r[0, 2]) + abs(r[1, 2]) + abs(r[2, 2]))
+        nn = 0
         for bk in range(nb_):
+            dx, dy, dz = b_center[bk, 0] - px, b_center[bk, 1] - py, b_center[bk, 2] - pz
+            x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
+            if x < lo[0] - e0 or x > hi0 + e0:
+                continue
+            y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
+            if y < lo[1] - e1 or y > hi1 + e1:
+                continue
+            z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
+            if z < lo[2] - e2 or z > hi2 + e2:
+                continue
+            near[nn] = bk
+            nn += 1
+        acc = np.uint32(0)
+        if stride > 1:  # first pass: every stride-th point, collision bits only
+            for q in range(nn):
+                bk = near[q]
+                s0 = b_start[bk]
+                for j in range(s0 + (stride - s0 % stride) % stride, b_start[bk + 1], stride):
+                    X, Y, Z = xs[j], ys[j], zs[j]
+                    fx = a00 * X + a01 * Y + a02 * Z + b0
+                    if fx < 0 or fx >= fd0:
+                        continue
+                    fy = a10 * X + a11 * Y + a12 * Z + b1
+                    if fy < 0 or fy >= fd1:
+                        continue
+                    fz = a20 * X + a21 * Y + a22 * Z + b2
+                    if fz < 0 or fz >= fd2:
+                        continue
+                    word = np.uint64(packed[(np.int64(fx) * d1 + np.int64(fy)) * d2 + np.int64(fz)])
+                    bits = np.uint32(word & m_t)
+                    ic = (word >> sh_ic) & m_ic
+                    if ic != 0 and (acc | bits) != full:
+                        dx, dy, dz = points[j, 0] - px, points[j, 1] - py, points[j, 2] - pz
+                        x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
+                        y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
+                        z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
+                        bits = _exact_bits(bits | acc, pal_c[pal_c_start[ic]:pal_c_start[ic + 1]], x, y, z,
+                                           cen_c, rot_c, half_c, type_c)
+                    acc |= bits
+                if acc == full:
+                    break
+        hist = np.zeros(256, np.int64)  # points per swept-bits value: one add per point
+        for q in range(nn):
             if acc == full:
                 break
-            if not _bucket_near(r, px, py, pz, b_center[bk, 0], b_center[bk, 1], b_center[bk, 2],
-                                lo[0], lo[1], lo[2], hi0, hi1, hi2, b_radius):
-                continue
-            for j in range(b_start[bk], b_start[bk + 1]):
-                X, Y, Z = points[j, 0], points[j, 1], points[j, 2]
+            bk = near[q]
+            s0 = b_start[bk]
+            n = b_start[bk + 1] - s0
+            for t in range(n):  # cell of every point, branch-free (vectorises)
+                X, Y, Z = xs[s0 + t], ys[s0 + t], zs[s0 + t]
                 fx = a00 * X + a01 * Y + a02 * Z + b0
-                if fx < 0.0 or fx >= d0:
-                    continue
                 fy = a10 * X + a11 * Y + a12 * Z + b1
-                if fy < 0.0 or fy >= d1:
-                    continue
                 fz = a20 * X + a21 * Y + a22 * Z + b2
-                if fz < 0.0 or fz >= d2:
-                    continue
-                word = packed[(int(fx) * d1 + int(fy)) * d2 + int(fz)]
+                ok = (fx >= 0) & (fx < fd0) & (fy >= 0) & (fy < fd1) & (fz >= 0) & (fz < fd2)
+                cell_i = (np.int64(fx) * d1 + np.int64(fy)) * d2 + np.int64(fz)
+                idx[t] = cell_i if ok else sentinel
+            for t in range(n):
+                word = np.uint64(packed[idx[t]])
                 if word == 0:
                     continue
-                bits = np.uint32(word & np.uint64(0xFF))
-                sb = np.uint32((word >> np.uint64(8)) & np.uint64(0xFF))
-                ic = (word >> np.uint64(16)) & np.uint64(0xFFFFFF)
-                isw = word >> np.uint64(40)
+                bits = np.uint32(word & m_t)
+                sb = np.uint32((word >> sh_sw) & m_t)
+                ic = (word >> sh_ic) & m_ic
+                isw = word >> sh_is
                 if ic != 0 or isw != 0:
                     # exact coordinates in the gripper frame for the boundary test
-                    dx, dy, dz = X - px, Y - py, Z - pz
+                    j = s0 + t
+                    dx, dy, dz = points[j, 0] - px, points[j, 1] - py, points[j, 2] - pz
                     x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
                     y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
                     z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]

@@ -100,12 +100,17 @@ class Buckets:
     centers: np.ndarray  # B×3, occupied buckets only
     starts: np.ndarray  # B+1
     radius: float  # circumscribed radius of a bucket
+    half: float = 0.0  # half the bucket's edge
+    origin: np.ndarray | None = None  # (3,) subtracted from ``local32``
+    local32: tuple | None = None  # (x, y, z) float32 columns of points − origin: SIMD-friendly
 
 
 def buckets(points: np.ndarray, size: float = 0.03) -> Buckets:
     points = np.ascontiguousarray(points, dtype=np.float64)
     if len(points) == 0:
-        return Buckets(points, np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(1, np.int64), size)
+        empty = np.zeros(0, np.float32)
+        return Buckets(points, np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(1, np.int64), size,
+                       size / 2, np.zeros(3), (empty, empty, empty))
     lo = column_min(points)
     q = np.floor((points - lo) / size).astype(np.int64)
     dims = np.floor((column_max(points) - lo) / size).astype(np.int64) + 1
@@ -115,7 +120,9 @@ def buckets(points: np.ndarray, size: float = 0.03) -> Buckets:
     first = np.flatnonzero(np.r_[True, sk[1:] != sk[:-1]])
     starts = np.r_[first, len(sk)].astype(np.int64)
     centers = lo + (q[order[first]] + 0.5) * size
-    return Buckets(np.ascontiguousarray(points[order]), order, centers, starts, size * np.sqrt(3) / 2)
+    sorted_pts = np.ascontiguousarray(points[order])
+    cols = tuple(np.ascontiguousarray(sorted_pts[:, j] - lo[j], dtype=np.float32) for j in range(3))
+    return Buckets(sorted_pts, order, centers, starts, size * np.sqrt(3) / 2, size / 2, lo, cols)
 
 
 def _phases(k: int, seed: int) -> np.ndarray:

@@ -109,31 +109,47 @@ class _Grid:
     boxes: dict[str, Boxes]  # all types' boxes of that kind, concatenated
     box_type: dict[str, np.ndarray]  # type index of each of those boxes
     region: np.ndarray  # 2×3 box the grid covers (for local_points)
-    # compiled path: one uint64 per cell (see _kernels.gripper_bits) + box-mask palettes
+    # compiled path: one word per cell + a zero word (see _pack, _kernels.gripper_bits),
+    # its bit layout, and the box-mask palettes
     packed: np.ndarray | None = None
+    layout: tuple | None = None
     palette: dict[str, np.ndarray] | None = None
 
 
 def _pack(sure: dict, maybe: dict, n_types: int):
-    """One word per cell so the compiled loop reads memory once per point."""
+    """One word per cell so the compiled loop reads memory once per point: bits [0, n) the
+    types certainly colliding, [n, 2n) certainly swept, then the two palette indices, each
+    as wide as it needs — a uint32 when that fits (the default gripper: 26 bits; half the
+    cache footprint of uint64), else uint64. A trailing zero word is what every point
+    outside the grid reads. Returns (words, layout (sh_sw, sh_ic, sh_is, m_t, m_ic) as
+    uint64, palettes), or Nones where it does not fit 64 bits (or n > 8: the kernel counts
+    swept points in a 256-entry histogram of the type bits)."""
     if n_types > 8:
-        return None, None
-    word = sure["coll"].astype(np.uint64) | (sure["swept"].astype(np.uint64) << np.uint64(8))
-    palettes = {}
-    for kd, shift in (("coll", 16), ("swept", 40)):
+        return None, None, None
+    palettes, index, width = {}, {}, {}
+    for kd in ("coll", "swept"):
         pal, idx = np.unique(maybe[kd], return_inverse=True)
         if pal[0] != 0:  # index 0 must mean "no boundary box"
             pal = np.r_[np.uint64(0), pal]
             idx = idx + 1
-        if len(pal) >= 1 << 24:
-            return None, None
-        word |= idx.astype(np.uint64) << np.uint64(shift)
+        index[kd] = idx.astype(np.uint64)
+        width[kd] = max(1, int(len(pal) - 1).bit_length())
         # palette entry e → the list of box indices set in its bitmask
         lists = [[g for g in range(64) if (int(m) >> g) & 1] for m in pal]
         flat = np.array([g for lst in lists for g in lst], dtype=np.int64)
         start = np.r_[0, np.cumsum([len(lst) for lst in lists])].astype(np.int64)
         palettes[kd] = (flat, start)
-    return word, palettes
+    sh_sw, sh_ic = n_types, 2 * n_types
+    sh_is = sh_ic + width["coll"]
+    bits = sh_is + width["swept"]
+    if bits > 64:
+        return None, None, None
+    u = np.uint64
+    word = (sure["coll"].astype(u) | (sure["swept"].astype(u) << u(sh_sw))
+            | (index["coll"] << u(sh_ic)) | (index["swept"] << u(sh_is)))
+    word = np.r_[word, u(0)].astype(np.uint32 if bits <= 32 else np.uint64)
+    layout = (u(sh_sw), u(sh_ic), u(sh_is), u((1 << n_types) - 1), u((1 << width["coll"]) - 1))
+    return word, layout, palettes
 
 
 def _box_sdf(q: np.ndarray, boxes: Boxes, j: int) -> np.ndarray:
@@ -197,8 +213,8 @@ def _build_grid(spec: GripperSpec, cell: float) -> _Grid:
     for kd in kinds:
         sure[kd], maybe[kd] = _rasterise(boxes[kd], box_type[kd], n, lo, dims, cell, radius)
     region = np.stack([lo + 0.5 * cell, hi - 0.5 * cell])  # keep lookups inside the grid
-    packed, palette = _pack(sure, maybe, n)
-    return _Grid(lo.astype(np.float32), cell, dims, sure, maybe, boxes, box_type, region, packed, palette)
+    packed, layout, palette = _pack(sure, maybe, n)
+    return _Grid(lo.astype(np.float32), cell, dims, sure, maybe, boxes, box_type, region, packed, layout, palette)
 
 
 def gripper_region(spec: GripperSpec, cell: float = GRID_CELL) -> np.ndarray:
@@ -253,7 +269,8 @@ def _per_candidate(local: LocalPoints, spec: GripperSpec, cell: float):
     return collides, between
 
 
-def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None, cell=GRID_CELL):
+def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None, cell=GRID_CELL,
+                   probe_stride: int = _k.PROBE_STRIDE):
     """(collides k×n bool, between k×n int): the compiled kernel when available and no
     precomputed pairs are given, else the numpy reference over (candidate, point) pairs."""
     points = np.ascontiguousarray(points, dtype=np.float64)
@@ -265,13 +282,13 @@ def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None
         bc, bs = g.boxes["coll"], g.boxes["swept"]
         bk = buckets(points)
         collide, between = _k.gripper_bits(
-            bk.points, bk.centers, bk.starts, bk.radius,
+            *bk.local32, bk.origin, bk.points, bk.centers, bk.starts, bk.half,
             np.ascontiguousarray(candidates.positions, np.float64),
             np.ascontiguousarray(candidates.rotations, np.float64),
-            g.lo.astype(np.float64), float(g.cell), np.array(g.dims, np.int64),
-            g.packed, *g.palette["coll"], *g.palette["swept"],
+            g.lo.astype(np.float64), float(g.cell), np.array(g.dims, np.int64), g.packed, *g.layout,
+            *g.palette["coll"], *g.palette["swept"],
             bc.centers, bc.rotations, bc.half_extents, g.box_type["coll"],
-            bs.centers, bs.rotations, bs.half_extents, g.box_type["swept"], n,
+            bs.centers, bs.rotations, bs.half_extents, g.box_type["swept"], n, probe_stride,
         )
         collides = ((collide[:, None] >> np.arange(n, dtype=np.uint32)) & 1).astype(bool)
         return collides, between
