@@ -374,14 +374,18 @@ def _eigvec3(a00, a01, a02, a11, a12, a22, lam):  # pragma: no cover - compiled
 
 
 @_njit(parallel=PARALLEL)
-def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos):  # pragma: no cover
+def radius_normals(points, sorted_pts, starts, dims, lo, cell, index, radius, cam_pos):  # pragma: no cover
     """PCA normals at ``points[index]`` from all points within ``radius`` (a grid of
     ``cell`` ≥ radius: the 27 cells around a point hold its whole ball), flipped toward
     ``cam_pos`` (one row per index). Zero where undefined (fewer than 3 neighbours, or
-    neighbours on a line, as at a sparse silhouette)."""
+    neighbours on a line, as at a sparse silhouette). ``sorted_pts`` are the points in
+    cell order (cell c holds ``sorted_pts[starts[c]:starts[c+1]]``): contiguous reads.
+    Cells whose box lies farther than ``radius`` from the query are skipped — they hold no
+    neighbour, so the sums (and their order) are those of the plain 27-cell scan."""
     m = index.shape[0]
     out = np.empty((m, 3))
     r2 = radius * radius
+    reach = (radius + 1e-9) * (radius + 1e-9)  # slack for the cell assignment's rounding
     d0, d1, d2 = dims[0], dims[1], dims[2]
     for i in _prange(m):
         q = index[i]
@@ -389,27 +393,38 @@ def radius_normals(points, order, starts, dims, lo, cell, index, radius, cam_pos
         cx = int((qx - lo[0]) / cell)
         cy = int((qy - lo[1]) / cell)
         cz = int((qz - lo[2]) / cell)
-        n = 0
+        n = 0.0
         sx = sy = sz = 0.0
         sxx = sxy = sxz = syy = syz = szz = 0.0
         for ix in range(max(cx - 1, 0), min(cx + 2, d0)):
+            gx = max(lo[0] + ix * cell - qx, 0.0, qx - lo[0] - (ix + 1) * cell)
             for iy in range(max(cy - 1, 0), min(cy + 2, d1)):
+                gy = max(lo[1] + iy * cell - qy, 0.0, qy - lo[1] - (iy + 1) * cell)
+                gxy = gx * gx + gy * gy
+                if gxy > reach:
+                    continue
                 base = (ix * d1 + iy) * d2
-                for c in range(base + max(cz - 1, 0), base + min(cz + 2, d2)):
+                for iz in range(max(cz - 1, 0), min(cz + 2, d2)):
+                    gz = max(lo[2] + iz * cell - qz, 0.0, qz - lo[2] - (iz + 1) * cell)
+                    if gxy + gz * gz > reach:
+                        continue
+                    c = base + iz
                     for t in range(starts[c], starts[c + 1]):
-                        p = order[t]
-                        dx, dy, dz = points[p, 0] - qx, points[p, 1] - qy, points[p, 2] - qz
-                        if dx * dx + dy * dy + dz * dz <= r2:
-                            n += 1
-                            sx += dx
-                            sy += dy
-                            sz += dz
-                            sxx += dx * dx
-                            sxy += dx * dy
-                            sxz += dx * dz
-                            syy += dy * dy
-                            syz += dy * dz
-                            szz += dz * dz
+                        # branch-free: w·d adds exactly d or exactly 0, so the sums are those
+                        # of an if — without a mispredicted branch for every third point
+                        dx, dy, dz = sorted_pts[t, 0] - qx, sorted_pts[t, 1] - qy, sorted_pts[t, 2] - qz
+                        w = 1.0 if dx * dx + dy * dy + dz * dz <= r2 else 0.0
+                        n += w
+                        wx, wy, wz = w * dx, w * dy, w * dz
+                        sx += wx
+                        sy += wy
+                        sz += wz
+                        sxx += wx * dx
+                        sxy += wx * dy
+                        sxz += wx * dz
+                        syy += wy * dy
+                        syz += wy * dz
+                        szz += wz * dz
         vx, vy, vz = cam_pos[i, 0] - qx, cam_pos[i, 1] - qy, cam_pos[i, 2] - qz
         x = y = z = 0.0  # undefined: fewer than 3 neighbours, or all of them on a line
         if n >= 3:

@@ -54,8 +54,8 @@ class SceneCloud:
         return self._tree
 
     def _normal_grid(self):
-        """Points bucketed in cells of the normal radius (sorted order + cell starts), so
-        a radius search looks at 27 cells."""
+        """Points bucketed in cells of the normal radius (the points in cell order + cell
+        starts), so a radius search looks at 27 cells, reading contiguous memory."""
         if self._grid is None:
             cell = NORMAL_RADIUS
             lo = np.array([self.points[:, j].min() for j in range(3)]) - 1e-9  # per column: fast
@@ -64,7 +64,7 @@ class SceneCloud:
             key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
             order = np.argsort(key, kind="stable")
             starts = np.r_[0, np.cumsum(np.bincount(key, minlength=int(np.prod(dims))))]
-            self._grid = (order, starts, dims, lo, cell)
+            self._grid = (np.ascontiguousarray(self.points[order]), starts, dims, lo, cell)
         return self._grid
 
     def normals_at(self, index: np.ndarray, radius: float = NORMAL_RADIUS) -> np.ndarray:
@@ -81,8 +81,8 @@ class SceneCloud:
         radius = min(radius, NORMAL_RADIUS)
         cams = self.camera_positions[self.camera_index[index]]
         if _k.HAVE_NUMBA:
-            order, starts, dims, lo, cell = self._normal_grid()
-            return _k.radius_normals(self.points, order, starts, dims, lo, cell, index, radius, cams)
+            sorted_pts, starts, dims, lo, cell = self._normal_grid()
+            return _k.radius_normals(self.points, sorted_pts, starts, dims, lo, cell, index, radius, cams)
         # reference path: ragged ball queries, covariance by bincount
         lists = self.kdtree.query_ball_point(self.points[index], radius)
         counts = np.array([len(x) for x in lists])
