@@ -190,3 +190,96 @@ def test_combined_vs_separate_table(shard, tmp_path, capsys):
     table = (tmp_path / "t1.md").read_text()
     assert "COMBINED" in table and "SEPARATE" in table
     assert table.count("\n| ") >= 4  # header, two models, majority row
+
+
+def _shifted_shard(src: Path, dst: Path, lift: float, sink: dict[int, float], sim_meta: bool = True) -> Path:
+    """``src`` with every sample moved up by ``lift`` (so it rests above the z = 0 support
+    plane) and samples ``sink`` (index → dz) moved further, as datagen's objects that fell
+    through the plane were; ``sim_meta`` marks it as a simulator shard."""
+    with np.load(src, allow_pickle=False) as z:
+        d = {k: z[k] for k in z.files}
+    pts = d["points"].astype(np.float64)
+    pos = d["cand_positions"].astype(np.float64)
+    pts[:, 2] += lift
+    pos[:, 2] += lift
+    for s, dz in sink.items():
+        pts[d["point_offsets"][s] : d["point_offsets"][s + 1], 2] += dz
+        pos[d["cand_sample"] == s, 2] += dz
+    d["points"], d["cand_positions"] = pts.astype(np.float16), pos.astype(np.float32)
+    meta = json.loads(str(d["meta"]))
+    if sim_meta:
+        meta["sim"] = {"dt": 1 / 240}
+    d["meta"] = json.dumps(meta)
+    np.savez_compressed(dst, **d)
+    return dst
+
+
+def test_objects_that_fell_through_the_support_plane_are_dropped(box_shard, tmp_path):
+    """Datagen samples whose object fell through the table (cloud ~9 m below it) were grasped
+    with nothing to remove: their labels are other physics. They must not reach training;
+    everything resting on the plane must, with the same crops."""
+    from multigrasp.sim.label import TABLE_PLANE
+    from multigrasp.train.dataset import SUPPORT_PLANE
+
+    assert tuple(SUPPORT_PLANE) == tuple(TABLE_PLANE)
+    rest = load_dataset(_shifted_shard(box_shard, tmp_path / "rest.npz", 0.3, {}), 64, cache_dir=tmp_path / "c",
+                        progress=False)
+    sunk = {1: -9.4, 5: -9.4, 9: -0.7}
+    fell = load_dataset(_shifted_shard(box_shard, tmp_path / "fell.npz", 0.3, sunk), 64, cache_dir=tmp_path / "c",
+                        progress=False)
+    with np.load(box_shard) as z:
+        per_sample = np.bincount(z["cand_sample"], minlength=len(z["object_id"]))
+    lost = int(sum(per_sample[s] for s in sunk))
+    assert rest.excluded == {"off_support": 0} and len(rest) == int(per_sample.sum())
+    assert fell.excluded == {"off_support": lost} and len(fell) == len(rest) - lost
+    kept = ~np.isin(rest.sample, list(sunk))
+    assert np.array_equal(fell.crops, rest.crops[kept]) and np.array_equal(fell.labels, rest.labels[kept])
+    # a hand-made shard without a support plane (no "sim" in its meta) is not filtered
+    free = load_dataset(_shifted_shard(box_shard, tmp_path / "free.npz", 0.0, sunk, sim_meta=False), 64,
+                        cache_dir=tmp_path / "c", progress=False)
+    assert len(free) == len(rest) and free.excluded == {"off_support": 0}
+
+
+def test_hand_is_mirror_symmetric_in_y():
+    """The premise of the y → −y augmentation, read from the spec: every type's open-hand
+    collision boxes and finger-swept boxes map onto themselves under y → −y."""
+    spec = load_gripper()
+    flip = np.array([1.0, -1.0, 1.0])
+
+    def corner_sets(boxes):
+        return sorted(tuple(np.round(np.sort(c, axis=0).ravel(), 6)) for c in boxes.corners())
+
+    for t in range(spec.n_types):
+        for boxes in (spec.collision_boxes(t), spec.swept_boxes(t)):
+            mirrored = [c * flip for c in boxes.corners()]
+            assert corner_sets(boxes) == sorted(tuple(np.round(np.sort(c, axis=0).ravel(), 6)) for c in mirrored)
+            assert not np.allclose(boxes.corners() * np.array([-1.0, 1.0, 1.0]), boxes.corners())  # x is not
+
+
+def test_mirror_augmentation_is_the_crop_of_the_mirrored_scene():
+    """mirror_y(crop of a scene) = crop of the scene reflected in the candidate's x–z plane
+    (same candidate), and mirroring twice is the identity; augment(mirror=1) mirrors."""
+    from multigrasp import encode
+    from multigrasp.gen import Candidates
+    from multigrasp.train.trainer import augment, mirror_y
+
+    rng = np.random.default_rng(3)
+    pts = rng.normal(0, 0.05, (4000, 3)) + np.array([0.02, -0.03, 0.04])  # no symmetry at all
+    R = np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    R[:, 1] = np.cross(R[:, 2], R[:, 0])  # right-handed gripper frame
+    c = pts[17]
+    y = R[:, 1]
+    reflected = pts - 2 * ((pts - c) @ y)[:, None] * y
+    cand = Candidates(c[None], R[None], np.array([17]))
+    a = encode.local_points(pts, cand.positions, cand.rotations, encode.CROP_BOX)
+    b = encode.local_points(reflected, cand.positions, cand.rotations, encode.CROP_BOX)
+    assert len(a.xyz) > 100 and len(a.xyz) == len(b.xyz)
+    got = mirror_y(torch.from_numpy(a.xyz)).numpy()
+    key = lambda q: q[np.lexsort(np.round(q, 5).T)]
+    np.testing.assert_allclose(key(got), key(b.xyz), atol=1e-5)
+    x = torch.from_numpy(a.xyz[None, :256].copy())
+    assert torch.equal(mirror_y(mirror_y(x)), x)
+    out = augment(x, 0.0, torch.Generator().manual_seed(0), mirror=1.0)
+    np.testing.assert_allclose(key(out[0].numpy()), key(got[:256]), atol=1e-6)
+    same = augment(x, 0.0, torch.Generator().manual_seed(0), mirror=0.0)
+    np.testing.assert_allclose(key(same[0].numpy()), key(a.xyz[:256]), atol=1e-6)

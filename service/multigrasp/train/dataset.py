@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -23,7 +23,15 @@ from .. import encode
 from ..errors import InputError
 from ..gen import Candidates
 
-CROP_VERSION = 3  # bump when the way crops are made changes
+CROP_VERSION = 4  # bump when the way crops are made changes (4: off-support samples dropped)
+# The support plane the simulator rests every object on (``multigrasp.sim.label.TABLE_PLANE``,
+# a·x + b·y + c·z + d = 0, unit normal up); a test checks the two agree. Not imported from
+# sim: training must not pull in PyBullet.
+SUPPORT_PLANE = (0.0, 0.0, 1.0, 0.0)
+# A sample whose cloud's median height above the support plane is below this is an object
+# that was NOT resting on the plane when it was photographed and grasped (see
+# :func:`off_support_samples`).
+OFF_SUPPORT_M = -0.01
 SPLIT_FILE = Path(__file__).resolve().parent.parent / "sim" / "object_split.json"
 TEST_FRACTION = 0.15
 
@@ -43,6 +51,7 @@ class CropDataset:
     gripper_hash: str
     hash: str
     shards: list[str]
+    excluded: dict = field(default_factory=dict)  # why candidates were left out, and how many
 
     def __len__(self) -> int:
         return len(self.labels)
@@ -57,13 +66,13 @@ class CropDataset:
         keep = (labels >= 0).any(1)
         return CropDataset(
             self.crops[keep], labels[keep], self.object_id[keep], self.sample[keep], list(names),
-            self.gripper_hash, self.hash, self.shards,
+            self.gripper_hash, self.hash, self.shards, dict(self.excluded),
         )
 
     def subset(self, idx: np.ndarray) -> CropDataset:
         return CropDataset(
             self.crops[idx], self.labels[idx], self.object_id[idx], self.sample[idx], self.type_names,
-            self.gripper_hash, self.hash, self.shards,
+            self.gripper_hash, self.hash, self.shards, dict(self.excluded),
         )
 
 
@@ -96,6 +105,26 @@ def data_hash(paths: list[Path]) -> str:
     return h.hexdigest()[:16]
 
 
+def off_support_samples(points: np.ndarray, offsets: np.ndarray, plane=SUPPORT_PLANE) -> np.ndarray:
+    """Boolean (S,): sample s's cloud lies below the support plane (median height <
+    :data:`OFF_SUPPORT_M`), i.e. its object was not resting on the plane.
+
+    Why: in the datagen shards of 2026-12-14, 219 of 486 samples (1,716 of 3,460 candidates)
+    are objects that fell through the plane while settling and were photographed and
+    "grasped" ~9.4 m below it (cloud median z ≈ −9.4 m, velocity zeroed at the snapshot), so
+    each attempt grasps a free-falling object with no support to remove. Their crops look
+    like any other (the crop is in the gripper frame) but their labels follow other physics
+    (35 % positive against 59 % for resting objects): half the data was label noise. A
+    resting object's table-cut cloud starts ≈ 0–1 cm above the plane."""
+    n = np.asarray(plane[:3], float)
+    h = points.astype(np.float64) @ n + float(plane[3])
+    out = np.zeros(len(offsets) - 1, bool)
+    for s in range(len(out)):
+        if offsets[s + 1] > offsets[s]:
+            out[s] = np.median(h[offsets[s] : offsets[s + 1]]) < OFF_SUPPORT_M
+    return out
+
+
 def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
     with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["meta"]))
@@ -118,8 +147,13 @@ def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
         got, ok = encode.crop(cloud, Candidates(pos[sel], rot[sel], np.full(len(sel), -1, np.int64)), n_points=n_points, seed=int(s))
         crops[sel] = got.astype(np.float16)
         valid[sel] = ok
-    keep = valid & (labels >= 0).any(1)
+    plane = meta.get("support_plane", SUPPORT_PLANE if "sim" in meta else None)
+    # only simulator shards rest their objects on a plane (meta "sim"; a shard may name its
+    # own "support_plane"); a hand-made shard of objects in free space is not filtered
+    off = off_support_samples(pts, offs, plane) if plane is not None else np.zeros(len(offs) - 1, bool)
+    keep = valid & (labels >= 0).any(1) & ~off[cs]
     return {
+        "n_off_support": int((valid & (labels >= 0).any(1) & off[cs]).sum()),
         "crops": crops[keep],
         "labels": labels[keep],
         "object_id": obj[cs[keep]],
@@ -148,6 +182,7 @@ def load_dataset(
             return CropDataset(
                 z["crops"], z["labels"], z["object_id"].astype(str), z["sample"],
                 json.loads(str(z["type_names"])), str(z["gripper_hash"]), dhash, [p.name for p in paths],
+                json.loads(str(z["excluded"])),
             )
     parts, base, types, ghash = [], 0, None, None
     for p in tqdm(paths, desc="cropping shards", unit="shard", disable=not progress):
@@ -169,12 +204,13 @@ def load_dataset(
         ghash or "",
         dhash,
         [p.name for p in paths],
+        {"off_support": int(sum(q["n_off_support"] for q in parts))},
     )
     cache_dir.mkdir(parents=True, exist_ok=True)
     tmp = cache.with_name(cache.name + ".tmp.npz")
     np.savez(
         tmp, crops=ds.crops, labels=ds.labels, object_id=ds.object_id, sample=ds.sample,
-        type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash,
+        type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash, excluded=json.dumps(ds.excluded),
     )
     tmp.replace(cache)
     return ds

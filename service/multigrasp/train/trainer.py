@@ -17,6 +17,7 @@ shows.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import time
 from dataclasses import asdict, dataclass, field
@@ -38,7 +39,7 @@ from ..network import (
 )
 from ..network.loss import class_weights_from_labels
 from .dataset import CropDataset, Split, load_dataset, make_split
-from .evaluate import evaluate_scorer, write_json
+from .evaluate import evaluate_scorer, roc_auc, write_json
 
 
 @dataclass
@@ -55,6 +56,11 @@ class TrainOptions:
     lr: float | None = None  # None: 1e-3 compact, 3e-4 paper
     patience: int = 8
     jitter: float = 0.001
+    mirror: float = 0.0  # probability of the y → −y mirror of a training crop (the hand is symmetric)
+    weight_decay: float = 0.0  # AdamW decoupled weight decay
+    balance: bool = True  # per-type class weights
+    dropout: float | None = None  # override the config's dropout before the logits
+    select: str = "acc"  # validation score for model selection / LR plateau / early stop: acc | auc | acc+auc
     threads: int | None = None
     resume: bool = True
     device: str = "auto"
@@ -73,14 +79,33 @@ def pick_device(name: str = "auto") -> torch.device:
     return torch.device(name)
 
 
-def augment(crops: torch.Tensor, jitter: float, gen: torch.Generator) -> torch.Tensor:
-    """Each crop's points in a fresh random order, plus clipped Gaussian jitter (float32)."""
+def mirror_y(crops: torch.Tensor) -> torch.Tensor:
+    """The crops of the scene mirrored in the gripper's x–z plane: y → −y.
+
+    Why this is a label-preserving augmentation: the Robotiq 3F hand is symmetric about its
+    x–z plane (``grippers/robotiq_3f.toml``: the thumb's base at y = 0 leaning along −x,
+    fingers B and C at y = ±0.036 with opposite scissor signs and the same links and
+    torques), so the mirrored hand is the same hand. Reflecting the whole scene (object,
+    table, gravity) in the plane through c spanned by the candidate's x and z leaves the
+    candidate (c, R) unchanged (x and z lie in the plane, so y = z × x too) and maps each
+    point's gripper-frame coordinates (x, y, z) to (x, −y, z); physics is invariant under a
+    reflection, so the grasp of every type has the same outcome. The table and gravity are
+    not in the crop, so the network only sees y → −y. Not x (thumb vs two fingers) nor z."""
+    return crops * crops.new_tensor([1.0, -1.0, 1.0])
+
+
+def augment(crops: torch.Tensor, jitter: float, gen: torch.Generator, mirror: float = 0.0) -> torch.Tensor:
+    """Each crop's points in a fresh random order, plus clipped Gaussian jitter, and with
+    probability ``mirror`` the y → −y mirror (:func:`mirror_y`) (float32)."""
     b, m, _ = crops.shape
     order = torch.rand(b, m, generator=gen).argsort(dim=1)
     crops = torch.gather(crops, 1, order.unsqueeze(-1).expand(-1, -1, 3))
     x = crops.float()
     if jitter > 0:
         x = x + (torch.randn(x.shape, generator=gen) * jitter).clamp_(-3 * jitter, 3 * jitter)
+    if mirror > 0:
+        flip = torch.rand(b, generator=gen) < mirror
+        x = torch.where(flip[:, None, None], mirror_y(x), x)
     return x
 
 
@@ -123,12 +148,12 @@ def _batches(n: int, size: int, rng: np.random.Generator | None):
 
 
 @torch.no_grad()
-def _validate(model, ds: CropDataset, idx: np.ndarray, weights, device) -> tuple[float, float]:
-    """(validation loss, mean per-type accuracy) in eval mode."""
+def _validate(model, ds: CropDataset, idx: np.ndarray, weights, device) -> tuple[float, float, float]:
+    """(validation loss, label-weighted accuracy, mean per-type ROC-AUC) in eval mode."""
     model.eval()
     if len(idx) == 0:
-        return float("nan"), float("nan")
-    losses, correct, count = [], 0.0, 0.0
+        return float("nan"), float("nan"), float("nan")
+    losses, correct, count, probs = [], 0.0, 0.0, []
     for b in _batches(len(idx), 256, None):
         sel = idx[b]
         x = torch.from_numpy(ds.crops[sel].astype(np.float32)).to(device)
@@ -138,7 +163,21 @@ def _validate(model, ds: CropDataset, idx: np.ndarray, weights, device) -> tuple
         ok = y >= 0
         correct += ((logits.argmax(-1) == y) & ok).sum().item()
         count += ok.sum().item()
-    return float(np.sum(losses) / len(idx)), correct / max(count, 1)
+        probs.append(torch.softmax(logits.float(), -1)[..., 1].cpu().numpy())
+    p, labels = np.concatenate(probs), ds.labels[idx]
+    aucs = [roc_auc(p[labels[:, t] >= 0, t], labels[labels[:, t] >= 0, t]) for t in range(labels.shape[1])]
+    aucs = [a for a in aucs if not np.isnan(a)]
+    return float(np.sum(losses) / len(idx)), correct / max(count, 1), float(np.mean(aucs)) if aucs else float("nan")
+
+
+def _selection_score(kind: str, acc: float, auc: float) -> float:
+    if kind == "acc":
+        return acc
+    if kind == "auc":
+        return auc
+    if kind == "acc+auc":
+        return acc + auc
+    raise InputError(f"select must be acc, auc or acc+auc, got {kind!r}", field="select")
 
 
 def _checkpoint_path(out: Path) -> Path:
@@ -165,11 +204,14 @@ def train(opts: TrainOptions) -> dict:
     if len(split.train) == 0:
         raise InputError("no training candidates after the split", field="data")
     torch.manual_seed(opts.seed)
-    model = build_model(opts.config, len(types), opts.arch).to(device)
+    cfg = resolve_config(opts.config)
+    if opts.dropout is not None:
+        cfg = dataclasses.replace(cfg, dropout=opts.dropout)
+    model = build_model(cfg, len(types), opts.arch).to(device)
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
-    optim = torch.optim.Adam(model.parameters(), lr=lr)
+    optim = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=opts.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, mode="max", factor=0.5, patience=3)
-    weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device)
+    weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device) if opts.balance else None
     n_recal = opts.bn_recal or (1024 if opts.config == "compact" else 256)
     out = Path(opts.out)
     ckpt_path = Path(opts.checkpoint) if opts.checkpoint else _checkpoint_path(out)
@@ -202,7 +244,7 @@ def train(opts: TrainOptions) -> dict:
             sel = split.train[b]
             if len(sel) < 2:
                 continue  # batch norm needs two examples
-            x = augment(torch.from_numpy(ds.crops[sel]), opts.jitter, gen).to(device)
+            x = augment(torch.from_numpy(ds.crops[sel]), opts.jitter, gen, opts.mirror).to(device)
             y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(device)
             logits = model(x)
             loss = summed_cross_entropy(logits, y, weights)
@@ -218,21 +260,24 @@ def train(opts: TrainOptions) -> dict:
             if opts.max_steps and state["steps"] >= opts.max_steps:
                 break
         recalibrate_batch_norm(model, _recal_crops(ds, split.train, n_recal, rng), device)
-        val_loss, val_acc = _validate(model, ds, split.val, weights, device)
+        val_loss, val_acc, val_auc = _validate(model, ds, split.val, weights, device)
+        score = _selection_score(opts.select, val_acc, val_auc)
         state["epoch"] += 1
-        state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss, "val_acc": val_acc})
+        state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss,
+                                 "val_acc": val_acc, "val_auc": val_auc})
         # model selection on validation accuracy, not loss: on our small data the loss rises
         # (over-confidence) for epochs while accuracy still improves (measured: best loss
         # at epoch 2, best accuracy at epoch 7)
-        if not np.isnan(val_acc):
-            sched.step(val_acc)
-        if np.isnan(val_acc) or val_acc > state["best_val"]:
-            state["best_val"], state["best_epoch"], state["bad"] = val_acc, state["epoch"], 0
+        if not np.isnan(score):
+            sched.step(score)
+        if np.isnan(score) or score > state["best_val"]:
+            state["best_val"], state["best_epoch"], state["bad"] = score, state["epoch"], 0
             best_state = {k: v.detach().clone() for k, v in model.state_dict().items()}
         else:
             state["bad"] += 1
         if opts.progress:
-            tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} (best epoch {state['best_epoch']})")
+            tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} AUC {val_auc:.3f} "
+                       f"(best epoch {state['best_epoch']})")
         torch.save(
             {
                 "model": model.state_dict(), "optim": optim.state_dict(), "sched": sched.state_dict(),
@@ -263,7 +308,10 @@ def train(opts: TrainOptions) -> dict:
         "steps": state["steps"],
         "stop_reason": stop_reason,
         "training": {"lr": lr, "batch_size": opts.batch_size, "jitter_m": opts.jitter, "seed": opts.seed,
-                     "class_weights": weights.cpu().tolist(), "threads": threads, "device": str(device)},
+                     "mirror": opts.mirror, "select": opts.select, "weight_decay": opts.weight_decay, "dropout": cfg.dropout,
+                     "class_weights": weights.cpu().tolist() if weights is not None else None,
+                     "threads": threads, "device": str(device)},
+        "excluded": ds.excluded,
         "history": state["history"],
         **opts.extra,
     }
