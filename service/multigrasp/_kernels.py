@@ -530,3 +530,98 @@ def lzf_decompress(src, out_len):  # pragma: no cover - compiled
     if op != out_len:
         return np.empty(0, np.uint8)
     return out
+
+
+# ---- PointConv grouping (network/pointconv.py, "knn") -----------------------------------------
+@_njit()
+def fps_knn(sq, m, k, centres, nbr):  # pragma: no cover - compiled
+    """Farthest point sampling and k nearest neighbours of the samples, per crop, from the
+    crops' squared-distance matrices ``sq`` (B×N×N float32, torch's own, so every choice is
+    made on the same numbers as the torch reference). Writes ``centres`` (B×m: FPS from
+    point 0, the first maximum on ties, as ``argmax``) and ``nbr`` (B×m×k: the k smallest of
+    each centre's row, unordered, as ``topk(sorted=False)``; of equal distances the lower
+    index is kept).
+
+    Why compiled: in torch, FPS is m sequential steps of 3–4 small ops over the batch and
+    top-k over 1024-wide rows runs at ~20 ns an element. Here a crop's matrix is walked while
+    it is in cache; the running minimum and the next argmax are one pass; the k smallest of
+    a row are found by radix selection on the float bits (non-negative floats order as
+    their bit patterns): a histogram of the exponents, then of the next 8 bits among the
+    boundary octave, then a sort of the few values left in the boundary bin."""
+    bsz, n = sq.shape[0], sq.shape[1]
+    mind = np.empty(n, np.float32)
+    h1 = np.zeros(256, np.int64)
+    h2 = np.zeros(256, np.int64)
+    cb = np.empty(n, np.int32)
+    ci = np.empty(n, np.int64)
+    for b in range(bsz):
+        best = np.float32(-1.0)
+        far = 0
+        for j in range(n):
+            v = sq[b, 0, j]
+            mind[j] = v
+            if v > best:
+                best = v
+                far = j
+        centres[b, 0] = 0
+        for i in range(1, m):
+            centres[b, i] = far
+            row = sq[b, far]
+            best = np.float32(-1.0)
+            for j in range(n):  # the new running minimum and its first maximum, one pass
+                v = min(mind[j], row[j])
+                mind[j] = v
+                if v > best:
+                    best = v
+                    far = j
+        bits = sq[b].view(np.int32)
+        for i in range(m):
+            rb = bits[centres[b, i]]
+            h1[:] = 0
+            for j in range(n):
+                h1[(rb[j] & 0x7FFFFFFF) >> 23] += 1
+            below, e = 0, 0
+            while below + h1[e] < k:
+                below += h1[e]
+                e += 1
+            out, nc = 0, 0
+            for j in range(n):  # exponent below e: in; equal: a candidate
+                x = rb[j] & 0x7FFFFFFF
+                if (x >> 23) < e:
+                    nbr[b, i, out] = j
+                    out += 1
+                elif (x >> 23) == e:
+                    cb[nc] = x
+                    ci[nc] = j
+                    nc += 1
+            need = k - out
+            h2[:] = 0
+            for u in range(nc):
+                h2[(cb[u] >> 15) & 0xFF] += 1
+            below, s = 0, 0
+            while below + h2[s] < need:
+                below += h2[s]
+                s += 1
+            nt = 0
+            for u in range(nc):
+                x = (cb[u] >> 15) & 0xFF
+                if x < s:
+                    nbr[b, i, out] = ci[u]
+                    out += 1
+                elif x == s:
+                    cb[nt] = cb[u]
+                    ci[nt] = ci[u]
+                    nt += 1
+            for u in range(1, nt):  # stable insertion sort of the boundary bin (index order kept)
+                v, w, p = cb[u], ci[u], u
+                while p > 0 and cb[p - 1] > v:
+                    cb[p] = cb[p - 1]
+                    ci[p] = ci[p - 1]
+                    p -= 1
+                cb[p] = v
+                ci[p] = w
+            u = 0
+            while out < k:
+                nbr[b, i, out] = ci[u]
+                out += 1
+                u += 1

@@ -31,9 +31,33 @@ from __future__ import annotations
 
 import itertools
 import math
+from concurrent.futures import ThreadPoolExecutor
 
 import torch
 from torch import nn
+
+from .. import _kernels as _k
+
+KNN_CACHE_ELEMS = 8 * 1024 * 1024  # distance-matrix entries per grouping step (32 MB)
+_POOL: ThreadPoolExecutor | None = None
+
+
+def _fps_knn(sq: torch.Tensor, m: int, k: int, centres: torch.Tensor, nbr: torch.Tensor) -> None:
+    """``_kernels.fps_knn`` over the crops of ``sq``, split across torch's thread count
+    (the kernel releases the GIL; torch's own threads are idle meanwhile)."""
+    global _POOL
+    a, c, d = sq.numpy(), centres.numpy(), nbr.numpy()
+    parts = min(torch.get_num_threads(), len(a))
+    if parts <= 1:
+        _k.fps_knn(a, m, k, c, d)
+        return
+    if _POOL is None or _POOL._max_workers < parts:
+        _POOL = ThreadPoolExecutor(max_workers=parts, thread_name_prefix="fps-knn")
+    cuts = [len(a) * i // parts for i in range(parts + 1)]
+    futures = [_POOL.submit(_k.fps_knn, a[lo:hi], m, k, c[lo:hi], d[lo:hi])
+               for lo, hi in zip(cuts[:-1], cuts[1:]) if hi > lo]
+    for f in futures:
+        f.result()
 
 
 class LinearBN(nn.Module):
@@ -210,21 +234,42 @@ class PointConv(nn.Module):
         return super().train(mode)
 
     def _group_knn(self, xyz: torch.Tensor):
-        n = xyz.shape[1]
-        sq = square_distance(xyz, xyz)
-        centres = farthest_point_sample(sq, self.npoint)  # (B×M)
+        bsz, n, _ = xyz.shape
         k = min(self.k, n)
-        rows = batched_gather(sq, centres)  # (B×M×N): the centres' rows, no second search
-        nbr = rows.topk(k, dim=-1, largest=False, sorted=False).indices
-        del rows
-        # Gaussian kernel density of every input point within the radius, computed in place
-        # on the distance matrix (no longer needed): scale, exp, zero beyond the radius
+        compiled = (_k.HAVE_NUMBA and xyz.device.type == "cpu" and xyz.dtype == torch.float32
+                    and self.npoint < n and not xyz.requires_grad)
+        if not compiled:
+            return self._group_knn_torch(xyz, k)
+        centres = torch.empty(bsz, self.npoint, dtype=torch.long)
+        nbr = torch.empty(bsz, self.npoint, k, dtype=torch.long)
+        density = torch.empty(bsz, n, dtype=xyz.dtype)
+        # a few crops at a time, so each crop's N×N matrix is still in cache when FPS and
+        # the k-nearest search walk it
+        step = max(1, KNN_CACHE_ELEMS // (n * n))
+        for s in range(0, bsz, step):
+            e = min(bsz, s + step)
+            sq = square_distance(xyz[s:e], xyz[s:e])
+            _fps_knn(sq, self.npoint, k, centres[s:e], nbr[s:e])
+            density[s:e] = self._density(sq)
+        return centres, nbr, density
+
+    def _density(self, sq: torch.Tensor) -> torch.Tensor:
+        """Gaussian kernel density of every input point within the radius, computed in place
+        on the distance matrix (no longer needed): scale, exp, zero beyond the radius."""
         c = -0.5 / (self.sigma * self.sigma)
         kern = sq.mul_(c).exp_()
         if self.radius is not None:
             kern = torch.nn.functional.threshold_(kern, math.exp(c * self.radius * self.radius), 0.0)
-        density = kern.sum(-1)  # ≥ 1: each point counts itself
-        return centres, nbr, density
+        return kern.sum(-1)  # ≥ 1: each point counts itself
+
+    def _group_knn_torch(self, xyz: torch.Tensor, k: int):
+        """The same grouping in plain torch ops (any device, or without numba)."""
+        sq = square_distance(xyz, xyz)
+        centres = farthest_point_sample(sq, self.npoint)  # (B×M)
+        rows = batched_gather(sq, centres)  # (B×M×N): the centres' rows, no second search
+        nbr = rows.topk(k, dim=-1, largest=False, sorted=False).indices
+        del rows
+        return centres, nbr, self._density(sq)
 
     def _group_serial(self, xyz: torch.Tensor):
         bsz, n, _ = xyz.shape
