@@ -625,3 +625,21 @@ def fps_knn(sq, m, k, centres, nbr):  # pragma: no cover - compiled
                 nbr[b, i, out] = ci[u]
                 out += 1
                 u += 1
+
+
+@_njit()
+def gather_sub_relu(per_point, nbr, shift, out):  # pragma: no cover - compiled
+    """``out[b, m, j] = max(per_point[b, nbr[b, m, j]] − shift[b, m], 0)`` (float32, the
+    same arithmetic as gather, ``sub_``, ``relu_`` in torch): one pass writing the grouped
+    pre-activations instead of three over a tensor far larger than the caches."""
+    bsz, m, k = nbr.shape
+    c = per_point.shape[2]
+    for b in range(bsz):
+        for i in range(m):
+            for j in range(k):
+                src = per_point[b, nbr[b, i, j]]
+                dst = out[b, i, j]
+                sh = shift[b, i]
+                for t in range(c):
+                    v = src[t] - sh[t]
+                    dst[t] = v if v > 0 else np.float32(0.0)

@@ -42,22 +42,38 @@ KNN_CACHE_ELEMS = 8 * 1024 * 1024  # distance-matrix entries per grouping step (
 _POOL: ThreadPoolExecutor | None = None
 
 
-def _fps_knn(sq: torch.Tensor, m: int, k: int, centres: torch.Tensor, nbr: torch.Tensor) -> None:
-    """``_kernels.fps_knn`` over the crops of ``sq``, split across torch's thread count
-    (the kernel releases the GIL; torch's own threads are idle meanwhile)."""
+def _over_batch(kernel, batched: list, *args) -> None:
+    """Run a compiled kernel over the crops of its batched arrays (first dimension), split
+    across torch's thread count: the kernels release the GIL, and torch's own threads are
+    idle meanwhile. ``batched`` arrays are sliced; ``args`` are passed after them."""
     global _POOL
-    a, c, d = sq.numpy(), centres.numpy(), nbr.numpy()
-    parts = min(torch.get_num_threads(), len(a))
+    bsz = len(batched[0])
+    parts = min(torch.get_num_threads(), bsz)
     if parts <= 1:
-        _k.fps_knn(a, m, k, c, d)
+        kernel(*batched, *args)
         return
     if _POOL is None or _POOL._max_workers < parts:
-        _POOL = ThreadPoolExecutor(max_workers=parts, thread_name_prefix="fps-knn")
-    cuts = [len(a) * i // parts for i in range(parts + 1)]
-    futures = [_POOL.submit(_k.fps_knn, a[lo:hi], m, k, c[lo:hi], d[lo:hi])
+        _POOL = ThreadPoolExecutor(max_workers=parts, thread_name_prefix="pointconv")
+    cuts = [bsz * i // parts for i in range(parts + 1)]
+    futures = [_POOL.submit(kernel, *(a[lo:hi] for a in batched), *args)
                for lo, hi in zip(cuts[:-1], cuts[1:]) if hi > lo]
     for f in futures:
         f.result()
+
+
+def _fps_knn(sq: torch.Tensor, m: int, k: int, centres: torch.Tensor, nbr: torch.Tensor) -> None:
+    """``_kernels.fps_knn``: FPS centres and their k nearest neighbours, written in place."""
+    a, c, d = sq.numpy(), centres.numpy(), nbr.numpy()
+    _over_batch(lambda a_, c_, d_: _k.fps_knn(a_, m, k, c_, d_), [a, c, d])
+
+
+def _gather_sub_relu(per_point: torch.Tensor, nbr: torch.Tensor, shift: torch.Tensor) -> torch.Tensor:
+    """relu(per_point[nbr] − shift) (B×M×K×C) in one compiled pass (``_kernels``)."""
+    bsz, m, k = nbr.shape
+    out = torch.empty(bsz, m, k, per_point.shape[-1], dtype=per_point.dtype)
+    _over_batch(_k.gather_sub_relu, [per_point.contiguous().numpy(), nbr.contiguous().numpy(),
+                                     shift.contiguous().numpy(), out.numpy()])
+    return out
 
 
 class LinearBN(nn.Module):
@@ -111,7 +127,8 @@ def square_distance(a: torch.Tensor, b: torch.Tensor) -> torch.Tensor:
     """(B×M×N) squared distances between ``a`` (B×M×3) and ``b`` (B×N×3), via one ``baddbmm``."""
     aa = (a * a).sum(-1, keepdim=True)
     bb = (b * b).sum(-1).unsqueeze(1)
-    d = torch.baddbmm(aa + bb, a, b.transpose(1, 2), alpha=-2.0)
+    # in place on aa + bb: the same numbers as ``torch.baddbmm(aa + bb, …)`` without its copy
+    d = (aa + bb).baddbmm_(a, b.transpose(1, 2), alpha=-2.0)
     return d.clamp_(min=0.0)
 
 
@@ -339,7 +356,9 @@ class PointConv(nn.Module):
         if self.grouping == "knn":
             centres, nbr, density = self._group_knn(xyz)
             new_xyz = batched_gather(xyz, centres)
-            g = batched_gather(per_point, nbr)  # B×M×K×(h+W)
+            compiled = _k.HAVE_NUMBA and per_point.device.type == "cpu" and per_point.dtype == torch.float32
+            # B×M×K×(h+W), gathered later together with the centre subtraction and ReLU
+            g = None if compiled else batched_gather(per_point, nbr)
             g_dens = batched_gather(density.unsqueeze(-1), nbr).squeeze(-1)
         else:
             centres, nbr, density = self._group_serial(xyz)
@@ -354,7 +373,9 @@ class PointConv(nn.Module):
             pad_idx = torch.arange(-pad_left, n + max(right, 0), device=xyz.device).clamp_(0, n - 1)
             win = per_point.index_select(1, pad_idx).unfold(1, k, self.stride)[:, :m]  # B×M×C×K
         shift = torch.matmul(new_xyz, wcen).sub_(bc)  # B×M×(h+W): the centre's term − bias
-        if self.grouping == "knn":
+        if self.grouping == "knn" and g is None:
+            act = _gather_sub_relu(per_point, nbr, shift)
+        elif self.grouping == "knn":
             act = torch.relu_(g.sub_(shift.unsqueeze(2)))
         else:
             act = torch.empty(bsz, m, k, per_point.shape[-1], dtype=xyz.dtype, device=xyz.device)
