@@ -67,10 +67,25 @@ class GraspWorld:
 
     # ---- scene ------------------------------------------------------------------------
     def set_object(self, body: int) -> None:
+        """Make ``body`` the object of the next attempts (removing the previous one).
+
+        Why collisions with the plane are re-enabled here: every attempt ends with the
+        support removed (plane–object pairs disabled), and PyBullet reuses a removed body's
+        id for the next body, filter pairs included — so without this, every other object
+        fell through the plane while settling and was "grasped" in free fall ~9 m below it
+        (45 % of the samples in the first 66 shards; ``multigrasp.train.dataset`` drops
+        those)."""
         if self.obj is not None and self.obj != body:
             self.p.removeBody(self.obj)
         self.obj = body
         self.state = None
+        set_body_collisions(self.p, self.plane, body, True)
+
+    def resting_on_plane(self, tol: float = 0.005) -> bool:
+        """Is the object on the support plane (above it, and its surface within ``tol``)?
+        Closest points, not the AABB: a turned mesh's box reaches below its lowest point."""
+        above = self.p.getBasePositionAndOrientation(self.obj)[0][2] > 0.0
+        return above and bool(self.p.getClosestPoints(self.obj, self.plane, distance=tol))
 
     def snapshot(self) -> None:
         """Save the current (resting) state; every attempt restores it."""

@@ -137,8 +137,8 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
     n = spec.n_types
     empty = Sample(object_id, inst.scale, inst.mass, np.zeros((0, 3)), np.zeros(0, np.uint8), np.array(poses),
                    np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros((0, n), np.int8), t)
-    if sum(len(c) for c in clouds) == 0:
-        return empty
+    if not world.resting_on_plane() or sum(len(c) for c in clouds) == 0:
+        return empty  # an object that is not at rest on the support has no label to give
     scene = assemble(clouds, poses, table=TABLE_PLANE, voxel_size=settings.voxel_size)
     if len(scene.points) < 20:
         return empty
