@@ -643,3 +643,57 @@ def gather_sub_relu(per_point, nbr, shift, out):  # pragma: no cover - compiled
                 for t in range(c):
                     v = src[t] - sh[t]
                     dst[t] = v if v > 0 else np.float32(0.0)
+
+
+@_njit()
+def grid_knn(points, sorted_pts, order, starts, dims, lo, cell, index, k, radius):  # pragma: no cover
+    """The k nearest points closer than ``radius`` to each ``points[index]``, nearest first,
+    from the cell grid of ``SceneCloud._normal_grid`` (cells of edge ``cell``; the cells
+    within ⌈radius / cell⌉ of the query's): (distances m×k, inf where fewer than k; indices
+    m×k, N there) — the output of ``cKDTree.query(…, k, distance_upper_bound=radius)``.
+    Equal distances: the lower point index first. Why: GEN's 200 queries cost less than
+    building the KD-tree, and the grid is built for the normals anyway."""
+    m = index.shape[0]
+    n = points.shape[0]
+    dist = np.full((m, k), np.inf)
+    out = np.full((m, k), n, np.int64)
+    r2 = radius * radius
+    reach = int(np.ceil(radius / cell))
+    d0, d1, d2 = dims[0], dims[1], dims[2]
+    hv = np.empty(k)
+    hi = np.empty(k, np.int64)
+    for i in range(m):
+        q = index[i]
+        qx, qy, qz = points[q, 0], points[q, 1], points[q, 2]
+        cx = int((qx - lo[0]) / cell)
+        cy = int((qy - lo[1]) / cell)
+        cz = int((qz - lo[2]) / cell)
+        cnt = 0
+        for ix in range(max(cx - reach, 0), min(cx + reach + 1, d0)):
+            for iy in range(max(cy - reach, 0), min(cy + reach + 1, d1)):
+                base = (ix * d1 + iy) * d2
+                for c in range(base + max(cz - reach, 0), base + min(cz + reach + 1, d2)):
+                    for t in range(starts[c], starts[c + 1]):
+                        dx, dy, dz = sorted_pts[t, 0] - qx, sorted_pts[t, 1] - qy, sorted_pts[t, 2] - qz
+                        d = dx * dx + dy * dy + dz * dz
+                        if d >= r2:
+                            continue
+                        j = order[t]
+                        if cnt < k:
+                            p = cnt
+                            cnt += 1
+                        elif d < hv[k - 1] or (d == hv[k - 1] and j < hi[k - 1]):
+                            p = k - 1
+                        else:
+                            continue
+                        # insertion into the sorted list by (distance, index)
+                        while p > 0 and (hv[p - 1] > d or (hv[p - 1] == d and hi[p - 1] > j)):
+                            hv[p] = hv[p - 1]
+                            hi[p] = hi[p - 1]
+                            p -= 1
+                        hv[p] = d
+                        hi[p] = j
+        for j in range(cnt):
+            dist[i, j] = np.sqrt(hv[j])
+            out[i, j] = hi[j]
+    return dist, out

@@ -45,6 +45,17 @@ class SceneCloud:
     def __len__(self) -> int:
         return len(self.points)
 
+    def neighbours(self, index: np.ndarray, k: int, radius: float) -> tuple[np.ndarray, np.ndarray]:
+        """(distances m×k, indices m×k) of the k nearest points closer than ``radius`` to
+        ``points[index]``, nearest first; inf / N where fewer — ``kdtree.query``'s answer
+        (``_kernels.grid_knn`` on the normals' cell grid when compiled)."""
+        index = np.asarray(index, dtype=np.int64)
+        if _k.HAVE_NUMBA and len(self.points):
+            sorted_pts, starts, dims, lo, cell, order = self._normal_grid()
+            return _k.grid_knn(self.points, sorted_pts, order, starts, dims, lo, cell, index, int(k), float(radius))
+        dist, nn = self.kdtree.query(self.points[index], k=k, distance_upper_bound=radius)
+        return dist.reshape(len(index), k), nn.reshape(len(index), k)
+
     @property
     def kdtree(self) -> cKDTree:
         """scipy's cKDTree: batched C queries (open3d's KDTreeFlann answers one point
@@ -55,7 +66,8 @@ class SceneCloud:
 
     def _normal_grid(self):
         """Points bucketed in cells of the normal radius (the points in cell order + cell
-        starts), so a radius search looks at 27 cells, reading contiguous memory."""
+        starts, …, and the order itself), so a radius search looks at 27 cells, reading
+        contiguous memory."""
         if self._grid is None:
             cell = NORMAL_RADIUS
             lo = np.array([self.points[:, j].min() for j in range(3)]) - 1e-9  # per column: fast
@@ -64,7 +76,7 @@ class SceneCloud:
             key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
             order = np.argsort(key, kind="stable")
             starts = np.r_[0, np.cumsum(np.bincount(key, minlength=int(np.prod(dims))))]
-            self._grid = (np.ascontiguousarray(self.points[order]), starts, dims, lo, cell)
+            self._grid = (np.ascontiguousarray(self.points[order]), starts, dims, lo, cell, order)
         return self._grid
 
     def normals_at(self, index: np.ndarray, radius: float = NORMAL_RADIUS) -> np.ndarray:
@@ -81,7 +93,7 @@ class SceneCloud:
         radius = min(radius, NORMAL_RADIUS)
         cams = self.camera_positions[self.camera_index[index]]
         if _k.HAVE_NUMBA:
-            sorted_pts, starts, dims, lo, cell = self._normal_grid()
+            sorted_pts, starts, dims, lo, cell, _ = self._normal_grid()
             return _k.radius_normals(self.points, sorted_pts, starts, dims, lo, cell, index, radius, cams)
         # reference path: ragged ball queries, covariance by bincount
         lists = self.kdtree.query_ball_point(self.points[index], radius)
@@ -407,7 +419,9 @@ def assemble(
         target_mask=mask,
     )
     if len(world):
-        _ = scene.kdtree  # build now so its cost is accounted to assembly
+        # the neighbour index, built now so its cost is accounted to assembly: the cell grid
+        # GEN's queries and the normals use when compiled, else scipy's KD-tree
+        _ = scene._normal_grid() if _k.HAVE_NUMBA else scene.kdtree
     t4 = time.perf_counter()
     scene.timings = {
         "merge_crop_ms": (t1 - t0) * 1e3,

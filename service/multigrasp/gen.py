@@ -65,9 +65,8 @@ def local_frames(
     if m == 0:
         return np.zeros((0, 3, 3))
     k = min(MAX_FRAME_NEIGHBOURS, len(scene.points))
-    dist, nn = scene.kdtree.query(scene.points[index], k=k, distance_upper_bound=radius)
-    nn = nn.reshape(m, k)
-    valid = np.isfinite(dist.reshape(m, k))  # missing neighbours come back as index N
+    dist, nn = scene.neighbours(index, k, radius)
+    valid = np.isfinite(dist)  # missing neighbours come back as index N
     uniq, inverse = np.unique(nn[valid], return_inverse=True)
     normals = np.zeros((m, k, 3))
     t0 = time.perf_counter()
