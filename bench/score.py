@@ -1,8 +1,10 @@
-"""Benchmark of the score stage (EVAL): 400 crops through each network config, against the
+"""Benchmark of the score stage (EVAL): a batch of crops through each network config (400 for
+``compact``; 108 for ``paper``, what reaches the network on the analytic scene), against the
 machine's own matmul peak measured in the same run (so the ratio holds on a noisy, shared
-host — read ratios, not absolutes).
+host — read ratios, not absolutes), with a split of one call into neighbourhood search,
+linear layers (GEMMs), weighted sum and the rest.
 
-    .venv/bin/python bench/score.py [--configs compact,paper] [--k 400] [--threads 2]
+    .venv/bin/python bench/score.py [--configs compact,paper] [--k 400] [--paper-k 108] [--threads 2]
 
 Prints a table and writes ``bench/results/score.json``. Timings are medians of
 ``--repeats`` calls of ``Scorer.score`` (fused batch norm, inference mode, the Scorer's chunk
@@ -64,6 +66,45 @@ def matmul_flops(scorer: Scorer, crops: np.ndarray) -> float:
     return float(fc.get_total_flops())
 
 
+def stage_split(scorer: Scorer, crops: np.ndarray) -> dict[str, float]:
+    """ms per part of one ``score`` call: neighbourhood search + density (``_group_knn`` /
+    ``_group_serial``), the linear layers (GEMMs: ``LinearBN``), the weighted sum (bmm), and
+    the rest (gathers, centre subtraction, ReLU, density scale, head glue). Measured by
+    wrapping those methods for one extra call, so it shows what holds the stage back."""
+    from multigrasp.network import pointconv as pc
+
+    spent: dict[str, float] = {"grouping": 0.0, "linear (GEMM)": 0.0, "weighted sum (bmm)": 0.0}
+    saved = {}
+
+    def wrap(owner, name, key):
+        fn = getattr(owner, name)
+        saved[(owner, name)] = fn
+
+        def timed(*a, **kw):
+            t = time.perf_counter()
+            try:
+                return fn(*a, **kw)
+            finally:
+                spent[key] += time.perf_counter() - t
+        setattr(owner, name, timed)
+
+    wrap(pc.PointConv, "_group_knn", "grouping")
+    wrap(pc.PointConv, "_group_serial", "grouping")
+    wrap(pc.LinearBN, "forward", "linear (GEMM)")
+    wrap(pc.PointConv, "_weighted_sum", "weighted sum (bmm)")
+    try:
+        t = time.perf_counter()
+        scorer.score(crops)
+        total = time.perf_counter() - t
+    finally:
+        for (owner, name), fn in saved.items():
+            setattr(owner, name, fn)
+    out = {k: v * 1e3 for k, v in spent.items()}
+    out["other"] = total * 1e3 - sum(out.values())
+    out["total"] = total * 1e3
+    return out
+
+
 def time_score(scorer: Scorer, crops: np.ndarray, repeats: int) -> tuple[list[float], list[float]]:
     """(wall seconds, process CPU seconds) per call. CPU time is the load-robust figure on a
     shared host: other processes stretch the wall clock, not the work this one does."""
@@ -82,9 +123,12 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configs", default="compact,paper")
     ap.add_argument("--k", type=int, default=400, help="crops per call")
+    ap.add_argument("--paper-k", type=int, default=108,
+                    help="crops per call for the paper config (108: what reaches the network on the "
+                         "analytic 2 × 640×480 scene, bench/latency.py --scene analytic)")
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=5)
-    ap.add_argument("--paper-repeats", type=int, default=2)
+    ap.add_argument("--paper-repeats", type=int, default=5)
     ap.add_argument("--out", default=str(RESULTS))
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
@@ -96,19 +140,22 @@ def main() -> int:
         modes = [False, True] if amx else [False]
         for bf16 in modes:
             scorer = make_scorer(config, bf16)
-            crops = probe_crops(scorer.n_points, args.k, seed=2)
+            k = args.paper_k if config == "paper" else args.k
+            crops = probe_crops(scorer.n_points, k, seed=2)
             flops = matmul_flops(scorer, crops)
             reps = args.repeats if config == "compact" else args.paper_repeats
             ts, cpu = time_score(scorer, crops, reps)
+            split = stage_split(scorer, crops)
             med = float(np.median(ts))
             peak = peak16 if bf16 else peak32
             rows.append({
-                "config": config, "dtype": "bf16" if bf16 else "fp32", "k": args.k,
+                "config": config, "dtype": "bf16" if bf16 else "fp32", "k": k,
                 "n_points": scorer.n_points, "params": scorer.card["params"],
                 "median_ms": med * 1000, "min_ms": min(ts) * 1000, "cpu_ms": float(np.median(cpu)) * 1000,
-                "gflops_per_cpu_s": flops / float(np.median(cpu)) / 1e9, "us_per_crop": med / args.k * 1e6,
+                "gflops_per_cpu_s": flops / float(np.median(cpu)) / 1e9, "us_per_crop": med / k * 1e6,
                 "gflop": flops / 1e9, "gflops": flops / med / 1e9, "peak_gflops": peak,
                 "fraction_of_peak": flops / med / 1e9 / peak, "repeats": reps, "chunk": scorer.chunk,
+                "split_ms": {key: round(v, 1) for key, v in split.items()},
             })
     peak32_after = matmul_peak(torch.float32, size=1024, repeats=8)
     torch.set_num_threads(1)
@@ -136,6 +183,9 @@ def main() -> int:
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1) + "\n")
+    for r in rows:
+        print(f"{r['config']} {r['dtype']} ({r['k']} crops), one call split: "
+              + ", ".join(f"{key} {v:.0f} ms" for key, v in r["split_ms"].items()))
     print(f"wrote {out}")
     return 0
 

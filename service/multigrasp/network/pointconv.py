@@ -14,7 +14,10 @@ neighbourhood is found — which is where the time goes on a CPU
   squared-distance matrix per layer is computed and reused three times: for the Gaussian
   kernel density of every input point, for FPS (a row gather per step instead of a fresh
   distance computation) and for the kNN of the centres (sampled centres are input points, so
-  their rows are already there — no second search).
+  their rows are already there — no second search). On the CPU, FPS and the k-nearest
+  selection run compiled (``_kernels.fps_knn``, a few crops at a time while their matrices
+  are in cache) on torch's own distances, so they choose exactly what the torch ops
+  (``_group_knn_torch``, kept for other devices) choose.
 * ``"serial"`` (the ``compact`` config's): points are put in Z-order (Morton code over the
   crop box) once at the input; centres are every ``stride``-th point of that order and a
   neighbourhood is the window of ``K`` consecutive points around its centre — the
@@ -31,6 +34,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import threading
 from concurrent.futures import ThreadPoolExecutor
 
 import torch
@@ -40,6 +44,7 @@ from .. import _kernels as _k
 
 KNN_CACHE_ELEMS = 8 * 1024 * 1024  # distance-matrix entries per grouping step (32 MB)
 _POOL: ThreadPoolExecutor | None = None
+_POOL_LOCK = threading.Lock()  # concurrent requests may score at once
 
 
 def _over_batch(kernel, batched: list, *args) -> None:
@@ -52,11 +57,13 @@ def _over_batch(kernel, batched: list, *args) -> None:
     if parts <= 1:
         kernel(*batched, *args)
         return
-    if _POOL is None or _POOL._max_workers < parts:
-        _POOL = ThreadPoolExecutor(max_workers=parts, thread_name_prefix="pointconv")
+    with _POOL_LOCK:
+        if _POOL is None or _POOL._max_workers < parts:
+            _POOL = ThreadPoolExecutor(max_workers=parts, thread_name_prefix="pointconv")
+        pool = _POOL
     cuts = [bsz * i // parts for i in range(parts + 1)]
-    futures = [_POOL.submit(kernel, *(a[lo:hi] for a in batched), *args)
-               for lo, hi in zip(cuts[:-1], cuts[1:]) if hi > lo]
+    futures = [pool.submit(kernel, *(a[lo:hi] for a in batched), *args)
+               for lo, hi in itertools.pairwise(cuts) if hi > lo]
     for f in futures:
         f.result()
 
