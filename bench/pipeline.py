@@ -34,10 +34,10 @@ sys.path.insert(0, str(HERE))
 EXAMPLE = HERE.parent / "service" / "multigrasp" / "examples" / "scene.npz"
 
 STAGES = [
-    ("assembly_ms", "assembly (merge, workspace, table, voxel, KD-tree)"),
+    ("assembly_ms", "assembly (merge, workspace, table, voxel, neighbour grid)"),
     ("merge_crop_ms", "  transform + workspace + table (fused)"),
     ("voxel_ms", "  voxel grid 3 mm"),
-    ("kdtree_ms", "  KD-tree"),
+    ("kdtree_ms", "  neighbour grid (KD-tree without numba)"),
     ("normals_ms", "normals (only where GEN needs them)"),
     ("gen_ms", "GEN incl. normals"),
     ("cloud_filters_ms", "filters: cloud collision + points between fingers"),
@@ -108,6 +108,27 @@ def side_by_side(clouds, poses, options, spec):
     vpc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(vox.points))
     out["normals_open3d_all_points_ms (radius 1 cm)"] = best(
         lambda: vpc.estimate_normals(o3d.geometry.KDTreeSearchParamRadius(0.01)), n=3)
+    from multigrasp.cloud import SceneCloud
+    from multigrasp.filters import _cloud_filters
+    from multigrasp.gen import generate
+
+    # the cloud filters' first pass (every PROBE_STRIDE-th point) against one full scan
+    cands = generate(vox, options.num_candidates, seed=options.seed)
+    out[f"cloud_filters_probe_stride_{_kernels.PROBE_STRIDE}_ms"] = best(lambda: _cloud_filters(vox.points, cands, spec))
+    out["cloud_filters_single_full_scan_ms"] = best(lambda: _cloud_filters(vox.points, cands, spec, probe_stride=1))
+    # GEN's frame neighbours: the cell grid (built once, shared with the normals) vs a KD-tree
+    sample = np.random.default_rng(0).choice(len(vox.points), options.num_candidates // 2, replace=False)
+
+    def grid_query():
+        s_ = SceneCloud(vox.points, vox.camera_index, vox.camera_positions, vox.table_plane, {})
+        s_.neighbours(sample, 48, 0.02)
+
+    def kdtree_query():
+        s_ = SceneCloud(vox.points, vox.camera_index, vox.camera_positions, vox.table_plane, {})
+        s_.kdtree.query(vox.points[sample], k=48, distance_upper_bound=0.02)
+
+    out["gen_neighbours_grid_build_and_query_ms"] = best(grid_query)
+    out["gen_neighbours_kdtree_build_and_query_ms"] = best(kdtree_query)
     from multigrasp.detect import propose
 
     saved = _kernels.HAVE_NUMBA
