@@ -6,6 +6,11 @@ times (≈ 300 ms). One fused loop per candidate that transforms a point, drops 
 is outside the gripper's region, and answers all grasp types from the rasterised grid
 does the same work in a few milliseconds. ``tests/test_filters.py`` and
 ``tests/test_encode.py`` check that both paths agree exactly.
+
+Also here: GEN's neighbour query on the normals' cell grid (``grid_knn``, the answer of
+``cKDTree.query``) and, for the network's ``knn`` grouping, farthest point sampling with the
+k-nearest selection (``fps_knn``) and the grouped pre-activations (``gather_sub_relu``); the
+torch ops they replace stay in ``network/pointconv.py`` for other devices.
 """
 
 from __future__ import annotations
