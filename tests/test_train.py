@@ -161,7 +161,10 @@ def test_cli_train_and_evaluate(shard, tmp_path):
     out = tmp_path / "cli.pt"
     env_py = [sys.executable, "-m", "multigrasp.cli"]
     subprocess.run(env_py + ["train", "--data", str(shard), "--out", str(out), "--epochs", "1", "--split", "object",
-                             "--threads", "1"], check=True, capture_output=True, text=True, timeout=300)
+                             "--threads", "1", "--mirror", "0.25", "--balance"],
+                   check=True, capture_output=True, text=True, timeout=300)
+    recipe = load_model(out).card["training"]  # the recipe options reach the trainer and the card
+    assert recipe["mirror"] == 0.25 and recipe["class_weights"] is not None
     res = subprocess.run(env_py + ["evaluate", str(out), "--data", str(shard), "--split", "object",
                                    "--out", str(tmp_path / "table")], check=True, capture_output=True, text=True,
                          timeout=300)

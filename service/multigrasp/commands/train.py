@@ -13,6 +13,7 @@ import sys
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
+    # recipe options default to None = TrainOptions' defaults (no torch import at CLI start-up)
     parser.add_argument("--config", choices=["compact", "paper"], default="compact", help="network size")
     parser.add_argument("--arch", choices=["combined", "separate"], default="combined",
                         help="one network for all types (the paper's) or one per type (baseline)")
@@ -26,6 +27,16 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--batch-size", type=int, default=32)
     parser.add_argument("--lr", type=float, help="Adam learning rate (default 1e-3 compact, 3e-4 paper)")
     parser.add_argument("--patience", type=int, default=8, help="early stop after this many epochs without gain")
+    parser.add_argument("--mirror", type=float,
+                        help="probability of the y → −y mirror of a training crop (label-preserving: the hand is "
+                             "symmetric about its x–z plane; default 0.5); 0 turns it off")
+    parser.add_argument("--weight-decay", type=float, help="AdamW weight decay (default 0)")
+    parser.add_argument("--balance", action="store_true",
+                        help="per-type class weights (rarer class up-weighted; default off: it costs accuracy)")
+    parser.add_argument("--dropout", type=float, help="dropout before the logits (default: the config's)")
+    parser.add_argument("--select", choices=["acc", "auc", "acc+auc"],
+                        help="validation score for keeping the best epoch, LR plateaus and early stop")
+    parser.add_argument("--n-points", type=int, help="input points per crop (default: the config's)")
     parser.add_argument("--threads", type=int, help="torch CPU threads (default: every core)")
     parser.add_argument("--max-minutes", type=float, help="stop (and save the best epoch) after this long")
     parser.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint")
@@ -38,7 +49,11 @@ def main(args: argparse.Namespace) -> int:
     from multigrasp.errors import InputError
     from multigrasp.train.trainer import TrainOptions, train
 
+    recipe = {"mirror": args.mirror, "weight_decay": args.weight_decay, "dropout": args.dropout, "select": args.select,
+              "n_points": args.n_points}
     opts = TrainOptions(
+        **{k: v for k, v in recipe.items() if v is not None},
+        balance=args.balance,
         config=args.config, arch=args.arch, split=args.split, seed=args.seed, data=args.data, out=args.out,
         types=[t.strip() for t in args.types.split(",")] if args.types else None, epochs=args.epochs,
         batch_size=args.batch_size, lr=args.lr, patience=args.patience, threads=args.threads,

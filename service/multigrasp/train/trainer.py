@@ -1,18 +1,26 @@
-"""Training: Adam on the summed cross-entropy, class-balanced per type, with jitter
-augmentation, a checkpoint every epoch (resumable), early stopping on the validation set,
-and the finished model written as a self-describing model file with its test metrics.
+"""Training: Adam on the summed cross-entropy, with jitter and mirror augmentation, a
+checkpoint every epoch (resumable), early stopping on the validation set, and the finished
+model written as a self-describing model file with its test metrics.
 
 Choices for our data (a few thousand candidates, not the paper's 36 000): Adam at 1e-3
 (compact) / 3e-4 (paper) with batch 32 — the paper's 1e-5 / 16 is tuned for ten times the
 data and 200 epochs, and barely moves a fresh network in the epochs we can afford on a CPU;
 the learning rate halves when validation accuracy stalls for 3 epochs; early stop after 8
 epochs without a better validation accuracy (the model kept is the best epoch's), with
-batch-norm statistics recomputed exactly before each validation. Class imbalance:
-per-type class weights (the rarer class of each type weighted #common/#rare, capped at 5),
-since positive rates differ from 40 to 80 % between types. Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ) and a fresh
-random order of the crop's points (the crop's content is unchanged; FPS starts elsewhere) —
-no rotations: the crop is in the gripper frame, and turning it would change which grasp it
-shows.
+batch-norm statistics recomputed exactly before each validation.
+
+Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ), a fresh random order of the
+crop's points, and — half the time — the y → −y mirror (:func:`mirror_y`: the hand is
+symmetric about its x–z plane, so the mirrored crop has the same labels; it doubles the
+data for free). No rotations: the crop is in the gripper frame, and turning it would change
+which grasp it shows.
+
+Class imbalance: *not* re-weighted by default (``balance=False``). The goal metric is
+accuracy, and per-type class weights (rarer class × #common/#rare, capped at 5) move every
+type's decision threshold off the base rate: on the frozen 52-shard snapshot
+(runs/learn/results.md, object split, 3 seeds) mirror + no weights gave avg accuracy
+0.754 ± 0.004 against 0.72 ± 0.01 with weights (mirror) and 0.68 ± 0.04 for the old recipe
+(weights, no mirror), at the same or better precision-type AUC (0.72 vs 0.72 vs 0.70).
 """
 
 from __future__ import annotations
@@ -56,10 +64,11 @@ class TrainOptions:
     lr: float | None = None  # None: 1e-3 compact, 3e-4 paper
     patience: int = 8
     jitter: float = 0.001
-    mirror: float = 0.0  # probability of the y → −y mirror of a training crop (the hand is symmetric)
+    mirror: float = 0.5  # probability of the y → −y mirror of a training crop (the hand is symmetric)
     weight_decay: float = 0.0  # AdamW decoupled weight decay
-    balance: bool = True  # per-type class weights
+    balance: bool = False  # per-type class weights (off: the goal metric is accuracy)
     dropout: float | None = None  # override the config's dropout before the logits
+    n_points: int | None = None  # override the config's input size (the service crops what the card says)
     select: str = "acc"  # validation score for model selection / LR plateau / early stop: acc | auc | acc+auc
     threads: int | None = None
     resume: bool = True
@@ -190,7 +199,7 @@ def train(opts: TrainOptions) -> dict:
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
     spec = load_gripper()
-    n_points = resolve_config(opts.config).n_points
+    n_points = opts.n_points or resolve_config(opts.config).n_points
     ds = load_dataset(opts.data, n_points, cache_dir=opts.cache_dir, progress=opts.progress)
     if ds.gripper_hash and ds.gripper_hash != spec.hash:
         raise InputError(
@@ -207,6 +216,8 @@ def train(opts: TrainOptions) -> dict:
     cfg = resolve_config(opts.config)
     if opts.dropout is not None:
         cfg = dataclasses.replace(cfg, dropout=opts.dropout)
+    if opts.n_points is not None:
+        cfg = dataclasses.replace(cfg, n_points=opts.n_points)
     model = build_model(cfg, len(types), opts.arch).to(device)
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
     optim = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=opts.weight_decay)
