@@ -18,9 +18,9 @@ which grasp it shows.
 Class imbalance: *not* re-weighted by default (``balance=False``). The goal metric is
 accuracy, and per-type class weights (rarer class × #common/#rare, capped at 5) move every
 type's decision threshold off the base rate: on the frozen 52-shard snapshot
-(runs/learn/results.md, object split, 3 seeds) mirror + no weights gave avg accuracy
-0.754 ± 0.004 against 0.72 ± 0.01 with weights (mirror) and 0.68 ± 0.04 for the old recipe
-(weights, no mirror), at the same or better precision-type AUC (0.72 vs 0.72 vs 0.70).
+(object split, 3 seeds; the table is in the issue-4 report) mirror + no weights gave avg
+accuracy 0.754 ± 0.003 against 0.70 ± 0.03 with weights (mirror) and 0.68 ± 0.04 for the
+old recipe (weights, no mirror), at the same or better precision-type AUC (0.72, 0.72, 0.70).
 """
 
 from __future__ import annotations
