@@ -8,9 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from multigrasp.gripper import load_gripper
-from multigrasp.sim.grasp import GraspWorld
+from multigrasp.sim.grasp import PARK, GraspWorld
 from multigrasp.sim.label import place_object
 from multigrasp.sim.objects import sample_instance
 
@@ -43,3 +42,18 @@ def test_objects_rest_on_the_plane_after_attempts_on_earlier_objects(world):
 def test_an_object_below_the_plane_is_not_resting(world):
     world.p.resetBasePositionAndOrientation(world.obj, [0, 0, -1.0], [0, 0, 0, 1])
     assert not world.resting_on_plane()
+
+
+def test_a_new_object_settles_with_the_hand_parked_away(world):
+    rng = np.random.default_rng(5)
+    place_object(world, sample_instance("cube", rng, size_class="medium"), rng)
+    z = world.p.getBasePositionAndOrientation(world.obj)[0][2]
+    world.attempt(np.array([0.0, 0.0, world.p.getAABB(world.obj)[1][2]]), np.diag([1.0, -1.0, -1.0]), 3)
+    inst = sample_instance("duck", rng, size_class="medium")
+    from multigrasp.sim.objects import spawn
+
+    new = spawn(world.p, inst, (0.0, 0.0, 0.1))
+    world.set_object(new)
+    hand_at = np.array(world.p.getBasePositionAndOrientation(world.hand.body)[0])
+    assert np.linalg.norm(hand_at - PARK[:3, 3]) < 1e-6, hand_at  # not left over the drop point
+    assert z > 0

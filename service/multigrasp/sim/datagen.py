@@ -304,9 +304,17 @@ def dataset_card(shard_dir: str | Path) -> dict:
     paths = list(list_shards(Path(shard_dir)).values())
     if not paths:
         raise InputError(f"no shards (shard-*.npz) in {shard_dir}", field="shards")
+    from multigrasp.train.dataset import off_support_samples
+
     labels, collided, oids, n_samples, attempts, metas = [], [], [], 0, 0, []
+    off_samples, off_cands, off_shards = 0, [], []
     for path in paths:
         d = load_shard(path)
+        off = off_support_samples(d["points"], d["point_offsets"])
+        off_samples += int(off.sum())
+        off_cands.append(off[d["cand_sample"]])
+        if off.any():
+            off_shards.append(path.name)
         labels.append(d["labels"])
         collided.append(d["cand_collided"] if "cand_collided" in d else np.zeros(d["labels"].shape, bool))
         oids.extend(d["object_id"][d["cand_sample"]].tolist())
@@ -315,6 +323,12 @@ def dataset_card(shard_dir: str | Path) -> dict:
         metas.append(d["meta_dict"])
     L, C = np.concatenate(labels), np.concatenate(collided)
     names = metas[0]["type_names"]
+    off_c = np.concatenate(off_cands)
+    # the figures below are over the usable candidates: an object that fell through the plane
+    # (a bug fixed on 2026-12-14; shards made before it hold such samples) was not grasped
+    # off a support, and training drops it (multigrasp.train.dataset.off_support_samples)
+    L, C = L[~off_c], C[~off_c]
+    oids = [o for o, bad in zip(oids, off_c) if not bad]
     split = load_split()
     test = set(split["test"])
     objs = set(oids)
@@ -329,6 +343,10 @@ def dataset_card(shard_dir: str | Path) -> dict:
         "shards": len(paths),
         "samples": n_samples,
         "candidates": len(L),
+        "usable_attempts": int((~C).sum()),
+        "off_support_samples": off_samples,
+        "off_support_candidates": int(off_c.sum()),
+        "shards_with_off_support_samples": len(off_shards),
         "attempts": attempts,
         "simulator_failures": int((L == -1).sum()),
         "collided_before_execution": {n: int(C[:, i].sum()) for i, n in enumerate(names)},
@@ -374,8 +392,9 @@ from the shards in `{shard_dir}` — do not edit it by hand.
 |---|---|
 | shards | {card['shards']} |
 | samples (object pose + view pair, with ≥ 1 kept candidate) | {card['samples']} |
-| candidates | {card['candidates']} |
-| simulated grasp attempts | {card['attempts']} |
+| candidates (usable: object resting on the support) | {card['candidates']} |
+| left out: samples / candidates whose object had fallen through the plane (see below) | {card['off_support_samples']} / {card['off_support_candidates']} |
+| simulated grasp attempts (all / on usable candidates) | {card['attempts']} / {card['usable_attempts']} |
 | simulator failures (label −1) | {card['simulator_failures']} |
 | training objects / test objects | {card['train_objects']} / {card['test_objects']} |
 | candidates on training / test objects | {card['train_candidates']} / {card['test_candidates']} |
@@ -399,6 +418,14 @@ labelled 0 and flagged in `cand_collided`); each collision-free type is executed
 (under-actuated close, support plane removed, hold): 1 held, 0 dropped, −1 simulator failure.
 Physics: dt {card['sim']['dt']:.5f} s, {card['sim']['solver_iterations']} solver iterations.
 Object split: `service/multigrasp/sim/object_split.json` (fixed, by object id).
+
+**Known defect in the older shards.** Until 2026-12-14 every other object fell through the
+support plane while settling (PyBullet reused a removed body's id together with the plane
+collision pairs the previous attempt had disabled) and was rendered and "grasped" in free fall
+~9 m below the table. {card['shards_with_off_support_samples']} shards hold such samples; they are
+counted above but left out of every other figure, and training drops them
+(`multigrasp.train.dataset.off_support_samples`: cloud median below the plane). Shards made
+since hold none. Regenerating those shards (delete them and rerun the command below) would give clean ones.
 
 Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card['seed']},
 gripper spec hash {card['gripper_hash']}, code {', '.join(card['code_versions'])}.

@@ -74,12 +74,14 @@ class GraspWorld:
         id for the next body, filter pairs included — so without this, every other object
         fell through the plane while settling and was "grasped" in free fall ~9 m below it
         (45 % of the samples in the first 66 shards; ``multigrasp.train.dataset`` drops
-        those)."""
+        those). The hand is parked for the same reason: the last attempt left it where the
+        next object is dropped to settle."""
         if self.obj is not None and self.obj != body:
             self.p.removeBody(self.obj)
         self.obj = body
         self.state = None
         set_body_collisions(self.p, self.plane, body, True)
+        self.hand.teleport(PARK)
 
     def resting_on_plane(self, tol: float = 0.005) -> bool:
         """Is the object on the support plane (above it, and its surface within ``tol``)?
