@@ -37,7 +37,7 @@ WORKDIR /app
 COPY --chown=root:root models/ /app/models/
 # numba's kernel cache and matplotlib need writable directories for the non-root user;
 # passive OpenMP waiting and high malloc thresholds for CPU inference
-# (multigrasp.network.scorer.recommended_env, ../shared/notes/pointconv-cpu.md).
+# (multigrasp.commands.serve.CPU_ENV sets the same outside the image; ../shared/notes/pointconv-cpu.md).
 ENV PATH=/opt/venv/bin:$PATH \
     PYTHONUNBUFFERED=1 \
     NUMBA_CACHE_DIR=/opt/numba-cache \

@@ -10,7 +10,6 @@ if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32
 
 from __future__ import annotations
 
-import os
 from functools import lru_cache
 from typing import Any
 
@@ -155,15 +154,3 @@ class Scorer:
             "threads": self.threads,
             "version": self.card.get("version"),
         }
-
-
-def recommended_env() -> dict[str, str]:
-    """Environment settings that matter for CPU inference (set before torch starts its
-    thread pool): passive OpenMP waiting so idle workers do not spin against other
-    processes, and malloc thresholds high enough that big activations are not
-    mmap'd/unmapped on every call (``/work/shared/notes/pointconv-cpu.md``)."""
-    return {
-        "OMP_WAIT_POLICY": os.environ.get("OMP_WAIT_POLICY", "PASSIVE"),
-        "MALLOC_MMAP_THRESHOLD_": os.environ.get("MALLOC_MMAP_THRESHOLD_", str(1 << 30)),
-        "MALLOC_TRIM_THRESHOLD_": os.environ.get("MALLOC_TRIM_THRESHOLD_", str(1 << 30)),
-    }
