@@ -382,8 +382,10 @@ def main() -> int:
                 runs.append(throughput(svc.url, clouds, poses, options, n, args.per_client))
                 print(f"  {n} client(s): {runs[-1]['rps']:.2f} req/s", flush=True)
             svc.measure_rss(False)
-            rss_load = svc.rss_peak
             hwm = svc.hwm_mb()
+            # with no concurrent clients (--clients '') nothing sampled RSS under load: the
+            # kernel's high-water mark over the sequential requests is the peak then
+            rss_load = svc.rss_peak if counts else hwm
             rss_idle = svc.rss_mb()
         finally:
             svc.stop()
