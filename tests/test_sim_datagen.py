@@ -166,3 +166,38 @@ def test_ray_runs_the_same_shard_tasks(reference, tmp_path):
     assert totals["shards"] == 2 and totals["failed_shards"] == []
     for i, path in list_shards(out).items():
         assert _same(load_shard(path), reference[i])
+
+
+def test_sigterm_stops_datagen_at_once_and_keeps_whole_shards(tmp_path):
+    """`kill PID` (or Ctrl-C) must stop the job now — not after every submitted shard — leave
+    no worker behind, and say how to resume; the shards already written stay whole."""
+    import psutil
+
+    out = tmp_path / "shards"
+    cmd = [sys.executable, "-m", "multigrasp.cli", "datagen", "--out", str(out), "--workers", "1", "--quiet",
+           "--seed", "3", "--shards", "50", "--candidates-per-shard", "2", "--max-samples-per-shard", "4"]
+    err_path = tmp_path / "stderr.txt"
+    with open(err_path, "wb") as err:
+        proc = subprocess.Popen(cmd, env={**os.environ, "OMP_NUM_THREADS": "1"}, stdout=subprocess.DEVNULL,
+                                stderr=err, start_new_session=True)
+    try:
+        deadline = time.time() + 900
+        while not list_shards(out) and time.time() < deadline:
+            time.sleep(0.2)
+        assert list_shards(out), "no shard appeared"
+        workers = psutil.Process(proc.pid).children(recursive=True)
+        assert workers
+        proc.send_signal(signal.SIGTERM)  # the driver only, as a supervisor's stop would
+        rc = proc.wait(timeout=120)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    err = err_path.read_text(errors="replace")
+    assert rc == 130, err[-2000:]
+    assert "Run the same command again to resume" in err
+    _, alive = psutil.wait_procs(workers, timeout=15)  # the resource tracker exits just after the driver
+    assert not alive, [(w.pid, w.cmdline()) for w in alive]
+    assert 1 <= len(list_shards(out)) < 50
+    for path in list_shards(out).values():
+        load_shard(path)

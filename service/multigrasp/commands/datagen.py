@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
 from pathlib import Path
 
@@ -31,6 +32,10 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
+def _interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
 def main(args: argparse.Namespace) -> int:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from multigrasp.errors import InputError
@@ -49,9 +54,15 @@ def main(args: argparse.Namespace) -> int:
             max_samples_per_shard=args.max_samples_per_shard, max_points=args.max_points, objects=args.objects,
             gripper=args.gripper,
         )
+        signal.signal(signal.SIGTERM, _interrupt)  # `kill PID` stops as promptly as Ctrl-C
         totals = run(cfg, workers=args.workers, ray_address=args.ray, progress=not args.quiet, log=log)
     except InputError as exc:
         log(f"error: {exc}")
         return 2
+    except KeyboardInterrupt:
+        n = len(list(Path(args.out).glob("shard-*.npz")))
+        log(f"interrupted: {n} shards in {args.out} are whole and kept (writes are atomic); the shards "
+            "being made were dropped. Run the same command again to resume.")
+        return 130
     log(json.dumps(totals))
     return 1 if totals["failed_shards"] else 0

@@ -236,25 +236,47 @@ def _run_local(cfg, todo, version, workers, done, totals, log) -> None:
     while queue:
         ctx = get_context("spawn")
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            futures = {}
-            broken = False
-            while (queue or futures) and not broken:
-                while queue and len(futures) < 2 * workers:
-                    i = queue.pop(0)
-                    futures[pool.submit(_task, i, cfg, version)] = i
-                finished, _ = wait(futures, return_when=FIRST_COMPLETED)
-                for fut in finished:
-                    i = futures.pop(fut)
-                    try:
-                        done(*fut.result())
-                    except BrokenProcessPool:
-                        broken = True
-                        _retry(i, retries, queue, cfg, totals, log, "worker process died")
-                    except Exception as exc:  # noqa: BLE001 — whatever killed one shard, retry it
-                        _retry(i, retries, queue, cfg, totals, log, repr(exc))
-            if broken:  # every in-flight shard of a broken pool is lost: resubmit them
-                for fut, i in futures.items():
-                    _retry(i, retries, queue, cfg, totals, log, "worker pool broke", count=False)
+            try:
+                _drain(pool, queue, retries, cfg, version, workers, done, totals, log)
+            except BaseException:  # Ctrl-C / SIGTERM (see commands/datagen.py): stop now
+                _stop_pool(pool)
+                raise
+
+
+def _drain(pool, queue, retries, cfg, version, workers, done, totals, log) -> None:
+    """Feed ``queue`` to ``pool`` (2 shards per worker in flight) until it is empty or the
+    pool breaks; a failed shard goes back on the queue (``_retry``)."""
+    futures = {}
+    broken = False
+    while (queue or futures) and not broken:
+        while queue and len(futures) < 2 * workers:
+            i = queue.pop(0)
+            futures[pool.submit(_task, i, cfg, version)] = i
+        finished, _ = wait(futures, return_when=FIRST_COMPLETED)
+        for fut in finished:
+            i = futures.pop(fut)
+            try:
+                done(*fut.result())
+            except BrokenProcessPool:
+                broken = True
+                _retry(i, retries, queue, cfg, totals, log, "worker process died")
+            except Exception as exc:  # noqa: BLE001 — whatever killed one shard, retry it
+                _retry(i, retries, queue, cfg, totals, log, repr(exc))
+    if broken:  # every in-flight shard of a broken pool is lost: resubmit them
+        for i in futures.values():
+            _retry(i, retries, queue, cfg, totals, log, "worker pool broke", count=False)
+
+
+def _stop_pool(pool: ProcessPoolExecutor) -> None:
+    """Stop the workers at once instead of letting the pool's ``__exit__`` wait for every
+    submitted shard (minutes each): the shards they were making are lost, which is safe —
+    writes are atomic and only the driver writes — and the next run makes them again."""
+    procs = list((getattr(pool, "_processes", None) or {}).values())  # no public terminate()
+    for proc in procs:
+        proc.terminate()
+    pool.shutdown(wait=False, cancel_futures=True)
+    for proc in procs:
+        proc.join(timeout=10)
 
 
 def _retry(i, retries, queue, cfg, totals, log, why, count=True) -> None:
