@@ -329,14 +329,13 @@ def dataset_card(shard_dir: str | Path) -> dict:
     from multigrasp.train.dataset import off_support_samples
 
     labels, collided, oids, n_samples, attempts, metas = [], [], [], 0, 0, []
-    off_samples, off_cands, off_shards = 0, [], []
+    off_samples, off_cands, off_shards = 0, [], 0
     for path in paths:
         d = load_shard(path)
         off = off_support_samples(d["points"], d["point_offsets"])
         off_samples += int(off.sum())
         off_cands.append(off[d["cand_sample"]])
-        if off.any():
-            off_shards.append(path.name)
+        off_shards += int(off.any())
         labels.append(d["labels"])
         collided.append(d["cand_collided"] if "cand_collided" in d else np.zeros(d["labels"].shape, bool))
         oids.extend(d["object_id"][d["cand_sample"]].tolist())
@@ -368,7 +367,7 @@ def dataset_card(shard_dir: str | Path) -> dict:
         "usable_attempts": int((~C).sum()),
         "off_support_samples": off_samples,
         "off_support_candidates": int(off_c.sum()),
-        "shards_with_off_support_samples": len(off_shards),
+        "shards_with_off_support_samples": off_shards,
         "attempts": attempts,
         "simulator_failures": int((L == -1).sum()),
         "collided_before_execution": {n: int(C[:, i].sum()) for i, n in enumerate(names)},

@@ -199,8 +199,12 @@ def train(opts: TrainOptions) -> dict:
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
     spec = load_gripper()
-    n_points = opts.n_points or resolve_config(opts.config).n_points
-    ds = load_dataset(opts.data, n_points, cache_dir=opts.cache_dir, progress=opts.progress)
+    cfg = resolve_config(opts.config)
+    if opts.dropout is not None:
+        cfg = dataclasses.replace(cfg, dropout=opts.dropout)
+    if opts.n_points is not None:
+        cfg = dataclasses.replace(cfg, n_points=opts.n_points)
+    ds = load_dataset(opts.data, cfg.n_points, cache_dir=opts.cache_dir, progress=opts.progress)
     if ds.gripper_hash and ds.gripper_hash != spec.hash:
         raise InputError(
             f"the shards in {opts.data} were simulated for gripper hash {ds.gripper_hash}, "
@@ -213,11 +217,6 @@ def train(opts: TrainOptions) -> dict:
     if len(split.train) == 0:
         raise InputError("no training candidates after the split", field="data")
     torch.manual_seed(opts.seed)
-    cfg = resolve_config(opts.config)
-    if opts.dropout is not None:
-        cfg = dataclasses.replace(cfg, dropout=opts.dropout)
-    if opts.n_points is not None:
-        cfg = dataclasses.replace(cfg, n_points=opts.n_points)
     model = build_model(cfg, len(types), opts.arch).to(device)
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
     optim = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=opts.weight_decay)
