@@ -30,7 +30,8 @@ run: install
 	fi
 
 test: install
-	$(VENV)/bin/python -m pytest -q
+	# a hard ceiling under CI's 90 minutes, so a hang shows up as a failure with its output
+	timeout --kill-after=60 75m $(VENV)/bin/python -m pytest -q
 
 lint: install
 	$(VENV)/bin/ruff check service client tests bench

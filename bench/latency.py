@@ -235,7 +235,7 @@ def throughput(url: str, clouds, poses, options, clients: int, per_client: int) 
                     continue
                 walls.append((time.perf_counter() - t) * 1e3)
 
-    threads = [threading.Thread(target=worker) for _ in range(clients)]
+    threads = [threading.Thread(target=worker, daemon=True) for _ in range(clients)]
     for th in threads:
         th.start()
     barrier.wait()

@@ -13,7 +13,10 @@ random-weights stand-in.
 from __future__ import annotations
 
 import json
+import os
 import socket
+import sys
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +35,24 @@ SERVER_ENV = {
     "MULTIGRASP_LOG_JSON": "true",
     "MULTIGRASP_LOG_LEVEL": "info",
 }
+
+
+_EXIT_STATUS: list[int] = []
+
+
+def pytest_sessionfinish(session, exitstatus) -> None:
+    _EXIT_STATUS.append(int(exitstatus))
+
+
+def pytest_unconfigure(config) -> None:
+    """A thread a test forgot to stop must not keep the interpreter (and CI) alive after the
+    summary: the run exits with its own status and names the stray threads."""
+    stray = [t for t in threading.enumerate() if t is not threading.main_thread() and t.is_alive() and not t.daemon]
+    if stray:
+        sys.stdout.flush()
+        sys.stderr.write(f"\nconftest: non-daemon threads still running after the session: {stray}; exiting\n")
+        sys.stderr.flush()
+        os._exit(_EXIT_STATUS[-1] if _EXIT_STATUS else 1)
 
 
 def free_port() -> int:

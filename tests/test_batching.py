@@ -31,7 +31,7 @@ def test_concurrent_requests_are_merged_and_split_back(scorer):
         barrier.wait()
         out[i] = batcher(crops[i], request_id=f"r{i}")
 
-    threads = [threading.Thread(target=request, args=(i,)) for i in range(len(crops))]
+    threads = [threading.Thread(target=request, args=(i,), daemon=True) for i in range(len(crops))]
     for t in threads:
         t.start()
     for t in threads:

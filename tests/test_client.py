@@ -121,7 +121,7 @@ def test_503_is_retried_until_served(guarded, scene):
         except Exception as exc:  # noqa: BLE001 — collected and asserted below
             errors.append(exc)
 
-    threads = [threading.Thread(target=robot) for _ in range(4)]
+    threads = [threading.Thread(target=robot, daemon=True) for _ in range(4)]
     for t in threads:
         t.start()
     for t in threads:

@@ -141,7 +141,7 @@ def test_an_exception_in_one_request_neither_kills_nor_poisons(faulty, scene):
     def fire(rid: str) -> None:
         results[rid] = post(faulty.url, kwargs, rid)
 
-    threads = [threading.Thread(target=fire, args=(rid,)) for rid in rids]
+    threads = [threading.Thread(target=fire, args=(rid,), daemon=True) for rid in rids]
     for t in threads:
         t.start()
     for t in threads:
@@ -190,7 +190,7 @@ def test_a_failed_model_call_retries_its_batch_mates_alone(faulty, scene):
     for attempt in range(3):  # sharing a call depends on timing; a few tries make it certain
         results: dict[str, httpx.Response] = {}
         rids = [f"fault-model-b{attempt}", f"ok-b{attempt}-1", f"ok-b{attempt}-2", f"ok-b{attempt}-3"]
-        threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid)) for rid in rids]
+        threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True) for rid in rids]
         for t in threads:
             t.start()
         for t in threads:
@@ -209,11 +209,11 @@ def test_time_budget_answers_instead_of_abandoning(faulty, scene):
     kwargs = scene_kwargs(scene)
     results: dict[str, httpx.Response] = {}
     slow = [f"fault-slow-{i}" for i in range(4)]  # CONCURRENCY=4 on this server
-    threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid)) for rid in slow]
+    threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True) for rid in slow]
     for t in threads:
         t.start()
     time.sleep(1.0)  # the four hold the slots
-    waiting = threading.Thread(target=_store, args=(results, faulty.url, kwargs, "queued-1"))
+    waiting = threading.Thread(target=_store, args=(results, faulty.url, kwargs, "queued-1"), daemon=True)
     waiting.start()
     trickle = _slow_body(faulty.url)
     for t in [*threads, waiting]:
@@ -309,26 +309,33 @@ def test_killed_worker_is_replaced_and_clients_see_no_error(two_workers, scene):
                 except Exception as exc:  # noqa: BLE001 — every client-visible failure counts
                     errors.append(repr(exc))
 
-    threads = [threading.Thread(target=robot) for _ in range(4)]
+    threads = [threading.Thread(target=robot, daemon=True) for _ in range(4)]
     for t in threads:
         t.start()
-    time.sleep(3)
-    served_before = served[0]
-    victim = min(first)
-    os.kill(victim, signal.SIGKILL)
-    deadline = time.monotonic() + 120
-    while not (len(worker_pids(srv)) == 2 and victim not in worker_pids(srv)):
-        assert time.monotonic() < deadline, "the supervisor did not replace the killed worker"
-        time.sleep(0.2)
-    replacement = (worker_pids(srv) - first).pop()
-    while not any(e.get("msg") == "model ready" and e.get("pid") == replacement for e in srv.logs()):
-        assert time.monotonic() < deadline, "the replacement never loaded its model"
-        time.sleep(0.2)
-    served_at_replacement = served[0]
-    time.sleep(4)  # traffic reaches the replacement too
-    stop.set()
-    for t in threads:
-        t.join(120)
+    try:
+        time.sleep(3)
+        served_before = served[0]
+        victim = min(first)
+        os.kill(victim, signal.SIGKILL)
+        deadline = time.monotonic() + 120
+        while True:
+            # one listing per look: two listings could straddle the moment the victim turns
+            # zombie before its replacement is forked, and "2 live, victim gone" would be a mix
+            now = worker_pids(srv)
+            if len(now) == 2 and victim not in now and now - first:
+                break
+            assert time.monotonic() < deadline, f"the supervisor did not replace the killed worker: {now}"
+            time.sleep(0.2)
+        replacement = (now - first).pop()
+        while not any(e.get("msg") == "model ready" and e.get("pid") == replacement for e in srv.logs()):
+            assert time.monotonic() < deadline, "the replacement never loaded its model"
+            time.sleep(0.2)
+        served_at_replacement = served[0]
+        time.sleep(4)  # traffic reaches the replacement too
+    finally:
+        stop.set()  # the robots stop even when an assertion above failed
+        for t in threads:
+            t.join(120)
     assert not errors, errors
     assert served_before > 0 and served[0] > served_at_replacement, (
         served_before,
@@ -357,7 +364,7 @@ def test_sigterm_lets_in_flight_requests_finish(two_workers, scene):
         except httpx.HTTPError as exc:
             results.append(repr(exc))
 
-    threads = [threading.Thread(target=fire) for _ in range(4)]
+    threads = [threading.Thread(target=fire, daemon=True) for _ in range(4)]
     for t in threads:
         t.start()
     deadline = time.monotonic() + 30

@@ -89,7 +89,7 @@ def run_clients(url: str, scene: dict, clients: int, seconds: float) -> dict:
                         errors.append(repr(exc)[:300])
                 n += 1
 
-    threads = [threading.Thread(target=robot, args=(i,)) for i in range(clients)]
+    threads = [threading.Thread(target=robot, args=(i,), daemon=True) for i in range(clients)]
     t0 = time.monotonic()
     for t in threads:
         t.start()

@@ -314,7 +314,7 @@ def test_overload_answers_503_with_retry_after(guarded, scene):
     def fire():
         results.append(httpx.post(f"{guarded.url}/grasps", json=body, headers=auth, timeout=120))
 
-    threads = [threading.Thread(target=fire) for _ in range(4)]
+    threads = [threading.Thread(target=fire, daemon=True) for _ in range(4)]
     for t in threads:
         t.start()
     for t in threads:
