@@ -264,3 +264,23 @@ def test_bf16_autocast_stays_within_0_02_of_fp32(tmp_path):
     assert np.abs(ref - low).max() <= 0.02
     auto = Scorer(model, scorer.card, spec=spec, bf16="auto")
     assert auto.bf16 == (cpu_has_amx() and auto.bf16_error is not None and auto.bf16_error <= 0.02)
+
+
+def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
+    """A card with ``inference.mirror_average``: each probability is the mean of the plain
+    model's on the crop and on its y-mirror, so a crop and its mirror get the same scores."""
+    spec = load_gripper()
+    model, crops = _trained_compact()
+    plain = load_model(_save(tmp_path, model, spec, "plain.pt"), spec, bf16=False)
+    averaged = load_model(
+        _save(tmp_path, model, spec, "avg.pt", extra={"inference": {"mirror_average": True}}), spec, bf16=False
+    )
+    mirrored = crops * np.array([1, -1, 1], np.float32)
+    assert averaged.mirror_average and not plain.mirror_average
+    assert averaged.describe()["mirror_average"] is True
+    expected = 0.5 * (plain.score(crops) + plain.score(mirrored))
+    assert np.allclose(averaged.score(crops), expected, atol=1e-6)
+    assert np.allclose(averaged.score(mirrored), averaged.score(crops), atol=1e-6)
+    assert not np.allclose(plain.score(mirrored), plain.score(crops), atol=1e-3)  # the plain net is not symmetric
+    averaged.chunk = 5  # chunking does not change the answer
+    assert np.allclose(averaged.score(crops), expected, atol=1e-6)

@@ -32,6 +32,23 @@ from .pointconv import LinearBN, PointConv, morton_order
 CROP_BOX = ((-0.09, 0.09), (-0.076, 0.076), (-0.085, 0.155))
 
 
+def mirror_y(crops: torch.Tensor) -> torch.Tensor:
+    """The crops of the scene mirrored in the gripper's x–z plane: y → −y.
+
+    Why the mirrored crop shows the same grasp: the Robotiq 3F hand is symmetric about its
+    x–z plane (``grippers/robotiq_3f.toml``: the thumb's base at y = 0 leaning along −x,
+    fingers B and C at y = ±0.036 with opposite scissor signs and the same links and
+    torques), so the mirrored hand is the same hand. Reflecting the whole scene (object,
+    table, gravity) in the plane through c spanned by the candidate's x and z leaves the
+    candidate (c, R) unchanged (x and z lie in the plane, so y = z × x too) and maps each
+    point's gripper-frame coordinates (x, y, z) to (x, −y, z); physics is invariant under a
+    reflection, so the grasp of every type has the same outcome. The table and gravity are
+    not in the crop, so the network only sees y → −y. Not x (thumb vs two fingers) nor z.
+    Training uses it as augmentation; the Scorer averages a crop's and its mirror's
+    predictions (``inference.mirror_average`` in the model card)."""
+    return crops * crops.new_tensor([1.0, -1.0, 1.0])
+
+
 @dataclass(frozen=True)
 class LayerConfig:
     mlp: tuple[int, ...]

@@ -46,6 +46,7 @@ from ..network import (
     summed_cross_entropy,
 )
 from ..network.loss import class_weights_from_labels
+from ..network.model import mirror_y
 from .dataset import CropDataset, Split, load_dataset, make_split
 from .evaluate import evaluate_scorer, roc_auc, write_json
 
@@ -65,6 +66,7 @@ class TrainOptions:
     patience: int = 8
     jitter: float = 0.001
     mirror: float = 0.5  # probability of the y → −y mirror of a training crop (the hand is symmetric)
+    mirror_average: bool = True  # the shipped model averages each crop's and its mirror's predictions
     weight_decay: float = 0.0  # AdamW decoupled weight decay
     balance: bool = False  # per-type class weights (off: the goal metric is accuracy)
     dropout: float | None = None  # override the config's dropout before the logits
@@ -86,21 +88,6 @@ def pick_device(name: str = "auto") -> torch.device:
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     return torch.device(name)
-
-
-def mirror_y(crops: torch.Tensor) -> torch.Tensor:
-    """The crops of the scene mirrored in the gripper's x–z plane: y → −y.
-
-    Why this is a label-preserving augmentation: the Robotiq 3F hand is symmetric about its
-    x–z plane (``grippers/robotiq_3f.toml``: the thumb's base at y = 0 leaning along −x,
-    fingers B and C at y = ±0.036 with opposite scissor signs and the same links and
-    torques), so the mirrored hand is the same hand. Reflecting the whole scene (object,
-    table, gravity) in the plane through c spanned by the candidate's x and z leaves the
-    candidate (c, R) unchanged (x and z lie in the plane, so y = z × x too) and maps each
-    point's gripper-frame coordinates (x, y, z) to (x, −y, z); physics is invariant under a
-    reflection, so the grasp of every type has the same outcome. The table and gravity are
-    not in the crop, so the network only sees y → −y. Not x (thumb vs two fingers) nor z."""
-    return crops * crops.new_tensor([1.0, -1.0, 1.0])
 
 
 def augment(crops: torch.Tensor, jitter: float, gen: torch.Generator, mirror: float = 0.0) -> torch.Tensor:
@@ -322,6 +309,7 @@ def train(opts: TrainOptions) -> dict:
                      "class_weights": weights.cpu().tolist() if weights is not None else None,
                      "threads": threads, "device": str(device)},
         "excluded": ds.excluded,
+        "inference": {"mirror_average": opts.mirror_average},
         "history": state["history"],
         **opts.extra,
     }
