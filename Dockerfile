@@ -30,8 +30,10 @@ RUN apt-get update \
  && useradd --system --uid 10001 --user-group --home-dir /app --shell /usr/sbin/nologin multigrasp
 COPY --from=build /opt/venv /opt/venv
 # Compile the numba kernels once at build time (the cache is reused when the host CPU matches,
-# recompiled into the same writable directory when it does not).
+# recompiled into the same writable directory when it does not): the detection core's, and
+# the `paper` network's FPS + kNN grouping and fused gathers (one forward of an untrained net).
 RUN NUMBA_CACHE_DIR=/opt/numba-cache /opt/venv/bin/python -c "from multigrasp.detect import warm_up; warm_up()" \
+ && NUMBA_CACHE_DIR=/opt/numba-cache /opt/venv/bin/python -c "import torch; from multigrasp.network import build_model; net = build_model('paper', 5).eval(); torch.inference_mode()(net)(torch.rand(2, 1024, 3) * 0.05)" \
  && chown -R 10001:10001 /opt/numba-cache
 WORKDIR /app
 COPY --chown=root:root models/ /app/models/
