@@ -12,6 +12,7 @@ what the service feeds the model — and cached in float16 (≈0.1 mm resolution
 from __future__ import annotations
 
 import hashlib
+import os
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -207,7 +208,7 @@ def load_dataset(
         {"off_support": int(sum(q["n_off_support"] for q in parts))},
     )
     cache_dir.mkdir(parents=True, exist_ok=True)
-    tmp = cache.with_name(cache.name + ".tmp.npz")
+    tmp = cache.with_name(f"{cache.name}.{os.getpid()}.tmp.npz")  # concurrent trainings build it side by side
     np.savez(
         tmp, crops=ds.crops, labels=ds.labels, object_id=ds.object_id, sample=ds.sample,
         type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash, excluded=json.dumps(ds.excluded),
