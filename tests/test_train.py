@@ -286,3 +286,33 @@ def test_mirror_augmentation_is_the_crop_of_the_mirrored_scene():
     np.testing.assert_allclose(key(out[0].numpy()), key(got[:256]), atol=1e-6)
     same = augment(x, 0.0, torch.Generator().manual_seed(0), mirror=0.0)
     np.testing.assert_allclose(key(same[0].numpy()), key(a.xyz[:256]), atol=1e-6)
+
+
+def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
+    """``multigrasp ensemble``: one file whose probabilities are the mean of its members',
+    tested on the members' split; members trained unlike are refused with exit 2."""
+    from multigrasp.cli import main as cli
+
+    common = {"split": "object", "data": str(shard), "epochs": 1, "cache_dir": str(tmp_path / "c"),
+              "progress": False, "threads": 1}
+    paths = [tmp_path / f"s{s}.pt" for s in (0, 1)]
+    for s, p in enumerate(paths):
+        train(TrainOptions(out=str(p), seed=s, **common))
+    out = tmp_path / "ens.pt"
+    assert cli(["ensemble", *map(str, paths), "--out", str(out), "--data", str(shard)]) == 0
+    ens = load_model(out, load_gripper())
+    members = [load_model(p) for p in paths]
+    assert ens.card["arch"] == "ensemble" and ens.card["members"] == 2
+    assert ens.card["params"] == sum(m.card["params"] for m in members)
+    assert ens.mirror_average and ens.card["split"] == members[0].card["split"]
+    crops = load_dataset(shard, 256, cache_dir=tmp_path / "c", progress=False).crops[:40].astype(np.float32)
+    np.testing.assert_allclose(ens.score(crops), np.mean([m.score(crops) for m in members], axis=0), atol=1e-5)
+    assert {"avg_acc", "avg_auc", "types"} <= ens.card["metrics"]["object"].keys()
+    assert [e["seed"] for e in ens.card["ensemble_of"]] == [0, 1]
+    assert json.loads(out.with_suffix(".json").read_text())["arch"] == "ensemble"
+    other = tmp_path / "2type.pt"
+    train(TrainOptions(out=str(other), types=["basic_power", "basic_precision"], **common))
+    res = subprocess.run([sys.executable, "-m", "multigrasp.cli", "ensemble", str(paths[0]), str(other), "--out",
+                          str(tmp_path / "bad.pt"), "--data", str(shard)], capture_output=True, text=True, timeout=300,
+                         check=False)
+    assert res.returncode == 2 and "type_names" in res.stderr and not (tmp_path / "bad.pt").exists()

@@ -18,6 +18,7 @@ VERBS: dict[str, tuple[str, str]] = {
     "detect": ("multigrasp.commands.detect", "send a scene to the service and save (and plot) its grasps"),
     "train": ("multigrasp.commands.train", "train a grasp-type network on simulation shards"),
     "evaluate": ("multigrasp.commands.evaluate", "Table I metrics of model files on their test split"),
+    "ensemble": ("multigrasp.commands.ensemble", "merge trained models (e.g. three seeds) into one averaging model file"),
     "datagen": ("multigrasp.commands.datagen", "label grasp candidates in PyBullet and write dataset shards"),
     "clear-table": ("multigrasp.commands.clear_table", "the paper's Table II clearing benchmark in simulation"),
 }

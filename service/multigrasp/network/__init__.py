@@ -9,6 +9,7 @@ from .loss import class_weights_from_labels, summed_cross_entropy
 from .model import (
     CONFIGS,
     CROP_BOX,
+    EnsembleNets,
     GraspTypeNet,
     NetConfig,
     SeparateNets,
@@ -21,6 +22,7 @@ from .scorer import Scorer
 __all__ = [
     "CONFIGS",
     "CROP_BOX",
+    "EnsembleNets",
     "GraspTypeNet",
     "ModelFileError",
     "NetConfig",

@@ -21,7 +21,7 @@ import torch
 from torch import nn
 
 from .. import __version__
-from .model import CROP_BOX, NetConfig, build_model, count_parameters
+from .model import CROP_BOX, EnsembleNets, NetConfig, build_model, count_parameters
 
 FORMAT_VERSION = 1
 WEIGHT_DTYPES = {"float16": torch.float16, "bfloat16": torch.bfloat16, "float32": torch.float32}
@@ -36,6 +36,8 @@ class ModelFileError(ValueError):
 
 
 def _model_arch(model: nn.Module) -> str:
+    if isinstance(model, EnsembleNets):
+        return "ensemble"
     return "separate" if hasattr(model, "nets") else "combined"
 
 
@@ -67,6 +69,7 @@ def save_model(
         "version": __version__,
         "config": cfg.to_dict(),
         "arch": _model_arch(model),
+        "members": len(model.nets) if isinstance(model, EnsembleNets) else 1,
         "n_types": model.n_types,
         "type_names": list(type_names),
         "gripper_name": gripper_name,
@@ -102,7 +105,7 @@ def read_model_file(path: str | Path) -> tuple[nn.Module, dict]:
         raise ModelFileError(
             path, f"model file format {card.get('format_version')} but this code reads {FORMAT_VERSION}"
         )
-    model = build_model(card["config"], card["n_types"], card["arch"])
+    model = build_model(card["config"], card["n_types"], card["arch"], int(card.get("members", 1)))
     state = {k: (v.float() if v.is_floating_point() else v) for k, v in state.items()}
     model.load_state_dict(state)
     model.eval()
