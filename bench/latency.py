@@ -80,7 +80,9 @@ STAGES = [
 
 # ------------------------------------------------------------------------------ machine
 def flops_per_crop(model_path: Path) -> tuple[float, dict]:
-    """Matmul FLOPs of one crop through the loaded (fused, eval) model, and its card."""
+    """Matmul FLOPs of one crop through the loaded (fused, eval) model — every member of an
+    ensemble, twice with mirror averaging (the Scorer runs the crop and its mirror) — and
+    its description."""
     import torch
     from multigrasp.network import load_model
     from multigrasp.network.scorer import probe_crops
@@ -91,7 +93,7 @@ def flops_per_crop(model_path: Path) -> tuple[float, dict]:
     crops = torch.from_numpy(probe_crops(scorer.n_points, n, seed=3))
     with FlopCounterMode(display=False) as fc, torch.inference_mode():
         scorer.model(crops)
-    return float(fc.get_total_flops()) / n, scorer.describe()
+    return float(fc.get_total_flops()) / n * (2 if scorer.mirror_average else 1), scorer.describe()
 
 
 # ------------------------------------------------------------------------------- service

@@ -39,8 +39,25 @@ def model_section(path: Path) -> tuple[str, dict]:
         f"`{card['dataset_hash']}`"),
         (f"- training: {card.get('trained_epochs')} epochs (best epoch {card.get('best_epoch')}, stopped by "
         f"{card.get('stop_reason')}), {card.get('steps')} Adam steps, lr {tr.get('lr')}, batch {tr.get('batch_size')}, "
-        f"jitter {tr.get('jitter_m')} m, seed {tr.get('seed')}, device {tr.get('device')}"),
+        f"jitter {tr.get('jitter_m')} m, seed {tr.get('seed')}, device {tr.get('device')}")
+        if card["arch"] != "ensemble" else
+        (f"- training (each member, `multigrasp train`, then `multigrasp ensemble`): up to "
+         f"{card.get('trained_epochs')} epochs with early stop, lr {tr.get('lr')}, batch {tr.get('batch_size')}, "
+         f"jitter {tr.get('jitter_m')} m, mirror {tr.get('mirror')}, device {tr.get('device')}"),
     ]
+    if card["arch"] == "ensemble":
+        members = card.get("ensemble_of", [])
+        lines.append(
+            f"- ensemble of {card.get('members')} COMBINED networks (probabilities averaged), trained alike with seeds "
+            + ", ".join(str(m.get("seed")) for m in members) + "; each member alone on its test split: "
+            + "; ".join(
+                f"seed {m.get('seed')}: avg acc {_f(v.get('avg_acc'))}, avg AUC {_f(v.get('avg_auc'))} ({kind})"
+                for m in members for kind, v in m.get("metrics", {}).items()
+            )
+        )
+    if card.get("inference", {}).get("mirror_average"):
+        lines.append("- inference: each crop scored as it is and y-mirrored, probabilities averaged "
+                     "(the hand is symmetric about its x–z plane); the members' own figures above include it")
     split = card.get("split") or {}
     if split:
         lines.append(
