@@ -12,8 +12,9 @@ the hand's base torn off its constraint, the object deep inside the hand at the 
 −1 is recorded, never folded into 0, so training can drop those attempts.
 
 Cost: ``SimParams.fast()`` (dt 1/240, 150 solver iterations — the converged solver, kept —
-but no stepped approach, the fingers' free-space travel skipped kinematically, a shorter
-hold, and an early exit once the object's COM has fallen ``drop_m``) is compared
+but no stepped approach, the fingers' free-space travel skipped kinematically, a close
+that ends 0.2 s after the fingers stop or once the grip is quasi-static, a shorter hold,
+and an early exit once the object's COM has fallen ``drop_m``) is compared
 against ``SimParams.converged()`` in tests/test_sim_agreement.py.
 """
 
@@ -241,7 +242,15 @@ class GraspWorld:
             self.skip_free_space()
         closer = UnderactuatedClose(hand)
         settle_left = int(prm.close_settle_s / prm.dt)
-        for _ in range(int(prm.close_max_s / prm.dt)):
+        # Quasi-static end of the close (fast path only): every finger joint moved less than
+        # close_static_rad over the last 24 steps and the object is at rest, 3 checks in a
+        # row. Such a grip no longer changes, though the stall detector may not call every
+        # finger stopped (a jittering contact), so squeezing on would only cost steps.
+        static = prm.close_until_settled and prm.close_static_rad is not None
+        finger_joints = [j for js in hand.joints for j in js]
+        q_hist: list[np.ndarray] = []
+        static_checks = 0
+        for k in range(1, int(prm.close_max_s / prm.dt) + 1):
             touching, _ = self._touching()
             done = closer.step(touching)
             pybullet.stepSimulation(physicsClientId=self._cid)
@@ -250,6 +259,16 @@ class GraspWorld:
                 settle_left -= 1
                 if settle_left <= 0:
                     break
+            if static and k % 4 == 0:
+                js = pybullet.getJointStates(hand.body, finger_joints, physicsClientId=self._cid)
+                q_hist.append(np.array([s[0] for s in js]))
+                if len(q_hist) > 6:
+                    q_hist.pop(0)
+                    speed = np.linalg.norm(p.getBaseVelocity(self.obj)[0])
+                    quiet = np.abs(q_hist[-1] - q_hist[0]).max() < prm.close_static_rad and speed < prm.still_speed
+                    static_checks = static_checks + 1 if quiet else 0
+                    if static_checks >= 3:
+                        break
         why = self._failed(palm)
         if why:
             return result(SIM_FAILURE, f"sim_failure:{why}")

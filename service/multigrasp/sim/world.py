@@ -30,7 +30,8 @@ class SimParams:
     approach_s: float = 0.4
     close_max_s: float = 1.5  # close phase ends earlier once every finger has stopped…
     close_until_settled: bool = True  # …unless False: the slow reference always closes close_max_s
-    close_settle_s: float = 0.4  # keep squeezing after the fingers stopped
+    close_settle_s: float = 0.2  # keep squeezing after the fingers stopped
+    close_static_rad: float | None = 0.01  # …or end once the grip is quasi-static (None: never; grasp.py)
     hold_s: float = 0.6  # after the support plane is removed
     drop_m: float = 0.03  # object COM fall (since plane removal) that counts as dropped
     early_exit: bool = True  # stop the hold once the object has dropped…
@@ -40,8 +41,8 @@ class SimParams:
 
     @classmethod
     def converged(cls) -> SimParams:
-        return cls(approach=True, close_max_s=1.5, close_until_settled=False, hold_s=1.0, early_exit=False, held_after_s=None,
-                   skip_free_space=False)
+        return cls(approach=True, close_max_s=1.5, close_until_settled=False, close_settle_s=0.4, close_static_rad=None,
+                   hold_s=1.0, early_exit=False, held_after_s=None, skip_free_space=False)
 
     @classmethod
     def fast(cls) -> SimParams:
