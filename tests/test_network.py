@@ -9,6 +9,7 @@ approach), so a network that learns them is learning from geometry, not noise.
 from __future__ import annotations
 
 import dataclasses
+import json
 from pathlib import Path
 
 import numpy as np
@@ -284,3 +285,25 @@ def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
     assert not np.allclose(plain.score(mirrored), plain.score(crops), atol=1e-3)  # the plain net is not symmetric
     averaged.chunk = 5  # chunking does not change the answer
     assert np.allclose(averaged.score(crops), expected, atol=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("name", "types"),
+    [("default", None), ("2type", ["basic_power", "basic_precision"]), ("1type", ["pincher"])],
+)
+def test_shipped_models_load_for_this_gripper_and_score(name, types):
+    """The files in models/ are what `make run` and the container serve: they must load
+    against this code's gripper spec, carry their test metrics, and score real crops."""
+    from conftest import ROOT
+
+    spec = load_gripper()
+    scorer = load_model(ROOT / "models" / f"{name}.pt", spec, bf16=False)
+    card = scorer.card
+    assert card["type_names"] == (types or spec.type_names)
+    m = card["metrics"]["object"]
+    assert m["n"] > 100 and m["avg_acc"] > m["majority_acc"]  # better than each type's base rate
+    summary = json.loads((ROOT / "models" / f"{name}.json").read_text())
+    assert summary["splits"]["object"]["avg_acc"] == pytest.approx(m["avg_acc"])
+    _, crops = _trained_compact()
+    probs = scorer(crops)
+    assert probs.shape == (len(crops), spec.n_types) and np.isfinite(probs).all()
