@@ -13,8 +13,9 @@ the hand's base torn off its constraint, the object deep inside the hand at the 
 
 Cost: ``SimParams.fast()`` (dt 1/240, 150 solver iterations — the converged solver, kept —
 but no stepped approach, the fingers' free-space travel skipped kinematically, a close
-that ends 0.2 s after the fingers stop or once the grip is quasi-static, a shorter hold,
-and an early exit once the object's COM has fallen ``drop_m``) is compared
+that ends 0.4 s after the fingers stop (optionally once the grip is quasi-static:
+``SimParams.close_static_rad``), a shorter hold, and an early exit once the object's COM
+has fallen ``drop_m``) is compared
 against ``SimParams.converged()`` in tests/test_sim_agreement.py.
 """
 

@@ -30,8 +30,14 @@ class SimParams:
     approach_s: float = 0.4
     close_max_s: float = 1.5  # close phase ends earlier once every finger has stopped…
     close_until_settled: bool = True  # …unless False: the slow reference always closes close_max_s
-    close_settle_s: float = 0.2  # keep squeezing after the fingers stopped
-    close_static_rad: float | None = 0.01  # …or end once the grip is quasi-static (None: never; grasp.py)
+    close_settle_s: float = 0.4  # keep squeezing after the fingers stopped
+    # …or end once the grip is quasi-static (None: never; grasp.py). close_settle_s 0.2 with
+    # close_static_rad 0.01 measured 1.76× cheaper than converged (default: 1.57×) at the same
+    # label agreement (seed 11: 95.3 %, seed 7: 97.6 %; 2026-12-15), but it is not the default:
+    # the committed shards were made with these settings and datagen resumes only with the
+    # settings of the shards already there (shard i is a pure function of seed, settings, i).
+    # Switch when the dataset is next regenerated from scratch.
+    close_static_rad: float | None = None
     hold_s: float = 0.6  # after the support plane is removed
     drop_m: float = 0.03  # object COM fall (since plane removal) that counts as dropped
     early_exit: bool = True  # stop the hold once the object has dropped…
@@ -49,7 +55,12 @@ class SimParams:
         return cls()
 
     def as_dict(self) -> dict:
-        return asdict(self)
+        """The settings as recorded in shard metadata and compared on resume. An option added
+        after shards were made is left out while it is off (None), so those shards still match."""
+        d = asdict(self)
+        if d["close_static_rad"] is None:
+            del d["close_static_rad"]
+        return d
 
 
 def connect(params: SimParams, render: bool = True) -> bullet_client.BulletClient:
