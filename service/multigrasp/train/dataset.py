@@ -12,8 +12,8 @@ what the service feeds the model — and cached in float16 (≈0.1 mm resolution
 from __future__ import annotations
 
 import hashlib
-import os
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 

@@ -14,8 +14,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import torch
-
 from ..errors import InputError
 from ..network import build_model, read_model_file, save_model
 from .dataset import load_dataset, split_from_card
