@@ -285,6 +285,11 @@ def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
     assert not np.allclose(plain.score(mirrored), plain.score(crops), atol=1e-3)  # the plain net is not symmetric
     averaged.chunk = 5  # chunking does not change the answer
     assert np.allclose(averaged.score(crops), expected, atol=1e-6)
+    chunk = plain.chunk
+    plain.set_mirror_average(True)  # the service's MULTIGRASP_MIRROR_AVERAGE override
+    assert plain.chunk == chunk // 2 and np.allclose(plain.score(crops), expected, atol=1e-6)
+    plain.set_mirror_average(False)
+    assert plain.chunk == chunk and not np.allclose(plain.score(crops), expected, atol=1e-3)
 
 
 @pytest.mark.parametrize(

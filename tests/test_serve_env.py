@@ -27,3 +27,23 @@ def test_serve_sets_cpu_env_and_keeps_users_value(model_path, tmp_path, monkeypa
         assert os.environ.get("OMP_WAIT_POLICY") is None  # nothing leaked into the caller
     finally:
         srv.stop()
+
+
+def test_mirror_average_setting_overrides_the_model_card(model_path, tmp_path, scene):
+    """``MULTIGRASP_MIRROR_AVERAGE``: the operator trades the mirror pass's accuracy for half the
+    score time; /model says what is in force, and the grasps change with it."""
+    import httpx
+    from multigrasp_client import GraspClient
+
+    results = {}
+    for value in ("true", "false"):
+        srv = start_server(model_path, tmp_path / value, env={"MULTIGRASP_MIRROR_AVERAGE": value})
+        try:
+            card = httpx.get(f"{srv.url}/model", timeout=10).json()
+            assert card["scorer"]["mirror_average"] is (value == "true")
+            with GraspClient(srv.url) as client:
+                res = client.detect(scene["clouds"], scene["poses"], num_candidates=200, seed=1)
+            results[value] = [g.probability for g in res]
+        finally:
+            srv.stop()
+    assert results["true"] and results["false"] and results["true"] != results["false"]

@@ -96,6 +96,14 @@ class Scorer:
         else:
             self.bf16 = bool(bf16)
 
+    def set_mirror_average(self, on: bool) -> None:
+        """Override the card's mirror averaging (off: half the network time, the accuracy of
+        the plain network), keeping the chunk size matched to the passes per chunk."""
+        on = bool(on)
+        if on != self.mirror_average:
+            self.chunk = max(1, self.chunk // 2) if on else self.chunk * 2
+            self.mirror_average = on
+
     @property
     def threads(self) -> int:
         return torch.get_num_threads()

@@ -90,6 +90,8 @@ class Engine:
 
         spec = load_gripper(settings.gripper)
         scorer = load_model(settings.model_path, spec, threads=settings.torch_threads or None)
+        if settings.mirror_average is not None:  # the operator's latency / accuracy trade-off
+            scorer.set_mirror_average(settings.mirror_average)
         return cls(settings, metrics, spec, scorer)
 
     def _on_batch(self, candidates: int, requests: int) -> None:

@@ -35,6 +35,11 @@ class Settings(BaseSettings):
     gripper: str = Field("robotiq_3f", description="gripper spec name or path to a .toml")
     device: Literal["cpu"] = Field("cpu", description="torch device for scoring (the Scorer runs on the CPU only)")
     torch_threads: int = Field(0, ge=0, le=256, description="torch intra-op threads (0 = torch default)")
+    mirror_average: bool | None = Field(
+        None,
+        description="score each crop and its y-mirror and average (half the score-stage time when false); "
+        "unset: as the model card says",
+    )
     warmup: bool = Field(True, description="score one dummy batch before reporting ready")
 
     # --- HTTP ------------------------------------------------------------------------------
