@@ -10,9 +10,9 @@ if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32
 Mirror averaging: a model whose card says ``inference.mirror_average`` scores every crop
 twice, as it is and mirrored y → −y (:func:`~multigrasp.network.model.mirror_y`: the hand is
 symmetric about its x–z plane, so both show the same grasp), in one forward pass, and
-returns the mean of the two probabilities. It costs 2× the network time (≈ 10 ms more for
-a typical request's 17 crops) and, on the object split of the shipped 5-type model, raised
-the test set's average accuracy from 0.773 to 0.791.
+returns the mean of the two probabilities. It costs 2× the network time and, on the object
+split (159 shards, three 5-type networks), raised average accuracy by 0.7–1.0 points and the
+AUC of the three well-measured types by about 1 point.
 """
 
 from __future__ import annotations

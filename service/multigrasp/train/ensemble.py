@@ -16,8 +16,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..network import build_model, read_model_file, save_model
-from .dataset import load_dataset, split_from_card
-from .evaluate import evaluate_scorer, write_json
+from .evaluate import evaluate_model_file, write_json
 
 MUST_AGREE = ("config", "type_names", "gripper_name", "gripper_hash", "n_points", "crop_box", "dataset_hash", "shards")
 
@@ -25,7 +24,6 @@ MUST_AGREE = ("config", "type_names", "gripper_name", "gripper_hash", "n_points"
 def merge(paths: list[str | Path], out: str | Path, data: str | Path, cache_dir=None) -> dict:
     """Write the ensemble of ``paths`` to ``out`` (+ ``out.json``), with its test metrics on
     the members' split; returns its card."""
-    from ..network import load_model
     from .trainer import summary
 
     if len(paths) < 2:
@@ -68,14 +66,11 @@ def merge(paths: list[str | Path], out: str | Path, data: str | Path, cache_dir=
               "gripper_hash": first["gripper_hash"], "dataset_hash": first["dataset_hash"]}
     out = Path(out)
     save_model(out, model, **common, extra=extra)
-    ds = load_dataset(data, first["n_points"], cache_dir=cache_dir, progress=False, names=first["shards"])
-    if first["type_names"] != ds.type_names:
-        ds = ds.select_types(first["type_names"])
-    if ds.hash != first["dataset_hash"]:
+    # the members' test split, rebuilt from the card just written (its shards, split and seed)
+    metrics = evaluate_model_file(out, data, kind, cache_dir)
+    if not metrics.pop("same_data_as_training"):
         raise InputError(f"the shards in {data} are not the ones the members were trained on", field="data")
-    split = split_from_card(ds, first["split"])
-    metrics = evaluate_scorer(load_model(out, bf16=False), ds.crops[split.test], ds.labels[split.test], first["type_names"])
-    metrics["split"] = split.describe()
+    metrics.pop("dataset_hash")
     card = save_model(out, model, **common, metrics={kind: metrics}, extra=extra)
     write_json(out.with_suffix(".json"), summary(card))
     return card
