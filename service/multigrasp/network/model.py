@@ -201,10 +201,9 @@ class EnsembleNets(nn.Module):
     that the usual softmax over the last axis gives back p̄ exactly.
 
     Why: the members differ by initialisation, batch order and validation split only, and
-    averaging them cancels part of each one's variance. On the object split (159 shards,
-    3 seeds, mirror-averaged) the ensemble gave avg accuracy 0.817 against 0.812 for the
-    members' mean, and +1.5 points of AUC on the well-measured types — at 3× the network
-    time."""
+    averaging them cancels part of each one's variance. On the object split (337 shards,
+    3 seeds, mirror-averaged) the ensemble gave avg accuracy 0.834 against 0.829 for the
+    members' mean (159 shards: 0.817 against 0.812) — at 3× the network time."""
 
     def __init__(self, config: NetConfig, n_types: int, members: int):
         super().__init__()

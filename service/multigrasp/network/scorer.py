@@ -84,9 +84,12 @@ class Scorer:
         self.n_types = len(self.type_names)
         # chunks keep the per-neighbour tensors (and knn's N×N distances) cache-sized
         self.chunk = chunk or (32 if card["config"]["grouping"] == "knn" else 200)
-        self.mirror_average = bool(card.get("inference", {}).get("mirror_average", False))
-        if self.mirror_average and chunk is None:
-            self.chunk = max(1, self.chunk // 2)  # each chunk goes through the network twice
+        self.mirror_average = False
+        mirror = bool(card.get("inference", {}).get("mirror_average", False))
+        if chunk is None:
+            self.set_mirror_average(mirror)  # halves the default chunk: each goes through the network twice
+        else:
+            self.mirror_average = mirror  # a caller's chunk is kept as given
         # columns of the gripper spec's types this model scores (for k×n_spec output)
         self.spec_types = list(spec.type_names) if spec is not None else self.type_names
         self.columns = [self.spec_types.index(t) for t in self.type_names]

@@ -18,8 +18,8 @@ from ..network import read_model_file
 from .evaluate import markdown_table
 
 GOAL_ACC, GOAL_AUC = 0.83, 0.85
-# An AUC from fewer examples of a class than this moves by ±0.1 between seeds (the power types'
-# 7–9 failures among ~90 test labels): reported, but not judged against the goal.
+# An AUC from fewer examples of a class than this is too noisy to judge (the power types' 18–22
+# failures among ~220 test labels: standard error ≈ 0.045): reported, but not judged against the goal.
 MIN_CLASS = 30
 
 
