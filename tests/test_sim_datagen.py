@@ -150,9 +150,21 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
     out = tmp_path / "mixed"
     out.mkdir()
     shutil.copy(list_shards(Path(reference[0]["meta_dict"]["out"]))[0], out / shard_name(0))
-    for change in ({"seed": 4}, {"k": 30}):
+    for change in ({"seed": 4}, {"k": 30}, {"sim": {"close_static_rad": 0.01}}):
         with pytest.raises(InputError, match=shard_name(0)):
             run(DatagenConfig(out=str(out), **{**TINY, **change}), workers=0, progress=False, log=lambda m: None)
+
+
+def test_committed_shards_record_todays_default_trial_settings():
+    """The shipped dataset must stay resumable by `multigrasp datagen` with its default settings:
+    a setting added later (``LATE_OPTIONS``) is left out of the record while it is off."""
+    from multigrasp.sim.world import LATE_OPTIONS, SimParams
+
+    first = min(list_shards(Path(__file__).parents[1] / "data" / "shards").values())
+    recorded = load_shard(first)["meta_dict"]["sim"]
+    assert recorded == SimParams.fast().as_dict()
+    assert not set(LATE_OPTIONS) & set(recorded)
+    assert set(LATE_OPTIONS) <= set(SimParams(close_static_rad=0.01).as_dict())
 
 
 def test_ray_runs_the_same_shard_tasks(reference, tmp_path):

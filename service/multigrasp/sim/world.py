@@ -18,6 +18,11 @@ from pybullet_utils import bullet_client
 PLANE_FRICTION = 1.0
 OBJECT_FRICTION = 0.5  # Bullet multiplies: hand 1.0 × object 0.5 = μ 0.5
 
+# Settings added after shards already existed. Each defaults to None (off), and while it is off
+# it is left out of the recorded settings, so the older shards still match on resume. A new
+# setting added later goes here, with a None default, for the same reason.
+LATE_OPTIONS: tuple[str, ...] = ("close_static_rad",)
+
 
 @dataclass(frozen=True)
 class SimParams:
@@ -55,11 +60,12 @@ class SimParams:
         return cls()
 
     def as_dict(self) -> dict:
-        """The settings as recorded in shard metadata and compared on resume. An option added
-        after shards were made is left out while it is off (None), so those shards still match."""
+        """The settings as recorded in shard metadata and compared on resume; the
+        ``LATE_OPTIONS`` that are off (None) are left out, so older shards still match."""
         d = asdict(self)
-        if d["close_static_rad"] is None:
-            del d["close_static_rad"]
+        for name in LATE_OPTIONS:
+            if d[name] is None:
+                del d[name]
         return d
 
 

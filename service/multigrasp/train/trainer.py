@@ -15,6 +15,12 @@ symmetric about its x–z plane, so the mirrored crop has the same labels; it do
 data for free). No rotations: the crop is in the gripper frame, and turning it would change
 which grasp it shows.
 
+Precision: fp32. On the development CPU (no AMX: bf16 matmuls are emulated) a bf16-autocast
+step of the `paper` network took 94 s against 4.1 s in fp32 (batch 32, 2 threads; a
+4096×2048×1024 product with its gradients: 26 s against 0.66 s), so training does not autocast.
+One fp32 `paper` epoch on the 337-shard object split is 482 batches × 7.2 s ≈ 58 min on one
+thread; `compact` takes ≈ 20 s.
+
 Class imbalance: *not* re-weighted by default (``balance=False``). The goal metric is
 accuracy, and per-type class weights (rarer class × #common/#rare, capped at 5) move every
 type's decision threshold off the base rate: on the frozen 52-shard snapshot
