@@ -1,16 +1,18 @@
 """The cheap production trial gives the same labels as the slow, converged one.
 
 A fixed, seeded set of trials (objects, resting poses, GEN candidates kept by the collision
-rule, every collision-free type) is labelled twice: with ``SimParams.fast()`` (teleported
-approach, skipped free-space finger travel, close ending once the fingers stop, shorter
-hold, early exit once the object falls) and with ``SimParams.converged()`` (stepped
-approach, full-length close, 1 s hold, no shortcuts; both at dt 1/240 and 150 solver
-iterations). They must agree on ≥ 97 % of attempts, and the fast one must take fewer than
-about half the physics steps. (Speed is measured by bench/datagen.py, not here.)
+rule, every collision-free type) is labelled twice: with ``SimParams.fast()`` (the close
+ends once the grip is quasi-static, the hold once the object has fallen or rests in the
+hand) and with ``SimParams.converged()`` (full-length close, 1 s hold, no shortcuts); both
+at dt 1/240 and 300 solver iterations, with the stepped approach. They must agree on ≥ 97 %
+of attempts (measured: 99.2 % on one machine, 98.0 % on another), and the fast one must take clearly fewer physics steps. (Speed is measured by
+bench/datagen.py and bench/sim_convergence.py, not here; the latter also shows why 300
+iterations and not 150.)
 """
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 from multigrasp.gripper import load_gripper
 from multigrasp.sim.agreement import fixed_trials, label_trials
@@ -20,13 +22,23 @@ from multigrasp.sim.world import SimParams
 @pytest.mark.slow
 def test_fast_trials_agree_with_converged_trials():
     spec = load_gripper()
-    trials = fixed_trials(spec, seed=7, n_candidates=30)
-    fast, fast_cost = label_trials(spec, trials, SimParams.fast())
-    slow, slow_cost = label_trials(spec, trials, SimParams.converged())
-    assert len(fast) >= 60
+    # both fixed sets of bench/sim_convergence.py (251 attempts): with a chaos floor of ~2.4 %
+    # (labels that flip when 300 iterations become 310), one set of ~80 attempts is too few to
+    # tell 97 % from 99 %, and the sets render slightly differently on other CPUs
+    fast, slow, fast_steps, slow_steps = [], [], 0.0, 0.0
+    for seed, n in ((11, 60), (7, 30)):
+        trials = fixed_trials(spec, seed=seed, n_candidates=n)
+        f, f_cost = label_trials(spec, trials, SimParams.fast())
+        s, s_cost = label_trials(spec, trials, SimParams.converged())
+        fast += f.tolist()
+        slow += s.tolist()
+        fast_steps += f_cost["steps_per_attempt"] * len(f)
+        slow_steps += s_cost["steps_per_attempt"] * len(s)
+    fast, slow = np.array(fast), np.array(slow)
+    assert len(fast) >= 200
     agreement = float((fast == slow).mean())
     assert agreement >= 0.97, (agreement, fast, slow)
     assert 0.1 < (slow == 1).mean() < 0.9  # a set that tests something: both outcomes occur
-    # about half the steps (the skipped ones are the cheap free-space ones: bench/datagen.py
-    # measures CPU time); 0.47–0.52 measured on two seeded sets
-    assert fast_cost["steps_per_attempt"] < 0.55 * slow_cost["steps_per_attempt"]
+    # the shortcuts cut the expensive, contact-rich ends of the close and the hold (0.57 of
+    # the converged trial's steps on these sets, measured 2026-12-17)
+    assert fast_steps < 0.65 * slow_steps

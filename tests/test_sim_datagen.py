@@ -150,21 +150,31 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
     out = tmp_path / "mixed"
     out.mkdir()
     shutil.copy(list_shards(Path(reference[0]["meta_dict"]["out"]))[0], out / shard_name(0))
-    for change in ({"seed": 4}, {"k": 30}, {"sim": {"close_static_rad": 0.01}}):
+    for change in ({"seed": 4}, {"k": 30}, {"sim": {"close_static_rad": 0.02}}):
         with pytest.raises(InputError, match=shard_name(0)):
             run(DatagenConfig(out=str(out), **{**TINY, **change}), workers=0, progress=False, log=lambda m: None)
 
 
-def test_committed_shards_record_todays_default_trial_settings():
-    """The shipped dataset must stay resumable by `multigrasp datagen` with its default settings:
-    a setting added later (``LATE_OPTIONS``) is left out of the record while it is off."""
+def test_committed_shards_stay_resumable_with_their_named_trial():
+    """The shipped dataset was made with the older 150-iteration trial: `multigrasp datagen
+    --trial fast-150` must still resume it (its shards match those settings exactly), and the
+    default trial must refuse to mix into it. A setting added later (``LATE_OPTIONS``) is left
+    out of the record while it is off."""
+    from multigrasp.sim.datagen import pending, trial_overrides
     from multigrasp.sim.world import LATE_OPTIONS, SimParams
 
-    first = min(list_shards(Path(__file__).parents[1] / "data" / "shards").values())
-    recorded = load_shard(first)["meta_dict"]["sim"]
-    assert recorded == SimParams.fast().as_dict()
-    assert not set(LATE_OPTIONS) & set(recorded)
-    assert set(LATE_OPTIONS) <= set(SimParams(close_static_rad=0.01).as_dict())
+    data = Path(__file__).parents[1] / "data" / "shards"
+    first = min(list_shards(data).values())
+    meta = load_shard(first)["meta_dict"]
+    assert meta["sim"] == SimParams.fast_150().as_dict()
+    assert not set(LATE_OPTIONS) & set(meta["sim"])
+    assert set(LATE_OPTIONS) <= set(SimParams.fast().as_dict())
+    config = {k: v for k, v in meta["config"].items() if k not in ("sim",)}
+    n = len(list_shards(data))
+    cfg = DatagenConfig(out=str(data), shards=n, sim=trial_overrides("fast-150"), **config)
+    assert pending(cfg, log=lambda m: None) == []
+    with pytest.raises(InputError, match="fast-150"):
+        pending(DatagenConfig(out=str(data), shards=n, **config), log=lambda m: None)
 
 
 def test_ray_runs_the_same_shard_tasks(reference, tmp_path):

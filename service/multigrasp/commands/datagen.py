@@ -25,6 +25,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-points", type=int, default=3000, help="stored cloud points per sample")
     parser.add_argument("--objects", choices=["all", "train", "test"], default="all")
     parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
+    parser.add_argument("--trial", choices=["fast", "fast-150"], default="fast",
+                        help="trial settings (multigrasp.sim.world.TRIALS): fast = the converged-agreeing "
+                             "300-iteration trial; fast-150 = the older one data/shards was made with")
     parser.add_argument("--ray", metavar="ADDRESS", help="run the shard tasks on a Ray cluster ('local' starts one)")
     parser.add_argument("--card", action="store_true", help="write the dataset card from --out and exit")
     parser.add_argument("--card-json", default="data/dataset.json")
@@ -39,7 +42,7 @@ def _interrupt(signum, frame) -> None:
 def main(args: argparse.Namespace) -> int:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from multigrasp.errors import InputError
-    from multigrasp.sim.datagen import DatagenConfig, run, write_card
+    from multigrasp.sim.datagen import DatagenConfig, run, trial_overrides, write_card
 
     log = lambda msg: print(msg, file=sys.stderr, flush=True)
     try:
@@ -52,7 +55,7 @@ def main(args: argparse.Namespace) -> int:
         cfg = DatagenConfig(
             out=args.out, seed=args.seed, shards=args.shards, candidates_per_shard=args.candidates_per_shard,
             max_samples_per_shard=args.max_samples_per_shard, max_points=args.max_points, objects=args.objects,
-            gripper=args.gripper,
+            gripper=args.gripper, sim=trial_overrides(args.trial),
         )
         signal.signal(signal.SIGTERM, _interrupt)  # `kill PID` stops as promptly as Ctrl-C
         totals = run(cfg, workers=args.workers, ray_address=args.ray, progress=not args.quiet, log=log)

@@ -1,8 +1,7 @@
 """Label agreement between trial settings on one fixed set of trials.
 
-Why: the production trial (``SimParams.fast()``) is several times cheaper than the slow,
-converged one (``SimParams.converged()``: stepped approach, long close and hold, no early
-exits). Its labels are only worth having if they are the same labels, so this module builds
+Why: the production trial (``SimParams.fast()``) is about twice as cheap as the slow,
+converged one (``SimParams.converged()``: full-length close and hold, no early exits). Its labels are only worth having if they are the same labels, so this module builds
 a fixed, seeded set of (object, resting pose, candidate, type) trials once and labels it
 with any settings; tests/test_sim_agreement.py and bench/datagen.py compare the two.
 """

@@ -2,7 +2,13 @@
 
 Why shards as the unit of work: each shard is a pure function of (seed, shard index,
 settings) — its own ``numpy`` generator ``default_rng([seed, index])`` — so shards can be
-made in any order, on any machine, and a resume only has to list which files exist. The
+made in any order, by any worker, and a resume only has to list which files exist. On
+another CPU the objects, clouds and candidates come out bit-identical but about 1 % of the
+labels do not (measured 2026-12-17: 2 of 177 simulated attempts of data/v2 shard 0): the
+physics of marginal grasps is chaotic, and last-bit differences (presumably from the math
+library's CPU-dispatched routines; not traced) are enough to flip them, as are 310 solver
+iterations instead of 300
+(bench/results/sim_convergence.json "chaos_floor"). The
 driver is the only writer (workers return the npz bytes), and writes are atomic, so an
 interrupted run leaves whole shards or nothing; a worker that crashes loses only the shard
 it was making, which is resubmitted (up to ``max_retries``).
@@ -90,6 +96,27 @@ def sim_params(cfg: DatagenConfig):
     from multigrasp.sim.world import SimParams
 
     return SimParams(**{**asdict(SimParams.fast()), **cfg.sim})
+
+
+def trial_overrides(name: str) -> dict:
+    """``cfg.sim`` for a named trial of ``multigrasp.sim.world.TRIALS``: the fields where it
+    differs from ``SimParams.fast()`` (empty for ``fast``)."""
+    from multigrasp.sim.world import TRIALS, SimParams
+
+    if name not in TRIALS:
+        raise InputError(f"unknown trial {name!r}; known: {', '.join(TRIALS)}", field="trial")
+    base, want = asdict(SimParams.fast()), asdict(TRIALS[name]())
+    return {k: v for k, v in want.items() if v != base[k]}
+
+
+def _same_config(recorded: dict | None, cfg: DatagenConfig) -> bool:
+    """The shard's recorded config matches ``cfg`` apart from ``sim``: the trial settings are
+    compared in full (``meta['sim']``), since the overrides are relative to whatever
+    ``SimParams.fast()`` was when the shard was made."""
+    if recorded is None:
+        return False
+    mine = cfg.identity()
+    return {k: v for k, v in recorded.items() if k != "sim"} == {k: v for k, v in mine.items() if k != "sim"}
 
 
 def _new_world(cfg: DatagenConfig):
@@ -181,12 +208,12 @@ def pending(cfg: DatagenConfig, log=print) -> list[int]:
             log(f"warning: {exc}; regenerating it")
             path.rename(path.with_suffix(".npz.corrupt"))
             continue
-        if (meta.get("gripper_hash") != spec_hash or meta.get("config") != cfg.identity()
+        if (meta.get("gripper_hash") != spec_hash or not _same_config(meta.get("config"), cfg)
                 or meta.get("sim") != sim_params(cfg).as_dict()):
             raise InputError(f"shard {path} was made with other settings ({meta.get('config')}, trial "
                              f"{meta.get('sim')}, gripper {meta.get('gripper_hash')}) than this run "
                              f"({cfg.identity()}, trial {sim_params(cfg).as_dict()}, gripper {spec_hash}): "
-                             "resume with the same settings or use another --out directory", field="out")
+                             "resume with the same settings (data/shards: --trial fast-150) or use another --out directory", field="out")
         have.add(i)
     return [i for i in range(cfg.shards) if i not in have]
 
@@ -437,10 +464,35 @@ removed (3 mm voxels); `multigrasp.gen.generate` proposes 100 candidates; up to 
 where at least one type's open hand is collision-free on its approach (the others are
 labelled 0 and flagged in `cand_collided`); each collision-free type is executed in PyBullet
 (under-actuated close, support plane removed, hold): 1 held, 0 dropped, −1 simulator failure.
-Physics: dt {card['sim']['dt']:.5f} s, {card['sim']['solver_iterations']} solver iterations.
+Physics: dt {card['sim']['dt']:.5f} s, {card['sim']['solver_iterations']} solver iterations{_trial_note(card)}.
 Object split: `service/multigrasp/sim/object_split.json` (fixed, by object id).
 
-**Known defect in the older shards.** Until 2026-12-14 every other object fell through the
+{_defect_note(card)}Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card['seed']},
+gripper spec hash {card['gripper_hash']}, code {', '.join(card['code_versions'])}.
+Shards take {card['shard_bytes'] / 1e6:.1f} MB. Reproduce/extend (resumes; shard i is a pure function
+of the seed, the settings and i, whichever worker makes it; on another CPU ~1 % of the labels,
+marginal grasps, can come out differently — `multigrasp.sim.datagen`'s docstring):
+
+    {_command(card, shard_dir)}
+"""
+
+
+def _trial_note(card: dict) -> str:
+    from multigrasp.sim.world import TRIALS
+
+    names = [name for name, make in TRIALS.items() if make().as_dict() == card.get("sim")]
+    note = f", trial `{names[0]}` (`multigrasp.sim.world.TRIALS`)" if names else ""
+    if card.get("sim", {}).get("solver_iterations", 0) < 300:
+        note += (". **These labels are not converged:** measured on fixed trial sets, this trial agrees "
+                 "with the 300-iteration converged one on only ~90 % of attempts "
+                 "(bench/results/sim_convergence.json); a dataset made with the default trial supersedes this one")
+    return note
+
+
+def _defect_note(card: dict) -> str:
+    if not card["off_support_samples"]:
+        return ""
+    return f"""**Known defect in the older shards.** Until 2026-12-14 every other object fell through the
 support plane while settling (PyBullet reused a removed body's id together with the plane
 collision pairs the previous attempt had disabled) and was rendered and "grasped" in free fall
 ~9 m below the table. {card['shards_with_off_support_samples']} shards hold such samples; they are
@@ -448,23 +500,23 @@ counted above but left out of every other figure, and training drops them
 (`multigrasp.train.dataset.off_support_samples`: cloud median below the plane). Shards made
 since hold none. Regenerating those shards (delete them and rerun the command below) would give clean ones.
 
-Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card['seed']},
-gripper spec hash {card['gripper_hash']}, code {', '.join(card['code_versions'])}.
-Shards take {card['shard_bytes'] / 1e6:.1f} MB. Reproduce/extend (resumes; shard i is a pure function
-of the seed, the settings and i, whichever worker makes it):
-
-    {_command(card)}
 """
 
 
-def _command(card: dict) -> str:
+def _command(card: dict, shard_dir) -> str:
     c = card.get("config", {})
+    from multigrasp.sim.world import TRIALS
+
     flags = [f"--seed {card['seed']}"]
+    trial = [name for name, make in TRIALS.items() if make().as_dict() == card.get("sim")]
+    if trial and trial[0] != "fast":
+        flags.append(f"--trial {trial[0]}")
     for key, default in (("candidates_per_shard", 64), ("max_samples_per_shard", 60), ("max_points", 3000),
                          ("objects", "all"), ("gripper", "robotiq_3f")):
         if key in c and c[key] != default:
             flags.append(f"--{key.replace('_', '-')} {c[key]}")
-    return f"multigrasp datagen --out data/shards --workers N --shards M {' '.join(flags)}"
+    return f"multigrasp datagen --out {shard_dir} --workers N --shards M {' '.join(flags)}"
 
 
-__all__ = ["DatagenConfig", "code_version", "dataset_card", "make_shard", "pending", "run", "write_card"]
+__all__ = ["DatagenConfig", "code_version", "dataset_card", "make_shard", "pending", "run", "trial_overrides",
+           "write_card"]

@@ -3,20 +3,21 @@
 Protocol per (candidate, type): the object rests on the support plane (state restored from
 a snapshot, so every attempt starts from bit-identical physics); the hand, open in the
 type's mode, is at the pre-grasp and moves in along the approach to the palm pose
-c − a·d (or is placed there directly: the path is checked collision-free first, so the
-free-space steps change nothing); the fingers close under-actuated; the support plane is
+c − a·d (the older trial placed it there directly: though the path is collision-free, that
+changed labels — see Cost); the fingers close under-actuated; the support plane is
 removed; after a hold the label is 1 if the object is still between the fingers.
 
 Labels: 1 held, 0 dropped, −1 the *simulator* failed (NaN state, an object flung away,
 the hand's base torn off its constraint, the object deep inside the hand at the start).
 −1 is recorded, never folded into 0, so training can drop those attempts.
 
-Cost: ``SimParams.fast()`` (dt 1/240, 150 solver iterations — the converged solver, kept —
-but no stepped approach, the fingers' free-space travel skipped kinematically, a close
-that ends 0.4 s after the fingers stop (optionally once the grip is quasi-static:
-``SimParams.close_static_rad``), a shorter hold, and an early exit once the object's COM
-has fallen ``drop_m``) is compared
-against ``SimParams.converged()`` in tests/test_sim_agreement.py.
+Cost: ``SimParams.fast()`` (dt 1/240, 300 solver iterations, the stepped approach and
+the fingers' stepped free travel — the same trajectory as the converged trial — but a close
+that ends once the grip is quasi-static, and a hold that ends once the object has fallen
+``drop_m`` or rests in the hand) is compared against ``SimParams.converged()`` in
+tests/test_sim_agreement.py and bench/sim_convergence.py. The older ``fast_150()`` trial
+(teleported approach, kinematic finger travel ``skip_free_space``) changes the trajectory
+and with it 5–8 % of the labels.
 """
 
 from __future__ import annotations
@@ -170,9 +171,11 @@ class GraspWorld:
         j2 straight, j3 keeping the distal link parallel to the approach) to just before the
         first finger would touch anything, with the motor's joint velocities.
 
-        Why exact enough: until the first contact nothing but the fingers moves and each
-        finger's stage-0 motion is a fixed function of time, so stepping it costs physics
-        steps and changes nothing. Returns False when no finger would touch anything before
+        Used only by the older ``SimParams.fast_150()`` trial. It was meant to be exact
+        (until the first contact only the fingers move, on a fixed path), but measured it is
+        neither exact nor cheap: it flipped ~4 % of labels against stepping the travel, and
+        its collision queries cost more CPU than the steps they save
+        (bench/sim_convergence.py). Returns False when no finger would touch anything before
         j1 reaches its limit (the hand closes on air; the fingers are then left just
         before the limit and the dynamic close curls them, as it would)."""
         h, p = self.hand, self.p

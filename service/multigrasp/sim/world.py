@@ -27,7 +27,22 @@ LATE_OPTIONS: tuple[str, ...] = ("close_static_rad",)
 @dataclass(frozen=True)
 class SimParams:
     """Physics and trial-phase settings. ``converged()`` is the slow reference; ``fast()`` the
-    production setting whose labels are tested to agree with it (tests/test_sim_agreement.py)."""
+    production trial whose labels are tested to agree with it (tests/test_sim_agreement.py);
+    ``fast_150()`` the older trial the committed ``data/shards`` were made with.
+
+    Why 300 solver iterations (bench/results/sim_convergence.json, 2026-12-15): at 150 the
+    labels are not converged for this hand — 150 vs 300 iterations agree on only ~92 % of
+    attempts and 150 gives fewer holds (under-delivered motor torque), while from 300 to 600
+    the positive rate no longer moves and ~95 % agree, against a floor of ~2.4 % of labels
+    that flip when 300 iterations become 310 (chaotic, marginal grasps).
+    Why the fast trial keeps the stepped approach and the fingers' free travel: teleporting
+    the hand to the palm pose, or jumping the fingers kinematically, changes the trajectory
+    and flipped 5–8 % of labels; keeping them costs little (free-space steps are cheap, and
+    the kinematic jump's collision queries cost more than the steps they saved). What the fast
+    trial cuts are only the ends of phases whose outcome is decided: the close once the grip
+    is quasi-static, the hold once the object has fallen or rests in the hand.
+
+    The field defaults are the older trial's (``fast_150()``): shards record ``as_dict()``."""
 
     dt: float = 1 / 240
     solver_iterations: int = 150
@@ -36,12 +51,7 @@ class SimParams:
     close_max_s: float = 1.5  # close phase ends earlier once every finger has stopped…
     close_until_settled: bool = True  # …unless False: the slow reference always closes close_max_s
     close_settle_s: float = 0.4  # keep squeezing after the fingers stopped
-    # …or end once the grip is quasi-static (None: never; grasp.py). close_settle_s 0.2 with
-    # close_static_rad 0.01 measured 1.76× cheaper than converged (default: 1.57×) at the same
-    # label agreement (seed 11: 95.3 %, seed 7: 97.6 %; 2026-12-15), but it is not the default:
-    # the committed shards were made with these settings and datagen resumes only with the
-    # settings of the shards already there (shard i is a pure function of seed, settings, i).
-    # Switch when the dataset is next regenerated from scratch.
+    # …or end once the grip is quasi-static (None: never; grasp.py)
     close_static_rad: float | None = None
     hold_s: float = 0.6  # after the support plane is removed
     drop_m: float = 0.03  # object COM fall (since plane removal) that counts as dropped
@@ -51,12 +61,23 @@ class SimParams:
     skip_free_space: bool = True  # jump the fingers to just before their first contact
 
     @classmethod
-    def converged(cls) -> SimParams:
-        return cls(approach=True, close_max_s=1.5, close_until_settled=False, close_settle_s=0.4, close_static_rad=None,
-                   hold_s=1.0, early_exit=False, held_after_s=None, skip_free_space=False)
+    def converged(cls, solver_iterations: int = 300) -> SimParams:
+        """The slow reference: stepped approach and finger travel, full-length close, 1 s hold."""
+        return cls(solver_iterations=solver_iterations, approach=True, close_max_s=1.5, close_until_settled=False,
+                   close_settle_s=0.4, close_static_rad=None, hold_s=1.0, early_exit=False, held_after_s=None,
+                   skip_free_space=False)
 
     @classmethod
     def fast(cls) -> SimParams:
+        """The production trial (datagen's default)."""
+        return cls(solver_iterations=300, approach=True, skip_free_space=False, close_settle_s=0.2,
+                   close_static_rad=0.01, held_after_s=0.2)
+
+    @classmethod
+    def fast_150(cls) -> SimParams:
+        """The trial the committed ``data/shards`` (2026-12-11 … 15) were made with: 150
+        iterations, teleported approach, kinematic finger travel. Kept so that dataset can
+        be resumed and its labels re-measured; not converged (see the class docstring)."""
         return cls()
 
     def as_dict(self) -> dict:
@@ -117,4 +138,7 @@ def settle(p, body: int, max_s: float = 2.0, dt: float = 1 / 240, tol: float = 2
     return False
 
 
-__all__ = ["SimParams", "add_plane", "connect", "set_body_collisions", "settle"]
+TRIALS = {"fast": SimParams.fast, "fast-150": SimParams.fast_150}  # datagen --trial
+
+
+__all__ = ["TRIALS", "SimParams", "add_plane", "connect", "set_body_collisions", "settle"]

@@ -79,7 +79,8 @@ class ClearingWorld:
                  exec_params: ExecParams | None = None, render: bool = True,
                  workspace: np.ndarray = WORKSPACE):
         self.spec = spec
-        self.params = params or SimParams.fast()
+        # 150 iterations: what bench/results/clear_table* was made with (switch at its next rerun)
+        self.params = params or SimParams.fast_150()
         self.xp = exec_params or ExecParams()
         self.workspace = np.asarray(workspace, float)
         self.p = connect(self.params, render=render)
