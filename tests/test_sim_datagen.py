@@ -13,7 +13,15 @@ import numpy as np
 import pytest
 from multigrasp.errors import InputError
 from multigrasp.sim.datagen import CRASH_ENV, DatagenConfig, dataset_card, make_shard, run
-from multigrasp.sim.shards import ShardError, list_shards, load_shard, shard_name
+from multigrasp.sim.shards import (
+    POINT_QUANTUM,
+    ShardError,
+    compact_shard,
+    encode_points,
+    list_shards,
+    load_shard,
+    shard_name,
+)
 
 TINY = {"seed": 3, "shards": 3, "candidates_per_shard": 2, "max_samples_per_shard": 4, "k": 40, "max_kept": 2}
 ARRAYS = ("points", "point_offsets", "point_view", "camera_poses", "object_id", "object_scale", "object_mass",
@@ -37,7 +45,7 @@ def test_shards_have_the_documented_format(reference):
     assert sorted(reference) == [0, 1, 2]
     for d in reference.values():
         n = len(d["meta_dict"]["type_names"])
-        assert d["points"].dtype == np.float16 and d["labels"].shape[1] == n
+        assert d["points"].dtype == np.float32 and d["labels"].shape[1] == n
         assert set(np.unique(d["labels"])) <= {-1, 0, 1}
         assert d["point_offsets"][-1] == len(d["points"])
         # a collided type is never labelled held
@@ -132,6 +140,45 @@ def test_shard_missing_a_key_is_a_clear_error(tmp_path):
     np.savez_compressed(path, points=np.zeros((0, 3), np.float16))
     with pytest.raises(ShardError, match="lacks"):
         load_shard(path)
+    np.savez_compressed(path, points_q=np.zeros((3, 0), np.int16))
+    with pytest.raises(ShardError, match=f"{path}.*lacks.*point_origin"):
+        load_shard(path)
+
+
+def test_points_are_stored_compactly_and_older_float16_shards_read_and_convert_unchanged(reference, tmp_path):
+    """Datagen writes the points as quantised deltas (a third of the bytes of float16 saved);
+    a shard in the older float16 layout (all of data/shards) must load to the same arrays, and
+    `compact_shard` must turn it into the compact layout without changing what it holds."""
+    from multigrasp.train.dataset import load_dataset
+
+    src = list_shards(Path(reference[0]["meta_dict"]["out"]))[0]
+    with np.load(src) as z:
+        arrays = {k: z[k] for k in z.files}
+    assert "points_q" in arrays and "points" not in arrays
+    legacy = {k: v for k, v in arrays.items() if k not in ("points_q", "point_origin", "point_quantum")}
+    legacy["points"] = reference[0]["points"].astype(np.float16)
+    # the grid holds every float16 coordinate of this scale exactly
+    assert np.array_equal(legacy["points"].astype(np.float32), reference[0]["points"])
+    old = tmp_path / "old" / shard_name(0)
+    old.parent.mkdir()
+    np.savez_compressed(old, **legacy)
+    assert _same(load_shard(old), reference[0])
+    old_crops = load_dataset(old, 64, cache_dir=tmp_path / "cache", progress=False)
+    new = tmp_path / "new" / shard_name(0)
+    new.parent.mkdir()
+    new.write_bytes(old.read_bytes())
+    size = new.stat().st_size
+    assert compact_shard(new) and not compact_shard(new)  # the second call finds it compact
+    assert _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size  # 0.59 on data/v2 shards
+    new_crops = load_dataset(new, 64, cache_dir=tmp_path / "cache", progress=False)
+    assert np.array_equal(new_crops.labels, old_crops.labels) and len(new_crops) == len(old_crops) > 0
+
+
+def test_point_encoding_keeps_float16_where_the_grid_cannot_hold_a_sample():
+    pts = np.array([[0.1, 0.2, 0.3], [0.1, 0.2, 0.3 + 9.0], [0.5, 0.5, 0.5]])
+    assert encode_points(pts, np.array([0, 2, 3]), np.zeros(3, np.uint8)) is None  # a 9 m sample
+    enc = encode_points(pts[[0, 2]], np.array([0, 1, 2]), np.array([0, 1], np.uint8))
+    assert enc is not None and enc["points_q"].dtype == np.int16 and enc["point_quantum"] == POINT_QUANTUM
 
 
 def test_unknown_object_id_names_the_catalogue():

@@ -1,7 +1,7 @@
 """Dataset shards: one compressed npz per shard, written atomically, read with validation.
 
 Format (ARCHITECTURE.md "Dataset shards"): per shard S samples and K candidates,
-``points`` (ΣP×3 float16, world), ``point_offsets`` (S+1 int64), ``point_view`` (ΣP uint8),
+the points (ΣP×3, world; stored compactly, see below), ``point_offsets`` (S+1 int64), ``point_view`` (ΣP uint8),
 ``camera_poses`` (S×2×4×4 float32), ``object_id`` (S str), ``object_scale`` (S float32),
 ``object_mass`` (S float32), ``cand_positions`` (K×3 float32), ``cand_rotations``
 (K×3×3 float32), ``cand_sample`` (K int32), ``labels`` (K×n int8: 1 held, 0 dropped,
@@ -11,6 +11,15 @@ want the paper's strict rule keep rows where it is all False).
 
 Why atomic (temp file in the same directory + ``os.replace``): an interrupted run must
 never leave a half-written shard that a resume would mistake for a finished one.
+
+Why the points are stored as quantised deltas (``points_q``, since 2026-12-17): they are
+~90 % of a shard's bytes, and ``data/`` has a 60 MB budget. Float16 coordinates barely
+compress (their low bits are sensor noise); coordinates on a 2⁻¹² m (0.24 mm) grid, each
+sample's points sorted and stored as int16 differences from the previous point, column by
+column, compress 1.85× better. The grid is finer than float16 itself at ≥ 0.5 m from the
+origin and errs by ≤ 0.12 mm elsewhere, against millimetres of simulated depth noise and a
+3 mm voxel filter. Point order within a sample carries no meaning (the points are a set).
+Older shards keep float16 ``points``; :func:`load_shard` and :func:`shard_points` read both.
 """
 
 from __future__ import annotations
@@ -19,18 +28,70 @@ import io
 import json
 import os
 import zipfile
+from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
 
 from multigrasp.errors import InputError
 
+POINT_QUANTUM = 2.0**-12  # m: the grid of the compact point encoding (module docstring)
+INT16_MAX = np.iinfo(np.int16).max
+
 REQUIRED = {
-    "points": (np.float16, 2), "point_offsets": (np.int64, 1), "point_view": (np.uint8, 1),
+    "point_offsets": (np.int64, 1), "point_view": (np.uint8, 1),
     "camera_poses": (np.float32, 4), "object_id": (None, 1), "object_scale": (np.float32, 1),
     "object_mass": (np.float32, 1), "cand_positions": (np.float32, 2), "cand_rotations": (np.float32, 3),
     "cand_sample": (np.int32, 1), "labels": (np.int8, 2), "meta": (None, 0),
 }
+POINT_LAYOUTS = {  # one of these holds the points: compact (written since 2026-12-17) or float16
+    "compact": {"points_q": (np.int16, 2), "point_origin": (np.int32, 2), "point_quantum": (np.float64, 0)},
+    "float16": {"points": (np.float16, 2)},
+}
+
+
+def encode_points(points: np.ndarray, offsets: np.ndarray, views: np.ndarray) -> dict[str, np.ndarray] | None:
+    """The compact layout of a shard's points (module docstring): ``points_q`` (3×ΣP int16,
+    per sample sorted, each point minus the previous one, the first minus itself),
+    ``point_origin`` (S×3 int32: each sample's first sorted point), ``point_quantum``, and
+    ``point_view`` permuted to the new order. None when a sample spans more than the int16
+    range (±8 m), for which the caller keeps float16.
+
+    The points are rounded to float16 first, so re-encoding an older float16 shard gives
+    exactly what a fresh run writes."""
+    q = np.round(np.asarray(points, np.float16).astype(np.float64) / POINT_QUANTUM).astype(np.int64)
+    order = np.arange(len(q))
+    delta = np.zeros_like(q)
+    origin = np.zeros((len(offsets) - 1, 3), np.int64)
+    for s, (a, b) in enumerate(pairwise(offsets)):
+        if b > a:
+            o = np.lexsort((q[a:b, 2], q[a:b, 1], q[a:b, 0]))
+            order[a:b] = a + o
+            qs = q[a:b][o]
+            origin[s] = qs[0]
+            delta[a:b] = np.diff(qs, axis=0, prepend=qs[:1])
+    if np.abs(delta).max(initial=0) > INT16_MAX or np.abs(origin).max(initial=0) > np.iinfo(np.int32).max:
+        return None
+    return {
+        "points_q": np.ascontiguousarray(delta.T.astype(np.int16)),
+        "point_origin": origin.astype(np.int32),
+        "point_quantum": np.array(POINT_QUANTUM, np.float64),
+        "point_view": np.asarray(views, np.uint8)[order],
+    }
+
+
+def shard_points(data) -> np.ndarray:
+    """ΣP×3 float32 world points of a shard's arrays (``load_shard``'s dict or an open npz),
+    whichever layout it was written in."""
+    if "points_q" not in data:
+        return np.asarray(data["points"]).astype(np.float32)
+    d = np.asarray(data["points_q"]).T.astype(np.int64)
+    offsets, origin = np.asarray(data["point_offsets"]), np.asarray(data["point_origin"]).astype(np.int64)
+    out = np.empty(d.shape, np.float32)
+    for s, (a, b) in enumerate(pairwise(offsets)):
+        if b > a:
+            out[a:b] = (origin[s] + np.cumsum(d[a:b], axis=0)) * float(data["point_quantum"])
+    return out
 
 
 class ShardError(InputError):
@@ -71,10 +132,10 @@ def pack(samples: list, meta: dict, n_types: int, max_points: int, rng: np.rando
         labels.append(s.labels)
         coll.append(s.collided if s.collided is not None else np.zeros(s.labels.shape, bool))
     cat = lambda xs, shape, dt: np.concatenate(xs).astype(dt) if xs else np.zeros(shape, dt)
+    points, point_offsets, point_view = cat(pts, (0, 3), np.float16), np.array(offsets, np.int64), cat(views, (0,), np.uint8)
     arrays = {
-        "points": cat(pts, (0, 3), np.float16),
-        "point_offsets": np.array(offsets, np.int64),
-        "point_view": cat(views, (0,), np.uint8),
+        **(encode_points(points, point_offsets, point_view) or {"points": points, "point_view": point_view}),
+        "point_offsets": point_offsets,
         "camera_poses": np.array(poses, np.float32).reshape(-1, 2, 4, 4),
         "object_id": np.array(oids, dtype=str),
         "object_scale": np.array(scales, np.float32),
@@ -114,16 +175,21 @@ def load_shard(path: str | Path) -> dict[str, np.ndarray]:
     except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
         raise ShardError(f"shard {path} is corrupt or truncated ({exc}); delete it and rerun datagen to regenerate",
                          field="shard") from exc
-    missing = [k for k in REQUIRED if k not in data]
+    layout = next((POINT_LAYOUTS[n] for n in POINT_LAYOUTS if next(iter(POINT_LAYOUTS[n])) in data),
+                  POINT_LAYOUTS["float16"])
+    want = {**REQUIRED, **layout}
+    missing = [k for k in want if k not in data]
     if missing:
         raise ShardError(f"shard {path} lacks {', '.join(missing)}", field="shard")
-    for key, (dtype, ndim) in REQUIRED.items():
+    for key, (dtype, ndim) in want.items():
         if dtype is not None and (data[key].dtype != dtype or data[key].ndim != ndim):
             raise ShardError(f"shard {path}: {key} is {data[key].dtype}×{data[key].ndim}D, expected "
                              f"{np.dtype(dtype)}×{ndim}D", field="shard")
     s, k = len(data["object_id"]), len(data["labels"])
     off = data["point_offsets"]
-    ok = (len(off) == s + 1 and off[0] == 0 and off[-1] == len(data["points"]) and len(data["point_view"]) == len(data["points"])
+    n_points = data["points_q"].shape[1] if "points_q" in data else len(data["points"])
+    shapes_ok = ("points_q" not in data or (len(data["points_q"]) == 3 and data["point_origin"].shape == (s, 3)))
+    ok = (shapes_ok and len(off) == s + 1 and off[0] == 0 and off[-1] == n_points and len(data["point_view"]) == n_points
           and len(data["camera_poses"]) == s and len(data["cand_positions"]) == k and len(data["cand_rotations"]) == k
           and len(data["cand_sample"]) == k and (k == 0 or (data["cand_sample"].min() >= 0 and data["cand_sample"].max() < s)))
     if not ok:
@@ -132,7 +198,40 @@ def load_shard(path: str | Path) -> dict[str, np.ndarray]:
         data["meta_dict"] = json.loads(str(data["meta"]))
     except ValueError as exc:
         raise ShardError(f"shard {path}: meta is not JSON", field="shard") from exc
+    data["points"] = shard_points(data)
     return data
+
+
+def compact_shard(path: str | Path) -> bool:
+    """Rewrite a float16-layout shard in the compact layout, atomically, every other array and
+    the meta unchanged, after checking that each sample keeps the same (point, view) pairs to
+    within the grid. False when it already is compact or cannot be (a sample beyond ±8 m)."""
+    before = load_shard(path)
+    with np.load(path, allow_pickle=False) as z:
+        if "points_q" in z.files:
+            return False
+        arrays = {k: z[k] for k in z.files if k not in ("points", "point_view")}
+    enc = encode_points(before["points"], before["point_offsets"], before["point_view"])
+    if enc is None:
+        return False
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **enc, **arrays)
+    after = dict(np.load(io.BytesIO(buf.getvalue()), allow_pickle=False))
+    pairs = lambda pts, views: _sorted_rows(np.column_stack([np.round(pts / POINT_QUANTUM), views]), before["point_offsets"])
+    if not np.array_equal(pairs(before["points"].astype(np.float64), before["point_view"]),
+                          pairs(shard_points(after).astype(np.float64), after["point_view"])):
+        raise ShardError(f"shard {path}: the compact encoding does not reproduce its points; left as it was",
+                         field="shard")
+    write_atomic(Path(path), buf.getvalue())
+    return True
+
+
+def _sorted_rows(rows: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+    """``rows`` sorted lexicographically within each sample (a sample's points are a set)."""
+    out = rows.copy()
+    for a, b in pairwise(offsets):
+        out[a:b] = rows[a:b][np.lexsort(rows[a:b].T[::-1])]
+    return out
 
 
 def list_shards(out_dir: Path) -> dict[int, Path]:
@@ -145,4 +244,5 @@ def list_shards(out_dir: Path) -> dict[int, Path]:
     return dict(sorted(out.items()))
 
 
-__all__ = ["ShardError", "list_shards", "load_shard", "pack", "shard_index", "shard_name", "write_atomic"]
+__all__ = ["POINT_QUANTUM", "ShardError", "compact_shard", "encode_points", "list_shards", "load_shard", "pack",
+           "shard_index", "shard_name", "shard_points", "write_atomic"]

@@ -23,6 +23,7 @@ from tqdm import tqdm
 from .. import encode
 from ..errors import InputError
 from ..gen import Candidates
+from ..sim.shards import shard_points  # the shard format only: it imports no PyBullet
 
 CROP_VERSION = 4  # bump when the way crops are made changes (4: off-support samples dropped)
 # The support plane the simulator rests every object on (``multigrasp.sim.label.TABLE_PLANE``,
@@ -129,7 +130,7 @@ def off_support_samples(points: np.ndarray, offsets: np.ndarray, plane=SUPPORT_P
 def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
     with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["meta"]))
-        pts = z["points"].astype(np.float64)
+        pts = shard_points(z).astype(np.float64)  # either point layout (multigrasp.sim.shards)
         offs = z["point_offsets"]
         obj = z["object_id"].astype(str)
         pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
