@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml client/pyproject.toml
 	@$(MAKE) --no-print-directory system
 	python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[dev]'
+	$(PY) -m pip install -q -e '.[dev,cluster]'  # cluster: Ray, for the --ray test
 	touch $(STAMP)
 
 install: $(STAMP)
