@@ -13,13 +13,13 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import time
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
+from _machine import cpu_name  # bench/ is on sys.path when run as a script
 from multigrasp.gripper import load_gripper
 from multigrasp.sim.agreement import fixed_trials, label_trials
 from multigrasp.sim.grasp import GraspWorld
@@ -36,6 +36,7 @@ def main() -> int:
     ap.add_argument("--agreement-candidates", type=int, default=60, help="candidates in the fixed agreement set")
     ap.add_argument("--seed", type=int, default=11)
     args = ap.parse_args()
+    load_start = os.getloadavg()[0]
     spec = load_gripper()
 
     # 1. throughput of the production pipeline (what `multigrasp datagen` runs per worker)
@@ -61,7 +62,8 @@ def main() -> int:
     agreement = float((fast == slow).mean())
 
     result = {
-        "machine": platform.processor() or platform.machine(),
+        "machine": cpu_name(),
+        "load_avg_1m": {"start": load_start, "end": os.getloadavg()[0]},  # a shared host: other jobs' load
         "samples": args.samples,
         "candidates": cands,
         "attempts": attempts,

@@ -32,7 +32,6 @@ import argparse
 import dataclasses
 import json
 import os
-import platform
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from multiprocessing import get_context
 from pathlib import Path
@@ -40,6 +39,7 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import numpy as np
+from _machine import cpu_name  # bench/ is on sys.path when run as a script
 
 OUT = Path(__file__).parent / "results" / "sim_convergence.json"
 REFERENCES = ("converged_150", "converged_300", "converged_600")
@@ -75,6 +75,7 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--sets", default="11:60,7:30", help="fixed trial sets, SEED:CANDIDATES,…")
     args = ap.parse_args()
+    load_start = os.getloadavg()[0]
     from tqdm import tqdm
 
     sets = [tuple(int(x) for x in s.split(":")) for s in args.sets.split(",")]
@@ -113,7 +114,8 @@ def main() -> int:
     for name in names:
         rows[name]["speedup_vs_converged_300"] = ref / rows[name]["cpu_s_per_attempt"]
     result = {
-        "machine": platform.processor() or platform.machine(),
+        "machine": cpu_name(),
+        "load_avg_1m": {"start": load_start, "end": os.getloadavg()[0]},  # a shared host: other jobs' load
         "trial_sets": [
             {"seed": seed, "candidates": n, "attempts": len(labels[names[0]][seed])} for seed, n in sets
         ],
