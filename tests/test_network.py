@@ -29,7 +29,7 @@ from multigrasp.network import (
     save_model,
     summed_cross_entropy,
 )
-from multigrasp.network.scorer import Scorer, cpu_has_amx
+from multigrasp.network.scorer import BF16_BATCH_STEP, Scorer, cpu_has_amx
 
 torch.set_num_threads(1)
 
@@ -265,6 +265,29 @@ def test_bf16_autocast_stays_within_0_02_of_fp32(tmp_path):
     assert np.abs(ref - low).max() <= 0.02
     auto = Scorer(model, scorer.card, spec=spec, bf16="auto")
     assert auto.bf16 == (cpu_has_amx() and auto.bf16_error is not None and auto.bf16_error <= 0.02)
+
+
+def test_bf16_batches_come_in_few_shapes_and_padding_changes_no_score(tmp_path):
+    """With AMX, oneDNN compiles and keeps kernels for every input shape: fed every batch size,
+    the service grew by hundreds of MB (tests/test_load.py caught it on an AMX machine). bf16
+    batches are padded to multiples of BF16_BATCH_STEP; the padding must not leak into any
+    real crop's score."""
+    spec = load_gripper()
+    model, crops = _trained_compact()
+    scorer = load_model(_save(tmp_path, model, spec), spec, bf16=False)
+    scorer.chunk = 24
+    seen: set[int] = set()
+    hook = scorer.model.register_forward_pre_hook(lambda module, args: seen.add(args[0].shape[0]))
+    try:
+        low = {k: scorer.score(crops[:k], bf16=True) for k in (1, 5, 16, 17, 24, 31)}
+    finally:
+        hook.remove()
+    assert len(crops) >= 31 and seen == {BF16_BATCH_STEP, 24}, seen
+    for k, got in low.items():
+        assert got.shape == (k, 5)
+        assert np.abs(got - scorer.score(crops[:k], bf16=False)).max() <= 0.02
+    # a crop scores the same beside padding copies as beside other real crops of the same batch size
+    assert np.allclose(low[5], low[16][:5], atol=1e-6)
 
 
 def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):

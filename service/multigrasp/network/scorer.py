@@ -7,6 +7,15 @@ autocast is on. bf16 is used only on CPUs with AMX tiles (elsewhere bf16 matmul 
 and slower than fp32: 0.85 vs 40 GFLOP/s on this project's AMD EPYC dev machine) *and* only
 if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32.
 
+Why bf16 batches are padded (to a multiple of ``BF16_BATCH_STEP``, repeating the last crop):
+with AMX, oneDNN compiles and caches kernels for every input shape it sees, and requests
+bring every batch size from 1 to the chunk. Measured 2026-12-17 on an AMX Xeon with the
+shipped ensemble, 400 calls of random sizes 1–119 grew the process by 860 MB (fp32: 30 MB,
+bf16 at one fixed size: 12 MB); the service's load test saw +330 MB. Padding bounds the
+shapes to a handful, which keeps memory flat and saves a kernel compile on each new size,
+for at most 15 extra crops a chunk. Crops are scored independently (eval-mode, batch norm
+folded), so padding never changes a real crop's score.
+
 Mirror averaging: a model whose card says ``inference.mirror_average`` scores every crop
 twice, as it is and mirrored y → −y (:func:`~multigrasp.network.model.mirror_y`: the hand is
 symmetric about its x–z plane, so both show the same grasp), in one forward pass, and
@@ -28,6 +37,8 @@ from ..errors import InputError
 from .model import CROP_BOX, mirror_y
 
 BF16_TOLERANCE = 0.02
+# bf16 batches are padded to a multiple of this (module docstring: "Why bf16 batches are padded")
+BF16_BATCH_STEP = 16
 
 
 @lru_cache(maxsize=1)
@@ -140,7 +151,12 @@ class Scorer:
         out = np.empty((len(arr), self.n_types), np.float32)
         x = torch.from_numpy(arr)
         for s in range(0, len(arr), self.chunk):
-            out[s : s + self.chunk] = self._forward(x[s : s + self.chunk], use_bf16).numpy()
+            part = x[s : s + self.chunk]
+            n = len(part)
+            if use_bf16 and n % BF16_BATCH_STEP and n < self.chunk:
+                pad = min(self.chunk, -(-n // BF16_BATCH_STEP) * BF16_BATCH_STEP) - n
+                part = torch.cat([part, part[-1:].expand(pad, -1, -1)])
+            out[s : s + n] = self._forward(part, use_bf16)[:n].numpy()
         return out
 
     def __call__(self, crops: np.ndarray) -> np.ndarray:
