@@ -264,7 +264,11 @@ def test_bf16_autocast_stays_within_0_02_of_fp32(tmp_path):
     low = scorer.score(crops[:8], bf16=True)
     assert np.abs(ref - low).max() <= 0.02
     auto = Scorer(model, scorer.card, spec=spec, bf16="auto")
-    assert auto.bf16 == (cpu_has_amx() and auto.bf16_error is not None and auto.bf16_error <= 0.02)
+    if not cpu_has_amx():
+        assert not auto.bf16 and auto.bf16_speedup is None
+    else:  # bf16 only where it is both close to fp32 and faster on the probe
+        close = auto.bf16_error is not None and auto.bf16_error <= 0.02
+        assert auto.bf16 == (close and auto.bf16_speedup is not None and auto.bf16_speedup > 1.0)
 
 
 def test_bf16_batches_come_in_few_shapes_and_padding_changes_no_score(tmp_path):

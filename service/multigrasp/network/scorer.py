@@ -5,7 +5,10 @@ requests; the Scorer owns the fused (batch norm folded) eval-mode network, its t
 count, the chunk size that keeps per-neighbour tensors in cache, and whether bf16
 autocast is on. bf16 is used only on CPUs with AMX tiles (elsewhere bf16 matmul is emulated
 and slower than fp32: 0.85 vs 40 GFLOP/s on this project's AMD EPYC dev machine) *and* only
-if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32.
+if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32, *and* only
+if it is faster on that probe: autocast re-casts the weights on every call, which costs more
+than AMX saves in small networks (measured 2026-12-17 on an AMX Xeon, one thread: the shipped
+compact ensemble took 51 ms per 17 crops in bf16 against 17 ms in fp32).
 
 Why bf16 batches are padded (to a multiple of ``BF16_BATCH_STEP``, repeating the last crop):
 with AMX, oneDNN compiles and caches kernels for every input shape it sees, and requests
@@ -26,6 +29,7 @@ AUC of the three well-measured types by about 1 point.
 
 from __future__ import annotations
 
+import time
 from functools import lru_cache
 from typing import Any
 
@@ -105,8 +109,9 @@ class Scorer:
         self.spec_types = list(spec.type_names) if spec is not None else self.type_names
         self.columns = [self.spec_types.index(t) for t in self.type_names]
         self.bf16_error: float | None = None
+        self.bf16_speedup: float | None = None  # fp32 time / bf16 time on the probe, where measured
         if bf16 == "auto":
-            self.bf16 = cpu_has_amx() and self._bf16_agrees()
+            self.bf16 = cpu_has_amx() and self._bf16_agrees() and self._bf16_faster()
         else:
             self.bf16 = bool(bf16)
 
@@ -177,6 +182,17 @@ class Scorer:
         self.bf16_error = float(np.abs(ref - low).max())
         return self.bf16_error <= BF16_TOLERANCE
 
+    def _bf16_faster(self) -> bool:
+        probe = probe_crops(self.n_points, BF16_BATCH_STEP)
+        seconds = {}
+        for flag in (False, True):
+            self.score(probe, bf16=flag)  # first call: kernel compilation, not timed
+            t0 = time.perf_counter()
+            self.score(probe, bf16=flag)
+            seconds[flag] = time.perf_counter() - t0
+        self.bf16_speedup = seconds[False] / max(seconds[True], 1e-9)
+        return self.bf16_speedup > 1.0
+
     def warm_up(self, k: int = 8) -> None:
         """One forward pass so the first request does not pay for allocator / kernel setup."""
         self.score(probe_crops(self.n_points, k))
@@ -190,6 +206,7 @@ class Scorer:
             "n_points": self.n_points,
             "params": self.card.get("params"),
             "bf16": self.bf16,
+            "bf16_speedup": self.bf16_speedup,
             "mirror_average": self.mirror_average,
             "threads": self.threads,
             "version": self.card.get("version"),
