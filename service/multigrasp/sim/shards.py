@@ -175,9 +175,7 @@ def load_shard(path: str | Path) -> dict[str, np.ndarray]:
     except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
         raise ShardError(f"shard {path} is corrupt or truncated ({exc}); delete it and rerun datagen to regenerate",
                          field="shard") from exc
-    layout = next((POINT_LAYOUTS[n] for n in POINT_LAYOUTS if next(iter(POINT_LAYOUTS[n])) in data),
-                  POINT_LAYOUTS["float16"])
-    want = {**REQUIRED, **layout}
+    want = {**REQUIRED, **POINT_LAYOUTS["compact" if "points_q" in data else "float16"]}
     missing = [k for k in want if k not in data]
     if missing:
         raise ShardError(f"shard {path} lacks {', '.join(missing)}", field="shard")
@@ -207,10 +205,9 @@ def compact_shard(path: str | Path) -> bool:
     the meta unchanged, after checking that each sample keeps the same (point, view) pairs to
     within the grid. False when it already is compact or cannot be (a sample beyond ±8 m)."""
     before = load_shard(path)
-    with np.load(path, allow_pickle=False) as z:
-        if "points_q" in z.files:
-            return False
-        arrays = {k: z[k] for k in z.files if k not in ("points", "point_view")}
+    if "points_q" in before:
+        return False
+    arrays = {k: v for k, v in before.items() if k not in ("points", "point_view", "meta_dict")}
     enc = encode_points(before["points"], before["point_offsets"], before["point_view"])
     if enc is None:
         return False
