@@ -15,7 +15,7 @@ attempt, positive rate, and agreement with the references:
 * ``converged_310``: 300 → 310 iterations, a perturbation too small to change converged
   physics, so ``converged_300`` vs ``converged_310`` is the floor set by chaotic trials
   (marginal grasps that any perturbation flips);
-* ``fast_150``: the older production trial the committed ``data/shards`` were made with
+* ``fast_150``: the older production trial of ``data/fast-150`` (the shipped models' data)
   (``SimParams.fast_150()``: teleported approach, kinematic finger travel, 150 iterations);
 * ``fast_150_at_300``: the same shortcuts at 300 iterations (the teleport and the kinematic
   finger jump change the trajectory, so they flip labels at any iteration count);

@@ -147,7 +147,7 @@ def test_shard_missing_a_key_is_a_clear_error(tmp_path):
 
 def test_points_are_stored_compactly_and_older_float16_shards_read_and_convert_unchanged(reference, tmp_path):
     """Datagen writes the points as quantised deltas (a third of the bytes of float16 saved);
-    a shard in the older float16 layout (all of data/shards) must load to the same arrays, and
+    a shard in the older float16 layout (data/fast-150) must load to the same arrays, and
     `compact_shard` must turn it into the compact layout without changing what it holds."""
     from multigrasp.train.dataset import load_dataset
 
@@ -169,7 +169,7 @@ def test_points_are_stored_compactly_and_older_float16_shards_read_and_convert_u
     new.write_bytes(old.read_bytes())
     size = new.stat().st_size
     assert compact_shard(new) and not compact_shard(new)  # the second call finds it compact
-    assert _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size  # 0.59 on data/v2 shards
+    assert _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size  # 0.59 on the data/shards of 2026-12-17
     new_crops = load_dataset(new, 64, cache_dir=tmp_path / "cache", progress=False)
     assert np.array_equal(new_crops.labels, old_crops.labels) and len(new_crops) == len(old_crops) > 0
 
@@ -202,26 +202,25 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
             run(DatagenConfig(out=str(out), **{**TINY, **change}), workers=0, progress=False, log=lambda m: None)
 
 
-def test_committed_shards_stay_resumable_with_their_named_trial():
-    """The shipped dataset was made with the older 150-iteration trial: `multigrasp datagen
-    --trial fast-150` must still resume it (its shards match those settings exactly), and the
-    default trial must refuse to mix into it. A setting added later (``LATE_OPTIONS``) is left
-    out of the record while it is off."""
+def test_committed_shards_stay_resumable_with_the_default_trial():
+    """The shipped dataset (`data/shards`) is made with today's default trial: `multigrasp
+    datagen` must resume it (its shards match those settings exactly), and the older
+    150-iteration trial (``--trial fast-150``) must refuse to mix into it. A setting added
+    later (``LATE_OPTIONS``) is in the record of every trial that has it."""
     from multigrasp.sim.datagen import pending, trial_overrides
     from multigrasp.sim.world import LATE_OPTIONS, SimParams
 
     data = Path(__file__).parents[1] / "data" / "shards"
-    first = min(list_shards(data).values())
-    meta = load_shard(first)["meta_dict"]
-    assert meta["sim"] == SimParams.fast_150().as_dict()
-    assert not set(LATE_OPTIONS) & set(meta["sim"])
-    assert set(LATE_OPTIONS) <= set(SimParams.fast().as_dict())
+    shards = list_shards(data)
+    meta = load_shard(min(shards.values()))["meta_dict"]
+    assert meta["sim"] == SimParams.fast().as_dict()
+    assert set(LATE_OPTIONS) <= set(meta["sim"])
     config = {k: v for k, v in meta["config"].items() if k not in ("sim",)}
-    n = len(list_shards(data))
-    cfg = DatagenConfig(out=str(data), shards=n, sim=trial_overrides("fast-150"), **config)
-    assert pending(cfg, log=lambda m: None) == []
-    with pytest.raises(InputError, match="fast-150"):
-        pending(DatagenConfig(out=str(data), shards=n, **config), log=lambda m: None)
+    n = max(shards) + 1
+    assert pending(DatagenConfig(out=str(data), shards=n, **config), log=lambda m: None) == \
+        [i for i in range(n) if i not in shards]
+    with pytest.raises(InputError, match=f"{shard_name(min(shards))}.*--trial"):
+        pending(DatagenConfig(out=str(data), shards=n, sim=trial_overrides("fast-150"), **config), log=lambda m: None)
 
 
 def test_ray_runs_the_same_shard_tasks(reference, tmp_path):

@@ -27,7 +27,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
     parser.add_argument("--trial", choices=["fast", "fast-150"], default="fast",
                         help="trial settings (multigrasp.sim.world.TRIALS): fast = the converged-agreeing "
-                             "300-iteration trial; fast-150 = the older one data/shards was made with")
+                             "300-iteration trial; fast-150 = the older one of data/fast-150 (the shipped models' data)")
     parser.add_argument("--ray", metavar="ADDRESS", help="run the shard tasks on a Ray cluster ('local' starts one)")
     parser.add_argument("--card", action="store_true", help="write the dataset card from --out and exit")
     parser.add_argument("--card-json", default="data/dataset.json")

@@ -4,7 +4,7 @@ Why shards as the unit of work: each shard is a pure function of (seed, shard in
 settings) — its own ``numpy`` generator ``default_rng([seed, index])`` — so shards can be
 made in any order, by any worker, and a resume only has to list which files exist. On
 another CPU the objects, clouds and candidates come out bit-identical but about 1 % of the
-labels do not (measured 2026-12-17: 2 of 177 simulated attempts of data/v2 shard 0): the
+labels do not (measured 2026-12-17: 2 of 177 simulated attempts of data/shards shard 0): the
 physics of marginal grasps is chaotic, and last-bit differences (presumably from the math
 library's CPU-dispatched routines; not traced) are enough to flip them, as are 310 solver
 iterations instead of 300
@@ -213,7 +213,8 @@ def pending(cfg: DatagenConfig, log=print) -> list[int]:
             raise InputError(f"shard {path} was made with other settings ({meta.get('config')}, trial "
                              f"{meta.get('sim')}, gripper {meta.get('gripper_hash')}) than this run "
                              f"({cfg.identity()}, trial {sim_params(cfg).as_dict()}, gripper {spec_hash}): "
-                             "resume with the same settings (data/shards: --trial fast-150) or use another --out directory", field="out")
+                             "resume with the same settings (--trial: fast for data/shards, fast-150 for the older dataset of "
+                             "data/fast-150) or use another --out directory", field="out")
         have.add(i)
     return [i for i in range(cfg.shards) if i not in have]
 

@@ -28,7 +28,7 @@ LATE_OPTIONS: tuple[str, ...] = ("close_static_rad",)
 class SimParams:
     """Physics and trial-phase settings. ``converged()`` is the slow reference; ``fast()`` the
     production trial whose labels are tested to agree with it (tests/test_sim_agreement.py);
-    ``fast_150()`` the older trial the committed ``data/shards`` were made with.
+    ``fast_150()`` the older trial of ``data/fast-150`` (no longer committed).
 
     Why 300 solver iterations (bench/results/sim_convergence.json, 2026-12-15): at 150 the
     labels are not converged for this hand — 150 vs 300 iterations agree on only ~92 % of
@@ -75,9 +75,10 @@ class SimParams:
 
     @classmethod
     def fast_150(cls) -> SimParams:
-        """The trial the committed ``data/shards`` (2026-12-11 … 15) were made with: 150
-        iterations, teleported approach, kinematic finger travel. Kept so that dataset can
-        be resumed and its labels re-measured; not converged (see the class docstring)."""
+        """The trial the older dataset (``data/fast-150``, 2026-12-11 … 15; the shipped models'
+        training data) was made with: 150 iterations, teleported approach, kinematic finger
+        travel. Kept so that dataset can be regenerated and its labels re-measured; not
+        converged (see the class docstring)."""
         return cls()
 
     def as_dict(self) -> dict:
