@@ -29,7 +29,7 @@ from multigrasp.network import (
     save_model,
     summed_cross_entropy,
 )
-from multigrasp.network.scorer import BF16_BATCH_STEP, Scorer, cpu_has_amx
+from multigrasp.network.scorer import BF16_BATCH_STEP, BF16_MIN_SPEEDUP, Scorer, cpu_has_amx
 
 torch.set_num_threads(1)
 
@@ -268,7 +268,7 @@ def test_bf16_autocast_stays_within_0_02_of_fp32(tmp_path):
         assert not auto.bf16 and auto.bf16_speedup is None
     else:  # bf16 only where it is both close to fp32 and faster on the probe
         close = auto.bf16_error is not None and auto.bf16_error <= 0.02
-        assert auto.bf16 == (close and auto.bf16_speedup is not None and auto.bf16_speedup > 1.0)
+        assert auto.bf16 == (close and auto.bf16_speedup is not None and auto.bf16_speedup >= BF16_MIN_SPEEDUP)
 
 
 def test_bf16_batches_come_in_few_shapes_and_padding_changes_no_score(tmp_path):

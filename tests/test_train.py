@@ -300,8 +300,9 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
         train(TrainOptions(out=str(p), seed=s, **common))
     out = tmp_path / "ens.pt"
     assert cli(["ensemble", *map(str, paths), "--out", str(out), "--data", str(shard)]) == 0
-    ens = load_model(out, load_gripper())
-    members = [load_model(p) for p in paths]
+    # both in fp32: on an AMX CPU "auto" may pick bf16 for one file and not another
+    ens = load_model(out, load_gripper(), bf16=False)
+    members = [load_model(p, bf16=False) for p in paths]
     assert ens.card["arch"] == "ensemble" and ens.card["members"] == 2
     assert ens.card["params"] == sum(m.card["params"] for m in members)
     assert ens.mirror_average and ens.card["split"] == members[0].card["split"]

@@ -6,7 +6,7 @@ count, the chunk size that keeps per-neighbour tensors in cache, and whether bf1
 autocast is on. bf16 is used only on CPUs with AMX tiles (elsewhere bf16 matmul is emulated
 and slower than fp32: 0.85 vs 40 GFLOP/s on this project's AMD EPYC dev machine) *and* only
 if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32, *and* only
-if it is faster on that probe: autocast re-casts the weights on every call, which costs more
+if it is clearly faster on that probe (``BF16_MIN_SPEEDUP``): autocast re-casts the weights on every call, which costs more
 than AMX saves in small networks (measured 2026-12-17 on an AMX Xeon, one thread: the shipped
 compact ensemble took 51 ms per 17 crops in bf16 against 17 ms in fp32).
 
@@ -41,6 +41,11 @@ from ..errors import InputError
 from .model import CROP_BOX, mirror_y
 
 BF16_TOLERANCE = 0.02
+# "auto" takes bf16 only when it is at least this much faster on the probe (best of
+# BF16_PROBE_REPEATS timings each): bf16 costs up to BF16_TOLERANCE of precision, and a single
+# timing on a busy 2-core host flipped the choice between two loads of similar networks
+BF16_MIN_SPEEDUP = 1.2
+BF16_PROBE_REPEATS = 3
 # bf16 batches are padded to a multiple of this (module docstring: "Why bf16 batches are padded")
 BF16_BATCH_STEP = 16
 
@@ -187,11 +192,14 @@ class Scorer:
         seconds = {}
         for flag in (False, True):
             self.score(probe, bf16=flag)  # first call: kernel compilation, not timed
-            t0 = time.perf_counter()
-            self.score(probe, bf16=flag)
-            seconds[flag] = time.perf_counter() - t0
+            times = []
+            for _ in range(BF16_PROBE_REPEATS):
+                t0 = time.perf_counter()
+                self.score(probe, bf16=flag)
+                times.append(time.perf_counter() - t0)
+            seconds[flag] = min(times)  # the least disturbed by other load
         self.bf16_speedup = seconds[False] / max(seconds[True], 1e-9)
-        return self.bf16_speedup > 1.0
+        return self.bf16_speedup >= BF16_MIN_SPEEDUP
 
     def warm_up(self, k: int = 8) -> None:
         """One forward pass so the first request does not pay for allocator / kernel setup."""
