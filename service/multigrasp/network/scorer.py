@@ -6,9 +6,10 @@ count, the chunk size that keeps per-neighbour tensors in cache, and whether bf1
 autocast is on. bf16 is used only on CPUs with AMX tiles (elsewhere bf16 matmul is emulated
 and slower than fp32: 0.85 vs 40 GFLOP/s on this project's AMD EPYC dev machine) *and* only
 if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32, *and* only
-if it is clearly faster on that probe (``BF16_MIN_SPEEDUP``): autocast re-casts the weights on every call, which costs more
-than AMX saves in small networks (measured 2026-12-17 on an AMX Xeon, one thread: the shipped
-compact ensemble took 51 ms per 17 crops in bf16 against 17 ms in fp32).
+if it is clearly faster on that probe (``BF16_MIN_SPEEDUP``): autocast re-casts the weights
+on every call, which costs more than AMX saves in small networks (measured 2026-12-17 on an
+AMX Xeon, one thread: the shipped compact ensemble took 51 ms per 17 crops in bf16 against
+17 ms in fp32).
 
 Why bf16 batches are padded (to a multiple of ``BF16_BATCH_STEP``, repeating the last crop):
 with AMX, oneDNN compiles and caches kernels for every input shape it sees, and requests
