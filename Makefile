@@ -6,7 +6,7 @@ MODEL  ?= models/default.pt
 HOST   ?= 127.0.0.1
 PORT   ?= 8000
 
-.PHONY: run test install system lint
+.PHONY: run test install system lint image image-test image-clean
 
 # System libraries: open3d needs libusb-1.0 and libgomp; the test suite runs a real Prometheus.
 system:
@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml client/pyproject.toml
 	@$(MAKE) --no-print-directory system
 	python3 -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[dev,cluster]'  # cluster: Ray, for the --ray test
+	$(PY) -m pip install -q -e '.[sim,train,dev,cluster]'  # everything; serving alone needs only `pip install .`
 	touch $(STAMP)
 
 install: $(STAMP)
@@ -35,3 +35,29 @@ test: install
 
 lint: install
 	$(VENV)/bin/ruff check service client tests bench
+
+# The serving image (docker if an engine answers, else buildah with a cached stand-in base).
+IMAGE ?= multigrasp:0.1.0
+image:
+	bash scripts/build-image.sh $(IMAGE)
+
+# Builds the image from the repo, runs it, checks it against the host (tests/test_image.py).
+image-test: install
+	timeout --kill-after=60 25m $(VENV)/bin/python -m pytest -q -m image tests/test_image.py
+
+# vfs storage copies every layer: drop the built images and containers (keeps the cached base).
+image-clean:
+	-buildah --storage-driver vfs rm --all
+	-buildah --storage-driver vfs rmi --prune
+	-buildah --storage-driver vfs rmi $(IMAGE)
+
+# The page's browser libraries (three.js + OrbitControls, fflate), versions pinned by
+# web/package-lock.json, bundled into the package so the service needs no npm or network at
+# run time. The bundle is committed: run this after changing web/ and commit the result.
+UI_VENDOR := service/multigrasp/service/ui/static/vendor
+.PHONY: ui
+ui:
+	cd web && npm ci --no-audit --no-fund
+	web/node_modules/.bin/esbuild web/vendor.js --bundle --format=esm --minify --legal-comments=eof \
+	  --target=es2020 --outfile=$(UI_VENDOR)/vendor.js
+	cat web/node_modules/three/LICENSE web/node_modules/fflate/LICENSE > $(UI_VENDOR)/LICENSES.txt

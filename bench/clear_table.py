@@ -1,14 +1,29 @@
 """Benchmark: the paper's Table II (clearing a cluttered table) in simulation, end to end.
 
-    .venv/bin/python bench/clear_table.py [--trials 10] [--seed 0] [--systems 5type,2type,1type]
+    .venv/bin/python bench/clear_table.py [--trials 10] [--seeds 0] [--k 400]
+                                          [--systems 5type,2type,1type,5type+history,5type+segments]
                                           [--workers 1] [--models-dir models] [--out runs/clear/bench]
+
+    # the issue-18 protocol: two seeds × 10 trials = 20 trials per system, one command
+    .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10
+    # more candidates (issue 18 item 4): the same trials at k = 1000, in its own run folder
+    .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10 --k 1000 --out runs/clear/bench-k1000 \
+        --results bench/results/clear_table_k1000.json
 
 Starts one ``multigrasp serve`` per system model — ``models/default.pt`` (5type),
 ``models/2type.pt``, ``models/1type.pt`` — runs the trials through ``multigrasp_client``
 (``multigrasp.sim.clearing``), prints the table next to the paper's and writes
 ``bench/results/clear_table.json``: per system ``success_rate``, ``attempts``,
-``removal_rate``, ``types_executed``, plus multi-object picks, failures by cause and mean
-service latency. Where an ablation's own model file is missing, that system is served by
+``removal_rate``, ``types_executed``, each rate with its 95 % interval (``success_ci``,
+``removal_ci``: Wilson, removal pooled over trials; ``attempts_per_trial_ci``: seeded bootstrap
+over trials), plus multi-object picks, failures by cause and mean service latency;
+``removal_comparison`` (and the report) says whether 5type's removal beats each other system
+beyond the intervals. ``5type+history`` and ``5type+segments`` (issue 18: the trial's failures
+sent with each request; object-aware candidates) run on the 5-type model, on the same scenes.
+``--seeds A,B`` runs each seed's ``--trials`` in ``OUT/seedA``, ``OUT/seedB`` (each resumable)
+and pools them; ``--k`` is the first round's number of candidates (the protocol doubles it
+twice, so k ≤ 1000 stays within the service's default ``MULTIGRASP_MAX_CANDIDATES`` of 4000) —
+give each k its own ``--out``: the trials' file names do not carry k. Where an ablation's own model file is missing, that system is served by
 ``default.pt`` *masked* to its types (the request's ``grasp_types``), and the JSON says so:
 a masked 5-type network is not the paper's separately trained ablation.
 
@@ -28,8 +43,9 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+from _machine import cpu_name  # bench/ is on sys.path when run as a script
 from multigrasp.sim.clearing import report
-from multigrasp.sim.clearing.runner import ClearConfig, run
+from multigrasp.sim.clearing.runner import SYSTEMS, ClearConfig, base_system, run_seeds
 from multigrasp.sim.clearing.servers import serving
 
 RESULTS = Path(__file__).parent / "results" / "clear_table.json"
@@ -38,9 +54,11 @@ OWN_MODEL = {"5type": "default.pt", "2type": "2type.pt", "1type": "1type.pt"}
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--trials", type=int, default=10)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--systems", default="5type,2type,1type")
+    ap.add_argument("--trials", type=int, default=10, help="trials per seed and system")
+    ap.add_argument("--seed", type=int, default=0, help="one seed (see --seeds)")
+    ap.add_argument("--seeds", help="comma-separated seeds, each with --trials trials (e.g. 0,1: 20 per system)")
+    ap.add_argument("--k", type=int, default=400, help="candidates in the first generation round (num_candidates)")
+    ap.add_argument("--systems", default=",".join(SYSTEMS))
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--models-dir", default="models")
     ap.add_argument("--model", action="append", help="SYSTEM=PATH overrides the models dir (repeat)")
@@ -49,11 +67,16 @@ def main() -> int:
     ap.add_argument("--results", default=str(RESULTS))
     args = ap.parse_args()
     systems = [s.strip() for s in args.systems.split(",") if s.strip()]
+    seeds = [int(v) for v in args.seeds.split(",") if v.strip()] if args.seeds else [args.seed]
+    unknown = [s for s in systems if s not in SYSTEMS]
+    if unknown:
+        print(f"bench/clear_table.py: unknown system(s) {unknown}; choose from {', '.join(SYSTEMS)}", file=sys.stderr)
+        return 2
     mdir = Path(args.models_dir)
     overrides = dict(item.split("=", 1) for item in args.model or [])
     models, masked_by_file = {}, {}
     for s in systems:
-        own = Path(overrides.get(s, mdir / OWN_MODEL[s]))
+        own = Path(overrides.get(s, mdir / OWN_MODEL[base_system(s)]))
         if own.is_file():
             models[s] = own
         elif (mdir / "default.pt").is_file():
@@ -63,33 +86,42 @@ def main() -> int:
                   file=sys.stderr)
             return 2
     t0 = time.perf_counter()
-    cfg = ClearConfig(urls={}, out=args.out, systems=systems, trials=args.trials, seed=args.seed,
-                      workers=args.workers)
+    cfg = ClearConfig(urls={}, out=args.out, systems=systems, trials=args.trials, seed=seeds[0],
+                      k=args.k, workers=args.workers)
     with serving(models, Path(args.out) / "logs", threads=args.server_threads) as urls:
         cfg.urls = urls
-        results = run(cfg)
+        results = run_seeds(cfg, seeds)
     wall = time.perf_counter() - t0
-    meta = {"trials": cfg.trials, "seed": cfg.seed, "n_large": cfg.n_large, "n_pile": cfg.n_pile,
-            "systems": systems, "k": cfg.k, "fingerprint": cfg.fingerprint()}
+    n_trials = cfg.trials * len(seeds)
+    meta = {"trials": n_trials, "trials_per_seed": cfg.trials, "seed": seeds[0], "seeds": seeds,
+            "n_large": cfg.n_large, "n_pile": cfg.n_pile, "systems": systems, "k": cfg.k,
+            "fingerprint": cfg.fingerprint()}
     summary = report.write(args.out, results, meta)
     report.print_summary(summary)
-    keys = ("success_rate", "attempts", "removal_rate", "types_executed", "successes", "failures", "removed",
+    keys = ("success_rate", "success_ci", "attempts", "attempts_per_trial", "attempts_per_trial_ci", "removal_rate",
+            "removal_ci", "types_executed", "successes", "failures", "removed",
             "initial_objects", "types_succeeded", "multi_object_picks", "multi_object_contacts", "failures_by_cause", "stop_reasons",
             "planning_failures", "put_backs", "service_requests", "mean_service_latency_ms",
             "p50_service_latency_ms", "mean_server_total_ms", "model", "model_types", "masked")
     out = {
-        "note": f"{cfg.trials} trial(s) per system on seed {cfg.seed} (the paper: 10 real-robot trials); "
-                "simulated (PyBullet), objects from the test split, grasps from the live service over HTTP.",
-        "trials": cfg.trials,
-        "seed": cfg.seed,
+        "note": f"{n_trials} trial(s) per system: {cfg.trials} on each of seed(s) {', '.join(map(str, seeds))} "
+                "(the paper: 10 real-robot trials); simulated (PyBullet), objects from the test split, grasps "
+                "from the live service over HTTP; 95 % intervals: Wilson for rates, bootstrap over trials for "
+                "attempts per trial.",
+        "trials": n_trials,
+        "trials_per_seed": cfg.trials,
+        "seed": seeds[0],
+        "seeds": seeds,
+        "k": cfg.k,
         "scene": f"{cfg.n_large} large upright + {cfg.n_pile} small/medium objects dumped from a box",
         "systems": {s: {k: summary[s][k] for k in keys} | {"model_file": str(models[s]),
                                                             "masked_from_default": bool(masked_by_file.get(s))}
                     for s in systems},
+        "removal_comparison": report.removal_comparison(summary),
         "paper": report.PAPER,
         "wall_s": round(wall, 1),
         "workers": cfg.workers,
-        "machine": {"cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()},
+        "machine": {"cpu": cpu_name(), "cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()},
         "report": str(Path(args.out) / "report.md"),
     }
     Path(args.results).parent.mkdir(parents=True, exist_ok=True)

@@ -18,6 +18,7 @@ import socket
 import sys
 import threading
 from pathlib import Path
+from typing import Self
 
 import numpy as np
 import pytest
@@ -93,17 +94,111 @@ def start_server(
     argv: list[str] | None = None,
     wait: bool = True,
 ) -> Server:
-    """Start ``multigrasp serve`` (or ``argv``) on a free port; waits for /readyz."""
-    port = free_port()
-    server = Server(model, log_dir / f"server-{port}.log", extra_env={**SERVER_ENV, **(env or {})},
-                    argv=argv, cwd=ROOT, port=port)
-    if wait:
+    """Start ``multigrasp serve`` (or ``argv``) on a free port; waits for /readyz.
+
+    Why the retries: ``free_port`` closes its socket before the server binds the port, and on
+    a machine where other test runs start servers and clients the port can be taken in that
+    gap. A server that lost the race exits ("address already in use") and is started again
+    on another port; one whose port answers /readyz from some *other* process (which took
+    the port first) is refused too — it must be our process that listens there."""
+    for attempt in range(5):
+        port = free_port()
+        server = Server(model, log_dir / f"server-{port}.log", extra_env={**SERVER_ENV, **(env or {})},
+                        argv=argv, cwd=ROOT, port=port)
+        if not wait:
+            return server
         try:
             server.wait_ready()
+            if listens_on(server.proc.pid, port):
+                return server
+            server.stop()
         except Exception:
             server.stop()
-            raise
-    return server
+            if attempt == 4 or "address already in use" not in server.log_path.read_text(errors="replace"):
+                raise
+    raise RuntimeError("no free port for the server after 5 tries")
+
+
+def listens_on(pid: int, port: int) -> bool:
+    """``pid`` (or one of its children: uvicorn's workers, an entrypoint's exec) listens on ``port``."""
+    import psutil
+
+    try:
+        proc = psutil.Process(pid)
+        procs = [proc, *proc.children(recursive=True)]
+    except psutil.Error:
+        return False
+    for p in procs:
+        try:
+            if any(c.status == psutil.CONN_LISTEN and c.laddr and c.laddr.port == port
+                   for c in p.net_connections(kind="tcp")):
+                return True
+        except psutil.Error:
+            continue
+    return False
+
+
+class AdmissionHold:
+    """``n`` requests to ``POST /grasps`` that are admitted and then kept reading their body
+    (headers and the first byte sent, the rest held back): while they are open the service's
+    admission bound is full *for certain*, whatever the machine's load — the way to test
+    shedding without racing threads. ``release()`` sends the rest; each then gets its answer."""
+
+    def __init__(self, url: str, body: bytes, content_type: str, n: int, headers: dict[str, str] | None = None):
+        host, port = url.removeprefix("http://").split(":")
+        extra = "".join(f"{k}: {v}\r\n" for k, v in (headers or {}).items())
+        self.head = (f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {content_type}\r\n"
+                     f"Content-Length: {len(body)}\r\nConnection: close\r\n{extra}\r\n").encode()
+        self.body, self.addr, self.n, self.socks = body, (host, int(port)), n, []
+
+    def __enter__(self) -> Self:
+        for _ in range(self.n):
+            sock = socket.create_connection(self.addr, timeout=600)
+            sock.sendall(self.head + self.body[:1])
+            self.socks.append(sock)
+        return self
+
+    def wait_admitted(self, url: str, headers: dict[str, str] | None = None, timeout: float = 300.0) -> None:
+        """Until the service counts the held requests in flight (``/metrics``), so the next
+        request is the one over the bound."""
+        import time
+
+        import httpx
+        from prometheus_client.parser import text_string_to_metric_families
+
+        deadline = time.monotonic() + timeout
+        while True:
+            text = httpx.get(f"{url}/metrics", headers=headers or {}, timeout=60).text
+            flying = sum(s.value for f in text_string_to_metric_families(text) for s in f.samples
+                         if s.name == "multigrasp_http_requests_in_flight")
+            if flying - 1 >= self.n:  # minus the scrape itself
+                return
+            assert time.monotonic() < deadline, f"only {flying - 1:g} of {self.n} held requests in flight"
+            time.sleep(0.05)
+
+    def release(self) -> list[int]:
+        """Send the held bodies' rest; the status each request was answered with."""
+        statuses = []
+        for sock in self.socks:
+            sock.sendall(self.body[1:])
+        for sock in self.socks:
+            data = b""
+            while b"\r\n" not in data:
+                chunk = sock.recv(65536)
+                if not chunk:
+                    break
+                data += chunk
+            statuses.append(int(data.split()[1]) if data else 0)
+        self.close()
+        return statuses
+
+    def close(self) -> None:
+        for sock in self.socks:
+            sock.close()
+        self.socks = []
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
 
 @pytest.fixture(scope="session")
@@ -189,6 +284,7 @@ def guarded(model_path, tmp_path_factory):
             "MULTIGRASP_CONCURRENCY": "1",
             "MULTIGRASP_MAX_QUEUE": "0",
             "MULTIGRASP_RETRY_AFTER_S": "2",
+            "MULTIGRASP_REQUEST_TIMEOUT_S": "600",  # a held request (AdmissionHold) keeps its slot
         },
     )
     yield srv

@@ -16,14 +16,15 @@ The port comes from ``MULTIGRASP_PORT``, like the container's entrypoint.
 
 from __future__ import annotations
 
+import logging
 import os
 import time
 
 import uvicorn
-from multigrasp.service import batching, pipeline
+from multigrasp.service import batching, engine
 from multigrasp.service.logging import log_config
 
-_detect = pipeline.Engine.detect
+_detect = engine.Engine.detect
 _init = batching.MicroBatcher.__init__
 _score_jobs = batching.MicroBatcher._score_jobs
 
@@ -35,6 +36,7 @@ def detect(self, request, arrays, request_id=None, record=True):
     if rid.startswith("fault-memory"):
         raise MemoryError("injected fault: this request ran out of memory")
     if rid.startswith("fault-slow"):  # a computation that takes far longer than its budget
+        logging.getLogger("multigrasp.faulty").warning("fault-slow: holding a slot")  # tests wait for it
         time.sleep(float(os.environ.get("MG_FAULT_SLOW_S", "12")))
     return _detect(self, request, arrays, request_id=request_id, record=record)
 
@@ -63,7 +65,7 @@ def score_jobs(self, jobs):
 
 batching.MicroBatcher.__init__ = init
 batching.MicroBatcher._score_jobs = score_jobs
-pipeline.Engine.detect = detect
+engine.Engine.detect = detect
 
 if __name__ == "__main__":
     uvicorn.run(

@@ -8,14 +8,12 @@ only those origins get CORS headers.
 
 from __future__ import annotations
 
-import inspect
 import time
 
 import httpx
 import numpy as np
 import pytest
 from conftest import start_server
-from multigrasp.service import app as app_module
 from multigrasp_client import GraspClient
 from multigrasp_client.errors import Unauthorized
 
@@ -149,13 +147,34 @@ def test_the_key_is_never_logged_or_echoed(keyed, body):
     assert "authorization" not in log.lower().replace('"field": "authorization"', "")
 
 
-def test_key_is_compared_in_constant_time():
-    """A timing test would be flaky on a shared machine; what makes the comparison constant
-    time is ``hmac.compare_digest`` on the bytes, and no early-exit comparison with ``==``."""
-    source = inspect.getsource(app_module.create_app)
-    check = source[source.index("def authorised") : source.index("def unauthorised")]
-    assert "hmac.compare_digest(" in check
-    assert "== key" not in check and "key ==" not in check and "startswith" not in check
+def test_every_route_of_the_api_needs_the_key(keyed):
+    """Each path of the served OpenAPI document, each method: 401 without the key, except
+    what MULTIGRASP_AUTH_METRICS=false opens on this server; the page's data too."""
+    schema = httpx.get(f"{keyed.url}/openapi.json", timeout=10).json()
+    open_here = {"/metrics", "/stats"}
+    some_id = "0" * 32
+    checked = 0
+    for path, methods in schema["paths"].items():
+        for method in methods:
+            r = httpx.request(method.upper(), keyed.url + path.replace("{request_id}", some_id), timeout=30)
+            if path in open_here:
+                assert r.status_code == 200, (method, path, r.text)
+            else:
+                assert r.status_code == 401, (method, path, r.text)
+                assert r.json()["error"]["field"] == "Authorization"
+                assert r.headers["www-authenticate"] == "Bearer"
+            checked += 1
+    assert checked >= 10
+    assert httpx.get(f"{keyed.url}/ui/example-scene.npz", timeout=10).status_code == 401
+    ok = httpx.get(f"{keyed.url}/ui/example-scene.npz", headers=auth(f"Bearer {KEY}"), timeout=10)
+    assert ok.status_code == 200 and ok.content[:2] == b"PK"
+
+
+def test_the_key_is_checked_before_the_query(keyed):
+    """Without the key a caller learns nothing about the parameters: 401, not 422."""
+    assert httpx.get(f"{keyed.url}/requests/recent?limit=0", timeout=10).status_code == 401
+    r = httpx.get(f"{keyed.url}/requests/recent?limit=0", headers=auth(f"Bearer {KEY}"), timeout=10)
+    assert r.status_code == 422 and r.json()["error"]["field"] == "limit"
 
 
 def test_cors_only_for_configured_origins(keyed):

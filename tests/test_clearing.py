@@ -268,3 +268,85 @@ def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_and_model(t
     assert load_done(cfg, {"5type": "B"}) == {}  # another model: everything runs again
     more_objects = ClearConfig(urls=cfg.urls, out=str(tmp_path), systems=["5type"], trials=2, n_pile=5)
     assert load_done(more_objects, {"5type": "A"}) == {}
+
+
+# ---- the systems beyond the paper (issue 18), briefly -------------------------------------------
+def test_history_and_segments_systems_run_a_short_trial_through_the_live_service(server, tmp_path):
+    """``5type+history`` sends the trial's failures so far with every request (the service echoes
+    how many it read), ``5type+segments`` turns the segmentation on; both on the 5-type model,
+    on the same scene as ``5type``."""
+    from multigrasp.sim.clearing import report
+    from multigrasp.sim.clearing.runner import ClearConfig, run_seeds
+
+    systems = ["5type+history", "5type+segments"]
+    cfg = ClearConfig(urls=dict.fromkeys(systems, server.url), out=str(tmp_path / "extras"), systems=systems,
+                      trials=1, seed=3, n_large=1, n_pile=2, max_attempts=5)
+    results = run_seeds(cfg)
+    by = {r["system"]: r for r in results}
+    assert set(by) == set(systems)
+    assert by["5type+history"]["scene_seed"] == by["5type+segments"]["scene_seed"]  # the same trial
+    for r in results:
+        assert r["model_types"] == SPEC.type_names and not r["masked"] and 1 <= r["attempts"] <= 5
+    failures = 0
+    for a in by["5type+history"]["attempt_log"]:
+        assert a["failures_sent"] == failures  # every earlier failure, and only those
+        assert a["history_failures"] == (failures or None)  # ... and the service read them
+        assert a["segments"] is None
+        failures += a["outcome"] != "success" and a["cause"] != "sim_failure"
+    for a in by["5type+segments"]["attempt_log"]:
+        assert a["failures_sent"] == 0 and a["segments"] >= 1  # the service segmented the cloud
+        assert a["history_failures"] is None and a["history_downweighted"] is None
+    summary = report.write(cfg.out, results, {"trials": 1, "seed": 3, "n_large": 1, "n_pile": 2})
+    for system in systems:
+        s = summary[system]
+        lo, hi = s["success_ci"]
+        assert 0.0 <= lo <= s["success_rate"] <= hi <= 1.0
+        lo, hi = s["removal_ci"]
+        assert 0.0 <= lo <= s["removal_rate"] <= hi <= 1.0
+        assert s["attempts_per_trial_ci"] == [s["attempts"], s["attempts"]]  # one trial: no spread
+    assert "Wilson 95 %" in (tmp_path / "extras" / "report.md").read_text()
+
+
+def test_two_seeds_pool_their_trials_and_a_repeated_seed_is_refused(tmp_path):
+    from multigrasp.errors import InputError
+    from multigrasp.sim.clearing.runner import ClearConfig, run_seeds
+
+    cfg = ClearConfig(urls={"5type": "http://127.0.0.1:1"}, out=str(tmp_path), systems=["5type"])
+    with pytest.raises(InputError, match="repeat"):
+        run_seeds(cfg, [0, 0])
+
+
+# ---- intervals -----------------------------------------------------------------------------------------
+def test_wilson_interval_matches_the_textbook_values():
+    from multigrasp.sim.clearing.report import wilson
+
+    lo, hi = wilson(8, 10)  # (p + z²/2n ± z·sqrt(p(1−p)/n + z²/4n²)) / (1 + z²/n), z = 1.96
+    assert (lo, hi) == (pytest.approx(0.4902, abs=1e-4), pytest.approx(0.9433, abs=1e-4))
+    assert wilson(0, 13)[0] == 0.0 and wilson(13, 13)[1] == pytest.approx(1.0)
+    assert wilson(0, 0) is None
+    assert wilson(66, 130)[1] - wilson(66, 130)[0] < wilson(33, 65)[1] - wilson(33, 65)[0]  # more data, narrower
+
+
+def test_bootstrap_over_trials_is_seeded_and_brackets_the_mean():
+    from multigrasp.sim.clearing.report import bootstrap_mean_ci
+
+    x = [9, 14, 11, 20, 12, 8, 15, 13, 10, 17]
+    a, b = bootstrap_mean_ci(x), bootstrap_mean_ci(x)
+    assert a == b and a[0] < np.mean(x) < a[1]
+    assert min(x) <= a[0] and a[1] <= max(x)
+    assert bootstrap_mean_ci([7]) == [7.0, 7.0] and bootstrap_mean_ci([]) is None
+
+
+def test_the_report_says_whether_5type_beats_each_system_beyond_the_intervals():
+    from multigrasp.sim.clearing.report import comparison_markdown, removal_comparison, wilson
+
+    def row(removed, placed):
+        return {"removal_rate": removed / placed, "removal_ci": wilson(removed, placed)}
+
+    summary = {"5type": row(100, 130), "2type": row(60, 130), "1type": row(112, 130), "5type+history": row(129, 130)}
+    verdicts = {c["system"]: c["verdict"] for c in removal_comparison(summary)}
+    assert verdicts == {"2type": "beats", "1type": "overlap", "5type+history": "below"}
+    text = comparison_markdown(summary)
+    assert "beats 2type beyond the 95 % intervals" in text
+    assert "does not beat 1type beyond the 95 % intervals" in text
+    assert "is below 5type+history" in text

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import asyncio
+import socket
 import threading
+import time
 
 import numpy as np
 import pytest
-from conftest import GUARD_KEY, free_port
+from conftest import GUARD_KEY, AdmissionHold, json_request
 from multigrasp_client import (
     AsyncGraspClient,
     ConnectionFailed,
@@ -87,21 +89,30 @@ def test_errors_carry_the_server_message(server, scene):
 
 
 def test_connection_errors_are_retried_then_raised():
-    port = free_port()  # nothing listens here
-    client = GraspClient(f"http://127.0.0.1:{port}", retries=2, backoff=0.01)
-    with pytest.raises(ConnectionFailed, match="3 tries"):
-        client.detect([np.zeros((10, 3))], [np.eye(4)])
-    client.close()
+    # a port held bound but not listening: connecting is refused for certain (a port merely
+    # found free could be taken by another process before the client tries it)
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as held:
+        held.bind(("127.0.0.1", 0))
+        client = GraspClient(f"http://127.0.0.1:{held.getsockname()[1]}", retries=2, backoff=0.01)
+        with pytest.raises(ConnectionFailed, match="3 tries"):
+            client.detect([np.zeros((10, 3))], [np.eye(4)])
+        client.close()
 
 
 def test_503_is_retried_until_served(guarded, scene):
-    """Four robots at once on a one-slot service without a queue: every client gets its
-    grasps, because the SDK backs off and retries on 503 (the server counted the rejections)."""
+    """Four robots at once on a one-slot service without a queue whose slot is held (by a
+    request still sending its body, so the refusals are certain, not a race): every robot is
+    refused and backs off, and once the slot frees every one gets its grasps, because the
+    SDK retries on 503 (the server counted the rejections)."""
+    import json
+
     import httpx
     from prometheus_client.parser import text_string_to_metric_families
 
+    auth = {"Authorization": f"Bearer {GUARD_KEY}"}
+
     def overloads() -> float:
-        text = httpx.get(f"{guarded.url}/metrics", headers={"Authorization": f"Bearer {GUARD_KEY}"}).text
+        text = httpx.get(f"{guarded.url}/metrics", headers=auth, timeout=60).text
         return sum(
             s.value
             for fam in text_string_to_metric_families(text)
@@ -109,26 +120,34 @@ def test_503_is_retried_until_served(guarded, scene):
             if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload"
         )
 
-    before = overloads()
     results, errors = [], []
 
     def robot():
         try:
+            # retries enough for four robots taking turns on one slot on a starved machine
             with GraspClient(
-                guarded.url, api_key=GUARD_KEY, retries=30, backoff=0.05, max_backoff=0.5
+                guarded.url, api_key=GUARD_KEY, retries=2000, backoff=0.05, max_backoff=0.5, timeout=120
             ) as client:
                 results.append(client.detect(scene["clouds"], scene["poses"], num_candidates=200, seed=1))
         except Exception as exc:  # noqa: BLE001 — collected and asserted below
             errors.append(exc)
 
+    held = json.dumps(json_request(scene, num_candidates=60, seed=2)).encode()
     threads = [threading.Thread(target=robot, daemon=True) for _ in range(4)]
+    with AdmissionHold(guarded.url, held, "application/json", 1, auth) as hold:
+        hold.wait_admitted(guarded.url, auth)
+        before = overloads()
+        for t in threads:
+            t.start()
+        deadline = time.monotonic() + 300
+        while overloads() - before < 4:  # refusals counted by the server while the slot is held
+            assert time.monotonic() < deadline and not errors, errors
+            time.sleep(0.05)
+        assert hold.release() == [200]
     for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+        t.join(600)
     assert not errors and len(results) == 4
     assert len({tuple(g.probability for g in r) for r in results}) == 1
-    assert overloads() - before >= 1  # some tries were refused, and retried
 
 
 def test_wrong_key_raises_unauthorized(guarded, scene):

@@ -108,8 +108,8 @@ GOOD = np.random.default_rng(0).uniform(-0.1, 0.1, (50, 3))
         ([np.zeros((0, 3))], [np.eye(4)], "clouds[0]"),
         ([GOOD[:, :2]], [np.eye(4)], "clouds[0]"),
         ([np.array([["a", "b", "c"]])], [np.eye(4)], "clouds[0]"),
-        ([np.vstack([GOOD, [[np.nan, 0, 0]]])], [np.eye(4)], "clouds[0]"),
-        ([GOOD, np.vstack([GOOD, [[0, np.inf, 0]]])], [np.eye(4), np.eye(4)], "clouds[1]"),
+        ([np.full((5, 3), np.nan)], [np.eye(4)], "clouds[0]"),  # no valid point (some invalid ones are dropped)
+        ([GOOD, np.array([[0, np.inf, 0], [0.0, 0.0, 0.0]])], [np.eye(4), np.eye(4)], "clouds[1]"),
         ([GOOD * 1000], [np.eye(4)], "clouds[0]"),  # millimetres
         ([GOOD, GOOD], [np.eye(4)], "camera_poses"),
         ([GOOD], [np.diag([2.0, 2, 2, 1])], "camera_poses[0]"),  # scale is not a rotation

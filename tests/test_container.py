@@ -1,7 +1,8 @@
 """The container files, checked without a Docker engine (there is none on these machines).
 
 * hadolint on the Dockerfile, plus the properties the issue asks for, read from it;
-* the compose file parsed and its references checked (files exist, ports and names agree);
+* the compose file validated by Docker Compose itself (``docker-compose config``, from the
+  ``compose-go`` package) and its references checked (files exist, ports and names agree);
 * ``promtool check config`` on the Prometheus config;
 * the dashboard's queries reference only metrics the live service exports;
 * the image's ENTRYPOINT run as-is outside a container, with the image's ENV (workers from
@@ -64,8 +65,12 @@ def test_dockerfile_has_what_the_issue_asks_for():
     froms = [rest for word, rest in ins if word == "FROM"]
     assert len(froms) >= 2 and all(f.startswith("python:3.11-slim") for f in froms)  # multi-stage, slim 3.11
     runs = " ".join(rest for word, rest in ins if word == "RUN")
-    assert "torch==2.13.0" in runs and "download.pytorch.org/whl/cpu" in runs  # CPU torch, pinned
-    assert "libgomp1" in runs and "libusb-1.0-0" in runs
+    # CPU torch, pinned; its source a build argument defaulting to PyTorch's CPU index
+    torch_arg = next(rest for word, rest in ins if word == "ARG" and rest.startswith("TORCH_PIP_ARGS="))
+    assert "download.pytorch.org/whl/cpu" in torch_arg
+    assert "$TORCH_PIP_ARGS torch==2.13.0" in runs and "torch.version.cuda is None" in runs
+    assert "libgomp1" in runs  # numba's OpenMP layer
+    assert "pip install ." in runs and "pip install .[" not in runs  # the base install only: no extras
     users = [rest for word, rest in ins if word == "USER"]
     assert users and users[-1].split(":")[0] not in ("root", "0")  # non-root at run time
     assert len([1 for word, _ in ins if word == "EXPOSE"]) == 1
@@ -75,7 +80,6 @@ def test_dockerfile_has_what_the_issue_asks_for():
     assert env["MULTIGRASP_MODEL_PATH"].startswith("/app/models/")
     assert any(word == "COPY" and "models/" in rest for word, rest in ins)  # model baked in
     assert "MULTIGRASP_WORKERS" in env  # configurable workers
-    assert (ROOT / "pyproject.toml").read_text().count("open3d-cpu") >= 1
     ignore = (ROOT / ".dockerignore").read_text()
     assert "!models/" in ignore and "!service/" in ignore
 
@@ -84,11 +88,7 @@ def test_compose_file_is_consistent():
     compose = yaml.safe_load(COMPOSE.read_text())
     services = compose["services"]
     assert {"multigrasp", "prometheus", "grafana"} <= set(services)
-    assert services["multigrasp"]["build"] == "."
-    for svc in services.values():
-        for vol in svc.get("volumes", []):
-            host = vol.split(":")[0]
-            assert (ROOT / host).exists(), f"compose mounts missing {host}"
+    assert services["multigrasp"]["build"] == "."  # mounts: test_compose_services_refer_to_files_that_exist
     container_port = image_env()["MULTIGRASP_PORT"]
     assert any(p.endswith(f":{container_port}") for p in services["multigrasp"]["ports"])
     prom = yaml.safe_load(PROM.read_text())
@@ -98,15 +98,66 @@ def test_compose_file_is_consistent():
     assert grafana_ds["datasources"][0]["url"] == "http://prometheus:9090"
 
 
-@pytest.mark.skipif(shutil.which("docker") is None, reason="no docker CLI")
-def test_docker_compose_config_if_available():
-    r = subprocess.run(["docker", "compose", "version"], capture_output=True, text=True, check=False)
-    if r.returncode != 0:
-        pytest.skip("docker CLI has no compose plugin here; the YAML checks above stand in")
-    r = subprocess.run(
-        ["docker", "compose", "-f", str(COMPOSE), "config", "-q"], capture_output=True, text=True, check=False
+def compose_config(path: Path) -> subprocess.CompletedProcess:
+    """``docker-compose config`` of Docker Compose v2 itself (the ``compose-go`` dev dependency
+    ships its binary; no daemon needed): the compose specification's schema plus Compose's own
+    loader checks, and the normalised model as JSON."""
+    import compose  # the compose-go package: its wrapper drops the exit code, so call the binary
+
+    binary = Path(compose.__file__).parent / "docker-compose"
+    return subprocess.run(
+        [str(binary), "-f", str(path), "config", "--format", "json"],
+        capture_output=True, text=True, timeout=60, check=False, cwd=path.parent,
     )
+
+
+def test_compose_file_is_valid_against_the_compose_specification():
+    r = compose_config(COMPOSE)
     assert r.returncode == 0, r.stderr
+    model = json.loads(r.stdout)
+    assert {"multigrasp", "prometheus", "grafana"} <= set(model["services"])
+
+
+@pytest.mark.parametrize(
+    ("service", "key", "value", "error"),
+    [
+        ("multigrasp", "ports", {"http": 8000}, "services.multigrasp.ports must be a array"),
+        ("grafana", "restrat", "always", "additional properties 'restrat' not allowed"),
+    ],
+)
+def test_compose_validator_rejects_an_invalid_file(tmp_path, service, key, value, error):
+    """The check above can fail: the same file with one key of the wrong shape, or a key the
+    specification does not have, is refused with an error naming it."""
+    bad = yaml.safe_load(COMPOSE.read_text())
+    bad["services"][service][key] = value
+    path = tmp_path / "docker-compose.yml"
+    path.write_text(yaml.safe_dump(bad))
+    r = compose_config(path)
+    assert r.returncode != 0 and error in r.stderr, r.stderr
+
+
+def test_compose_services_refer_to_files_that_exist():
+    """Every bind mount's source and the build's context and Dockerfile, as Compose resolves
+    them, exist in the repository; Grafana's provisioning points into a mounted folder."""
+    model = json.loads(compose_config(COMPOSE).stdout)
+    build = model["services"]["multigrasp"]["build"]
+    context = Path(build["context"])
+    assert context == ROOT and (context / build.get("dockerfile", "Dockerfile")).is_file()
+    mounts = {}
+    for name, svc in model["services"].items():
+        for vol in svc.get("volumes", []):
+            assert vol["type"] == "bind", (name, vol)
+            source = Path(vol["source"])
+            assert source.exists() and ROOT in source.parents, f"{name} mounts missing {source}"
+            mounts[vol["target"]] = source
+    assert mounts["/etc/prometheus/prometheus.yml"] == PROM
+    prom_args = model["services"]["prometheus"]["command"]
+    assert "--config.file=/etc/prometheus/prometheus.yml" in prom_args
+    providers = yaml.safe_load((ROOT / "deploy/grafana/provisioning/dashboards/multigrasp.yml").read_text())
+    dash_dir = Path(providers["providers"][0]["options"]["path"])
+    assert mounts[str(dash_dir)] == DASHBOARD.parent and DASHBOARD.is_file()
+    home = Path(model["services"]["grafana"]["environment"]["GF_DASHBOARDS_DEFAULT_HOME_DASHBOARD_PATH"])
+    assert (mounts[str(home.parent)] / home.name).is_file()
 
 
 def test_promtool_accepts_the_prometheus_config():

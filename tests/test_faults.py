@@ -212,7 +212,10 @@ def test_time_budget_answers_instead_of_abandoning(faulty, scene):
     threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True) for rid in slow]
     for t in threads:
         t.start()
-    time.sleep(1.0)  # the four hold the slots
+    deadline = time.monotonic() + 300
+    while sum(e.get("msg") == "fault-slow: holding a slot" and e.get("request_id") in slow for e in faulty.logs()) < 4:
+        assert time.monotonic() < deadline, "the four slow requests never all held a slot"
+        time.sleep(0.05)  # until the four hold the slots (a fixed sleep raced on a loaded machine)
     waiting = threading.Thread(target=_store, args=(results, faulty.url, kwargs, "queued-1"), daemon=True)
     waiting.start()
     trickle = _slow_body(faulty.url)
@@ -313,7 +316,10 @@ def test_killed_worker_is_replaced_and_clients_see_no_error(two_workers, scene):
     for t in threads:
         t.start()
     try:
-        time.sleep(3)
+        deadline = time.monotonic() + 300
+        while not served[0]:  # traffic flows (a fixed sleep could end before a first answer under load)
+            assert time.monotonic() < deadline and not errors, errors
+            time.sleep(0.05)
         served_before = served[0]
         victim = min(first)
         os.kill(victim, signal.SIGKILL)
@@ -331,7 +337,9 @@ def test_killed_worker_is_replaced_and_clients_see_no_error(two_workers, scene):
             assert time.monotonic() < deadline, "the replacement never loaded its model"
             time.sleep(0.2)
         served_at_replacement = served[0]
-        time.sleep(4)  # traffic reaches the replacement too
+        while served[0] <= served_at_replacement:  # the robots go on being served after the replacement
+            assert time.monotonic() < deadline and not errors, errors
+            time.sleep(0.05)
     finally:
         stop.set()  # the robots stop even when an assertion above failed
         for t in threads:
@@ -344,9 +352,12 @@ def test_killed_worker_is_replaced_and_clients_see_no_error(two_workers, scene):
     )
     # the robots' keep-alive connections stay on the surviving worker; new connections reach
     # the replacement (the kernel hands each accept to whichever worker is waiting)
-    for _ in range(40):
-        assert httpx.get(f"{srv.url}/readyz", timeout=10, headers={"Connection": "close"}).status_code == 200
-    assert any(e.get("pid") == replacement and e.get("msg") == "request" for e in srv.logs())
+    # (which worker's accept() wins is up to the kernel and the load: ask until the replacement answers)
+    deadline = time.monotonic() + 300
+    while not any(e.get("pid") == replacement and e.get("msg") == "request" for e in srv.logs()):
+        for _ in range(10):
+            assert httpx.get(f"{srv.url}/readyz", timeout=60, headers={"Connection": "close"}).status_code == 200
+        assert time.monotonic() < deadline, "no new connection reached the replacement worker"
     assert any(f"[{victim}]" in e.get("msg", "") for e in srv.logs())  # the supervisor noticed
     print(
         f"\nworker kill: {served[0]} requests served, {len(errors)} client errors, {victim} -> {replacement}"
@@ -365,11 +376,14 @@ def test_sigterm_lets_in_flight_requests_finish(two_workers, scene):
             results.append(repr(exc))
 
     threads = [threading.Thread(target=fire, daemon=True) for _ in range(4)]
+    base = _in_flight(srv)  # the scrape itself, and whatever a SIGKILLed worker left in its gauge file
     for t in threads:
         t.start()
-    deadline = time.monotonic() + 30
-    while not _requests_in_progress(srv) >= 4:  # all four accepted by a worker
-        assert time.monotonic() < deadline
+    deadline = time.monotonic() + 300
+    # all four inside the app: a connection merely accepted, its request not yet parsed, is
+    # closed by uvicorn's shutdown (not in flight) — waiting on accepted sockets raced
+    while _in_flight(srv) < base + 4:
+        assert time.monotonic() < deadline, "the four requests never were in flight together"
         time.sleep(0.02)
     srv.proc.send_signal(signal.SIGTERM)
     for t in threads:
@@ -381,14 +395,8 @@ def test_sigterm_lets_in_flight_requests_finish(two_workers, scene):
     assert any("Waiting for" in e.get("msg", "") for e in srv.logs())
 
 
-def _requests_in_progress(srv) -> int:
-    """Established connections on the service's port held by worker processes."""
-    port = int(srv.url.rsplit(":", 1)[1])
-    n = 0
-    for pid in worker_pids(srv):
-        try:
-            conns = psutil.Process(pid).net_connections(kind="tcp")
-        except psutil.Error:
-            continue
-        n += sum(1 for c in conns if c.status == psutil.CONN_ESTABLISHED and c.laddr and c.laddr.port == port)
-    return n
+def _in_flight(srv) -> float:
+    """``multigrasp_http_requests_in_flight`` over the workers (the scrape counts itself)."""
+    text = httpx.get(f"{srv.url}/metrics", timeout=60).text
+    return sum(s.value for f in text_string_to_metric_families(text) for s in f.samples
+               if s.name == "multigrasp_http_requests_in_flight")

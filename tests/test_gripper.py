@@ -25,15 +25,85 @@ def test_types_in_paper_order_with_paper_offsets(spec):
 
 
 def test_robotiq_dimensions(spec):
+    """The CAD-derived Robotiq 3F numbers (docs/gripper.md): finger bases, palm, links."""
     bases = {f.name: f.base for f in spec.fingers}
     assert np.linalg.norm(bases["finger_b"] - bases["finger_c"]) == pytest.approx(0.072)
     assert bases["finger_b"][0] - bases["thumb"][0] == pytest.approx(0.091)
-    assert spec.link_lengths.sum() == pytest.approx(0.134)
-    # Open fingers: ≈ 154 mm between the thumb's and the fingers' distal pads (notes).
-    thumb, fb = spec.fingers[0], spec.fingers[1]
-    tip = lambda f: spec.finger_link_poses(f, "basic")[-1][0]
-    gap = (tip(fb)[0] - tip(thumb)[0]) - spec.link_thickness
-    assert 0.14 < gap < 0.17
+    np.testing.assert_allclose(spec.palm_size, [0.133, 0.130, 0.105])  # closing × lateral × depth
+    np.testing.assert_allclose(spec.link_lengths, [0.0573, 0.039, 0.038])
+    assert spec.pivot_depth == pytest.approx(0.0294) and spec.base_link == pytest.approx(0.020)
+    # Open: proximal and middle lean 29.25° outward, the distal link is parallel to the approach.
+    for finger in spec.fingers:
+        u, _, z = spec.finger_axes(finger, "basic")
+        dirs = [d for _, d in spec.finger_link_poses(finger, "basic")]
+        for d in dirs[:2]:
+            assert np.degrees(np.arctan2(d @ u, d @ z)) == pytest.approx(29.25, abs=0.05)
+        np.testing.assert_allclose(dirs[2], z, atol=1e-12)
+    # Open pad-to-pad gap A ↔ B/C ≈ 170 mm (CAD).
+    tip = lambda f: spec.fingertip(f, "basic")
+    gap = (tip(spec.fingers[1])[0] - tip(spec.fingers[0])[0]) - spec.link_thickness
+    assert gap == pytest.approx(0.170, abs=0.002)
+
+
+def _reach(spec, mode: str, joints=None) -> float:
+    """How far past the palm face the fingers reach (max z of their boxes)."""
+    return float(spec.finger_boxes(mode, joints).corners()[..., 2].max())
+
+
+@pytest.mark.parametrize("mode", ["basic", "wide", "pincher"])
+def test_open_reach_and_reach_over_the_free_close(spec, mode):
+    assert _reach(spec, mode) == pytest.approx(0.1125, abs=0.002)
+    assert max(_reach(spec, mode, q) for q in spec.closing_sweep(mode)) == pytest.approx(0.125, abs=0.003)
+
+
+def test_scissor_is_a_tilt_about_the_closing_direction(spec):
+    """The pivot sits 29.4 mm below the palm face under B and C; turning the scissor moves
+    the tips sideways only: their position along the closing direction stays put (< 1 mm)."""
+    for finger in spec.fingers[1:]:
+        np.testing.assert_allclose(spec.pivot(finger), [0.0455, finger.base[1], -0.0294])
+        tips = {m: spec.fingertip(finger, m) for m in spec.modes}
+        for m in ("wide", "pincher"):
+            assert abs(tips[m][0] - tips["basic"][0]) < 1e-3
+            assert abs(tips[m][1] - tips["basic"][1]) > 0.01
+        # + spreads away from the centre plane, − turns toward it
+        assert abs(tips["wide"][1]) > abs(tips["basic"][1]) > abs(tips["pincher"][1])
+
+
+def _tip_boxes(spec, mode, q):
+    """Corners of the distal boxes of thumb, B, C (in spec order) at joints ``q``."""
+    corners = spec.finger_boxes(mode, q).corners()
+    per = len(spec.link_lengths)
+    return [corners[per * f + per - 1] for f in range(len(spec.fingers))]
+
+
+def test_pinch_is_a_parallel_jaw(spec):
+    """B and C side by side form one jaw opposite A: over the free close the A-to-B/C pad
+    gap falls strictly to contact, B and C stay within ±5 mm of touching, and the jaw stays
+    centred on the hand's centre plane."""
+    sweep = spec.closing_sweep("pincher")
+    gaps, bc = [], []
+    for q in sweep:
+        a, b, c = _tip_boxes(spec, "pincher", q)
+        gaps.append(min(b[:, 0].min(), c[:, 0].min()) - a[:, 0].max())
+        bc.append(b[:, 1].min() - c[:, 1].max())
+        assert (b[:, 1].mean() + c[:, 1].mean()) / 2 == pytest.approx(0.0, abs=1e-9)
+    assert np.all(np.diff(gaps) < 0)
+    assert gaps[0] == pytest.approx(0.170, abs=0.003) and gaps[-1] == pytest.approx(0.0, abs=1e-6)
+    assert all(-0.005 <= g <= 0.005 for g in bc)
+    jaw = 2 * abs(spec.fingertip(spec.fingers[1], "pincher")[1]) + spec.link_width  # across the tip faces
+    assert jaw == pytest.approx(0.060, abs=0.003)
+
+
+def test_wide_spreads_the_tips_and_basic_keeps_them_parallel(spec):
+    for q in spec.closing_sweep("wide"):
+        _, b, c = _tip_boxes(spec, "wide", q)
+        assert b[:, 1].min() - c[:, 1].max() >= 0.070
+    for q in spec.closing_sweep("basic"):
+        for f in spec.fingers[1:]:
+            for start, d in spec.finger_link_poses(f, "basic", q):
+                assert start[1] == pytest.approx(f.base[1]) and d[1] == pytest.approx(0.0)
+    # only the pinch's fingers close onto each other, so only its stroke is cut short
+    assert spec.stroke_limit("pincher") < spec.stroke_limit("basic") == spec.stroke_limit("wide")
 
 
 def test_boxes_are_proper_and_shifted_by_palm_offset(spec):

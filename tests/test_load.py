@@ -5,15 +5,18 @@ bound of 10 admitted requests):
 
 1. **below the bound** — 8 concurrent SDK clients for ``MG_LOAD_SECONDS`` (default 30 s,
    at most 60): every request must succeed; retries are off, so not even a 503 is hidden;
-2. **above the bound** — 16 clients for a third of that: answers are only 200 or 503 with
-   ``Retry-After`` (the service sheds, it does not queue without limit or fail otherwise).
+2. **above the bound** — 16 clients for a third of that: answers are only 200 or 503
+   ``overloaded`` (the service sheds, it does not queue without limit or fail otherwise).
 
-Reported (printed, and written to ``tests/work/load.json`` — or to the tracked
-``bench/results/load.json`` when ``MG_LOAD_RESULTS=bench`` is set, so a plain test run never
-dirties the work tree): requests served, errors,
-latency p50/p95/p99, throughput, the server's RSS before/after and its growth, how many
-requests shared a model call. Latency is reported, never asserted (a shared 2-core machine);
-what is asserted is what a robot notices: errors, and the kinds of answers.
+What is asserted holds under any load of the machine: no errors, nothing shed below the
+bound (8 clients cannot have more than 8 requests in progress), nothing but 503
+``overloaded`` above it, RSS bounded. *Whether* 16 clients overflow the bound at a given
+moment depends on the machine's speed, so shedding itself is tested deterministically by
+:func:`test_a_full_bound_sheds_at_once_without_reading_the_body` (the bound held full by
+requests still sending their bodies). The time budget is raised so that a starved machine
+turns no request into a 504. Latency is reported, never asserted. The figures are printed
+and written to ``tests/work/load.json``; the overload benchmark with goodput and
+admitted-request latency at 0.5–4× the bound is ``bench/load.py`` (``bench/results/load.json``).
 """
 
 from __future__ import annotations
@@ -28,14 +31,14 @@ from pathlib import Path
 import httpx
 import numpy as np
 import pytest
-from conftest import ROOT, start_server
+from conftest import ROOT, AdmissionHold, start_server
 from multigrasp_client import GraspClient
 from multigrasp_client.errors import ServiceUnavailable
 from prometheus_client.parser import text_string_to_metric_families
 
 SECONDS = min(60.0, float(os.environ.get("MG_LOAD_SECONDS", "30")))
 OPTIONS = {"num_candidates": 100, "top_k": 5}
-RESULTS = ROOT / ("bench/results" if os.environ.get("MG_LOAD_RESULTS") == "bench" else "tests/work") / "load.json"
+RESULTS = ROOT / "tests" / "work" / "load.json"
 CONCURRENCY, MAX_QUEUE = 2, 8
 
 
@@ -56,6 +59,7 @@ def loaded_server(model_path, tmp_path_factory):
             "MULTIGRASP_MAX_QUEUE": str(MAX_QUEUE),
             "MULTIGRASP_RETRY_AFTER_S": "1",
             "MULTIGRASP_LOG_LEVEL": "warning",  # no access line per request: the log is not the test
+            "MULTIGRASP_REQUEST_TIMEOUT_S": "600",  # a starved machine must not turn requests into 504s
         },
     )
     yield srv
@@ -178,13 +182,56 @@ def test_load_below_and_above_the_queue_bound(loaded_server, scene):
     assert below["errors"] == 0, below["error_samples"]
     assert below["shed_503"] == 0, below
     assert below["served"] >= 8
-    # above the bound: only 200s and 503 overloaded, never another failure
+    # above the bound: only 200s and 503 overloaded, never another failure (whether 16 clients
+    # overflow the bound depends on the machine's speed: shedding is tested deterministically below)
     assert above["errors"] == 0, above["error_samples"]
-    assert above["shed_503"] > 0 and above["served"] > 0, above
-    assert above["shed_codes"] == ["overloaded:503"], above["shed_codes"]
+    assert above["served"] > 0, above
+    assert set(above["shed_codes"]) <= {"overloaded:503"}, above["shed_codes"]
     # a leak of even 1 kB per request would show over hundreds of requests; the bound is generous
     # because allocator arenas of the worker threads settle during the first minute
     assert rss_end - rss_start < 300, report["rss_mib"]
+
+
+def test_a_full_bound_sheds_at_once_without_reading_the_body(loaded_server):
+    """With all 10 admissions held (requests still sending their bodies), every further
+    request is answered 503 ``overloaded`` + Retry-After + ``Connection: close``, counted in
+    the metrics, and the server reads (almost) none of its body: what it reads from its
+    sockets (``/proc/PID/io`` rchar) grows by far less than the bodies it was sent. Then the
+    held requests, their bodies complete, are all served."""
+    srv = loaded_server
+    scene = np.load(ROOT / "service" / "multigrasp" / "examples" / "scene.npz")  # a 3.6 MB upload
+    from multigrasp_client.client import encode_request
+
+    req = httpx.Request("POST", f"{srv.url}/grasps", **encode_request(
+        [scene["points_0"], scene["points_1"]], [scene["camera_pose_0"], scene["camera_pose_1"]], OPTIONS))
+    body, ctype = req.read(), req.headers["content-type"]
+    shed_n = 20
+
+    def rejected() -> float:
+        text = httpx.get(f"{srv.url}/metrics", timeout=60).text
+        return sum(s.value for f in text_string_to_metric_families(text) for s in f.samples
+                   if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload")
+
+    with AdmissionHold(srv.url, body, ctype, CONCURRENCY + MAX_QUEUE) as hold:
+        hold.wait_admitted(srv.url)
+        before, read0 = rejected(), _rchar(srv.proc.pid)
+        for _ in range(shed_n):
+            r = httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
+            assert r.status_code == 503 and r.json()["error"]["code"] == "overloaded", r.text
+            assert r.headers["retry-after"] == "1" and r.headers["connection"] == "close"
+        read = _rchar(srv.proc.pid) - read0
+        assert rejected() - before == shed_n
+        # each shed request costs the server at most its headers and a first chunk of the body
+        assert read < shed_n * len(body) / 4, (read, shed_n * len(body))
+        assert hold.release() == [200] * (CONCURRENCY + MAX_QUEUE)
+
+
+def _rchar(pid: int) -> int:
+    """Bytes the process has read through read(2)-like calls, sockets included."""
+    for line in Path(f"/proc/{pid}/io").read_text().splitlines():
+        if line.startswith("rchar:"):
+            return int(line.split()[1])
+    raise RuntimeError("no rchar")
 
 
 def _table(r: dict) -> str:

@@ -5,18 +5,19 @@ from __future__ import annotations
 import shutil
 import subprocess
 import time
+from pathlib import Path
 
 import httpx
 import pytest
 import yaml
-from conftest import ROOT, free_port, json_request
+from conftest import ROOT, free_port, json_request, listens_on
 from prometheus_client.parser import text_string_to_metric_families
 
 PROM_CONFIG = ROOT / "deploy" / "prometheus" / "prometheus.yml"
 
 
 def scrape(url: str) -> dict[tuple[str, tuple], float]:
-    r = httpx.get(f"{url}/metrics")
+    r = httpx.get(f"{url}/metrics", timeout=60)  # httpx's 5 s default is not "any load"
     assert r.status_code == 200 and r.headers["content-type"].startswith("text/plain")
     out = {}
     for fam in text_string_to_metric_families(r.text):
@@ -64,7 +65,7 @@ def test_metrics_parse_and_move_after_a_request(server, scene):
 
 def test_errors_are_counted_by_status(server):
     before = scrape(server.url)
-    httpx.post(f"{server.url}/grasps", content=b"x", headers={"Content-Type": "text/plain"})
+    httpx.post(f"{server.url}/grasps", content=b"x", headers={"Content-Type": "text/plain"}, timeout=60)
     after = scrape(server.url)
     labels = {"route": "/grasps", "method": "POST", "status": "415"}
     assert (
@@ -76,7 +77,7 @@ def test_errors_are_counted_by_status(server):
 
 def test_metric_names_follow_prometheus_conventions(server):
     """promtool's own linter on the live exposition (units, _total suffixes, help text)."""
-    text = httpx.get(f"{server.url}/metrics").text
+    text = httpx.get(f"{server.url}/metrics", timeout=60).text
     r = subprocess.run(
         ["promtool", "check", "metrics"], input=text, capture_output=True, text=True, timeout=60, check=False
     )
@@ -93,27 +94,17 @@ def test_real_prometheus_scrapes_the_service(server, tmp_path):
     config["global"]["scrape_interval"] = "1s"
     path = tmp_path / "prometheus.yml"
     path.write_text(yaml.safe_dump(config))
-    port = free_port()
-    proc = subprocess.Popen(
-        [
-            "prometheus",
-            f"--config.file={path}",
-            f"--storage.tsdb.path={tmp_path / 'data'}",
-            f"--web.listen-address=127.0.0.1:{port}",
-        ],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.PIPE,
-    )
-    api = f"http://127.0.0.1:{port}/api/v1"
+    proc, api = _start_prometheus(path, tmp_path)
     try:
-        deadline, health, got = time.monotonic() + 60, None, []
+        deadline, health, got, targets = time.monotonic() + 300, None, [], None
         while time.monotonic() < deadline:
+            assert proc.poll() is None, (tmp_path / "prometheus.log").read_text(errors="replace")[-3000:]
             try:
-                targets = httpx.get(f"{api}/targets", timeout=2).json()["data"]["activeTargets"]
+                targets = httpx.get(f"{api}/targets", timeout=10).json()["data"]["activeTargets"]
                 health = targets[0]["health"] if targets else None
                 if health == "up":
                     q = httpx.get(
-                        f"{api}/query", params={"query": "multigrasp_model_ready"}, timeout=2
+                        f"{api}/query", params={"query": "multigrasp_model_ready"}, timeout=10
                     ).json()
                     got = q["data"]["result"]
                     if got:
@@ -126,3 +117,35 @@ def test_real_prometheus_scrapes_the_service(server, tmp_path):
     finally:
         proc.terminate()
         proc.wait(timeout=30)
+
+
+def _start_prometheus(config: Path, tmp_path: Path) -> tuple[subprocess.Popen, str]:
+    """Prometheus on a free loopback port, and its API URL once it is *this* process that
+    answers there: a port found free can be taken by another process before Prometheus binds
+    it (then Prometheus exits, and is started again on another port)."""
+    log = tmp_path / "prometheus.log"  # a file, not a pipe nobody reads (a full pipe would block it)
+    for attempt in range(5):
+        port = free_port()
+        with open(log, "wb") as err_file:
+            proc = subprocess.Popen(
+                [
+                    "prometheus",
+                    f"--config.file={config}",
+                    f"--storage.tsdb.path={tmp_path / f'data-{attempt}'}",
+                    f"--web.listen-address=127.0.0.1:{port}",
+                ],
+                stdout=subprocess.DEVNULL,
+                stderr=err_file,
+            )
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and proc.poll() is None and not listens_on(proc.pid, port):
+            time.sleep(0.2)
+        if proc.poll() is None and listens_on(proc.pid, port):
+            return proc, f"http://127.0.0.1:{port}/api/v1"
+        if proc.poll() is None:
+            proc.kill()
+        proc.wait()
+        err = log.read_text(errors="replace")
+        if "address already in use" not in err:
+            raise RuntimeError(f"prometheus did not start: {err[-3000:]}")
+    raise RuntimeError("no free port for prometheus after 5 tries")

@@ -8,8 +8,8 @@ import json
 import httpx
 import numpy as np
 import pytest
+from multigrasp.service.engine import Engine, _poses_json
 from multigrasp.service.metrics import Metrics
-from multigrasp.service.pipeline import Engine, _poses_json
 from multigrasp.service.settings import load_settings
 from multigrasp_client.client import build_options, encode_request
 from scipy.spatial.transform import Rotation

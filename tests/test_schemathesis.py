@@ -4,7 +4,8 @@ Generated requests (schema-valid and schema-invalid) go over real HTTP to a real
 every answer must be no 5xx, conform to the documented status codes, content types and
 response schemas. A dedicated server with small limits (few points, few candidates) keeps
 the requests that get through validation cheap, so ≥ 500 requests fit in about two minutes
-on two cores. ``derandomize=True``: the same requests every run.
+on two cores. ``derandomize=True``: the same strategies every run (the bodies still vary a little
+between processes, see the floor on accepted requests).
 """
 
 from __future__ import annotations
@@ -170,7 +171,10 @@ def test_live_service_conforms_to_its_openapi_schema(st_server):
     assert not failures, "\n".join(failures[:20]) + f"\n({len(failures)} failures)\n{report}"
     assert total >= MIN_REQUESTS, report
     assert not any(s >= 500 for s in statuses), report
-    assert counts_200_grasps[0] >= 50 and statuses[422], (
+    # how many of the 300 POST /grasps bodies get a 200 varies between processes (48 and 65 seen on
+    # the same code: the generated bodies depend on string hashing, randomised per process), so
+    # the floor only says that accepted requests were generated at all
+    assert counts_200_grasps[0] >= 25 and statuses[422], (
         "accepted and rejected requests were generated: " + report
     )
     log = st_server.log_path.read_text()

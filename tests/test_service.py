@@ -7,13 +7,12 @@ import io
 import json
 import subprocess
 import sys
-import threading
 
 import httpx
 import msgpack
 import numpy as np
 import pytest
-from conftest import GUARD_KEY, ROOT, json_request, start_server
+from conftest import GUARD_KEY, ROOT, AdmissionHold, json_request, start_server
 from multigrasp.gripper import load_gripper
 
 SPEC = load_gripper()
@@ -307,23 +306,23 @@ def test_readyz_is_false_before_the_model_loads(model_path):
 
 # --------------------------------------------------------------- overload and access
 def test_overload_answers_503_with_retry_after(guarded, scene):
+    """The one-slot, no-queue service with its slot held (deterministically, by a request
+    still sending its body): every further request is shed at once with 503 + Retry-After
+    and ``Connection: close``; the held request, once its body arrives, is served."""
     body = json_request(scene, num_candidates=200, seed=1)
     auth = {"Authorization": "Bearer " + GUARD_KEY}
-    results: list[httpx.Response] = []
-
-    def fire():
-        results.append(httpx.post(f"{guarded.url}/grasps", json=body, headers=auth, timeout=120))
-
-    threads = [threading.Thread(target=fire, daemon=True) for _ in range(4)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    statuses = sorted(r.status_code for r in results)
-    assert set(statuses) <= {200, 503} and 200 in statuses and 503 in statuses, statuses
-    for r in results:
-        if r.status_code == 503:
+    raw = json.dumps(body).encode()
+    with AdmissionHold(guarded.url, raw, "application/json", 1, auth) as hold:
+        hold.wait_admitted(guarded.url, auth)
+        for _ in range(4):
+            r = httpx.post(f"{guarded.url}/grasps", json=body, headers=auth, timeout=120)
+            assert r.status_code == 503, r.text
             assert r.headers["retry-after"] == "2" and error_of(r)["code"] == "overloaded"
+            assert r.headers["connection"] == "close" and r.headers["x-request-id"]
+        # a wrong key is still told so under overload, not 503
+        assert httpx.post(f"{guarded.url}/grasps", json=body, timeout=120).status_code == 401
+        assert hold.release() == [200]
+    assert httpx.post(f"{guarded.url}/grasps", json=body, headers=auth, timeout=120).status_code == 200
 
 
 def test_api_key_required_and_compared(guarded, scene):

@@ -5,7 +5,8 @@ rule, every collision-free type) is labelled twice: with ``SimParams.fast()`` (t
 ends once the grip is quasi-static, the hold once the object has fallen or rests in the
 hand) and with ``SimParams.converged()`` (full-length close, 1 s hold, no shortcuts); both
 at dt 1/240 and 300 solver iterations, with the stepped approach. They must agree on ≥ 97 %
-of attempts (measured: 99.2 % on one machine, 98.0 % on another), and the fast one must take clearly fewer physics steps. (Speed is measured by
+of attempts (the hand of spec v2: 98.8 % of 250 attempts, AMD EPYC; v1 had 99.2 % and 98.0 % on
+two machines), and the fast one must take clearly fewer physics steps. (Speed is measured by
 bench/datagen.py and bench/sim_convergence.py, not here; the latter also shows why 300
 iterations and not 150.)
 """
@@ -20,6 +21,7 @@ from multigrasp.sim.world import SimParams
 
 
 @pytest.mark.slow
+@pytest.mark.timeout(1800)  # ~500 attempts of physics on one core: minutes, more on a loaded machine
 def test_fast_trials_agree_with_converged_trials():
     spec = load_gripper()
     # both fixed sets of bench/sim_convergence.py (251 attempts): with a chaos floor of ~2.4 %
@@ -37,8 +39,10 @@ def test_fast_trials_agree_with_converged_trials():
     fast, slow = np.array(fast), np.array(slow)
     assert len(fast) >= 200
     agreement = float((fast == slow).mean())
+    print(f"agreement {agreement:.4f} on {len(fast)} attempts; fast/converged steps {fast_steps / slow_steps:.3f}; "
+          f"positive rate converged {(slow == 1).mean():.3f}")
     assert agreement >= 0.97, (agreement, fast, slow)
     assert 0.1 < (slow == 1).mean() < 0.9  # a set that tests something: both outcomes occur
-    # the shortcuts cut the expensive, contact-rich ends of the close and the hold (0.57 of
-    # the converged trial's steps on these sets, measured 2026-12-17)
+    # the shortcuts cut the expensive, contact-rich ends of the close and the hold (0.55 of
+    # the converged trial's steps on these sets with the v2 hand)
     assert fast_steps < 0.65 * slow_steps

@@ -7,13 +7,14 @@ import signal
 import subprocess
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 import numpy as np
 import pytest
 from multigrasp.errors import InputError
-from multigrasp.sim.datagen import CRASH_ENV, DatagenConfig, dataset_card, make_shard, run
-from multigrasp.sim.shards import (
+from multigrasp.shards import (
     POINT_QUANTUM,
     ShardError,
     compact_shard,
@@ -22,6 +23,7 @@ from multigrasp.sim.shards import (
     load_shard,
     shard_name,
 )
+from multigrasp.sim.datagen import CRASH_ENV, HOLD_ENV, DatagenConfig, dataset_card, make_shard, run
 
 TINY = {"seed": 3, "shards": 3, "candidates_per_shard": 2, "max_samples_per_shard": 4, "k": 40, "max_kept": 2}
 ARRAYS = ("points", "point_offsets", "point_view", "camera_poses", "object_id", "object_scale", "object_mass",
@@ -104,6 +106,80 @@ def test_a_crashed_worker_loses_only_its_shard_and_it_is_retried(reference, tmp_
     assert marker.exists()  # the worker really died once
     assert any("retrying" in m for m in logs)
     assert totals["failed_shards"] == []
+    got = list_shards(out)
+    assert sorted(got) == [0, 1, 2]
+    for i, path in got.items():
+        assert _same(load_shard(path), reference[i])
+
+
+def test_a_crash_while_the_other_worker_is_mid_shard_charges_only_the_crashed_shard(reference, tmp_path,
+                                                                                    monkeypatch):
+    """Two workers: shard 1's worker dies while shard 0's is mid-shard (held there by
+    HOLD_ENV until its pool is gone, whatever the load). Shard 1 is charged a retry, shard
+    0 and the not-yet-started ones go back uncharged, a fresh pool makes them all."""
+    marker = tmp_path / "crashed"
+    monkeypatch.setenv(CRASH_ENV, f"1:{marker}:after=0")
+    monkeypatch.setenv(HOLD_ENV, f"0:{marker}")
+    logs: list[str] = []
+    out = tmp_path / "shards"
+    totals = run(DatagenConfig(out=str(out), **{**TINY, "max_retries": 1}), workers=2, progress=False,
+                 log=logs.append)
+    assert marker.exists()
+    assert totals["failed_shards"] == [], logs
+    assert "shard 1: its worker process died (exit code 17); retrying (1/1)" in logs, logs
+    assert "shard 0: worker pool broke (another shard's worker died); retrying (0/1)" in logs, logs
+    got = list_shards(out)
+    assert sorted(got) == [0, 1, 2]
+    for i, path in got.items():
+        assert _same(load_shard(path), reference[i])
+
+
+def test_a_crash_between_wait_and_submit_loses_nothing(reference, tmp_path, monkeypatch):
+    """One worker: shard 1's worker dies right after the driver has written shard 0 and
+    before it submits shard 2 — the driver is held in its write until the pool is marked
+    broken, so that ``submit`` itself raises BrokenProcessPool (the job used to die of it)."""
+    from multigrasp.sim import datagen
+
+    pools: list[ProcessPoolExecutor] = []
+
+    class Recorded(ProcessPoolExecutor):  # the real pool, remembered so the test can watch it
+        def __init__(self, *a, **kw):
+            super().__init__(*a, **kw)
+            pools.append(self)
+
+        def submit(self, *a, **kw):
+            try:
+                return super().submit(*a, **kw)
+            except BrokenProcessPool:
+                refused.append(a[1])
+                raise
+
+    refused: list[int] = []
+
+    writes: list[str] = []
+
+    def write_then_wait_for_the_crash(path, data):
+        real_write(path, data)
+        writes.append(Path(path).name)
+        if len(pools) == 1 and Path(path).name == shard_name(0):
+            deadline = time.monotonic() + 300
+            while not pools[0]._broken:  # set by the pool's manager thread once the worker died
+                assert time.monotonic() < deadline, "the worker did not die"
+                time.sleep(0.01)
+
+    real_write = datagen.write_atomic
+    monkeypatch.setattr(datagen, "ProcessPoolExecutor", Recorded)
+    monkeypatch.setattr(datagen, "write_atomic", write_then_wait_for_the_crash)
+    out = tmp_path / "shards"
+    marker = tmp_path / "crashed"
+    monkeypatch.setenv(CRASH_ENV, f"1:{marker}:after={out / shard_name(0)}")
+    logs: list[str] = []
+    totals = run(DatagenConfig(out=str(out), **TINY), workers=1, progress=False, log=logs.append)
+    assert marker.exists() and len(pools) == 2, logs
+    assert refused == [2], logs  # the race was forced: submit met the broken pool
+    assert totals["failed_shards"] == [] and totals["shards"] == 3, logs
+    assert "shard 1: its worker process died (exit code 17); retrying (1/3)" in logs, logs
+    assert sorted(writes) == [shard_name(i) for i in range(3)]  # shard 0 is not made twice
     got = list_shards(out)
     assert sorted(got) == [0, 1, 2]
     for i, path in got.items():

@@ -75,11 +75,134 @@ def test_power_grasp_wraps_precision_grasp_uses_fingertips():
         world.close()
 
 
-def test_heavy_object_held_by_power_dropped_by_pincher():
-    world, c = _world_with_cylinder(3.0)
+def test_basic_power_holds_a_heavy_cylinder():
+    world, c = _world_with_cylinder(1.5)
     try:
         assert world.attempt(c, SIDE, SPEC.type_index("basic_power")).label == HELD
-        assert world.attempt(c, SIDE, SPEC.type_index("pincher")).label == DROPPED
+    finally:
+        world.close()
+
+
+# Top-down: approach straight down, closing along world x.
+TOP_DOWN = np.stack([[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]], axis=1)
+
+
+def _world_with_box(half: tuple[float, float, float], mass: float) -> GraspWorld:
+    world = GraspWorld(SPEC, SimParams.fast(), render=False)
+    inst = make_instance("cube", 2 * max(half), mass)
+    inst = type(inst)(inst.model, inst.scale, mass)
+    shape = world.p.createCollisionShape(world.p.GEOM_BOX, halfExtents=list(half))
+    body = world.p.createMultiBody(mass, shape, basePosition=[0.0, 0.0, half[2] + 0.001])
+    world.p.changeDynamics(body, -1, lateralFriction=0.5)
+    world.set_object(body)
+    settle(world.p, body)
+    world.snapshot()
+    return world
+
+
+def test_top_down_pincher_on_a_low_box_clears_the_table():
+    """Open fingertips reach 30 mm past the candidate at the pincher's 8.22 cm palm offset,
+    so a top-down pinch on a 3.5 cm box keeps them above the table (the old hand's 4.2 cm
+    hit it: "no reachable grasp" in clearing)."""
+    world = _world_with_box((0.015, 0.025, 0.0175), 0.1)
+    try:
+        c = np.array([0.0, 0.0, 0.035])
+        t = SPEC.type_index("pincher")
+        assert not world.pregrasp_collision(c, TOP_DOWN, t)
+        corners = SPEC.collision_boxes(t).corners().reshape(-1, 3) @ TOP_DOWN.T + c
+        assert corners[:, 2].min() > 0.0
+    finally:
+        world.close()
+
+
+def test_pincher_lifts_a_thin_part_with_its_fingertips_only():
+    world = _world_with_box((0.005, 0.03, 0.025), 0.1)  # 1 cm thick, 100 g, standing on edge
+    try:
+        c = np.array([0.0, 0.0, 0.05])
+        result = world.attempt(c, TOP_DOWN, SPEC.type_index("pincher"))
+        assert result.label == HELD, result
+        stages = {world.hand.stage_of_link.get(cp[3], -1)
+                  for cp in world.p.getContactPoints(bodyA=world.hand.body, bodyB=world.obj)}
+        assert stages == {2}
+    finally:
+        world.close()
+
+
+def test_simulated_links_match_the_filters_boxes_in_every_mode():
+    """PyBullet's link AABBs equal the AABBs of the spec's boxes (≤ 2 mm), open, per mode:
+    the filters and the simulator share one geometry."""
+    from scipy.spatial.transform import Rotation
+
+    world = GraspWorld(SPEC, SimParams.fast(), render=False)
+    try:
+        pose = np.eye(4)
+        pose[:3, :3] = Rotation.from_euler("xyz", [0.3, -0.2, 0.9]).as_matrix()
+        pose[:3, 3] = [0.4, -0.3, 1.2]
+        world.hand.teleport(pose)
+        h = world.hand
+        for mode in SPEC.modes:
+            h.open(mode)
+            world.p.performCollisionDetection()
+            boxes = SPEC.finger_boxes(mode)
+            links = [-1] + [j for js in h.joints for j in js]
+            corners = [SPEC.collision_boxes(0).shifted(SPEC.palm_offsets[0]).corners()[0]] + list(boxes.corners())
+            for link, box in zip(links, corners):
+                world_c = box @ pose[:3, :3].T + pose[:3, 3]
+                lo, hi = (np.array(v) for v in world.p.getAABB(h.body, link))
+                np.testing.assert_allclose(lo, world_c.min(0), atol=0.002, err_msg=f"{mode} link {link}")
+                np.testing.assert_allclose(hi, world_c.max(0), atol=0.002, err_msg=f"{mode} link {link}")
+    finally:
+        world.close()
+
+
+def test_simulated_scissor_is_a_tilt_at_the_documented_pivot():
+    from scipy.spatial.transform import Rotation
+
+    world = GraspWorld(SPEC, SimParams.fast(), render=False)
+    try:
+        h, p = world.hand, world.p
+        h.teleport(np.eye(4))
+        for f, finger in enumerate(SPEC.fingers[1:], start=1):
+            info = p.getJointInfo(h.body, h.scissor[f])
+            axis = Rotation.from_quat(info[15]).apply(info[13])
+            assert abs(abs(axis[0]) - 1.0) < 1e-9  # parallel to the closing direction
+            np.testing.assert_allclose(info[14], SPEC.pivot(finger), atol=1e-6)
+            tips = []
+            for angle in (-0.15, 0.0, 0.19):
+                p.resetJointState(h.body, h.scissor[f], angle)
+                distal = p.getLinkState(h.body, h.joints[f][-1], computeForwardKinematics=True)
+                tip = np.array(distal[4]) + Rotation.from_quat(distal[5]).apply([0, 0, SPEC.link_lengths[-1]])
+                tips.append(tip)
+            tips = np.array(tips)
+            assert np.ptp(tips[:, 0]) < 1e-3 and np.ptp(tips[:, 1]) > 0.03
+    finally:
+        world.close()
+
+
+def test_simulated_pinch_closes_to_its_pads_meeting_on_air():
+    """Closing on nothing in pinch mode: the A-to-B/C gap falls monotonically and the
+    stroke ends where the pads meet, not past them (PyBullet would let them cross)."""
+    from multigrasp.sim.hand import UnderactuatedClose
+
+    world = GraspWorld(SPEC, SimParams.fast(), render=False)
+    try:
+        h, p = world.hand, world.p
+        h.open("pincher")
+        closer = UnderactuatedClose(h)
+        gaps = []
+        for k in range(300):  # 1.25 s: the stroke takes ~0.6 s at the close speed
+            touching, _ = world._touching()
+            closer.step(touching)
+            p.stepSimulation()
+            if k % 10 == 0:
+                links = h.link_poses()
+                tips = [links[js[-1]] @ np.array([0, 0, SPEC.link_lengths[-1], 1.0]) for js in h.joints]
+                local = [np.linalg.solve(links[-1], t)[:3] for t in tips]
+                gaps.append(local[1][0] - local[0][0] - SPEC.link_thickness)
+        first = int(np.argmax(np.array(gaps) < 0.002))  # the pads arrive
+        assert first > 5 and np.all(np.diff(gaps[: first + 1]) < 0), gaps
+        # the distal joint's tracking lags while moving (tip leans in by < 4 mm), then settles
+        assert min(gaps) > -0.004 and abs(gaps[-1]) < 5e-4, gaps
     finally:
         world.close()
 

@@ -150,6 +150,27 @@ def test_two_type_training(shard, tmp_path):
     assert set(card["metrics"]["object"]["types"]) == {"basic_power", "basic_precision"}
 
 
+def test_warm_start_carries_a_models_weights_over(shard, tmp_path):
+    """--warm-start: a run that trains no epoch ships exactly the source network's weights
+    (its card says where they came from); other types are refused, naming the option."""
+    from multigrasp.errors import InputError
+    from multigrasp.network import read_model_file
+
+    src = train_quick(shard, tmp_path / "src.pt", seed=0, steps=20)
+    out = tmp_path / "warm.pt"
+    card = train(TrainOptions(split="object", data=str(shard), out=str(out), epochs=0, warm_start=str(src),
+                              cache_dir=str(tmp_path / "c"), progress=False, threads=1))
+    assert card["warm_start"]["file"] == "src.pt" and card["warm_start"]["member"] == 0
+    a, b = read_model_file(src)[0].state_dict(), read_model_file(out)[0].state_dict()
+    for k, v in a.items():
+        if v.is_floating_point() and "running" not in k:  # batch-norm statistics are recomputed
+            assert torch.equal(v, b[k]), k
+    with pytest.raises(InputError, match="warm-start"):
+        train(TrainOptions(split="object", data=str(shard), out=str(tmp_path / "x.pt"), epochs=0,
+                           warm_start=str(src), types=["pincher"], cache_dir=str(tmp_path / "c"),
+                           progress=False, threads=1))
+
+
 def test_quick_model_is_trained_not_random(shard, tmp_path):
     path = train_quick(shard, tmp_path / "quick.pt", seed=0, steps=150)
     card = load_model(path).card
@@ -221,8 +242,8 @@ def test_objects_that_fell_through_the_support_plane_are_dropped(box_shard, tmp_
     """Datagen samples whose object fell through the table (cloud ~9 m below it) were grasped
     with nothing to remove: their labels are other physics. They must not reach training;
     everything resting on the plane must, with the same crops."""
+    from multigrasp.shards import SUPPORT_PLANE
     from multigrasp.sim.label import TABLE_PLANE
-    from multigrasp.train.dataset import SUPPORT_PLANE
 
     assert tuple(SUPPORT_PLANE) == tuple(TABLE_PLANE)
     rest = load_dataset(_shifted_shard(box_shard, tmp_path / "rest.npz", 0.3, {}), 64, cache_dir=tmp_path / "c",

@@ -11,8 +11,10 @@ OpenAPI schema documents for it:
 
 Decisions pinned here: a cloud in millimetres is **rejected** (422 ``wrong_units``: a scene
 wider than 20 m is not metres; guessing a factor of 1000 could silently send the robot to the
-wrong place); non-finite points in a *file* (.npy/.ply/.pcd: a depth camera's invalid pixels)
-are dropped, in JSON/base64/msgpack arrays they are a 422 (the caller built the array).
+wrong place); invalid points (NaN, inf, (0, 0, 0): a depth camera's invalid pixels) are dropped
+under one rule in every encoding — JSON, base64, msgpack, .npy/.ply/.pcd, depth images,
+PointCloud2 — and counted (``counts.invalid_points``); a cloud with *no* valid point is a 422
+(``no_valid_points``) in every encoding.
 """
 
 from __future__ import annotations
@@ -248,7 +250,7 @@ def _msgpack_nan_pose(small):
 def _msgpack_nan_points(small):
     clouds = [
         {
-            "points": {"data": _with_nan(_pts(), [3]).tobytes(), "shape": [N0, 3]},
+            "points": {"data": _with_nan(_pts(), slice(None)).tobytes(), "shape": [N0, 3]},
             "camera_pose": np.eye(4).tolist(),
         }
     ]
@@ -330,19 +332,19 @@ CASES = [
     ("json-points-a-number", lambda s: as_json(s, points=3), 422, "clouds[0].points", None),
     ("json-points-missing", lambda s: {"json": {"clouds": entries(s)}}, 422, "clouds[0].points", None),
     ("json-3d-array", lambda s: as_json(s, points=[[[0, 0, 0]]]), 422, "clouds[0].points", None),
-    (
+    (  # some invalid points are dropped (tests/test_inputs_http.py); none valid is a 422
         "json-inf",
-        lambda s: _raw_points(s, "[[0.1, 0.2, 0.6], [1e400, 0, 0.6]]"),
+        lambda s: _raw_points(s, "[[-1e400, 0.2, 0.6], [1e400, 0, 0.6]]"),
         422,
         "clouds[0].points",
-        None,
+        "no_valid_points",
     ),
     (
         "json-nan-literal",
-        lambda s: _raw_points(s, "[[0.1, 0.2, 0.6], [NaN, 0, 0.6]]"),
+        lambda s: _raw_points(s, "[[NaN, 0.2, 0.6], [NaN, 0, 0.6], [0, 0, 0]]"),
         422,
         "clouds[0].points",
-        None,
+        "no_valid_points",
     ),
     # --- points, base64 ---------------------------------------------------------------------
     ("b64-empty", lambda s: as_b64(s, b64(np.zeros((0, 3)))), 422, "clouds[0].points", None),
@@ -411,7 +413,8 @@ CASES = [
         None,
     ),
     ("b64-unknown-key", lambda s: as_b64(s, {**b64(_pts()), "order": "F"}), 422, "clouds[0].points", None),
-    ("b64-nan", lambda s: as_b64(s, b64(_with_nan(_pts(), [0, 7]))), 422, "clouds[0].points", None),
+    ("b64-nan", lambda s: as_b64(s, b64(_with_nan(_pts(), slice(None)))), 422, "clouds[0].points",
+     "no_valid_points"),
     (
         "b64-inf-float64",
         lambda s: as_b64(s, b64(np.full((5, 3), np.inf), dtype="float64")),
@@ -494,12 +497,12 @@ CASES = [
         "cloud[0]",
         None,
     ),
-    (
+    (  # the same 422 as every other encoding (it was a 400 while files alone dropped NaN)
         "npy-all-nan",
         lambda s: replace_file0(s, "c0.npy", npy(np.full((10, 3), np.nan, np.float32))),
-        400,
-        "cloud[0]",
-        None,
+        422,
+        "clouds[0].points",
+        "no_valid_points",
     ),
     # --- .ply ---------------------------------------------------------------------------------------
     (

@@ -14,6 +14,7 @@ answers raise at once: retrying a wrong request cannot help.
 from __future__ import annotations
 
 import asyncio
+import base64
 import io
 import json
 import time
@@ -31,7 +32,12 @@ from multigrasp_client.errors import (
     ServiceUnavailable,
     Unauthorized,
 )
+from multigrasp_client.inputs import DepthImage, PointCloud2, as_input
 from multigrasp_client.types import GraspResult
+
+# ``table=NO_TABLE`` (or False, or "none"): there is no table, keep every point (JSON null).
+# ``table=None`` means "not given": the server's default, ``"auto"``.
+NO_TABLE = "none"
 
 # Failures where the request was not processed (or a worker died while processing it).
 RETRY_EXCEPTIONS = (
@@ -68,6 +74,27 @@ def _box_json(box: Any) -> Any:
     return {"min": arr[0].tolist(), "max": arr[1].tolist()}
 
 
+def _failure_json(item: Any, i: int) -> dict[str, Any]:
+    """A failed grasp → ``{"pose", "type"}``: a :class:`Grasp` from an earlier result, a
+    ``{"pose", "type"}`` mapping, or a ``(pose, type)`` pair (pose: 4×4 palm pose or (position,
+    quaternion xyzw))."""
+    if hasattr(item, "matrix") and hasattr(item, "type"):  # a Grasp the service returned
+        pose, kind = item.matrix, item.type
+    elif isinstance(item, Mapping):
+        if "pose" not in item or "type" not in item:
+            raise ValueError(f"failed_grasps[{i}]: give {{'pose': ..., 'type': ...}}, a Grasp or (pose, type)")
+        pose, kind = item["pose"], item["type"]
+    elif isinstance(item, (tuple, list)) and len(item) == 2 and isinstance(item[1], str):
+        pose, kind = item
+    else:
+        raise ValueError(f"failed_grasps[{i}]: give a Grasp, {{'pose': ..., 'type': ...}} or (pose, type name)")
+    try:
+        return {"pose": _pose_json(pose), "type": str(kind)}
+    except (ValueError, TypeError, KeyError) as exc:
+        raise ValueError(f"failed_grasps[{i}].pose: give the grasp's 4×4 palm pose or (position, quaternion xyzw)"
+                         ) from exc
+
+
 def build_options(
     *,
     workspace: Any = None,
@@ -82,13 +109,27 @@ def build_options(
     seed: int | None = None,
     voxel_size: float | None = None,
     obstacles: Sequence[Mapping[str, Any]] | None = None,
+    failed_grasps: Sequence[Any] | None = None,
+    history_radius: float | None = None,
+    history_angle_deg: float | None = None,
+    history_factor: float | None = None,
+    segments: bool | Mapping[str, Any] | None = None,
 ) -> dict[str, Any]:
     """The request's option fields from Pythonic arguments (boxes as (min, max) pairs, the
-    table as ``"auto"`` or (a, b, c, d)); options left as None take the server's defaults."""
+    table as ``"auto"``, (a, b, c, d), or ``False`` / ``"none"`` / :data:`NO_TABLE` for "there is
+    no table"); options left as None take the server's defaults (the table's is ``"auto"``).
+
+    ``failed_grasps``: recent attempts that failed — :class:`Grasp` objects from earlier results,
+    ``{"pose", "type"}`` mappings or ``(pose, type)`` pairs, world frame — so the service
+    down-weights the same grasp (``history_radius`` m, ``history_angle_deg``, ``history_factor``;
+    server defaults 0.02, 20, 0.5). ``segments``: True (or ``{"eps", "min_points"}``) rejects
+    grasps whose closing volume holds two objects (off by default)."""
     out: dict[str, Any] = {}
     if workspace is not None:
         out["workspace"] = _box_json(workspace)
-    if table is not None:
+    if table is False or (isinstance(table, str) and table.lower() == "none"):
+        out["table"] = None  # JSON null: keep every point
+    elif table is not None:
         if isinstance(table, (str, Mapping)):
             out["table"] = table
         else:
@@ -114,6 +155,16 @@ def build_options(
         out["grasp_types"] = list(grasp_types)
     if obstacles:
         out["obstacles"] = [dict(o) for o in obstacles]
+    history: dict[str, Any] = {}
+    if failed_grasps:
+        history["failures"] = [_failure_json(g, i) for i, g in enumerate(failed_grasps)]
+    for name, value in (("radius", history_radius), ("angle_deg", history_angle_deg), ("factor", history_factor)):
+        if value is not None:
+            history[name] = float(value)
+    if history:
+        out["history"] = history
+    if segments is not None:
+        out["segments"] = dict(segments) if isinstance(segments, Mapping) else bool(segments)
     return out
 
 
@@ -121,6 +172,8 @@ def _as_cloud(cloud: Any, i: int) -> np.ndarray:
     arr = np.asarray(cloud)
     if arr.dtype not in (np.float32, np.float64):
         arr = arr.astype(np.float64)
+    if arr.ndim == 3 and arr.shape[2] == 3:  # an organised H×W×3 cloud: its NaN holes travel too
+        arr = arr.reshape(-1, 3)
     if arr.ndim != 2 or arr.shape[1] != 3:
         raise ValueError(f"clouds[{i}]: give an N×3 array of points in metres, got shape {arr.shape}")
     return np.ascontiguousarray(arr)
@@ -128,34 +181,57 @@ def _as_cloud(cloud: Any, i: int) -> np.ndarray:
 
 def encode_request(
     clouds: Sequence[Any],
-    camera_poses: Sequence[Any],
+    camera_poses: Sequence[Any] | None,
     options: Mapping[str, Any],
     encoding: str = "npy",
     frame_id: str | None = None,
 ) -> dict[str, Any]:
-    """httpx keyword arguments (``content``/``files``/``data`` + headers) for ``POST /grasps``."""
-    if isinstance(clouds, np.ndarray) and clouds.ndim == 2:
+    """httpx keyword arguments (``content``/``files``/``data`` + headers) for ``POST /grasps``.
+
+    Each cloud is an N×3 array, a :class:`DepthImage` or a :class:`PointCloud2` (or a
+    PointCloud2-shaped message / dict). ``camera_poses`` None: no poses (camera frame only)."""
+    if isinstance(clouds, (np.ndarray, DepthImage, PointCloud2)) and not (
+        isinstance(clouds, np.ndarray) and clouds.ndim != 2
+    ):
         clouds = [clouds]
-    if len(clouds) != len(camera_poses):
+    if camera_poses is not None and len(clouds) != len(camera_poses):
         raise ValueError(f"{len(clouds)} clouds but {len(camera_poses)} camera poses: give one pose per cloud")
-    arrays = [_as_cloud(c, i) for i, c in enumerate(clouds)]
+    items = [as_input(c) for c in clouds]
+    items = [c if isinstance(c, (DepthImage, PointCloud2)) else _as_cloud(c, i) for i, c in enumerate(items)]
     entries = []
-    for pose in camera_poses:
-        entry: dict[str, Any] = {"camera_pose": _pose_json(pose)}
+    for i, item in enumerate(items):
+        entry: dict[str, Any] = {}
+        if camera_poses is not None:
+            entry["camera_pose"] = _pose_json(camera_poses[i])
         if frame_id is not None:
             entry["frame_id"] = frame_id
+        if isinstance(item, DepthImage):
+            entry.update(item.entry())
+        elif isinstance(item, PointCloud2):
+            entry["pointcloud2"] = item.layout()
         entries.append(entry)
     if encoding == "json":
-        for entry, arr in zip(entries, arrays):
-            entry["points"] = arr.tolist()
+        for entry, item in zip(entries, items):
+            if isinstance(item, DepthImage):
+                entry["depth"] = {"data": base64.b64encode(item.file()[1]).decode()}
+            elif isinstance(item, PointCloud2):
+                entry["pointcloud2"]["data"] = base64.b64encode(item.data).decode()
+            else:
+                entry["points"] = item.tolist()
         body = json.dumps({"clouds": entries, **options}).encode()
         return {"content": body, "headers": {"Content-Type": "application/json"}}
     if encoding == "npy":
         files = [("request", ("request.json", json.dumps({"clouds": entries, **options}), "application/json"))]
-        for i, arr in enumerate(arrays):
-            buf = io.BytesIO()
-            np.save(buf, arr, allow_pickle=False)
-            files.append(("cloud", (f"cloud_{i}.npy", buf.getvalue(), "application/x-npy")))
+        for i, item in enumerate(items):
+            if isinstance(item, DepthImage):
+                name, data, ctype = item.file()
+                files.append(("depth", (f"depth_{i}{name[5:]}", data, ctype)))
+            elif isinstance(item, PointCloud2):
+                files.append(("pointcloud2", (f"cloud_{i}.bin", item.data, "application/octet-stream")))
+            else:
+                buf = io.BytesIO()
+                np.save(buf, item, allow_pickle=False)
+                files.append(("cloud", (f"cloud_{i}.npy", buf.getvalue(), "application/x-npy")))
         return {"files": files}
     raise ValueError("encoding must be 'npy' or 'json'")
 
@@ -188,6 +264,31 @@ def _retry_delay(attempt: int, backoff: float, max_backoff: float, response: htt
         except ValueError:
             pass
     return delay
+
+
+OUTCOME_CAUSES = ("missed", "slipped", "dropped", "collision", "other")
+
+
+def outcome_request(result: Any, grasp: Any, success: bool, cause: str | None, note: str | None) -> tuple[str, dict]:
+    """(path, JSON body) of ``POST /grasps/{outcome_id}/outcomes`` for one executed grasp.
+    ``result``: the :class:`GraspResult` (or its ``outcome_id``); ``grasp``: one of its grasps
+    (or its ``id``)."""
+    if isinstance(result, GraspResult):
+        key = result.raw.get("outcome_id")
+        if not key:
+            raise ValueError("this response was not stored, so its outcome cannot be reported: outcome storage is off "
+                             "on the service (MULTIGRASP_OUTCOMES=true) or its write queue was full")
+    else:
+        key = str(result)
+    grasp_id = int(grasp.id if hasattr(grasp, "id") else grasp)
+    if cause is not None and cause not in OUTCOME_CAUSES:
+        raise ValueError(f"cause must be one of {', '.join(OUTCOME_CAUSES)}, got {cause!r}")
+    entry: dict[str, Any] = {"grasp_id": grasp_id, "success": bool(success)}
+    if cause is not None:
+        entry["cause"] = cause
+    if note is not None:
+        entry["note"] = note
+    return f"/grasps/{key}/outcomes", {"outcomes": [entry]}
 
 
 class _Base:
@@ -259,17 +360,43 @@ class GraspClient(_Base):
 
     def detect(
         self,
-        clouds: Sequence[np.ndarray],
-        camera_poses: Sequence[Any],
+        clouds: Sequence[Any],
+        camera_poses: Sequence[Any] | None = None,
         frame_id: str | None = None,
         **options: Any,
     ) -> GraspResult:
-        """Ranked grasps for clouds (each N×3, metres, camera frame) seen from camera poses
-        (camera→world 4×4, or (position, quaternion xyzw)). Options: ``workspace``, ``table``,
-        ``target_box``, ``target_mask``, ``num_candidates``, ``grasp_types``, ``top_k``,
-        ``min_probability``, ``max_retries``, ``seed``, ``voxel_size``, ``obstacles``."""
+        """Ranked grasps for clouds seen from camera poses (camera→world 4×4, or (position,
+        quaternion xyzw); None: camera frame only, the identity). Each cloud is an N×3 array
+        (metres, camera frame; NaN / (0, 0, 0) points are dropped by the server), a
+        :class:`DepthImage` or a :class:`PointCloud2` (or a ROS PointCloud2 message / dict).
+        Options: ``workspace``, ``table`` (``"auto"``, a plane, or ``False`` / ``"none"``: no
+        table), ``target_box``, ``target_mask``, ``num_candidates``, ``grasp_types``, ``top_k``,
+        ``min_probability``, ``max_retries``, ``seed``, ``voxel_size``, ``obstacles``, and beyond the
+        paper ``failed_grasps`` (+ ``history_radius``, ``history_angle_deg``, ``history_factor``) and
+        ``segments``: see :func:`build_options`."""
         kwargs = self._request_kwargs(clouds, camera_poses, frame_id, options)
         return GraspResult.from_json(self._send("POST", "/grasps", **kwargs).json())
+
+    def detect_depth(
+        self,
+        depth: Any,
+        intrinsics: Any,
+        camera_pose: Any = None,
+        depth_scale: float | None = None,
+        frame_id: str | None = None,
+        **options: Any,
+    ) -> GraspResult:
+        """Grasps from one depth image (H×W array, PNG/.npy bytes or path) and its intrinsics
+        ({fx, fy, cx, cy, width, height}, a CameraInfo, or K): see :class:`DepthImage`."""
+        poses = None if camera_pose is None else [camera_pose]
+        return self.detect([DepthImage(depth, intrinsics, depth_scale)], poses, frame_id, **options)
+
+    def detect_pointcloud2(
+        self, msg: Any, camera_pose: Any = None, frame_id: str | None = None, **options: Any
+    ) -> GraspResult:
+        """Grasps from one ROS PointCloud2 (the message, a rosbridge dict, or a :class:`PointCloud2`)."""
+        poses = None if camera_pose is None else [camera_pose]
+        return self.detect([as_input(msg) if not isinstance(msg, PointCloud2) else msg], poses, frame_id, **options)
 
     def health(self) -> bool:
         try:
@@ -292,6 +419,19 @@ class GraspClient(_Base):
 
     def model_card(self) -> dict[str, Any]:
         return self._send("GET", "/model").json()
+
+    def report_outcome(self, result: GraspResult | str, grasp: Any, *, success: bool, cause: str | None = None,
+                       note: str | None = None) -> dict[str, Any]:
+        """Tell the service what happened when ``grasp`` of ``result`` was executed (``cause``:
+        missed, slipped, dropped, collision or other, for failures). Safe to retry: the same
+        report twice is stored once; a different one for the same grasp raises (409)."""
+        path, body = outcome_request(result, grasp, success, cause, note)
+        return self._send("POST", path, json=body).json()
+
+    def outcome_summary(self, **filters: Any) -> dict[str, Any]:
+        """``GET /outcomes/summary`` (filters: ``model``, ``since`` ISO 8601, ``hours``)."""
+        params = {k: v for k, v in filters.items() if v is not None}
+        return self._send("GET", "/outcomes/summary", params=params).json()
 
 
 class AsyncGraspClient(_Base):
@@ -330,14 +470,34 @@ class AsyncGraspClient(_Base):
 
     async def detect(
         self,
-        clouds: Sequence[np.ndarray],
-        camera_poses: Sequence[Any],
+        clouds: Sequence[Any],
+        camera_poses: Sequence[Any] | None = None,
         frame_id: str | None = None,
         **options: Any,
     ) -> GraspResult:
         """See :meth:`GraspClient.detect`."""
         kwargs = self._request_kwargs(clouds, camera_poses, frame_id, options)
         return GraspResult.from_json((await self._send("POST", "/grasps", **kwargs)).json())
+
+    async def detect_depth(
+        self,
+        depth: Any,
+        intrinsics: Any,
+        camera_pose: Any = None,
+        depth_scale: float | None = None,
+        frame_id: str | None = None,
+        **options: Any,
+    ) -> GraspResult:
+        """See :meth:`GraspClient.detect_depth`."""
+        poses = None if camera_pose is None else [camera_pose]
+        return await self.detect([DepthImage(depth, intrinsics, depth_scale)], poses, frame_id, **options)
+
+    async def detect_pointcloud2(
+        self, msg: Any, camera_pose: Any = None, frame_id: str | None = None, **options: Any
+    ) -> GraspResult:
+        """See :meth:`GraspClient.detect_pointcloud2`."""
+        poses = None if camera_pose is None else [camera_pose]
+        return await self.detect([as_input(msg)], poses, frame_id, **options)
 
     async def health(self) -> bool:
         try:
@@ -354,5 +514,17 @@ class AsyncGraspClient(_Base):
     async def model_card(self) -> dict[str, Any]:
         return (await self._send("GET", "/model")).json()
 
+    async def report_outcome(self, result: GraspResult | str, grasp: Any, *, success: bool,
+                             cause: str | None = None, note: str | None = None) -> dict[str, Any]:
+        """See :meth:`GraspClient.report_outcome`."""
+        path, body = outcome_request(result, grasp, success, cause, note)
+        return (await self._send("POST", path, json=body)).json()
 
-__all__ = ["AsyncGraspClient", "GraspClient", "GraspServiceError", "build_options", "encode_request"]
+    async def outcome_summary(self, **filters: Any) -> dict[str, Any]:
+        """See :meth:`GraspClient.outcome_summary`."""
+        params = {k: v for k, v in filters.items() if v is not None}
+        return (await self._send("GET", "/outcomes/summary", params=params)).json()
+
+
+__all__ = ["NO_TABLE", "AsyncGraspClient", "DepthImage", "GraspClient", "GraspServiceError", "PointCloud2",
+           "build_options", "encode_request"]

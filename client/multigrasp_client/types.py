@@ -77,6 +77,10 @@ class GraspResult:
     model_name: str
     model_version: str
     raw: dict[str, Any] = field(repr=False, compare=False, default_factory=dict)
+    # what the service assumed ({"code", "message"}: table_not_found, many_invalid_points,
+    # camera_frame) and which scene checks ran (table used, approach-from-below applied/skipped)
+    warnings: list[dict[str, str]] = field(default_factory=list)
+    checks: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
     def from_json(cls, body: dict[str, Any]) -> GraspResult:
@@ -91,6 +95,8 @@ class GraspResult:
             model_name=str(body["model"]["name"]),
             model_version=str(body["model"]["version"]),
             raw=body,
+            warnings=[dict(w) for w in body.get("warnings") or []],
+            checks=dict(body.get("checks") or {}),
         )
 
     def __len__(self) -> int:
@@ -101,6 +107,10 @@ class GraspResult:
 
     def __getitem__(self, i: int) -> Grasp:
         return self.grasps[i]
+
+    @property
+    def warning_codes(self) -> list[str]:
+        return [w.get("code", "") for w in self.warnings]
 
     @property
     def best(self) -> Grasp | None:

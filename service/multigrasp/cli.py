@@ -21,7 +21,26 @@ VERBS: dict[str, tuple[str, str]] = {
     "ensemble": ("multigrasp.commands.ensemble", "merge trained models (e.g. three seeds) into one averaging model file"),
     "datagen": ("multigrasp.commands.datagen", "label grasp candidates in PyBullet and write dataset shards"),
     "clear-table": ("multigrasp.commands.clear_table", "the paper's Table II clearing benchmark in simulation"),
+    "outcomes": ("multigrasp.commands.outcomes", "list, summarise, plot and export the grasp outcomes robots reported"),
 }
+
+# The extras (pyproject.toml) a verb, or an option of any verb, needs beyond the base install;
+# checked after parsing (so --help works without them), named in the error when missing.
+VERB_EXTRAS: dict[str, tuple[str, ...]] = {
+    "train": ("train",), "evaluate": ("train",), "ensemble": ("train",),
+    "datagen": ("sim",), "clear-table": ("sim",),
+}
+OPTION_EXTRAS: dict[str, str] = {"plot": "sim", "ray": "cluster"}  # e.g. `detect --plot`, `datagen --ray`
+
+
+def _check_extras(verb: str, args: argparse.Namespace) -> None:
+    from multigrasp.extras import require
+
+    for extra in VERB_EXTRAS.get(verb, ()):
+        require(extra, f"multigrasp {verb}")
+    for option, extra in OPTION_EXTRAS.items():
+        if getattr(args, option, None):
+            require(extra, f"multigrasp {verb} --{option}")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -37,6 +56,13 @@ def main(argv: list[str] | None = None) -> int:
     verb_parser = argparse.ArgumentParser(prog=f"multigrasp {argv[0]}", description=VERBS[argv[0]][1])
     module.configure(verb_parser)
     args = verb_parser.parse_args(argv[1:])
+    from multigrasp.extras import MissingExtra
+
+    try:
+        _check_extras(argv[0], args)
+    except MissingExtra as exc:
+        print(f"multigrasp {argv[0]}: {exc}", file=sys.stderr)
+        return 2
     return int(module.main(args) or 0)
 
 

@@ -26,6 +26,13 @@ MAX_EXTENT_M = 20.0  # a scene wider than this is almost certainly in millimetre
 TABLE_THRESHOLD_M = 0.008  # points this close to (or below) the table plane are the table
 NORMAL_RADIUS = 0.01  # GPD's normals radius range is 0.01–0.03 m; 1 cm ≈ 35 points at 3 mm voxels
 
+# table="auto" accepts RANSAC's plane only if it looks like a table (see accept_table):
+TABLE_MIN_EXTENT_M = 0.2  # it spans this much both ways: more than any object the hand can grasp
+TABLE_MIN_OUTSIDE = 0.25  # this share of it lies outside the footprint of what stands on it
+TABLE_MAX_FAR_SIDE = 0.2  # at most this share of the off-plane points lies on its far side from the cameras
+TABLE_OFF_PLANE_M = 0.015  # "off the plane": beyond sensor noise (so table noise cannot widen the footprint)
+INVALID_WARN_FRACTION = 0.5  # warn when more than half of a cloud's points are invalid
+
 
 @dataclass
 class SceneCloud:
@@ -39,6 +46,7 @@ class SceneCloud:
     counts: dict[str, int]
     target_mask: np.ndarray | None = None  # N bool, carried from per-input-point masks
     timings: dict[str, float] = field(default_factory=dict)
+    warnings: list[dict[str, str]] = field(default_factory=list)  # {"code", "message"}: what was assumed
     _tree: cKDTree | None = field(default=None, repr=False)
     _grid: tuple | None = field(default=None, repr=False)
 
@@ -142,8 +150,9 @@ def _finite_array(value, field_name: str, shape: tuple[int, ...]) -> np.ndarray:
     return arr
 
 
-def as_pose(pose, field_name: str) -> np.ndarray:
-    """Accept a 4×4 camera→world matrix, a (position, quaternion) pair, a dict with
+def as_pose(pose, field_name: str, frame: str = "camera→world") -> np.ndarray:
+    """Accept a 4×4 rigid transform (``frame`` names it in errors: a camera pose is
+    camera→world, a failed grasp's pose palm→world), a (position, quaternion) pair, a dict with
     ``position``/``quaternion`` keys, or a flat 7-vector x y z qx qy qz qw."""
     if isinstance(pose, dict):
         if "position" not in pose or "quaternion" not in pose:
@@ -154,17 +163,17 @@ def as_pose(pose, field_name: str) -> np.ndarray:
     try:
         arr = np.asarray(pose, dtype=np.float64)
     except (TypeError, ValueError) as exc:
-        raise InputError("a camera pose is a 4×4 matrix or position + quaternion xyzw", field_name) from exc
+        raise InputError(f"a {frame} pose is a 4×4 matrix or position + quaternion xyzw", field_name) from exc
     if arr.shape == (7,):
         return pose_to_matrix(arr[:3], arr[3:], field_name)
     if arr.shape != (4, 4):
         raise InputError(
-            f"has shape {arr.shape}; give a 4×4 camera→world matrix or position + quaternion xyzw", field_name
+            f"has shape {arr.shape}; give a 4×4 {frame} matrix or position + quaternion xyzw", field_name
         )
     if not np.all(np.isfinite(arr)):
         raise InputError("contains NaN or inf", field_name)
     if not np.allclose(arr[3], [0, 0, 0, 1], atol=1e-6):
-        raise InputError("last row must be 0 0 0 1 (a rigid camera→world transform)", field_name)
+        raise InputError(f"last row must be 0 0 0 1 (a rigid {frame} transform)", field_name)
     rot = arr[:3, :3]
     if not np.allclose(rot.T @ rot, np.eye(3), atol=1e-4) or np.linalg.det(rot) < 0:
         raise InputError(
@@ -188,11 +197,27 @@ def _as_cloud(cloud, index: int) -> np.ndarray:
     if len(arr) == 0:
         raise InputError("is empty; every camera needs at least some points", name)
     # float32 (what depth cameras give) stays float32: the compiled pass reads either
-    arr = np.ascontiguousarray(arr if arr.dtype in (np.float32, np.float64) else arr.astype(np.float64))
-    if not np.all(np.isfinite(arr)):
-        bad = int((~np.isfinite(arr).all(axis=1)).sum())
-        raise InputError(f"has {bad} points with NaN or inf; drop invalid depth pixels before sending", name)
-    return arr
+    return np.ascontiguousarray(arr if arr.dtype in (np.float32, np.float64) else arr.astype(np.float64))
+
+
+def valid_rows(arr: np.ndarray) -> np.ndarray | None:
+    """The one rule for invalid points, whatever the encoding: a point is invalid when a
+    coordinate is NaN or ±inf, or it is exactly (0, 0, 0) — the "no return" marker of depth
+    drivers (a depth pixel of 0 back-projects there). Bool mask of the valid rows, or None when
+    all are valid (the common case, answered by whole-array checks without a row-wise pass)."""
+    finite = bool(np.isfinite(arr).all())
+    z0 = arr[:, 2] == 0
+    zero = None
+    if z0.any():
+        zero = z0 & (arr[:, 0] == 0) & (arr[:, 1] == 0)
+        if not zero.any():
+            zero = None
+    if finite and zero is None:
+        return None
+    keep = np.isfinite(arr).all(axis=1) if not finite else np.ones(len(arr), bool)
+    if zero is not None:
+        keep &= ~zero
+    return keep
 
 
 def _as_plane(table, field_name: str = "table") -> np.ndarray:
@@ -266,22 +291,49 @@ def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tu
     return tuple(out)
 
 
-def fit_table_ransac(points: np.ndarray, seed: int = 0, threshold: float = 0.005, sample: int = 20000) -> np.ndarray:
-    """Dominant plane: open3d's RANSAC on a seeded random sample of the points, refined by
-    a least-squares fit (SVD) to that sample's inliers. A sample of 20 k points fixes a
-    table to well under a millimetre at a fraction of the full cloud's cost."""
-    import open3d as o3d
+def fit_table_ransac(
+    points: np.ndarray,
+    seed: int = 0,
+    threshold: float = 0.005,
+    sample: int = 20000,
+    iterations: int = 256,
+    score_points: int = 4000,
+) -> np.ndarray:
+    """Dominant plane: RANSAC on a seeded random sample of the points, refined by a
+    least-squares fit (SVD) to that sample's inliers. A sample of 20 k points fixes a table to
+    well under a millimetre at a fraction of the full cloud's cost.
 
+    Why not open3d's ``segment_plane``: with the same seed it returns different planes from
+    run to run (its sampler is shared between threads: isl-org/Open3D#7270; measured here on a
+    noisy rendered table, 2 planes in 20 runs), and the service promises the same grasps for the
+    same request and seed. This one is vectorised numpy: ``iterations`` candidate planes from
+    seeded point triples, each scored by its inliers among ``score_points`` of the sample (the
+    most wins, the first on ties; a plane's share of 4 000 random points estimates its share of
+    all of them to ±1.5 %), then refined on all of the sample's inliers — a few milliseconds.
+    Broadcast arithmetic rather than a matrix product: BLAS threads on a busy 2-core machine made
+    the (20 000 × 3) @ (3 × 64) products 10× slower than the arithmetic itself."""
     rng = np.random.default_rng(seed)
     sub = points if len(points) <= sample else points[rng.integers(0, len(points), sample)]
+    sub = np.asarray(sub, dtype=np.float64)
     if len(sub) < 3:
         raise InputError("too few points to find a table plane; give the plane or table=None", "table")
-    o3d.utility.random.seed(int(seed))
-    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(sub))
-    plane, inliers = pc.segment_plane(distance_threshold=threshold, ransac_n=3, num_iterations=100)
-    plane = np.asarray(plane, dtype=np.float64)
-    plane /= np.linalg.norm(plane[:3])
-    pts = sub[np.asarray(inliers, dtype=np.int64)]
+    tri = sub[rng.integers(0, len(sub), (iterations, 3))]
+    normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    norm = np.linalg.norm(normals, axis=1)
+    ok = norm > 1e-12  # degenerate triples (repeated or collinear points) are skipped
+    if not ok.any():
+        raise InputError("the points are all on a line or a point; give the plane or table=None", "table")
+    normals = normals[ok] / norm[ok, None]
+    offsets = -np.einsum("ij,ij->i", normals, tri[ok, 0])
+    probe = sub[:score_points]  # already a random sample (or the whole, small, cloud)
+    counts = np.empty(len(normals), np.int64)
+    for s in range(0, len(normals), 64):
+        n, o = normals[s:s + 64], offsets[s:s + 64]
+        d = probe[:, 0:1] * n[:, 0] + probe[:, 1:2] * n[:, 1] + probe[:, 2:3] * n[:, 2] + o
+        counts[s:s + 64] = np.count_nonzero(np.abs(d) <= threshold, axis=0)
+    best = int(np.argmax(counts))
+    plane = np.r_[normals[best], offsets[best]]
+    pts = sub[np.abs(sub @ plane[:3] + plane[3]) <= threshold]
     if len(pts) >= 3:
         centroid = pts.mean(axis=0)
         _, _, vt = np.linalg.svd(pts - centroid, full_matrices=False)
@@ -293,6 +345,77 @@ def fit_table_ransac(points: np.ndarray, seed: int = 0, threshold: float = 0.005
 def _orient(plane: np.ndarray, cam_pos: np.ndarray) -> np.ndarray:
     """Flip the plane so its normal points toward the cameras (positive side = above)."""
     return -plane if np.mean(cam_pos @ plane[:3] + plane[3]) < 0 else plane
+
+
+def _fmt_plane(plane: np.ndarray) -> str:
+    return "(" + ", ".join(f"{v:.3f}" for v in plane) + ")"
+
+
+def accept_table(
+    points: np.ndarray, plane: np.ndarray, cam_pos: np.ndarray, threshold: float = TABLE_THRESHOLD_M, seed: int = 0
+) -> tuple[np.ndarray | None, str | None]:
+    """(oriented plane, None) when RANSAC's plane looks like a table, else (None, why not).
+
+    The largest plane of a scene is a table only if
+
+    1. it is **large**: its points span ≥ ``TABLE_MIN_EXTENT_M`` (0.2 m) in both directions
+       along it (2nd–98th percentiles) — more than any object the hand can grasp, so the face
+       of a segmented object is never taken for a table;
+    2. it **shows around what stands on it**: ≥ ``TABLE_MIN_OUTSIDE`` (25 %) of its points lie
+       outside the footprint (1st–99th percentile rectangle, in the plane) of the points more
+       than ``TABLE_OFF_PLANE_M`` (1.5 cm) off it — an object's face or cross-section lies
+       inside the object's own footprint;
+    3. **most points are on one side**: ≤ ``TABLE_MAX_FAR_SIDE`` (20 %) of those off-plane
+       points lie on its far side — objects stand on a table, a plane through an object has
+       them on both sides.
+
+    "Up" (the side the objects are on) is the cameras' side when every camera is more than
+    1.5 cm off the plane on the same side, else (a cloud in some world frame sent with the
+    identity pose) the side most off-plane points are on. Measured on a seeded sample of at most
+    50 000 points."""
+    rng = np.random.default_rng(seed)
+    sub = points if len(points) <= 50_000 else points[rng.integers(0, len(points), 50_000)]
+    d = sub @ plane[:3] + plane[3]
+    cam_d = cam_pos @ plane[:3] + plane[3]
+    off_m = TABLE_OFF_PLANE_M
+    by_camera = bool(np.all(cam_d > off_m) or np.all(cam_d < -off_m))
+    if (cam_d.mean() < 0) if by_camera else ((d < -off_m).sum() > (d > off_m).sum()):
+        plane, d = -plane, -d
+    on = np.abs(d) <= threshold
+    above, below = d > off_m, d < -off_m
+    n = plane[:3]
+    a = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
+    a /= np.linalg.norm(a)
+    basis = np.stack([a, np.cross(n, a)], axis=1)
+    flat = sub[on] @ basis
+    what = f"the largest plane {_fmt_plane(plane)} (RANSAC) is not taken for a table"
+    keep = "all points kept (send table: null if there is none, or the plane if you know it)"
+    if len(flat) < 3:
+        return None, f"{what}: it holds fewer than 3 points; {keep}"
+    extent = np.percentile(flat, 98, axis=0) - np.percentile(flat, 2, axis=0)
+    if extent.min() < TABLE_MIN_EXTENT_M:
+        return None, (
+            f"{what}: it spans only {extent[0]:.2f} × {extent[1]:.2f} m, less than a table "
+            f"({TABLE_MIN_EXTENT_M:.1f} m both ways) — the face of an object?; {keep}"
+        )
+    off = above | below
+    if off.any():
+        far = float(below.sum() / off.sum())
+        if far > TABLE_MAX_FAR_SIDE:
+            side = " from the cameras" if by_camera else ""
+            return None, (
+                f"{what}: {far:.0%} of the points off it lie on its far side{side} — it would cut through an "
+                f"object (or the camera pose is wrong); {keep}"
+            )
+        foot = sub[off] @ basis
+        lo, hi = np.percentile(foot, 1, axis=0), np.percentile(foot, 99, axis=0)
+        outside = 1.0 - float(np.all((flat >= lo) & (flat <= hi), axis=1).mean())
+        if outside < TABLE_MIN_OUTSIDE:
+            return None, (
+                f"{what}: only {outside:.0%} of it lies outside the footprint of what stands on it (a table shows "
+                f"around the objects) — the face of an object?; {keep}"
+            )
+    return plane, None
 
 
 def assemble(
@@ -307,9 +430,12 @@ def assemble(
 ) -> SceneCloud:
     """Validate and merge clouds (each in its camera frame) into one world cloud.
 
-    ``table``: None (keep everything), ``"auto"`` (RANSAC, seeded) or a plane (a, b, c, d);
-    points within ``table_threshold`` of it, or below it, are removed. ``masks``: optional
-    per-input-point booleans (e.g. one object's pixels) carried to ``SceneCloud.target_mask``.
+    ``table``: None / False / ``"none"`` (keep everything), ``"auto"`` (RANSAC, seeded, kept
+    only if it looks like a table: :func:`accept_table`, else a ``table_not_found`` warning) or
+    a plane (a, b, c, d); points within ``table_threshold`` of it, or below it, are removed.
+    ``masks``: optional per-input-point booleans (e.g. one object's pixels) carried to
+    ``SceneCloud.target_mask``. Invalid points (:func:`valid_rows`) are dropped first and
+    counted in ``counts["invalid_points"]``; a cloud with no valid point is an error.
     """
     import time
 
@@ -341,6 +467,31 @@ def assemble(
             mask_arrays.append(m)
     if voxel_size is None or not np.isfinite(voxel_size) or voxel_size < 0 or voxel_size > 0.05:
         raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
+    warnings: list[dict[str, str]] = []
+    received = int(sum(len(c) for c in arrays))
+    invalid = 0
+    for i, c in enumerate(arrays):
+        keep = valid_rows(c)
+        if keep is None:
+            continue
+        bad = len(c) - int(keep.sum())
+        if bad == len(c):
+            raise InputError(
+                f"holds no valid point: all {len(c)} are NaN, inf or (0, 0, 0) (invalid depth pixels); check "
+                "the camera (range, exposure) and that this is the right cloud",
+                f"clouds[{i}]",
+                code="no_valid_points",
+            )
+        if bad > INVALID_WARN_FRACTION * len(c):
+            warnings.append({
+                "code": "many_invalid_points",
+                "message": f"clouds[{i}]: {bad} of {len(c)} points ({bad / len(c):.0%}) are invalid (NaN, inf or "
+                "zero depth) and were dropped; the camera may be out of range or blinded",
+            })
+        arrays[i] = np.ascontiguousarray(c[keep])
+        if mask_arrays is not None:
+            mask_arrays[i] = mask_arrays[i][keep]
+        invalid += bad
 
     def check_units(i: int, extent: float) -> None:
         if extent > MAX_EXTENT_M:
@@ -353,12 +504,14 @@ def assemble(
     cam_pos = np.array([p[:3, 3] for p in poses])
     box = _as_workspace(workspace) if workspace is not None else None
     plane = None
+    if table is False or (isinstance(table, str) and table.lower() == "none"):
+        table = None
     if table is not None and isinstance(table, str):
         if table != "auto":
             raise InputError(f"unknown table {table!r}; give None, 'auto' or a plane (a, b, c, d)", "table")
     elif table is not None:
         plane = _orient(_as_plane(table), cam_pos)
-    counts = {"points_in": int(sum(len(c) for c in arrays))}
+    counts = {"points_in": received - invalid, "points_received": received, "invalid_points": invalid}
 
     auto = isinstance(table, str) and table == "auto"
     fused_plane = plane is not None and not auto
@@ -396,7 +549,10 @@ def assemble(
     if auto:
         if len(world) < 3:
             raise InputError("no points left in the workspace to find a table in", "workspace")
-        plane = _orient(fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold)), cam_pos)
+        fitted = fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold))
+        plane, why = accept_table(world, fitted, cam_pos, table_threshold, seed)
+        if plane is None:
+            warnings.append({"code": "table_not_found", "message": why})
     if plane is not None and not (_k.HAVE_NUMBA and fused_plane):
         keep = world @ plane[:3] + plane[3] > table_threshold
         world, cam_index = world[keep], cam_index[keep]
@@ -417,6 +573,7 @@ def assemble(
         table_plane=plane,
         counts=counts,
         target_mask=mask,
+        warnings=warnings,
     )
     if len(world):
         # the neighbour index, built now so its cost is accounted to assembly: the cell grid
@@ -449,4 +606,14 @@ def look_at(eye, target=(0.0, 0.0, 0.0), up=(0.0, 0.0, 1.0)) -> np.ndarray:
     return pose
 
 
-__all__ = ["SceneCloud", "as_pose", "assemble", "fit_table_ransac", "look_at", "pose_to_matrix", "voxel_downsample"]
+__all__ = [
+    "SceneCloud",
+    "accept_table",
+    "as_pose",
+    "assemble",
+    "fit_table_ransac",
+    "look_at",
+    "pose_to_matrix",
+    "valid_rows",
+    "voxel_downsample",
+]

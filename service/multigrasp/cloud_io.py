@@ -27,7 +27,13 @@ _PLY_TYPES = {
 }
 
 
-def _finite(points: np.ndarray, field: str) -> np.ndarray:
+def _finite(points: np.ndarray, field: str, keep_invalid: bool = False) -> np.ndarray:
+    """The valid (finite) rows; with ``keep_invalid`` all rows, for a caller that drops and
+    counts invalid points itself under :func:`multigrasp.cloud.valid_rows` (the service)."""
+    if keep_invalid:
+        if len(points) == 0:
+            raise InputError("holds no points", field)
+        return np.ascontiguousarray(points, dtype=np.float64)
     points = points[np.isfinite(points).all(axis=1)]
     if len(points) == 0:
         raise InputError("holds no valid (finite) points", field)
@@ -50,7 +56,7 @@ def _split_header(data: bytes, end_marker: bytes, field: str, limit: int = 65536
 
 
 # ---- PLY ----------------------------------------------------------------------------------
-def read_ply_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
+def read_ply_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
     """x, y, z of a PLY file's vertex element (ascii, binary_little_endian/big_endian)."""
     if not data.startswith(b"ply"):
         raise InputError("is not a PLY file (it must start with 'ply')", field)
@@ -108,7 +114,7 @@ def read_ply_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
             )
         rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
         pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
-    return _finite(pts, field)
+    return _finite(pts, field, keep_invalid)
 
 
 def write_ply(path: str | Path, points: np.ndarray) -> None:
@@ -120,12 +126,14 @@ def write_ply(path: str | Path, points: np.ndarray) -> None:
 
 
 # ---- PCD ----------------------------------------------------------------------------------
-def read_pcd_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
+def read_pcd_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
     """x, y, z points of a PCD file (ascii / binary)."""
-    return read_pcd_with_viewpoint(data, field)[0]
+    return read_pcd_with_viewpoint(data, field, keep_invalid)[0]
 
 
-def read_pcd_with_viewpoint(data: bytes, field: str = "cloud") -> tuple[np.ndarray, np.ndarray | None]:
+def read_pcd_with_viewpoint(
+    data: bytes, field: str = "cloud", keep_invalid: bool = False
+) -> tuple[np.ndarray, np.ndarray | None]:
     """(x, y, z points, 4×4 sensor pose from VIEWPOINT or None) of a PCD file."""
     lines, body = _split_header(data, b"DATA", field)
     head = {}
@@ -190,7 +198,7 @@ def read_pcd_with_viewpoint(data: bytes, field: str = "cloud") -> tuple[np.ndarr
         pose = np.eye(4)
         pose[:3, :3] = Rotation.from_quat([qx, qy, qz, qw]).as_matrix()
         pose[:3, 3] = (tx, ty, tz)
-    return _finite(pts, field), pose
+    return _finite(pts, field, keep_invalid), pose
 
 
 def _pcd_compressed(body: bytes, npts: int, fields, sizes, count, dtype, field: str) -> np.ndarray:
@@ -230,7 +238,7 @@ def write_pcd(path: str | Path, points: np.ndarray, binary: bool = True) -> None
 
 
 # ---- NPY / NPZ ----------------------------------------------------------------------------
-def _as_points(arr, field: str) -> np.ndarray:
+def _as_points(arr, field: str, keep_invalid: bool = False) -> np.ndarray:
     arr = np.asarray(arr)
     if arr.dtype == object or not np.issubdtype(arr.dtype, np.number):
         raise InputError(f"has dtype {arr.dtype}; give float x, y, z", field)
@@ -238,10 +246,10 @@ def _as_points(arr, field: str) -> np.ndarray:
         arr = arr.reshape(-1, 3)
     if arr.ndim != 2 or arr.shape[1] != 3:
         raise InputError(f"has shape {arr.shape}; give N×3 (or H×W×3) x, y, z in metres", field)
-    return _finite(arr.astype(np.float64), field)
+    return _finite(arr.astype(np.float64), field, keep_invalid)
 
 
-def read_npy_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
+def read_npy_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
     """An N×3 (or H×W×3) array saved with ``np.save`` (no pickles)."""
     try:
         arr = np.load(io.BytesIO(data), allow_pickle=False)
@@ -249,7 +257,7 @@ def read_npy_bytes(data: bytes, field: str = "cloud") -> np.ndarray:
         # SyntaxError, tokenize.TokenError, TypeError… as well as ValueError: all mean "not an .npy"
         raise InputError(f"is not a readable .npy array ({type(exc).__name__}: {exc}); save it with np.save",
                          field) from None
-    return _as_points(arr, field)
+    return _as_points(arr, field, keep_invalid)
 
 
 def read_npz_bytes(data: bytes, field: str = "scene") -> tuple[list[np.ndarray], list[np.ndarray | None]]:

@@ -5,6 +5,11 @@
 probabilities — so this module never imports torch. Ranking takes the max entries of S
 over feasible (candidate, type) pairs. When nothing is feasible it regenerates up to
 ``max_retries`` more times, doubling k, as the paper's real-robot run does.
+
+Two options beyond the paper, both off unless asked for: ``segments`` (object-aware
+candidates: a filter after the paper's, :mod:`multigrasp.segments`) and ``history``
+(recent failures lower the scores of repeats, after EVAL and before ranking:
+:mod:`multigrasp.history`).
 """
 
 from __future__ import annotations
@@ -16,6 +21,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from multigrasp import cloud as cloud_mod
+from multigrasp import history as history_mod
+from multigrasp import segments as segments_mod
 from multigrasp.encode import DEFAULT_POINTS, crop
 from multigrasp.errors import InputError
 from multigrasp.filters import Feasibility, as_obstacles, feasibility
@@ -29,7 +36,9 @@ Scorer = Callable[[np.ndarray], np.ndarray]
 class DetectOptions:
     """Everything a caller can ask for. ``grasp_types``: names allowed (None = all);
     ``target_box`` (2×3) / ``target_mask`` (one bool array per input cloud) restrict
-    sampling to one object; ``table``: None, "auto" or (a, b, c, d)."""
+    sampling to one object; ``table``: None, "auto" or (a, b, c, d). ``segments``: reject
+    pairs whose closing volume holds two objects (None = off); ``history``: recent failures
+    that down-weight the same grasp (None = none)."""
 
     num_candidates: int = 400
     grasp_types: Sequence[str] | None = None
@@ -44,6 +53,8 @@ class DetectOptions:
     obstacles: object = None
     voxel_size: float = 0.003
     n_points: int = DEFAULT_POINTS
+    segments: segments_mod.SegmentOptions | None = None
+    history: history_mod.History | None = None
 
     def validated(self, spec: GripperSpec) -> DetectOptions:
         if not isinstance(self.num_candidates, (int, np.integer)) or not 2 <= self.num_candidates <= 20000:
@@ -63,6 +74,14 @@ class DetectOptions:
                     f"unknown or empty grasp types {unknown}; choose from {', '.join(spec.type_names)}", "grasp_types"
                 )
         as_obstacles(self.obstacles)  # raises InputError naming the obstacle
+        if self.segments is not None:
+            if not isinstance(self.segments, segments_mod.SegmentOptions):
+                raise InputError("give a multigrasp.segments.SegmentOptions (or None: off)", "segments")
+            self.segments.validated()
+        if self.history is not None:
+            if not isinstance(self.history, history_mod.History):
+                raise InputError("give a multigrasp.history.History (or None)", "history")
+            self.history.validated(spec.n_types)
         return self
 
     def type_mask(self, spec: GripperSpec) -> np.ndarray:
@@ -103,6 +122,7 @@ class Proposal:
     timings: dict[str, float] = field(default_factory=dict)
     counts: dict[str, int] = field(default_factory=dict)
     rounds: int = 1
+    segment_labels: np.ndarray | None = None  # per scene point, with ``segments`` on (−1: noise)
 
 
 @dataclass
@@ -123,12 +143,21 @@ class DetectionResult:
         return len(self.proposal.candidates)
 
 
-def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed: int, type_mask) -> Proposal:
+def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed: int, type_mask,
+                  labels: np.ndarray | None = None) -> Proposal:
     t0 = time.perf_counter()
     gen_t: dict = {}
     cands = generate(scene, k, seed=seed, target_box=options.target_box, timings=gen_t)
     t1 = time.perf_counter()
     feas = feasibility(scene, cands, spec, obstacles=options.obstacles)
+    seg_counts: dict[str, int] = {}
+    ts = time.perf_counter()
+    if labels is not None:  # object-aware: one more filter, on the pairs still feasible
+        rows = np.flatnonzero(feas.mask.any(axis=1))
+        multi = segments_mod.multi_object(scene.points, labels, cands, spec, rows)
+        feas.mask = feas.mask & ~multi
+        seg_counts["after_segments"] = int(feas.mask.sum())
+        seg_counts["feasible_candidates"] = int(feas.mask.any(axis=1).sum())
     t2 = time.perf_counter()
     mask = feas.mask & type_mask[None]
     wanted = np.flatnonzero(mask.any(axis=1))
@@ -137,7 +166,7 @@ def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed
     t3 = time.perf_counter()
     crop_index = wanted[valid]
     mask[wanted[~valid]] = False
-    counts = dict(feas.counts)
+    counts = {**feas.counts, **seg_counts}
     counts["after_types"] = int(mask.sum())
     counts["cropped_candidates"] = len(crop_index)
     timings = {
@@ -147,7 +176,9 @@ def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed
         "filters_ms": (t2 - t1) * 1e3,
         "tf_ms": (t3 - t2) * 1e3,
     }
-    return Proposal(scene, cands, feas, mask, crops[valid], crop_index, timings, counts)
+    if labels is not None:
+        timings["segment_filter_ms"] = (t2 - ts) * 1e3
+    return Proposal(scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels)
 
 
 def propose(
@@ -163,13 +194,19 @@ def propose(
         voxel_size=options.voxel_size, masks=options.target_mask, seed=options.seed,
     )
     t1 = time.perf_counter()
+    labels, seg_extra = None, {}
+    if options.segments is not None:  # once per scene: every round filters against the same objects
+        labels = segments_mod.segment(scene.points, options.segments)
+        seg_extra = {"segments": len(np.unique(labels[labels >= 0])),
+                     "segment_noise_points": int((labels < 0).sum())}
+    t1s = time.perf_counter()
     type_mask = options.type_mask(spec)
     k = int(options.num_candidates)
     prop = None
     for round_ in range(options.max_retries + 1):
         if len(scene.points) == 0:
             break
-        prop = _propose_once(scene, options, spec, k, options.seed + round_, type_mask)
+        prop = _propose_once(scene, options, spec, k, options.seed + round_, type_mask, labels)
         prop.rounds = round_ + 1
         if len(prop.crop_index):
             break
@@ -180,8 +217,12 @@ def propose(
         prop = Proposal(scene, empty, feas, feas.mask, np.zeros((0, options.n_points, 3), np.float32),
                         np.zeros(0, np.int64), {}, dict(feas.counts), 0)
     prop.timings = {"assembly_ms": (t1 - t0) * 1e3, **scene.timings, **prop.timings}
+    if labels is not None:  # the segmentation exists only for the filter: counted in the filters' stage
+        prop.timings["segments_ms"] = (t1s - t1) * 1e3
+        prop.timings["filters_ms"] = prop.timings.get("filters_ms", 0.0) + prop.timings["segments_ms"]
+        prop.segment_labels = labels
     prop.timings["proposal_ms"] = (time.perf_counter() - t0) * 1e3
-    prop.counts = {**scene.counts, **prop.counts, "rounds": prop.rounds}
+    prop.counts = {**scene.counts, **seg_extra, **prop.counts, "rounds": prop.rounds}
     return prop
 
 
@@ -225,24 +266,33 @@ def detect(
     eval_ms = 0.0
     grasps: list[Grasp] = []
     rounds_left = options.max_retries + 1 - prop.rounds
+    history_counts: dict[str, int] = {}
     while True:
         t = time.perf_counter()
         scores = scorer(prop.crops) if len(prop.crop_index) else np.zeros((0, spec.n_types))
         eval_ms += (time.perf_counter() - t) * 1e3
+        if options.history is not None:  # after EVAL, before ranking
+            ci = prop.crop_index
+            scores, lowered = history_mod.apply(
+                np.asarray(scores, np.float64).reshape(len(ci), spec.n_types), prop.candidates.positions[ci],
+                prop.candidates.rotations[ci], options.history, prop.mask[ci],
+            )
+            history_counts = {"history_failures": len(options.history), "history_downweighted": lowered}
         grasps = rank(prop, scores, spec, options)
         if grasps or rounds_left <= 0 or len(prop.scene.points) == 0:
             break
         # feasible but nothing good enough: regenerate with doubled k (paper's retry)
         bigger = replace(options, num_candidates=int(len(prop.candidates) * 2) or options.num_candidates * 2,
                          seed=options.seed + prop.rounds, max_retries=0)
-        again = _propose_once(prop.scene, bigger, spec, bigger.num_candidates, bigger.seed, bigger.type_mask(spec))
+        again = _propose_once(prop.scene, bigger, spec, bigger.num_candidates, bigger.seed, bigger.type_mask(spec),
+                              prop.segment_labels)
         again.rounds = prop.rounds + 1
         again.timings = {**prop.timings, **{k: prop.timings.get(k, 0) + v for k, v in again.timings.items()}}
         again.counts = {**prop.counts, **again.counts, "rounds": again.rounds}
         prop = again
         rounds_left -= 1
     timings = {**prop.timings, "eval_ms": eval_ms, "total_ms": (time.perf_counter() - t0) * 1e3}
-    counts = {**prop.counts, "scored": len(prop.crop_index), "returned": len(grasps)}
+    counts = {**prop.counts, **history_counts, "scored": len(prop.crop_index), "returned": len(grasps)}
     return DetectionResult(grasps, prop, timings, counts)
 
 

@@ -16,7 +16,7 @@ import numpy as np
 
 from multigrasp import _kernels as _k
 
-# |x| < 0.09, |y| < 0.076, −0.085 < z < 0.155 (authors' code; FACTS.md)
+# |x| < 0.09, |y| < 0.076, −0.085 < z < 0.155 (authors' code; docs/paper.md)
 CROP_BOX = np.array([[-0.09, -0.076, -0.085], [0.09, 0.076, 0.155]])
 DEFAULT_POINTS = 1024
 _CHUNK_ELEMS = 1_500_000  # candidates × points per chunk: bounds the temporaries

@@ -87,14 +87,20 @@ class GraspType:
 @dataclass(frozen=True)
 class Finger:
     name: str
-    base: np.ndarray  # (2,) xy on the palm face
-    outward: np.ndarray  # (2,) unit xy direction it leans when open, before scissor
-    scissor_sign: float
+    base: np.ndarray  # (2,) xy of its scissor pivot (thumb: its base joint), below the palm face
+    outward: np.ndarray  # (2,) unit xy direction it leans when open
+    scissor_sign: float  # 1: the mode's scissor angle tilts it (B, C); 0: it has no scissor (A)
 
 
 @dataclass(frozen=True)
 class GripperSpec:
-    """A gripper read from its spec file. Geometry helpers return arrays, not objects."""
+    """A gripper read from its spec file. Geometry helpers return arrays, not objects.
+
+    Every finger is a chain: scissor pivot (``pivot_depth`` below the palm face) → base
+    link (``base_link`` along the finger's approach) → knuckle ``joint_1`` → proximal →
+    ``joint_2`` → middle → ``joint_3`` → distal. The scissor tilts a finger about an axis
+    parallel to the closing direction (x), so its closing plane stays parallel to x–z: the
+    tips move sideways (y), never along the closing direction."""
 
     name: str
     version: str
@@ -102,12 +108,16 @@ class GripperSpec:
     palm_size: np.ndarray
     pregrasp_distance: float
     min_points_between_fingers: int
-    modes: dict[str, float]  # mode -> scissor angle (rad)
+    modes: dict[str, float]  # mode -> scissor angle (rad); + spreads B and C apart
     fingers: tuple[Finger, ...]
+    pivot_depth: float
+    scissor_limits: np.ndarray  # (2,)
+    base_link: float
     link_lengths: np.ndarray
     link_thickness: float
     link_width: float
     open_joints: np.ndarray
+    joint_limits: np.ndarray  # (3, 2), in the convention of ``open_joints``
     grasp_types: tuple[GraspType, ...]
     actuation: dict[str, float] = field(default_factory=dict)
     raw_text: str = ""
@@ -138,15 +148,32 @@ class GripperSpec:
         raise GripperSpecError(f"unknown grasp type {name!r}; known: {', '.join(self.type_names)}")
 
     # ---- kinematics ---------------------------------------------------------------------
+    def scissor_angle(self, finger: Finger, mode: str) -> float:
+        """The scissor joint angle of ``finger`` in ``mode`` (0 for the thumb)."""
+        return float(self.modes[mode] * finger.scissor_sign)
+
+    def tilt(self, finger: Finger, mode: str) -> np.ndarray:
+        """3×3 rotation of the scissor: about the closing direction x, turning the finger's
+        approach axis away from the centre plane (y = 0) for a positive angle."""
+        a = -np.sign(finger.base[1]) * self.scissor_angle(finger, mode)
+        c, s = np.cos(a), np.sin(a)
+        return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+
+    def pivot(self, finger: Finger) -> np.ndarray:
+        """The finger's scissor pivot (the thumb's base joint) in the palm frame."""
+        return np.array([finger.base[0], finger.base[1], -self.pivot_depth])
+
     def finger_axes(self, finger: Finger, mode: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Unit vectors (U outward, T tangential, Z approach) of a finger's closing plane
-        in the palm frame, for an operating mode (the scissor turns U about z)."""
-        ang = self.modes[mode] * finger.scissor_sign
-        c, s = np.cos(ang), np.sin(ang)
-        ox, oy = finger.outward
-        u = np.array([c * ox - s * oy, s * ox + c * oy, 0.0])
-        z = np.array([0.0, 0.0, 1.0])
+        """Unit vectors (U outward, T knuckle axis, Z finger approach) of a finger's closing
+        plane in the palm frame, for an operating mode (the scissor tilts T and Z about x)."""
+        r = self.tilt(finger, mode)
+        u = r @ np.array([finger.outward[0], finger.outward[1], 0.0])
+        z = r @ np.array([0.0, 0.0, 1.0])
         return u, np.cross(z, u), z
+
+    def knuckle(self, finger: Finger, mode: str) -> np.ndarray:
+        """Where ``joint_1`` sits: ``base_link`` from the pivot along the finger's approach."""
+        return self.pivot(finger) + self.base_link * self.finger_axes(finger, mode)[2]
 
     def finger_link_poses(
         self, finger: Finger, mode: str, joints: np.ndarray | None = None
@@ -155,25 +182,75 @@ class GripperSpec:
         ``joints`` (default: open). A joint angle > 0 turns the finger inward (closing)."""
         q = self.open_joints if joints is None else np.asarray(joints, float)
         u, _, z = self.finger_axes(finger, mode)
-        point = np.array([finger.base[0], finger.base[1], 0.0])
+        point = self.knuckle(finger, mode)
         out, alpha = [], 0.0
         for length, qk in zip(self.link_lengths, q):
-            alpha -= qk  # lean from +z toward +u
+            alpha -= qk  # lean from the finger's approach toward +u
             direction = np.sin(alpha) * u + np.cos(alpha) * z
             out.append((point.copy(), direction))
             point = point + length * direction
         return out
+
+    def fingertip(self, finger: Finger, mode: str, joints: np.ndarray | None = None) -> np.ndarray:
+        """The centre of the distal link's end face."""
+        start, d = self.finger_link_poses(finger, mode, joints)[-1]
+        return start + self.link_lengths[-1] * d
+
+    def free_close(self, q1: float) -> np.ndarray:
+        """Joint angles of a finger closing on nothing before its proximal link is stopped:
+        ``joint_1`` at ``q1``, the middle link straight on, the distal link kept parallel to
+        the approach (the real hand's coupling, joint_3 ≈ −joint_1)."""
+        q2 = float(self.open_joints[1])
+        return np.array([q1, q2, -(q1 + q2)])
+
+    def _pads_meet(self, mode: str) -> float:
+        """``joint_1`` at which the thumb's and the other fingers' distal pads meet on the
+        hand's centre plane x = 0 in a free close (bisection: monotonic in q1)."""
+        lo, hi = float(self.open_joints[0]), float(self.joint_limits[0][1])
+
+        def inner_x(f: Finger, q1: float) -> float:  # the pad face's distance from x = 0
+            u, _, _ = self.finger_axes(f, mode)
+            return float(self.fingertip(f, mode, self.free_close(q1))[0] * np.sign(u[0])) - self.link_thickness / 2
+
+        if inner_x(self.fingers[0], hi) > 0:
+            return hi
+        for _ in range(60):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if inner_x(self.fingers[0], mid) > 0 else (lo, mid)
+        return lo
+
+    @cached_property
+    def _strokes(self) -> dict[str, float]:
+        out = {}
+        for mode in self.modes:
+            tips = [self.fingertip(f, mode) for f in self.fingers]
+            thumb_y = tips[0][1]
+            # opposing fingers whose open tips overlap sideways would meet: their stroke ends
+            # where the pads touch (the real pinch stops there; PyBullet would let them pass)
+            meet = any(abs(t[1] - thumb_y) < self.link_width for f, t in zip(self.fingers[1:], tips[1:]))
+            out[mode] = self._pads_meet(mode) if meet else float(self.joint_limits[0][1])
+        return out
+
+    def stroke_limit(self, mode: str) -> float:
+        """The largest ``joint_1`` a finger reaches in ``mode``: the joint limit, or in a
+        mode whose fingers close onto each other (pinch) the angle at which the pads meet."""
+        return self._strokes[mode]
+
+    def closing_sweep(self, mode: str, steps: int = 64) -> np.ndarray:
+        """(steps, 3) joint angles of a free close from open to the mode's stroke limit."""
+        return np.array([self.free_close(q) for q in np.linspace(self.open_joints[0], self.stroke_limit(mode), steps)])
 
     # ---- geometry in the palm frame ----------------------------------------------------
     def _palm_box(self) -> Boxes:
         half = self.palm_size / 2
         return Boxes(np.array([[0.0, 0.0, -half[2]]]), np.eye(3)[None], half[None])
 
-    def _finger_boxes(self, mode: str) -> Boxes:
+    def finger_boxes(self, mode: str, joints: np.ndarray | None = None) -> Boxes:
+        """One box per link of every finger (thumb first), at ``joints`` (default open)."""
         centers, rots, halves = [], [], []
         for finger in self.fingers:
             _, t, _ = self.finger_axes(finger, mode)
-            for (start, d), length in zip(self.finger_link_poses(finger, mode), self.link_lengths):
+            for (start, d), length in zip(self.finger_link_poses(finger, mode, joints), self.link_lengths):
                 perp = np.cross(t, d)  # in the closing plane, ⟂ to the link
                 centers.append(start + d * length / 2)
                 rots.append(np.stack([perp, t, d], axis=1))
@@ -181,28 +258,29 @@ class GripperSpec:
         return Boxes(np.array(centers), np.array(rots), np.array(halves))
 
     def _swept_boxes(self, mode: str) -> Boxes:
-        """Per finger, the box it sweeps while closing: from its open inner face to the
-        hand's centre line, across its width, from the palm face to its open tip."""
+        """Per finger, in its closing plane, the box its pad sweeps in a free close: from
+        its open inner face to the hand's centre plane, across its width, from the palm
+        face to the highest its tip reaches on the way (above the open reach)."""
         centers, rots, halves = [], [], []
+        sweep = self.closing_sweep(mode)
         for finger in self.fingers:
             u, t, z = self.finger_axes(finger, mode)
-            links = self.finger_link_poses(finger, mode)
-            tip = links[-1][0] + links[-1][1] * self.link_lengths[-1]
-            base = np.array([finger.base[0], finger.base[1], 0.0])
-            inner = (tip - base) @ u - self.link_thickness / 2  # open inner face, along u
-            centre_line = -(base @ u)  # where u meets the hand's axis (distance from base)
-            lo, hi = min(centre_line, inner), max(centre_line, inner)
-            mid_u = (lo + hi) / 2
-            centers.append(base + mid_u * u + np.array([0.0, 0.0, tip[2] / 2]))
+            pivot = self.pivot(finger)
+            tips = np.array([self.fingertip(finger, mode, q) for q in sweep]) - pivot
+            inner = tips[0] @ u - self.link_thickness / 2  # open inner face, along u
+            centre_plane = -pivot[0] / u[0]  # where the finger's u axis meets x = 0
+            lo_u, hi_u = min(centre_plane, inner), max(centre_plane, inner)
+            lo_z, hi_z = self.pivot_depth / z[2], float((tips @ z).max())  # palm face .. top
+            centers.append(pivot + (lo_u + hi_u) / 2 * u + (lo_z + hi_z) / 2 * z)
             rots.append(np.stack([u, t, z], axis=1))
-            halves.append([(hi - lo) / 2, self.link_width / 2, tip[2] / 2])
+            halves.append([(hi_u - lo_u) / 2, self.link_width / 2, (hi_z - lo_z) / 2])
         return Boxes(np.array(centers), np.array(rots), np.array(halves))
 
     # ---- per grasp type, in the gripper frame -------------------------------------------
     @cached_property
     def _collision_per_type(self) -> tuple[Boxes, ...]:
         return tuple(
-            Boxes.concat([self._palm_box(), self._finger_boxes(t.mode)]).shifted(-t.palm_offset)
+            Boxes.concat([self._palm_box(), self.finger_boxes(t.mode)]).shifted(-t.palm_offset)
             for t in self.grasp_types
         )
 
@@ -265,6 +343,7 @@ def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:
             for i, t in enumerate(data["grasp_types"])
         )
         shape = data["finger_shape"]
+        scissor = data["scissor"]
         spec = GripperSpec(
             name=data["name"],
             version=str(data.get("version", "1")),
@@ -274,10 +353,14 @@ def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:
             min_points_between_fingers=int(data["approach"]["min_points_between_fingers"]),
             modes=modes,
             fingers=fingers,
+            pivot_depth=float(scissor["pivot_depth"]),
+            scissor_limits=np.array(scissor["limits"], float),
+            base_link=float(shape["base_link"]),
             link_lengths=np.array(shape["link_lengths"], float),
             link_thickness=float(shape["thickness"]),
             link_width=float(shape["width"]),
             open_joints=np.array(shape["open_joints"], float),
+            joint_limits=np.array(shape["joint_limits"], float).reshape(-1, 2),
             grasp_types=types,
             actuation={k: float(v) for k, v in data.get("actuation", {}).items()},
             raw_text=text,
@@ -291,8 +374,14 @@ def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:
             raise GripperSpecError(f"gripper spec {path}: type {t.name!r} has grip {t.grip!r}")
     if len(set(spec.type_names)) != spec.n_types or spec.n_types == 0:
         raise GripperSpecError(f"gripper spec {path}: grasp type names must be unique and non-empty")
-    if len(spec.open_joints) != len(spec.link_lengths):
-        raise GripperSpecError(f"gripper spec {path}: open_joints and link_lengths differ in length")
+    if not len(spec.open_joints) == len(spec.link_lengths) == len(spec.joint_limits):
+        raise GripperSpecError(f"gripper spec {path}: open_joints, joint_limits and link_lengths differ in length")
+    lo, hi = spec.joint_limits[:, 0], spec.joint_limits[:, 1]
+    if np.any(spec.open_joints < lo - 1e-9) or np.any(spec.open_joints > hi + 1e-9):
+        raise GripperSpecError(f"gripper spec {path}: open_joints lie outside joint_limits")
+    for mode, angle in modes.items():
+        if not spec.scissor_limits[0] <= angle <= spec.scissor_limits[1]:
+            raise GripperSpecError(f"gripper spec {path}: mode {mode!r} scissor {angle} outside [scissor] limits")
     return spec
 
 

@@ -12,7 +12,7 @@ any worker reports the whole service.
 CPU settings (``CPU_ENV``): passive OpenMP waiting, so idle torch threads do not spin against
 the proposal side and other processes, and glibc malloc thresholds high enough that big
 activations are not mmap'd and unmapped on every forward pass
-(``../shared/notes/pointconv-cpu.md``). glibc and OpenMP read them only at process start,
+(``docs/pointconv-cpu.md``). glibc and OpenMP read them only at process start,
 so when one is missing the command re-executes itself (same pid) with it set; the image's
 ``ENV`` sets them already, and a value the user set is never overridden.
 """

@@ -5,7 +5,7 @@ baseline is n single-type networks with n× the parameters (paper, Table I).
 
 Configurations (``CONFIGS``):
 
-* ``paper`` — the authors' architecture exactly (``/work/shared/paper/FACTS.md``): 1024 input
+* ``paper`` — the authors' architecture exactly (``docs/paper.md``): 1024 input
   points, four layers (512/256/64/36 centres, K = 32, FPS + kNN), WeightNet 3→32, head
   18432→256→128→64→32→2n. 10,375,918 trainable parameters for n = 5; the authors count
   10,375,938 — the 20 extra are batch-norm scale/shift on the 10 logits, which came with the
@@ -27,7 +27,7 @@ from torch import nn
 from .pointconv import LinearBN, PointConv, morton_order
 
 # The graspable box of the crop (gripper frame, metres): |x| < 0.09, |y| < 0.076,
-# −0.085 < z < 0.155 (FACTS.md). Stored in every model file; the serial grouping also uses
+# −0.085 < z < 0.155 (docs/paper.md). Stored in every model file; the serial grouping also uses
 # it to quantise the Morton code.
 CROP_BOX = ((-0.09, 0.09), (-0.076, 0.076), (-0.085, 0.155))
 
@@ -37,7 +37,7 @@ def mirror_y(crops: torch.Tensor) -> torch.Tensor:
 
     Why the mirrored crop shows the same grasp: the Robotiq 3F hand is symmetric about its
     x–z plane (``grippers/robotiq_3f.toml``: the thumb's base at y = 0 leaning along −x,
-    fingers B and C at y = ±0.036 with opposite scissor signs and the same links and
+    fingers B and C at y = ±0.036 tilting mirror-symmetrically, with the same links and
     torques), so the mirrored hand is the same hand. Reflecting the whole scene (object,
     table, gravity) in the plane through c spanned by the candidate's x and z leaves the
     candidate (c, R) unchanged (x and z lie in the plane, so y = z × x too) and maps each

@@ -8,7 +8,7 @@ neighbours, then one linear layer to the output width, batch norm and ReLU.
 
 Two groupings, both exact PointConv arithmetic on a neighbourhood, differing in how the
 neighbourhood is found — which is where the time goes on a CPU
-(``/work/shared/notes/pointconv-cpu.md``):
+(``docs/pointconv-cpu.md``):
 
 * ``"knn"`` (the paper's): farthest point sampling and exact k nearest neighbours. One
   squared-distance matrix per layer is computed and reused three times: for the Gaussian
@@ -221,7 +221,7 @@ class PointConv(nn.Module):
 
     ``c_in``: feature channels of the input points (0 for none); ``mlp``: the table's MLP
     column — all but the last width are per-neighbour layers, the last is the output width of
-    the linear layer after the weighted sum (FACTS.md). ``npoint`` (knn) or ``stride``
+    the linear layer after the weighted sum (docs/paper.md). ``npoint`` (knn) or ``stride``
     (serial) sets the number of centres; ``npoint=1`` with knn groups all points.
     """
 

@@ -3,29 +3,9 @@
 Why a class and not a bare function: the service loads a model once and scores many
 requests; the Scorer owns the fused (batch norm folded) eval-mode network, its thread
 count, the chunk size that keeps per-neighbour tensors in cache, and whether bf16
-autocast is on. bf16 is used only on CPUs with AMX tiles (elsewhere bf16 matmul is emulated
-and slower than fp32: 0.85 vs 40 GFLOP/s on this project's AMD EPYC dev machine) *and* only
-if it keeps every probability of a probe batch within ``BF16_TOLERANCE`` of fp32, *and* only
-if it is clearly faster on that probe (``BF16_MIN_SPEEDUP``): autocast re-casts the weights
-on every call, which costs more than AMX saves in small networks (measured 2026-12-17 on an
-AMX Xeon, one thread: the shipped compact ensemble took 51 ms per 17 crops in bf16 against
-17 ms in fp32).
-
-Why bf16 batches are padded (to a multiple of ``BF16_BATCH_STEP``, repeating the last crop):
-with AMX, oneDNN compiles and caches kernels for every input shape it sees, and requests
-bring every batch size from 1 to the chunk. Measured 2026-12-17 on an AMX Xeon with the
-shipped ensemble, 400 calls of random sizes 1–119 grew the process by 860 MB (fp32: 30 MB,
-bf16 at one fixed size: 12 MB); the service's load test saw +330 MB. Padding bounds the
-shapes to a handful, which keeps memory flat and saves a kernel compile on each new size,
-for at most 15 extra crops a chunk. Crops are scored independently (eval-mode, batch norm
-folded), so padding never changes a real crop's score.
-
-Mirror averaging: a model whose card says ``inference.mirror_average`` scores every crop
-twice, as it is and mirrored y → −y (:func:`~multigrasp.network.model.mirror_y`: the hand is
-symmetric about its x–z plane, so both show the same grasp), in one forward pass, and
-returns the mean of the two probabilities. It costs 2× the network time and, on the object
-split (159 shards, three 5-type networks), raised average accuracy by 0.7–1.0 points and the
-AUC of the three well-measured types by about 1 point.
+autocast is on — only on AMX CPUs, and only when a probe batch shows it accurate and faster,
+with bf16 batches padded to a few shapes. A model whose card asks for it is scored on each
+crop and its y-mirror, averaged. Why, with the measurements: ``docs/decisions.md`` (Scoring).
 """
 
 from __future__ import annotations
@@ -47,7 +27,7 @@ BF16_TOLERANCE = 0.02
 # timing on a busy 2-core host flipped the choice between two loads of similar networks
 BF16_MIN_SPEEDUP = 1.2
 BF16_PROBE_REPEATS = 3
-# bf16 batches are padded to a multiple of this (module docstring: "Why bf16 batches are padded")
+# bf16 batches are padded to a multiple of this (docs/decisions.md: "bf16 batches padded")
 BF16_BATCH_STEP = 16
 
 

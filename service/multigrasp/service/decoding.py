@@ -9,6 +9,22 @@ Encodings of ``POST /grasps`` (chosen by ``Content-Type``):
   both sides), ``.ply`` or ``.pcd`` (ASCII or binary, as depth-camera drivers write them).
 * ``application/msgpack`` — the JSON structure in msgpack; ``data`` may be raw bytes.
 
+Each cloud is one of three kinds (:func:`cloud_kind`), in every encoding:
+
+* **points** — an N×3 (or organised H×W×3) cloud, as above;
+* **depth** — a depth image (16-bit PNG in millimetres, or an H×W ``.npy``: uint16 mm or float
+  metres; ``depth_scale`` overrides) with pinhole ``intrinsics``, back-projected here
+  (:mod:`multigrasp.depth`). JSON: ``"depth": {"data": base64 of the file}``; multipart: the
+  cloud's file part (named ``depth`` or ``cloud``);
+* **pointcloud2** — a ROS ``sensor_msgs/PointCloud2``: its layout (fields, point_step, …) as
+  JSON and its ``data`` bytes (:mod:`multigrasp.pointcloud2`). JSON: ``data`` base64 inside the
+  ``pointcloud2`` object (what rosbridge sends); multipart: the raw bytes as the cloud's file
+  part (named ``pointcloud2`` or ``cloud``).
+
+Invalid points (NaN, inf, (0, 0, 0), zero-depth pixels) are *kept* here, so every encoding
+hands the core the same array, with one point per pixel of an organised cloud or image; the
+core drops them under one rule and counts them (``counts.invalid_points``).
+
 Why pure functions on bytes: the body is already bounded by the size-limit middleware, so
 parsing in memory is safe, nothing is spooled to disk (request data never touches the disk),
 and the decoders can be property-tested without a server.
@@ -71,12 +87,12 @@ def decode_request(
     kind = media_type(content_type)
     if kind in JSON_TYPES or kind.endswith("+json"):
         payload = _loads_json(body, "body")
-        arrays = _inline_points(payload)
+        arrays = _inline_points(payload, max_points)
     elif kind in MSGPACK_TYPES:
         payload = _loads_msgpack(body)
-        arrays = _inline_points(payload)
+        arrays = _inline_points(payload, max_points)
     elif kind == MULTIPART_TYPE:
-        payload, arrays = _multipart(content_type or "", body)
+        payload, arrays = _multipart(content_type or "", body, max_points)
     elif not kind:
         raise UnsupportedMediaType(
             "missing Content-Type: send application/json, multipart/form-data or application/msgpack",
@@ -126,17 +142,128 @@ def _clouds(payload: Any) -> list[Any]:
     return clouds
 
 
-def _inline_points(payload: Any) -> list[np.ndarray]:
-    """Pop each cloud's ``points`` out of the payload and decode it to an array."""
+KINDS = ("points", "depth", "pointcloud2")
+
+
+def cloud_kind(entry: Any, i: int, inline: bool = True) -> str:
+    """Which kind of cloud entry ``i`` is: ``points``, ``depth`` or ``pointcloud2``.
+
+    Inline (JSON/msgpack) the data says it; in multipart (data in the file part) ``intrinsics``
+    mark a depth image and a ``pointcloud2`` layout a PointCloud2."""
+    if not isinstance(entry, dict):
+        raise InputError("each cloud must be an object {points | depth | pointcloud2, camera_pose}", f"clouds[{i}]")
+    pc2 = entry.get("pointcloud2")
+    if pc2 is not None and not isinstance(pc2, dict):
+        raise InputError("must be an object {height, width, fields, point_step, row_step, is_bigendian[, data]}",
+                         f"clouds[{i}].pointcloud2")
+    if inline:
+        given = [k for k in ("points", "depth") if entry.get(k) is not None]
+        if isinstance(pc2, dict) and pc2.get("data") is not None:
+            given.append("pointcloud2")
+        elif entry.get("pointcloud2") is not None:
+            raise InputError("the PointCloud2 needs its `data` (base64 of msg.data; raw bytes in msgpack)",
+                             f"clouds[{i}].pointcloud2.data")
+        if len(given) > 1:
+            raise InputError(f"give one of points, depth or pointcloud2, not {' and '.join(given)}", f"clouds[{i}]")
+        if not given:
+            raise InputError(
+                "missing points (nested lists or {data, shape, dtype}); or send a `depth` image with `intrinsics`, "
+                "or a `pointcloud2`", f"clouds[{i}].points")
+        kind = given[0]
+    elif entry.get("pointcloud2") is not None:
+        kind = "pointcloud2"
+    elif entry.get("intrinsics") is not None:
+        kind = "depth"
+    else:
+        kind = "points"
+    if kind == "depth" and entry.get("intrinsics") is None:
+        raise InputError(
+            "a depth image needs the camera's pinhole intrinsics: {fx, fy, cx, cy, width, height} or CameraInfo K",
+            f"clouds[{i}].intrinsics",
+        )
+    if kind != "depth":
+        for key in ("intrinsics", "depth_scale"):
+            if entry.get(key) is not None:
+                raise InputError(f"{key} belongs to a depth image; this cloud is {kind}", f"clouds[{i}].{key}")
+    return kind
+
+
+def _inline_points(payload: Any, max_points: int | None = None) -> list[np.ndarray]:
+    """Pop each cloud's data (``points``, ``depth``, ``pointcloud2.data``) out of the payload
+    and decode it to an array."""
     arrays = []
     for i, cloud in enumerate(_clouds(payload)):
-        field = f"clouds[{i}].points"
-        if not isinstance(cloud, dict):
-            raise InputError("each cloud must be an object {points, camera_pose}", field=f"clouds[{i}]")
-        if cloud.get("points") is None:
-            raise InputError("missing points (nested lists or {data, shape, dtype})", field=field)
-        arrays.append(points_from_value(cloud.pop("points"), field))
+        kind = cloud_kind(cloud, i)
+        if kind == "points":
+            arrays.append(points_from_value(cloud.pop("points"), f"clouds[{i}].points"))
+        elif kind == "depth":
+            raw = _blob(cloud.pop("depth"), f"clouds[{i}].depth", "a PNG or .npy depth image")
+            arrays.append(depth_points(raw, cloud, i, f"clouds[{i}].depth", max_points))
+        else:
+            layout = cloud["pointcloud2"]
+            raw = _blob(layout.pop("data"), f"clouds[{i}].pointcloud2.data", "msg.data", wrapped=False)
+            arrays.append(pointcloud2_points(layout, raw, i, max_points))
     return arrays
+
+
+def _blob(value: Any, field: str, what: str, wrapped: bool = True) -> bytes:
+    """Bytes of a binary value inside JSON/msgpack: ``{"data": base64}`` (``wrapped``) or the
+    base64 string itself; raw bytes where msgpack carries them."""
+    if wrapped:
+        if not isinstance(value, dict) or set(value) - {"data"} or "data" not in value:
+            raise InputError(f"must be {{\"data\": base64 of {what}}}", field)
+        value, field = value["data"], f"{field}.data"
+    if isinstance(value, (bytes, bytearray)):
+        return bytes(value)
+    if not isinstance(value, str):
+        raise InputError(f"must be base64 of {what} (or raw bytes in msgpack)", field)
+    try:
+        return base64.b64decode(value, validate=True)
+    except (binascii.Error, ValueError):
+        raise DecodeError("is not valid base64 (standard alphabet, padded)", field=field) from None
+
+
+def depth_points(raw: bytes, entry: dict[str, Any], i: int, field: str, max_points: int | None) -> np.ndarray:
+    """A depth image's bytes + the entry's intrinsics / depth_scale → (H·W)×3 camera-frame
+    points (NaN rows where the depth is invalid). Unreadable bytes are 400, a wrong image or
+    intrinsics 422, an image over the point limit 413."""
+    from multigrasp import depth
+
+    intr = depth.parse_intrinsics(entry.get("intrinsics"), f"clouds[{i}].intrinsics")
+    scale = entry.get("depth_scale")
+    if scale is not None and (isinstance(scale, bool) or not isinstance(scale, (int, float)) or not scale > 0
+                              or not np.isfinite(scale)):
+        raise InputError("must be a positive number: metres per depth unit (0.001 for millimetres)",
+                         f"clouds[{i}].depth_scale")
+    try:
+        image = depth.read_depth_bytes(raw, field, max_pixels=max_points)
+        depth.check_size(image.shape, intr, f"clouds[{i}].intrinsics")
+        points = depth.backproject(image, intr, scale, field)
+    except depth.UndecodableImage as exc:
+        raise DecodeError(exc.message, field=exc.field) from None
+    except depth.TooManyPixels as exc:
+        raise TooLarge(exc.message, field=exc.field) from None
+    except InputError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - a malformed image must be a 400, never a 500
+        raise DecodeError(f"cannot read the depth image ({type(exc).__name__}: {exc})", field=field) from None
+    return np.ascontiguousarray(points, dtype=np.float64)
+
+
+def pointcloud2_points(layout: Any, raw: bytes, i: int, max_points: int | None) -> np.ndarray:
+    """A PointCloud2 layout + its data bytes → (height·width)×3 points (NaN rows kept)."""
+    from multigrasp import pointcloud2
+
+    field = f"clouds[{i}].pointcloud2"
+    n = pointcloud2.point_count(layout, field)
+    if max_points is not None and n > max_points:
+        raise TooLarge(f"PointCloud2 of {n} points (height × width); the limit is {max_points}", field=field)
+    try:
+        return pointcloud2.read_pointcloud2(layout, raw, field)
+    except InputError:
+        raise
+    except Exception as exc:  # noqa: BLE001
+        raise DecodeError(f"cannot read the PointCloud2 ({type(exc).__name__}: {exc})", field=field) from None
 
 
 def points_from_value(value: Any, field: str) -> np.ndarray:
@@ -197,7 +324,12 @@ def check_points(arr: np.ndarray, field: str) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------- multipart
-def _multipart(content_type: str, body: bytes) -> tuple[dict[str, Any], list[np.ndarray]]:
+FILE_PARTS = ("cloud", "depth", "pointcloud2")
+
+
+def _multipart(
+    content_type: str, body: bytes, max_points: int | None = None
+) -> tuple[dict[str, Any], list[np.ndarray]]:
     from python_multipart.multipart import parse_options_header
 
     _, params = parse_options_header(content_type)
@@ -206,25 +338,49 @@ def _multipart(content_type: str, body: bytes) -> tuple[dict[str, Any], list[np.
         raise DecodeError("multipart body without a boundary in Content-Type", field="Content-Type")
     parts = parse_multipart(body, boundary)
     requests = [p for p in parts if p.name == "request"]
-    clouds = [p for p in parts if p.name == "cloud"]
-    others = sorted({p.name for p in parts} - {"request", "cloud"})
+    clouds = [p for p in parts if p.name in FILE_PARTS]  # one per cloud entry, in order
+    others = sorted({p.name for p in parts} - {"request", *FILE_PARTS})
     if others:
-        raise InputError(f"unknown multipart parts {others}; expected `request` and `cloud`", field="body")
+        raise InputError(
+            f"unknown multipart parts {others}; expected `request` and one file part per cloud "
+            "(`cloud`, `depth` or `pointcloud2`)",
+            field="body",
+        )
     if len(requests) != 1:
         raise InputError("exactly one `request` part (the JSON options) is required", field="request")
     payload = _loads_json(requests[0].data, "request")
     entries = _clouds(payload)
     if len(clouds) != len(entries):
         raise InputError(
-            f"{len(clouds)} `cloud` file parts for {len(entries)} entries in request.clouds: "
-            "send one file per cloud, in order",
+            f"{len(clouds)} file parts (`cloud`/`depth`/`pointcloud2`) for {len(entries)} entries in "
+            "request.clouds: send one file per cloud, in order",
             field="cloud",
         )
     arrays = []
     for i, (entry, part) in enumerate(zip(entries, clouds)):
-        if isinstance(entry, dict) and entry.get("points") is not None:
-            raise InputError("points come from the i-th `cloud` file part: omit them here", field=f"clouds[{i}].points")
-        arrays.append(read_cloud_bytes(part.data, part.filename or "", part.content_type, f"cloud[{i}]"))
+        kind = cloud_kind(entry, i, inline=False)
+        inline = "data" if kind == "pointcloud2" else kind
+        holder = entry.get("pointcloud2") if kind == "pointcloud2" else entry
+        if isinstance(holder, dict) and holder.get(inline) is not None:
+            where = f"clouds[{i}].pointcloud2.data" if kind == "pointcloud2" else f"clouds[{i}].{kind}"
+            raise InputError(f"the data comes from the i-th file part: omit {inline} here", field=where)
+        for other in ("points", "depth"):
+            if other != kind and entry.get(other) is not None:
+                raise InputError(f"this cloud is {kind} (from its file part): omit {other}", f"clouds[{i}].{other}")
+        field = f"{part.name}[{i}]"
+        if part.name != "cloud" and part.name != kind:
+            hint = {"depth": "clouds[i].intrinsics", "pointcloud2": "clouds[i].pointcloud2 (the layout)",
+                    "points": "neither intrinsics nor a pointcloud2 layout"}
+            raise InputError(
+                f"a `{part.name}` part for a {kind} entry: a {part.name} file needs {hint[part.name]} "
+                f"in request.clouds[{i}]", field=field)
+        if kind == "depth":
+            arrays.append(depth_points(part.data, entry, i, field, max_points))
+        elif kind == "pointcloud2":
+            arrays.append(pointcloud2_points(entry["pointcloud2"], part.data, i, max_points))
+        else:
+            arrays.append(read_cloud_bytes(part.data, part.filename or "", part.content_type, field,
+                                           keep_invalid=True))
     return payload, arrays
 
 
@@ -305,15 +461,18 @@ def parse_multipart(body: bytes, boundary: bytes) -> list[Part]:
     return parts
 
 
-def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) -> np.ndarray:
+def read_cloud_bytes(
+    data: bytes, filename: str, content_type: str, field: str, keep_invalid: bool = False
+) -> np.ndarray:
     """A cloud file's bytes → N×3 float64, by file suffix (or content type), with the core's
-    decoders (:mod:`multigrasp.cloud_io`: organised H×W×3 arrays are flattened and invalid,
-    non-finite depth pixels dropped). Anything wrong with the file's content is a 400."""
+    decoders (:mod:`multigrasp.cloud_io`: organised H×W×3 arrays are flattened). Non-finite
+    points are dropped, or with ``keep_invalid`` kept for the core to drop and count (what the
+    service does). Anything wrong with the file's content is a 400."""
     from multigrasp import cloud_io
 
     name = filename.lower()
     if name.endswith(".npy") or content_type in ("application/x-npy", "application/npy"):
-        fast = _npy_fast_path(data)
+        fast = _npy_fast_path(data, keep_invalid)
         if fast is not None:
             return fast
         reader = cloud_io.read_npy_bytes
@@ -321,6 +480,12 @@ def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) 
         reader = cloud_io.read_ply_bytes
     elif name.endswith(".pcd"):
         reader = cloud_io.read_pcd_bytes
+    elif name.endswith((".png", ".tif", ".tiff")):
+        raise InputError(
+            f"{filename!r} is an image: for a depth image give request.clouds[i].intrinsics "
+            "({fx, fy, cx, cy, width, height} or CameraInfo K)",
+            field=field,
+        )
     else:
         raise UnsupportedMediaType(
             f"cloud file {filename!r}: name it *.npy, *.ply or *.pcd (that is how its format is chosen)",
@@ -329,7 +494,7 @@ def read_cloud_bytes(data: bytes, filename: str, content_type: str, field: str) 
     if reader is cloud_io.read_npy_bytes and _npy_is_complex(data):
         raise DecodeError(f"{filename or 'file'} holds complex numbers; give real x, y, z", field=field)
     try:
-        points = reader(data, field)
+        points = reader(data, field, keep_invalid=keep_invalid)
     except InputError as exc:
         raise DecodeError(f"{filename or 'file'} {exc.message}", field=field) from None
     except Exception as exc:  # noqa: BLE001 — a malformed file must be a 400, never a 500
@@ -353,7 +518,7 @@ def _npy_is_complex(data: bytes) -> bool:
     return np.issubdtype(dtype, np.complexfloating)
 
 
-def _npy_fast_path(data: bytes) -> np.ndarray | None:
+def _npy_fast_path(data: bytes, keep_invalid: bool = False) -> np.ndarray | None:
     """The common case — a float N×3 (or H×W×3) array with only finite points — without
     ``cloud_io``'s per-row finiteness filter (14 ms + 14 ms per 640×480 cloud for the row-wise
     reduction and the boolean copy; one whole-array ``isfinite().all()`` is 0.15 ms:
@@ -366,6 +531,6 @@ def _npy_fast_path(data: bytes) -> np.ndarray | None:
     if not isinstance(arr, np.ndarray) or arr.dtype.kind != "f" or arr.shape[-1:] != (3,) or arr.ndim not in (2, 3):
         return None
     flat = arr.reshape(-1, 3)
-    if len(flat) == 0 or not np.isfinite(flat).all():
+    if len(flat) == 0 or not (keep_invalid or np.isfinite(flat).all()):
         return None
     return np.ascontiguousarray(flat, dtype=np.float64)

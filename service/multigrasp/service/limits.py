@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import asyncio
 import logging
+import time
 from collections.abc import Awaitable, Callable
 from typing import Any, TypeVar
 
@@ -81,3 +82,55 @@ class Budget:
             f"detection did not finish within the {self.seconds:g} s budget (MULTIGRASP_REQUEST_TIMEOUT_S); "
             "ask for fewer candidates or retries, send fewer points, or raise the budget",
         )
+
+
+class Shedder:
+    """Pure ASGI, outside every other layer: a ``POST /grasps`` over the admission bound is
+    answered 503 + ``Retry-After`` from the admission counter alone.
+
+    Why here and why close the connection: profiled under 4× overload (``bench/load.py``,
+    py-spy), the service's event loop spent its time on the requests it shed — the whole
+    middleware stack and routing for each, and above all uvicorn reading and discarding the
+    rest of every shed upload (3.6 MB for the example scene) to keep the connection alive —
+    CPU taken from the admitted requests. So the answer is sent before the app sees the
+    request and before a byte of the body is read, and ``Connection: close`` lets the server
+    drop the unread body instead of draining it (clients reconnect; the SDK, httpx and wrk
+    read the answer that came while they were still uploading). Shed requests get no access
+    line each — a summary line every ``log_every_s`` instead — but are counted in the
+    metrics as before. Not ready, wrong key and everything else go on to the app, which
+    answers them as always."""
+
+    def __init__(self, app: Callable, state: Any, authorised: Callable[[Any], bool],
+                 request_id: Callable[[Any], str], path: str = "/grasps", log_every_s: float = 10.0):
+        self.app, self.state, self.authorised, self.request_id = app, state, authorised, request_id
+        self.path, self.log_every_s = path, log_every_s
+        s = state.settings
+        self.limit = s.concurrency + s.max_queue
+        self.retry_after = str(s.retry_after_s).encode()
+        self.message = f" requests in progress or queued (limit {self.limit}); retry after {s.retry_after_s} s".encode()
+        self.rejected = state.metrics.rejected.labels("overload")
+        self.counted = state.metrics.requests.labels(path, "POST", "503")
+        self.cors = bool(s.cors_origins)  # a browser's request needs the CORS layer's headers: not shed here
+        self.shed_since_log, self.last_log = 0, 0.0
+
+    async def __call__(self, scope: dict, receive: Callable, send: Callable) -> None:
+        state = self.state
+        if (scope["type"] != "http" or state.admitted < self.limit or scope["path"] != self.path
+                or scope["method"] != "POST" or not state.ready.is_set() or not self.authorised(scope)
+                or (self.cors and any(k == b"origin" for k, _ in scope["headers"]))):
+            return await self.app(scope, receive, send)
+        self.rejected.inc()
+        self.counted.inc()
+        body = (b'{"error":{"code":"overloaded","message":"' + str(state.admitted).encode()
+                + self.message + b'","field":null}}')
+        await send({"type": "http.response.start", "status": 503, "headers": [
+            (b"content-type", b"application/json"), (b"content-length", str(len(body)).encode()),
+            (b"retry-after", self.retry_after), (b"connection", b"close"),
+            (b"x-request-id", self.request_id(scope).encode())]})
+        await send({"type": "http.response.body", "body": body})
+        self.shed_since_log += 1
+        now = time.monotonic()
+        if now - self.last_log >= self.log_every_s:
+            log.warning("overloaded: shedding", extra={"shed": self.shed_since_log, "limit": self.limit,
+                                                       "retry_after_s": state.settings.retry_after_s})
+            self.shed_since_log, self.last_log = 0, now

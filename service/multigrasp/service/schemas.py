@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Vec4 = Annotated[list[float], Field(min_length=4, max_length=4)]
@@ -50,15 +50,90 @@ class EncodedArray(_Strict):
     dtype: Literal["float32", "<f4", "float64", "<f8"] = Field("float32", description="little-endian")
 
 
+class Intrinsics(_Strict):
+    """Pinhole intrinsics of a rectified depth image, in pixels (ROS ``CameraInfo``): either
+    fx, fy, cx, cy or the 9 numbers of ``K`` (row-major). width/height, when given, must match
+    the image."""
+
+    fx: float | None = Field(None, gt=0, description="focal length x (pixels)")
+    fy: float | None = Field(None, gt=0, description="focal length y (pixels)")
+    cx: float | None = Field(None, description="principal point x (pixels, 0 = centre of the first column)")
+    cy: float | None = Field(None, description="principal point y (pixels)")
+    K: Annotated[list[float], Field(min_length=9, max_length=9)] | None = Field(
+        None, validation_alias=AliasChoices("K", "k"), description="CameraInfo K: fx 0 cx 0 fy cy 0 0 1"
+    )
+    skew: float | None = Field(None, description="K[0][1]; 0 for every common camera")
+    width: int | None = Field(None, ge=1, le=65535)
+    height: int | None = Field(None, ge=1, le=65535)
+
+    @model_validator(mode="after")
+    def _complete(self) -> Intrinsics:
+        four = [self.fx, self.fy, self.cx, self.cy]
+        if self.K is None and any(v is None for v in four):
+            raise ValueError("give fx, fy, cx, cy (pixels) or the 9 numbers of CameraInfo K")
+        if self.K is not None and any(v is not None for v in four):
+            raise ValueError("give either K or fx, fy, cx, cy, not both")
+        return self
+
+
+class DepthIn(_Strict):
+    """A depth image file inside JSON: a 16-bit grayscale PNG (millimetres) or an H×W ``.npy``
+    (uint16 millimetres, float32 metres)."""
+
+    data: str = Field(description="base64 (standard alphabet) of the PNG / .npy file; raw bytes in msgpack")
+
+
+class PointFieldIn(BaseModel):
+    """A ``sensor_msgs/PointField``. Fields other than x, y, z are ignored."""
+
+    model_config = ConfigDict(extra="ignore")
+
+    name: str
+    offset: int = Field(ge=0)
+    datatype: int | str = Field(description="1–8: INT8 … FLOAT64; x, y, z must be 7 (FLOAT32) or 8 (FLOAT64)")
+    count: int = Field(1, ge=1)
+
+
+class PointCloud2In(BaseModel):
+    """A ``sensor_msgs/PointCloud2``'s layout and data (``header`` and other keys ignored)."""
+
+    model_config = ConfigDict(extra="ignore")
+
+    height: int = Field(ge=1, description="1 for an unorganised cloud")
+    width: int = Field(ge=1)
+    fields: Annotated[list[PointFieldIn], Field(min_length=1)]
+    is_bigendian: bool = False
+    point_step: int = Field(ge=1, description="bytes per point")
+    row_step: int | None = Field(None, ge=1, description="bytes per row (default point_step × width)")
+    is_dense: bool | None = None
+    data: str | None = Field(
+        None,
+        description="base64 of msg.data (what rosbridge sends); raw bytes in msgpack; omitted in multipart "
+        "(the cloud's file part holds the bytes)",
+    )
+
+
 class CloudIn(_Strict):
-    """One depth camera's cloud, in the camera frame, with its camera→world pose."""
+    """One camera's data — a cloud, a depth image or a PointCloud2 — with its camera→world pose."""
 
     points: list[Vec3] | EncodedArray | None = Field(
         None,
         description="N×3 points in metres, camera frame: nested lists or base64 float32. "
         "Omitted in the multipart form (the i-th `cloud` file part is the i-th cloud).",
     )
-    camera_pose: PoseIn | Matrix4 = Field(description="camera→world: position+quaternion xyzw, or a 4×4 matrix")
+    depth: DepthIn | None = Field(
+        None, description="a depth image instead of points (needs `intrinsics`); multipart: the file part"
+    )
+    intrinsics: Intrinsics | None = Field(None, description="pinhole intrinsics of the depth image")
+    depth_scale: float | None = Field(
+        None, gt=0, description="metres per depth unit (default 0.001 for 16-bit images, 1 for float images)"
+    )
+    pointcloud2: PointCloud2In | None = Field(None, description="a ROS PointCloud2 instead of points")
+    camera_pose: PoseIn | Matrix4 | None = Field(
+        None,
+        description="camera→world: position+quaternion xyzw, or a 4×4 matrix. Omitted (on every cloud): the "
+        "identity — points stay in the camera frame, and so do the grasps",
+    )
     frame_id: str | None = Field(
         None, max_length=128, description="name of the world frame the pose maps into (echoed back)"
     )
@@ -134,13 +209,50 @@ class ObstacleMesh(_Strict):
     ]
 
 
+class FailedGraspIn(_Strict):
+    """A grasp that was executed and failed: its ``pose`` and ``type`` as this service returned
+    them (the palm pose at grasp time), in the world frame of the camera poses."""
+
+    pose: PoseIn | Matrix4 = Field(description="palm pose at grasp time: position+quaternion xyzw, or a 4×4 matrix")
+    type: str = Field(description="grasp type name, e.g. pincher")
+
+
+class HistoryIn(_Strict):
+    """Recent failed attempts: candidates of the same type within ``radius`` of a failure's
+    candidate point and within ``angle_deg`` of its hand frame (a 180° turn about the approach
+    counts as the same frame) have their probability multiplied by ``factor``, once per matching
+    failure, before ranking (``counts.history_downweighted`` says how many pairs)."""
+
+    failures: Annotated[list[FailedGraspIn], Field(max_length=100)] = Field(
+        default_factory=list, description="most recent last; at most 100"
+    )
+    radius: float = Field(0.02, ge=0.0, le=1.0, description="m, between candidate points (GEN's frame radius)")
+    angle_deg: float = Field(20.0, ge=0.0, le=180.0, description="degrees, between hand frames")
+    factor: float = Field(0.5, ge=0.0, le=1.0, description="per matching failure; 0 drops repeats, 1 ignores them")
+
+
+class SegmentsIn(_Strict):
+    """Object-aware candidates: the table-free cloud is split into objects by DBSCAN (open3d)
+    and a (candidate, type) whose closing volume holds points of more than one object is
+    rejected (``counts.segments``, ``counts.after_segments``)."""
+
+    enabled: bool = True
+    eps: float = Field(
+        0.01, gt=0.0, le=0.03, description="DBSCAN neighbourhood radius, m (≈ 3 voxels; the cost grows as eps²)"
+    )
+    min_points: int = Field(10, ge=1, le=1000, description="DBSCAN points within eps for a core point")
+
+
 class GraspRequest(_Strict):
     """``POST /grasps``: clouds + camera poses and the detection options."""
 
     clouds: Annotated[list[CloudIn], Field(min_length=1)]
     workspace: AxisBox | None = Field(None, description="crop the merged cloud to this box")
-    table: Plane | Literal["auto"] | None = Field(
-        "auto", description="remove the table: a known plane, `auto` (RANSAC, the default), or null (keep it)"
+    table: Plane | Literal["auto", "none"] | None = Field(
+        "auto",
+        description="remove the table: a known plane, `auto` (the default: RANSAC's largest plane if it is "
+        "large, extends around what stands on it and has the points on one side — else nothing is removed and "
+        "a `table_not_found` warning says why), or null / `none` (there is no table: keep every point)",
     )
     num_candidates: int = Field(400, ge=2, description="k, candidates in the first round")
     grasp_types: list[str] | None = Field(
@@ -161,6 +273,24 @@ class GraspRequest(_Strict):
     obstacles: list[Annotated[ObstacleBox | ObstacleMesh, Field(discriminator="type")]] = Field(
         default_factory=list, max_length=64
     )
+    history: HistoryIn | None = Field(
+        None, description="recent failed attempts, so the same grasp is not proposed again (default: none)"
+    )
+    segments: SegmentsIn | None = Field(
+        None,
+        description="object-aware candidates: true (default parameters) or {eps, min_points}; false / null: off, "
+        "the default until it measures better in the clearing benchmark",
+    )
+
+    @field_validator("segments", mode="before")
+    @classmethod
+    def _segments_flag(cls, value: object) -> object:
+        # true / false are shorthands; a bool | model union would name its branches in errors
+        if value is True:
+            return {}
+        if value is False:
+            return None
+        return value
 
 
 # ---------------------------------------------------------------------------------------- out
@@ -192,15 +322,48 @@ class ModelRef(BaseModel):
     version: str
 
 
+class WarningOut(BaseModel):
+    """Something the service assumed or could not do; the grasps are still valid."""
+
+    code: str = Field(
+        description="machine-readable: table_not_found, many_invalid_points, camera_frame"
+    )
+    message: str = Field(description="what happened and what to send instead")
+
+
+class ChecksOut(BaseModel):
+    """Which scene checks ran: the approach-from-below check needs "up" (the table normal)."""
+
+    table: Literal["given", "found", "not_found", "none"] = Field(
+        description="the plane came with the request, `auto` found one, `auto` found none, or no table"
+    )
+    table_plane: list[float] | None = Field(
+        None, description="(a, b, c, d) used, unit normal toward the cameras; null without a table"
+    )
+    approach_from_below: Literal["applied", "skipped"] = Field(
+        description="grasps approaching from below the table removed (applied) or not checked (no table known)"
+    )
+
+
 class GraspResponse(BaseModel):
     request_id: str
     frame_id: str | None
     grasps: list[GraspOut]
-    counts: dict[str, int] = Field(description="points and candidates surviving each stage")
+    counts: dict[str, int] = Field(
+        description="points and candidates surviving each stage; points_received, invalid_points (NaN, inf, "
+        "zero depth: dropped), points_in (the valid ones), after_workspace, after_table, …"
+    )
     timings_ms: dict[str, float]
     rounds: int = Field(description="detection rounds run (1 + retries used)")
     num_candidates: int = Field(description="k of the last round")
     model: ModelRef
+    warnings: list[WarningOut] = Field(default_factory=list)
+    checks: ChecksOut | None = None
+    outcome_id: str | None = Field(
+        None,
+        description="with outcome storage on: the id to report outcomes under (POST /grasps/{outcome_id}/outcomes); "
+        "null when this response was not stored",
+    )
 
 
 class ErrorBody(BaseModel):

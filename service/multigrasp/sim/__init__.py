@@ -9,7 +9,7 @@ module                 what it holds
 ``camera``             EGL depth rendering, depth → points, sensor noise, the 54° view pair
 ``grasp``              one grasp attempt (pre-grasp → palm pose → close → plane removed → hold)
 ``label``              one labelled sample: object at rest, two views, GEN, n attempts each
-``shards``             the dataset shard format: atomic writes, validated reads
+``shards``             moved to ``multigrasp.shards`` (the shard format, shared with train)
 ``datagen``            shard tasks on local processes or Ray; resume; retries; dataset card
 ``agreement``          fixed trial sets to compare trial settings (fast vs converged)
 ``scenes``             the bundled cluttered-table demo scene (``examples/scene.npz``)

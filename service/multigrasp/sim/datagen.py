@@ -19,8 +19,10 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import signal
 import subprocess
 import sys
+import tempfile
 import time
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -32,7 +34,7 @@ import numpy as np
 
 import multigrasp
 from multigrasp.errors import InputError
-from multigrasp.sim.shards import ShardError, list_shards, load_shard, pack, shard_name, write_atomic
+from multigrasp.shards import ShardError, list_shards, load_shard, pack, shard_name, write_atomic
 
 CODE_FILES = ("hand.py", "grasp.py", "label.py", "objects.py", "camera.py", "world.py")
 
@@ -171,18 +173,65 @@ def _fill_shard(index: int, cfg: DatagenConfig, version: str, world) -> tuple[in
                          "samples_tried": n_samples, "seconds": meta["seconds"], "timings": times}
 
 
-CRASH_ENV = "MULTIGRASP_DATAGEN_CRASH_ONCE"  # "INDEX:MARKER": fault injection, see tests/test_sim_datagen.py
+CRASH_ENV = "MULTIGRASP_DATAGEN_CRASH_ONCE"  # "INDEX:MARKER[:after=J|PATH]": fault injection (_crash_hook)
+HOLD_ENV = "MULTIGRASP_DATAGEN_HOLD"  # "INDEX:MARKER": keep shard INDEX mid-shard in the pool that crashes
 
 
-def _task(index: int, cfg: DatagenConfig, version: str):
+def _task(index: int, cfg: DatagenConfig, version: str, track: str | None = None):
+    """One shard in a worker process. ``track`` (local runner): a folder where the worker
+    records which shard it is making (file ``INDEX`` holding its pid), so that after a
+    pool breaks the driver can tell which shard's worker died (``_crashed_shards``)."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
-    crash = os.environ.get(CRASH_ENV)
-    if crash:  # kill this worker process the first time it starts shard INDEX
-        at, marker = crash.split(":", 1)
-        if int(at) == index and not Path(marker).exists():
-            Path(marker).touch()
-            os._exit(17)
+    if track:
+        (Path(track) / str(index)).write_text(str(os.getpid()))
+    _hold_hook(index, track)
+    _crash_hook(index, track)
     return make_shard(index, cfg, version)
+
+
+def _wait_until(cond, what: str, timeout: float = 300.0) -> None:
+    deadline = time.monotonic() + timeout
+    while not cond():
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"fault injection: waited {timeout:.0f} s for {what}")
+        time.sleep(0.01)
+
+
+def _crash_hook(index: int, track: str | None) -> None:
+    """Tests only (``CRASH_ENV`` = ``INDEX:MARKER[:after=WAIT]``): the first time shard INDEX
+    starts (MARKER absent), write MARKER (naming this pool's ``track``) and kill this worker
+    process — after shard WAIT has started in another worker of this pool (WAIT an integer)
+    or after the file WAIT exists (e.g. a shard the driver writes), so a test can place the
+    crash at a chosen point of the driver's loop."""
+    spec = os.environ.get(CRASH_ENV)
+    if not spec:
+        return
+    at, marker, *rest = spec.split(":", 2)
+    if int(at) != index or Path(marker).exists():
+        return
+    after = rest[0].removeprefix("after=") if rest else ""
+    if after.isdigit() and track:
+        _wait_until((Path(track) / after).exists, f"shard {after} to start")
+    elif after:
+        _wait_until(Path(after).exists, after)
+    Path(marker).write_text(track or "")
+    os._exit(17)
+
+
+def _hold_hook(index: int, track: str | None) -> None:
+    """Tests only (``HOLD_ENV`` = ``INDEX:MARKER``): shard INDEX waits for the crash marker;
+    once it names this pool (the pool is breaking) it waits for good — it is mid-shard when
+    the pool dies, whatever the machine's load — and in a later pool it goes ahead."""
+    spec = os.environ.get(HOLD_ENV)
+    if not spec:
+        return
+    at, marker = spec.split(":", 1)
+    if int(at) != index:
+        return
+    path = Path(marker)
+    _wait_until(path.exists, marker)
+    while path.read_text() == (track or ""):
+        time.sleep(0.05)  # until the driver's pool terminates this worker
 
 
 # ---- the driver side ------------------------------------------------------------------
@@ -259,40 +308,99 @@ def run(cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, pr
 
 
 def _run_local(cfg, todo, version, workers, done, totals, log) -> None:
+    """Shards on a local process pool; a pool that breaks (a worker died: OOM killer,
+    segfault) is replaced by a fresh one until the queue is empty."""
     retries = {i: 0 for i in todo}
     queue = list(todo)
     while queue:
-        ctx = get_context("spawn")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        with tempfile.TemporaryDirectory(prefix="multigrasp-datagen-") as track:
+            pool = ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn"))
             try:
-                _drain(pool, queue, retries, cfg, version, workers, done, totals, log)
+                _drain(pool, track, queue, retries, cfg, version, workers, done, totals, log)
             except BaseException:  # Ctrl-C / SIGTERM (see commands/datagen.py): stop now
                 _stop_pool(pool)
                 raise
+            pool.shutdown(wait=True)
 
 
-def _drain(pool, queue, retries, cfg, version, workers, done, totals, log) -> None:
+def _drain(pool, track, queue, retries, cfg, version, workers, done, totals, log) -> None:
     """Feed ``queue`` to ``pool`` (2 shards per worker in flight) until it is empty or the
-    pool breaks; a failed shard goes back on the queue (``_retry``)."""
-    futures = {}
-    broken = False
-    while (queue or futures) and not broken:
-        while queue and len(futures) < 2 * workers:
-            i = queue.pop(0)
-            futures[pool.submit(_task, i, cfg, version)] = i
-        finished, _ = wait(futures, return_when=FIRST_COMPLETED)
-        for fut in finished:
-            i = futures.pop(fut)
+    pool breaks; a failed shard goes back on the queue (``_retry``). A ``BrokenProcessPool``
+    can surface from ``submit`` (a worker died after the last ``wait``), from ``wait`` or from
+    a future's result: wherever it does, this pool is done (``_recover``)."""
+    futures: dict = {}
+    procs: dict = {}  # pid -> Process: the pool forgets them on shutdown, _recover needs exit codes
+    try:
+        while queue or futures:
+            while queue and len(futures) < 2 * workers:
+                fut = pool.submit(_task, queue[0], cfg, version, track)
+                futures[fut] = queue.pop(0)  # popped only once submitted: a failed submit loses nothing
+                procs.update(getattr(pool, "_processes", None) or {})
+            finished, _ = wait(futures, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                exc = fut.exception()
+                if isinstance(exc, BrokenProcessPool):
+                    raise exc  # fut stays in `futures`: _recover handles it with the rest
+                i = futures.pop(fut)
+                try:
+                    if exc is not None:
+                        raise exc
+                    done(*fut.result())
+                except Exception as err:  # noqa: BLE001 — whatever killed one shard, retry it
+                    _retry(i, retries, queue, cfg, totals, log, repr(err))
+    except BrokenProcessPool:
+        procs.update(getattr(pool, "_processes", None) or {})
+        _recover(pool, track, futures, procs, queue, retries, cfg, done, totals, log)
+
+
+def _recover(pool, track, futures, procs, queue, retries, cfg, done, totals, log) -> None:
+    """After a pool broke: let it fail every pending future and reap its workers, write the
+    shards that had finished anyway, and put every other in-flight shard back on the queue —
+    charged against its retry budget only if its own worker died (``_crashed_shards``)."""
+    pool.shutdown(wait=True)
+    lost = {}
+    for fut, i in futures.items():
+        exc = fut.exception()
+        if exc is None:
             try:
-                done(*fut.result())
-            except BrokenProcessPool:
-                broken = True
-                _retry(i, retries, queue, cfg, totals, log, "worker process died")
-            except Exception as exc:  # noqa: BLE001 — whatever killed one shard, retry it
-                _retry(i, retries, queue, cfg, totals, log, repr(exc))
-    if broken:  # every in-flight shard of a broken pool is lost: resubmit them
-        for i in futures.values():
-            _retry(i, retries, queue, cfg, totals, log, "worker pool broke", count=False)
+                done(*fut.result())  # finished before the crash: keep it
+            except Exception as err:  # noqa: BLE001
+                _retry(i, retries, queue, cfg, totals, log, repr(err))
+        elif isinstance(exc, BrokenProcessPool):
+            lost[i] = fut
+        else:
+            _retry(i, retries, queue, cfg, totals, log, repr(exc))
+    crashed = _crashed_shards(set(lost), procs, track)
+    for i in sorted(lost):
+        if i in crashed:
+            _retry(i, retries, queue, cfg, totals, log, f"its worker process died ({crashed[i]})")
+        else:
+            _retry(i, retries, queue, cfg, totals, log, "worker pool broke (another shard's worker died)",
+                   count=False)
+
+
+def _crashed_shards(lost: set[int], procs: dict, track: str) -> dict[int, str]:
+    """Which of the ``lost`` shards' workers died, from the worker records in ``track`` and
+    the exit codes: when one worker dies the pool SIGTERMs the others, so a worker that ended
+    any other way (os._exit, SIGKILL from the OOM killer, SIGSEGV) is the one that crashed.
+    When that cannot be told (none such, or it had not recorded a shard yet) every lost shard
+    that had started is charged — or every lost shard if none had: a shard that kills its
+    worker each time must still run out of retries."""
+    for proc in procs.values():
+        proc.join(timeout=10)
+    code = {pid: proc.exitcode for pid, proc in procs.items()}
+    started = {}
+    for i in lost:
+        try:
+            started[i] = int((Path(track) / str(i)).read_text())
+        except (OSError, ValueError):
+            continue
+    died = {i: f"exit code {code[pid]}" for i, pid in started.items()
+            if code.get(pid) is not None and code[pid] != -signal.SIGTERM}
+    if died:
+        return died
+    why = "a worker died; which one cannot be told, so every shard that had started is charged"
+    return {i: why for i in (started or lost)}
 
 
 def _stop_pool(pool: ProcessPoolExecutor) -> None:
@@ -354,12 +462,16 @@ def dataset_card(shard_dir: str | Path) -> dict:
     paths = list(list_shards(Path(shard_dir)).values())
     if not paths:
         raise InputError(f"no shards (shard-*.npz) in {shard_dir}", field="shards")
-    from multigrasp.train.dataset import off_support_samples
+    from multigrasp.shards import off_support_samples
+    from multigrasp.sim.objects import SIZE_CLASSES, get_model
 
     labels, collided, oids, n_samples, attempts, metas = [], [], [], 0, 0, []
-    off_samples, off_cands, off_shards = 0, [], 0
+    off_samples, off_cands, off_shards, sizes = 0, [], 0, []
+    extents: dict[str, float] = {}
     for path in paths:
         d = load_shard(path)
+        ext = np.array([extents.setdefault(str(o), float(get_model(str(o)).extent.max())) for o in d["object_id"]])
+        sizes.append((ext * d["object_scale"])[d["cand_sample"]])
         off = off_support_samples(d["points"], d["point_offsets"])
         off_samples += int(off.sum())
         off_cands.append(off[d["cand_sample"]])
@@ -377,6 +489,7 @@ def dataset_card(shard_dir: str | Path) -> dict:
     # (a bug fixed on 2026-12-14; shards made before it hold such samples) was not grasped
     # off a support, and training drops it (multigrasp.train.dataset.off_support_samples)
     L, C = L[~off_c], C[~off_c]
+    size = np.concatenate(sizes)[~off_c]
     oids = [o for o, bad in zip(oids, off_c) if not bad]
     split = load_split()
     test = set(split["test"])
@@ -388,6 +501,15 @@ def dataset_card(shard_dir: str | Path) -> dict:
     rows_ok = valid.all(1)
     disagree = float((L[rows_ok].min(1) != L[rows_ok].max(1)).mean()) if rows_ok.any() else 0.0
     strict = rows_ok & ~C.any(1)
+
+    def rates(rows: np.ndarray) -> dict[str, float | None]:
+        ok = valid & rows[:, None]
+        return {n: (float((L[ok[:, i], i] == 1).mean()) if ok[:, i].any() else None) for i, n in enumerate(names)}
+
+    by_size = {}
+    for cls, (lo, hi) in SIZE_CLASSES.items():
+        rows = (size > lo - 1e-6) & (size <= hi + 1e-6)
+        by_size[cls] = {"candidates": int(rows.sum()), "positive_rate": rates(rows)}
     return {
         "shards": len(paths),
         "samples": n_samples,
@@ -405,6 +527,9 @@ def dataset_card(shard_dir: str | Path) -> dict:
         "test_candidates": int(sum(o in test for o in oids)),
         "positive_rate": pos,
         "positive_rate_simulated": pos_sim,
+        # the paper's rates are over candidates at which no type collides: the same subset here
+        "positive_rate_strict": rates(strict),
+        "by_object_size": by_size,
         "type_disagreement": disagree,
         "strict_candidates": int(strict.sum()),
         "type_disagreement_strict": float((L[strict].min(1) != L[strict].max(1)).mean()) if strict.any() else None,
@@ -420,6 +545,9 @@ def dataset_card(shard_dir: str | Path) -> dict:
 
 def write_card(shard_dir: str | Path, json_path: str | Path, readme_path: str | Path | None = None) -> dict:
     card = dataset_card(shard_dir)
+    previous = Path(shard_dir).parent / "previous-dataset.json"  # the figures of the dataset it replaced
+    if previous.is_file():
+        card["previous_dataset"] = json.loads(previous.read_text())
     Path(json_path).write_text(json.dumps(card, indent=2) + "\n")
     if readme_path:
         Path(readme_path).write_text(_readme(card, shard_dir))
@@ -427,11 +555,20 @@ def write_card(shard_dir: str | Path, json_path: str | Path, readme_path: str | 
 
 
 def _readme(card: dict, shard_dir) -> str:
+    def pct(v: float | None) -> str:
+        return "–" if v is None else f"{v:.1%}"
+
+    strict = card.get("positive_rate_strict", {})
     rows = "\n".join(
-        f"| {n} | {card['positive_rate'][n]:.1%} | {card['positive_rate_simulated'][n]:.1%} | "
+        f"| {n} | {card['positive_rate'][n]:.1%} | {pct(strict.get(n))} | {card['positive_rate_simulated'][n]:.1%} | "
         f"{card['collided_before_execution'][n]} | {(card['paper_positive_rate'] or {}).get(n, float('nan')):.0%} |"
         for n in card["positive_rate"]
     )
+    size_rows = "\n".join(
+        f"| {cls} | {v['candidates']} | " + " | ".join(pct(v["positive_rate"][n]) for n in card["positive_rate"]) + " |"
+        for cls, v in card.get("by_object_size", {}).items()
+    )
+    size_head = " | ".join(card["positive_rate"])
     return f"""# multigrasp grasp dataset (simulated labels)
 
 Generated by `multigrasp datagen` (`multigrasp.sim`); this card by `multigrasp datagen --card`
@@ -450,10 +587,17 @@ from the shards in `{shard_dir}` — do not edit it by hand.
 | type disagreement (candidates whose n labels are not all equal) | {card['type_disagreement']:.1%} |
 | candidates passing the paper's strict rule (no type collides) | {card['strict_candidates']} |
 
-| type | positive rate | among simulated attempts | collided before execution (labelled 0) | paper |
-|---|---|---|---|---|
+| type | positive rate (all usable candidates) | over the paper's subset (no type collides) | among simulated attempts | collided before execution (labelled 0) | paper (its subset) |
+|---|---|---|---|---|---|
 {rows}
 
+Positive rate by object size (largest extent: small 2–6 cm, medium 6–15 cm, large 15–30 cm),
+over all usable candidates:
+
+| size | candidates | {size_head} |
+|---|---|{"---|" * len(card["positive_rate"])}
+{size_rows}
+{_strength_note(card)}{_previous_note(card)}
 ## How it was made
 Each sample: one object from the `pybullet_data` catalogue (`multigrasp.sim.objects`: the
 procedurally generated `random_urdfs` plus named household-like models and primitives),
@@ -475,6 +619,50 @@ of the seed, the settings and i, whichever worker makes it; on another CPU ~1 % 
 marginal grasps, can come out differently — `multigrasp.sim.datagen`'s docstring):
 
     {_command(card, shard_dir)}
+"""
+
+
+def _previous_note(card: dict) -> str:
+    """The figures of the dataset this one replaced (another hand), kept for comparison."""
+    prev = card.get("previous_dataset")
+    if not prev:
+        return ""
+    small_now = card.get("by_object_size", {}).get("small", {})
+    now = (small_now.get("positive_rate") or {}).get("pincher")
+    names = list(card["positive_rate"])
+
+    def rates(d: dict) -> str:
+        return " / ".join(f"{d[n]:.1%}" if d.get(n) is not None else "–" for n in names)
+
+    return f"""
+Against the dataset it replaced ({prev['what']}; gripper spec hash `{prev['gripper_hash']}`,
+{prev['shards']} shards, {prev['candidates']} candidates, {prev['attempts']} attempts):
+
+| figure | before | now |
+|---|---|---|
+| pincher positive rate on small objects (≤ 6 cm) | {prev['small_object_pincher']['positive_rate']:.1%} ({prev['small_object_pincher']['candidates']} candidates) | {"–" if now is None else f"{now:.1%}"} ({small_now.get('candidates', 0)} candidates) |
+| positive rates, all usable candidates ({", ".join(names)}) | {rates(prev['positive_rate'])} | {rates(card['positive_rate'])} |
+| positive rates over the paper's subset | {rates(prev['positive_rate_strict'])} | {rates(card.get('positive_rate_strict', {}))} |
+| candidates at which every type collides (`bench/hand_reach.py`) | {prev['every_type_collides']['v1']:.1%} | {prev['every_type_collides']['v2']:.1%} |
+"""
+
+
+def _strength_note(card: dict) -> str:
+    """The heaviest test cylinder each type holds (bench/hand_strength.py), if measured on
+    this dataset's hand."""
+    path = Path(__file__).resolve().parents[3] / "bench" / "results" / "hand_strength.json"
+    if not path.is_file():
+        return ""
+    res = json.loads(path.read_text())
+    if res.get("gripper_hash") != card["gripper_hash"]:
+        return ""
+    rows = "\n".join(f"| {t} | {v['heaviest_held_kg']} | {v['first_dropped_kg'] or 'none dropped'} |" for t, v in res["types"].items())
+    return f"""
+Heaviest test cylinder held ({res['setup']}; `bench/hand_strength.py`, whatever the simulator says):
+
+| type | heaviest held (kg) | lightest dropped (kg) |
+|---|---|---|
+{rows}
 """
 
 

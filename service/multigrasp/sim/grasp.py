@@ -30,7 +30,7 @@ import numpy as np
 import pybullet
 
 from multigrasp.gripper import GripperSpec
-from multigrasp.sim.hand import J_LIMITS, Hand, UnderactuatedClose
+from multigrasp.sim.hand import Hand, UnderactuatedClose
 from multigrasp.sim.world import SimParams, add_plane, connect, set_body_collisions
 
 PARK = np.eye(4)
@@ -181,7 +181,7 @@ class GraspWorld:
         h, p = self.hand, self.p
         q_open = self.spec.open_joints
         speed = self.spec.actuation["close_speed"]
-        lo, hi = float(q_open[0]), J_LIMITS[0][1]
+        lo, hi = float(q_open[0]), self.spec.stroke_limit(self.hand.mode)
         finger_links = [j for js in h.joints for j in js]
         others = [self.obj, self.plane]
 

@@ -8,11 +8,12 @@ never edited by hand. A different spec file gives a different simulated hand.
 Structure (all frames follow ``multigrasp.gripper``): the base link is the palm with its
 link *and* inertial origin at the centre of the palm face (PyBullet reports a base's pose
 at its inertial frame, so an offset there would shift every grasp), the box behind the face
-(z ≤ 0). Each finger is ``scissor`` (revolute about z at the finger base; the thumb's has
-sign 0 and stays at 0) → ``j1`` proximal → ``j2`` middle → ``j3`` distal, each revolute
-about the link's −y so that a positive angle turns the finger inward, exactly as
-``GripperSpec.finger_link_poses`` defines. The base floats freely and is driven by a fixed
-constraint (no arm), as in the feasibility experiment.
+(z ≤ 0). Each finger is ``scissor`` (revolute at the finger's pivot below the palm face,
+about an axis parallel to the closing direction: a tilt; the thumb's is locked at 0) → a
+base link up to the knuckle → ``j1`` proximal → ``j2`` middle → ``j3`` distal, each
+revolute about the link's −y so that a positive angle turns the finger inward, exactly as
+``GripperSpec.finger_link_poses`` defines; joint limits are the spec's. The base floats
+freely and is driven by a fixed constraint (no arm).
 
 The close is under-actuated like the real hand (one motor per finger): each finger's
 proximal joint turns until the finger meets resistance, then the middle and distal joints
@@ -35,9 +36,6 @@ from multigrasp.gripper import GripperSpec, GripperSpecError
 LINK_NAMES = ("scissor", "proximal", "middle", "distal")
 PALM_MASS = 1.2  # kg; the real hand is 2.3 kg but the base is constraint-driven anyway
 LINK_MASS = (0.02, 0.08, 0.05, 0.04)
-# Joint ranges (rad) beyond the open pose; the real Robotiq allows j1 ≈ 0..70°, j2 0..90°,
-# j3 −55..43° around its own zero, shifted here to the spec's open pose.
-J_LIMITS = ((-0.45, 1.25), (0.0, 1.57), (-1.25, 0.8))
 
 
 def _required(spec: GripperSpec, key: str) -> float:
@@ -81,14 +79,18 @@ def hand_urdf(spec: GripperSpec) -> str:
         u0 = np.array([finger.outward[0], finger.outward[1], 0.0])
         yaw = float(np.arctan2(u0[1], u0[0]))  # scissor link frame: x = outward, z = approach
         n = finger.name
+        # The tilt is about the palm's x axis; in the yawed frame that is ±x. Its sign makes a
+        # positive joint angle tilt the finger away from the centre plane (GripperSpec.tilt).
+        ax = -np.sign(finger.base[1]) * np.cos(yaw)
+        lo_s, hi_s = spec.scissor_limits if finger.scissor_sign else (0.0, 0.0)
+        pivot = spec.pivot(finger)
         parts.append(f'<link name="{n}_scissor">{_inertial(LINK_MASS[0], np.full(3, 0.005))}</link>')
-        lim = 0.6 if finger.scissor_sign else 0.0
         parts.append(
             f'<joint name="{n}_scissor" type="revolute"><parent link="palm"/><child link="{n}_scissor"/>'
-            f'<origin xyz="{finger.base[0]:.6f} {finger.base[1]:.6f} 0" rpy="0 0 {yaw:.6f}"/>'
-            f'<axis xyz="0 0 1"/><limit lower="{-lim}" upper="{lim}" effort="50" velocity="3"/></joint>'
+            f'<origin xyz="{pivot[0]:.6f} {pivot[1]:.6f} {pivot[2]:.6f}" rpy="0 0 {yaw:.6f}"/>'
+            f'<axis xyz="{ax if ax else 1.0:.1f} 0 0"/><limit lower="{lo_s}" upper="{hi_s}" effort="50" velocity="3"/></joint>'
         )
-        parent, offset = f"{n}_scissor", 0.0
+        parent, offset = f"{n}_scissor", spec.base_link
         for k, length in enumerate(spec.link_lengths):
             link = f"{n}_{LINK_NAMES[k + 1]}"
             half = np.array([th, w, length / 2])
@@ -97,7 +99,7 @@ def hand_urdf(spec: GripperSpec) -> str:
                 f'<collision>{_box(half, np.array([0, 0, length / 2]))}</collision>'
                 f'<visual>{_box(half, np.array([0, 0, length / 2]))}</visual></link>'
             )
-            lo, hi = J_LIMITS[k]
+            lo, hi = spec.joint_limits[k]
             parts.append(
                 f'<joint name="{n}_j{k + 1}" type="revolute"><parent link="{parent}"/><child link="{link}"/>'
                 f'<origin xyz="0 0 {offset:.6f}" rpy="0 0 0"/><axis xyz="0 -1 0"/>'
@@ -233,6 +235,9 @@ class UnderactuatedClose:
     contact on the middle/distal link or a j2 stall moves to stage 2 (j3 curls). A contact on
     the distal link only (fingertip grip, palm far from the object) locks j2/j3 and keeps
     pushing j1. Motors keep their torque through the hold, like the real hand's worm gear.
+    In a mode whose fingers close onto each other (pinch), ``joint_1`` stops at the spec's
+    stroke limit, where the pads meet, and reaching it is not a reason to curl.
+    Torques are the same in every mode: the real hand's force setting is (15–60 N per finger).
     """
 
     # A joint has stalled when it moved less than STALL_RAD over the last STALL_STEPS steps
@@ -246,8 +251,8 @@ class UnderactuatedClose:
         spec = hand.spec
         base = np.array([_required(spec, "proximal_torque"), _required(spec, "middle_torque"), _required(spec, "distal_torque")])
         factor = torque_scale
-        if hand.mode == "pincher":
-            factor *= _required(spec, "pincher_torque_factor")
+        self.stroke = spec.stroke_limit(hand.mode)
+        self.stroke_limited = self.stroke < spec.joint_limits[0][1] - 1e-9
         self.torques = []
         for finger in spec.fingers:
             t = base * factor * (_required(spec, "thumb_torque_factor") if finger.scissor_sign == 0 else 1.0)
@@ -297,15 +302,19 @@ class UnderactuatedClose:
             if st == 0 and not self.tip_locked[f] and t == {2}:
                 self.tip_locked[f] = True
                 self.locked_at[f] = (float(q[1]), float(q[2]))
+            at_stroke = self.stroke_limited and q[0] >= self.stroke - 1e-3
             if not self.tip_locked[f]:
-                if st == 0 and (t & {0, 1} or self.stalled[f, 0]):
+                if st == 0 and (t & {0, 1} or (self.stalled[f, 0] and not at_stroke)):
                     st = 1
                 if st == 1 and (t & {1, 2} or self.stalled[f, 1]):
                     st = 2
                 self.stage[f] = st
             torq = self.torques[f]
-            # j1 always pushes inward at its torque limit.
-            self._send(js[0], vel, self.speed, torq[0])
+            # j1 pushes inward at its torque limit, up to the mode's stroke.
+            if at_stroke:
+                self._send(js[0], pos, self.stroke, torq[0])
+            else:
+                self._send(js[0], vel, self.speed, torq[0])
             if self.tip_locked[f]:
                 q2, q3 = self.locked_at[f]
                 self._send(js[1], pos, q2, torq[1])

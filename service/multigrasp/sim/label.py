@@ -10,12 +10,11 @@ hand is free of the object and the plane on its whole approach (checked on the P
 geometry); attempt every collision-free type; a type that collides before execution is
 labelled 0 without simulation and marked in ``collided``.
 
-Why not the paper's rule (keep a candidate only if *no* type collides): with the spec's
-geometry the open fingers reach 12.4 cm below the palm and the finger bases leave a 7.1 cm
-gap, so power grasps collide with the table or the object on almost every candidate of a
-tabletop object (measured: 0–2 of 100 GEN candidates per sample pass the strict rule,
-8–12 pass for at least one type). The strict subset is still recoverable from the shards:
-rows where ``cand_collided`` is all False.
+Why not the paper's rule (keep a candidate only if *no* type collides): near the table the
+power types' open fingers (93.6 mm past the candidate at their 1.9 cm palm offset) collide on
+most candidates of small and medium objects — the paper reports the same — so the strict rule
+would throw away most fingertip grasps with them. The strict subset is recoverable from the
+shards: rows where ``cand_collided`` is all False (the card reports rates over both).
 
 Every random choice comes from one ``numpy.random.Generator`` seeded by the caller, and the
 physics restarts from a saved state for each attempt, so a sample is a pure function of

@@ -1,9 +1,8 @@
 """A PyBullet world for labelling: physics settings, the support plane, one client per worker.
 
 Why the settings are a dataclass recorded in every shard: labels only mean something for
-the solver settings that produced them (at PyBullet's default 50 iterations the finger
-motors deliver 40–70 % of their torque in contact-rich grips and fingertip grasps fail
-spuriously — ``shared/notes/pybullet-grasping.md``), so the settings travel with the data.
+the solver settings that produced them, so the settings travel with the data
+(``docs/decisions.md``, Simulation settings).
 """
 
 from __future__ import annotations
@@ -30,17 +29,9 @@ class SimParams:
     production trial whose labels are tested to agree with it (tests/test_sim_agreement.py);
     ``fast_150()`` the older trial of ``data/fast-150`` (no longer committed).
 
-    Why 300 solver iterations (bench/results/sim_convergence.json, 2026-12-15): at 150 the
-    labels are not converged for this hand — 150 vs 300 iterations agree on only ~92 % of
-    attempts and 150 gives fewer holds (under-delivered motor torque), while from 300 to 600
-    the positive rate no longer moves and ~95 % agree, against a floor of ~2.4 % of labels
-    that flip when 300 iterations become 310 (chaotic, marginal grasps).
-    Why the fast trial keeps the stepped approach and the fingers' free travel: teleporting
-    the hand to the palm pose, or jumping the fingers kinematically, changes the trajectory
-    and flipped 5–8 % of labels; keeping them costs little (free-space steps are cheap, and
-    the kinematic jump's collision queries cost more than the steps they saved). What the fast
-    trial cuts are only the ends of phases whose outcome is decided: the close once the grip
-    is quasi-static, the hold once the object has fallen or rests in the hand.
+    Why 300 solver iterations, and why the fast trial keeps the stepped approach and the
+    fingers' free travel but cuts the decided ends of the close and the hold:
+    ``docs/decisions.md`` (Simulation settings; bench/results/sim_convergence.json).
 
     The field defaults are the older trial's (``fast_150()``): shards record ``as_dict()``."""
 

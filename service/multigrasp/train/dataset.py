@@ -23,17 +23,9 @@ from tqdm import tqdm
 from .. import encode
 from ..errors import InputError
 from ..gen import Candidates
-from ..sim.shards import shard_points  # the shard format only: it imports no PyBullet
+from ..shards import SUPPORT_PLANE, off_support_samples, shard_points  # the shard format: no PyBullet
 
 CROP_VERSION = 4  # bump when the way crops are made changes (4: off-support samples dropped)
-# The support plane the simulator rests every object on (``multigrasp.sim.label.TABLE_PLANE``,
-# a·x + b·y + c·z + d = 0, unit normal up); a test checks the two agree. Not imported from
-# sim: training must not pull in PyBullet.
-SUPPORT_PLANE = (0.0, 0.0, 1.0, 0.0)
-# A sample whose cloud's median height above the support plane is below this is an object
-# that was NOT resting on the plane when it was photographed and grasped (see
-# :func:`off_support_samples`).
-OFF_SUPPORT_M = -0.01
 SPLIT_FILE = Path(__file__).resolve().parent.parent / "sim" / "object_split.json"
 TEST_FRACTION = 0.15
 
@@ -107,30 +99,10 @@ def data_hash(paths: list[Path]) -> str:
     return h.hexdigest()[:16]
 
 
-def off_support_samples(points: np.ndarray, offsets: np.ndarray, plane=SUPPORT_PLANE) -> np.ndarray:
-    """Boolean (S,): sample s's cloud lies below the support plane (median height <
-    :data:`OFF_SUPPORT_M`), i.e. its object was not resting on the plane.
-
-    Why: in the datagen shards of 2026-12-14, 219 of 486 samples (1,716 of 3,460 candidates)
-    are objects that fell through the plane while settling and were photographed and
-    "grasped" ~9.4 m below it (cloud median z ≈ −9.4 m, velocity zeroed at the snapshot), so
-    each attempt grasps a free-falling object with no support to remove. Their crops look
-    like any other (the crop is in the gripper frame) but their labels follow other physics
-    (35 % positive against 59 % for resting objects): half the data was label noise. A
-    resting object's table-cut cloud starts ≈ 0–1 cm above the plane."""
-    n = np.asarray(plane[:3], float)
-    h = points.astype(np.float64) @ n + float(plane[3])
-    out = np.zeros(len(offsets) - 1, bool)
-    for s in range(len(out)):
-        if offsets[s + 1] > offsets[s]:
-            out[s] = np.median(h[offsets[s] : offsets[s + 1]]) < OFF_SUPPORT_M
-    return out
-
-
 def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
     with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["meta"]))
-        pts = shard_points(z).astype(np.float64)  # either point layout (multigrasp.sim.shards)
+        pts = shard_points(z).astype(np.float64)  # either point layout (multigrasp.shards)
         offs = z["point_offsets"]
         obj = z["object_id"].astype(str)
         pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
@@ -173,7 +145,13 @@ def load_dataset(
     names: list[str] | None = None,
 ) -> CropDataset:
     """Crop every candidate of the shards in ``data`` to ``n_points`` (cached under
-    ``cache_dir``, default ``<data>/../work/crop-cache``, which git ignores)."""
+    ``cache_dir``, default ``<data>/../work/crop-cache``, which git ignores). A folder of
+    ``multigrasp outcomes export`` files is read as it is (crops the service made, labelled
+    by robots: :mod:`multigrasp.outcomes.examples`)."""
+    from ..outcomes.examples import example_files, load_examples
+
+    if names is None and example_files(data):
+        return load_examples(data, n_points)
     paths = shard_paths(data, names)
     dhash = data_hash(paths)
     root = Path(data) if Path(data).is_dir() else Path(data).parent

@@ -2,36 +2,15 @@
 checkpoint every epoch (resumable), early stopping on the validation set, and the finished
 model written as a self-describing model file with its test metrics.
 
-Choices for our data (a few thousand candidates, not the paper's 36 000): Adam at 1e-3
-(compact) / 3e-4 (paper) with batch 32 — the paper's 1e-5 / 16 is tuned for ten times the
-data and 200 epochs, and barely moves a fresh network in the epochs we can afford on a CPU;
-the learning rate halves when validation accuracy stalls for 3 epochs; early stop after 8
-epochs without a better validation accuracy (the model kept is the best epoch's), with
-batch-norm statistics recomputed exactly before each validation.
-
-Augmentation: Gaussian point jitter (σ = 1 mm, clipped at 3σ), a fresh random order of the
-crop's points, and — half the time — the y → −y mirror (:func:`mirror_y`: the hand is
-symmetric about its x–z plane, so the mirrored crop has the same labels; it doubles the
-data for free). No rotations: the crop is in the gripper frame, and turning it would change
-which grasp it shows.
-
-Precision: fp32. On the development CPU (no AMX: bf16 matmuls are emulated) a bf16-autocast
-step of the `paper` network took 94 s against 4.1 s in fp32 (batch 32, 2 threads; a
-4096×2048×1024 product with its gradients: 26 s against 0.66 s), so training does not autocast.
-One fp32 `paper` epoch on the 337-shard object split is 482 batches × 7.2 s ≈ 58 min on one
-thread; `compact` takes ≈ 20 s.
-
-Class imbalance: *not* re-weighted by default (``balance=False``). The goal metric is
-accuracy, and per-type class weights (rarer class × #common/#rare, capped at 5) move every
-type's decision threshold off the base rate: on the frozen 52-shard snapshot
-(object split, 3 seeds; the table is in the issue-4 report) mirror + no weights gave avg
-accuracy 0.754 ± 0.003 against 0.70 ± 0.03 with weights (mirror) and 0.68 ± 0.04 for the
-old recipe (weights, no mirror), at the same or better precision-type AUC (0.72, 0.72, 0.70).
+The recipe departs from the paper's (learning rate and batch, fp32 only, no class weights by
+default) because our data and hardware differ; the reasons and the measurements behind them
+are in ``docs/decisions.md`` (Training).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import os
 import time
 from dataclasses import asdict, dataclass, field
@@ -86,6 +65,7 @@ class TrainOptions:
     bn_recal: int | None = None  # crops for precise BN before each validation (None: 1024 compact, 256 paper)
     cache_dir: str | None = None
     checkpoint: str | None = None  # default: <out>.ckpt beside the model file
+    warm_start: str | None = None  # start from this model file's weights (warm_start_weights)
     progress: bool = True
     extra: dict = field(default_factory=dict)
 
@@ -186,6 +166,45 @@ def _checkpoint_path(out: Path) -> Path:
     return out.with_name(out.name + ".ckpt")
 
 
+def warm_start_weights(model: torch.nn.Module, path: str | Path, config: str, types: list[str], arch: str,
+                       seed: int) -> dict:
+    """Load a trained model file's weights into ``model`` (freshly built for this run) and
+    return what the card records about it.
+
+    Why: the crop a network sees is the cloud in the gripper frame and does not depend on
+    the hand, so what a network learned about graspable shapes carries over when the hand's
+    labels change (a new hand version) and the new labels are still few. The gripper hash may
+    differ; the config, architecture and grasp types must not. From an ensemble, seed ``s``
+    takes member ``s mod members``, so an ensemble of seeds 0, 1, 2 starts from its members."""
+    from ..network import read_model_file
+    from ..network.model import EnsembleNets
+
+    path = Path(path)
+    try:
+        src, card = read_model_file(path)
+    except (OSError, ValueError) as exc:
+        raise InputError(f"--warm-start {path}: {exc}", field="warm_start") from None
+    name = card["config"]["name"] if isinstance(card["config"], dict) else card["config"]
+    if name != config or list(card["type_names"]) != list(types):
+        raise InputError(
+            f"--warm-start {path} is a {name!r} network for {', '.join(card['type_names'])}; "
+            f"this run trains {config!r} for {', '.join(types)}",
+            field="warm_start",
+        )
+    member = 0
+    if isinstance(src, EnsembleNets):
+        member = seed % len(src.nets)
+        src = src.nets[member]
+    elif card["arch"] != arch:
+        raise InputError(f"--warm-start {path} is {card['arch']!r}, this run {arch!r}", field="warm_start")
+    try:
+        model.load_state_dict(src.state_dict())
+    except RuntimeError as exc:  # same config name, other sizes (--n-points, --dropout …)
+        raise InputError(f"--warm-start {path}: its network does not fit this run's ({exc})", field="warm_start") from None
+    return {"file": path.name, "sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16], "member": member,
+            "gripper_hash": card["gripper_hash"], "dataset_hash": card["dataset_hash"], "created": card.get("created")}
+
+
 def train(opts: TrainOptions) -> dict:
     """Train, write ``opts.out`` (model file) and ``<out>.json`` (metrics); returns the card."""
     threads = opts.threads or os.cpu_count() or 1
@@ -210,7 +229,9 @@ def train(opts: TrainOptions) -> dict:
     if len(split.train) == 0:
         raise InputError("no training candidates after the split", field="data")
     torch.manual_seed(opts.seed)
-    model = build_model(cfg, len(types), opts.arch).to(device)
+    model = build_model(cfg, len(types), opts.arch)
+    warm = warm_start_weights(model, opts.warm_start, opts.config, types, opts.arch, opts.seed) if opts.warm_start else None
+    model = model.to(device)
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
     optim = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=opts.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, mode="max", factor=0.5, patience=3)
@@ -317,6 +338,7 @@ def train(opts: TrainOptions) -> dict:
         "excluded": ds.excluded,
         "inference": {"mirror_average": opts.mirror_average},
         "history": state["history"],
+        **({"warm_start": warm} if warm else {}),
         **opts.extra,
     }
     common = {"type_names": list(types), "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}

@@ -80,7 +80,7 @@ class ClearingWorld:
                  workspace: np.ndarray = WORKSPACE):
         self.spec = spec
         # 150 iterations: what bench/results/clear_table* was made with (switch at its next rerun)
-        self.params = params or SimParams.fast_150()
+        self.params = params or SimParams.fast()
         self.xp = exec_params or ExecParams()
         self.workspace = np.asarray(workspace, float)
         self.p = connect(self.params, render=render)

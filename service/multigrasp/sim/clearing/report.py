@@ -4,6 +4,14 @@ log (JSON lines) and one PNG per trial of the initial scene with the executed gr
 Why pooled rates: the paper reports success rate = successful grasps / attempted grasps and
 removal rate = objects removed / objects initially on the table over its ten trials; every
 trial starts with the same number of objects, so pooling equals averaging the trials.
+
+Why these intervals (95 %): Wilson's score interval (:func:`multigrasp.outcomes.stats.wilson`,
+the one the outcome summary uses) for the success rate (successes / attempts) and the removal
+rate (objects removed / objects placed, pooled over trials); a seeded percentile bootstrap over
+trials for attempts per trial (a count, not a rate). Wilson treats the objects of one trial as
+independent, which they are not quite (a trial that stops early loses several at once), so the
+removal interval is if anything too narrow: "beyond the intervals" (non-overlapping) is the
+conservative reading the report states for 5Type against each other system.
 """
 
 from __future__ import annotations
@@ -13,6 +21,8 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+
+from multigrasp.outcomes.stats import wilson
 
 # Paper Table II (real robot, 10 trials of 13 objects).
 PAPER = {
@@ -24,6 +34,64 @@ PAPER = {
 }
 CAUSE_COLOURS = {"success": "#2ca02c", "missed": "#9467bd", "not_lifted": "#d62728",
                  "dropped_in_transit": "#ff7f0e", "sim_failure": "#7f7f7f"}
+BOOTSTRAP_SEED = 0
+BOOTSTRAP_RESAMPLES = 10_000
+
+
+def bootstrap_mean_ci(values, level: float = 0.95, seed: int = BOOTSTRAP_SEED) -> list[float] | None:
+    """Percentile bootstrap interval of the mean of per-trial ``values`` (seeded: the same
+    trials give the same interval); one trial gives a zero-width interval, none gives None."""
+    x = np.asarray(values, dtype=np.float64)
+    if len(x) == 0:
+        return None
+    if len(x) == 1 or np.all(x == x[0]):
+        return [float(x[0]), float(x[0])]
+    from scipy.stats import bootstrap
+
+    res = bootstrap((x,), np.mean, confidence_level=level, n_resamples=BOOTSTRAP_RESAMPLES, method="percentile",
+                    rng=np.random.default_rng(seed))
+    return [float(res.confidence_interval.low), float(res.confidence_interval.high)]
+
+
+def removal_comparison(summary: dict[str, dict], reference: str = "5type") -> list[dict]:
+    """``reference``'s removal rate against every other system's: ``beats`` / ``below`` when
+    the 95 % intervals do not overlap, ``overlap`` (cannot tell apart) when they do."""
+    ref = summary.get(reference)
+    out = []
+    if ref is None or ref.get("removal_ci") is None:
+        return out
+    lo, hi = ref["removal_ci"]
+    for system, s in summary.items():
+        if system == reference or s.get("removal_ci") is None:
+            continue
+        olo, ohi = s["removal_ci"]
+        verdict = "beats" if lo > ohi else "below" if hi < olo else "overlap"
+        out.append({"system": system, "verdict": verdict, "reference": reference,
+                    "reference_removal": ref["removal_rate"], "removal": s["removal_rate"]})
+    return out
+
+
+def comparison_markdown(summary: dict[str, dict], reference: str = "5type") -> str:
+    """One sentence per other system: does ``reference``'s removal beat it beyond the intervals?"""
+    lines = []
+    for c in removal_comparison(summary, reference):
+        s, r = summary[c["system"]], summary[reference]
+        ri, si = _ci(r["removal_ci"]), _ci(s["removal_ci"])
+        if c["verdict"] == "beats":
+            text = f"beats {c['system']} beyond the 95 % intervals"
+        elif c["verdict"] == "below":
+            text = f"is below {c['system']} beyond the 95 % intervals"
+        else:
+            text = f"does not beat {c['system']} beyond the 95 % intervals (they overlap: within noise)"
+        lines.append(f"- {reference} removal {r['removal_rate']:.3f} {ri} {text}: {c['system']} "
+                     f"{s['removal_rate']:.3f} {si}.")
+    return "\n".join(lines) if lines else f"- no {reference} row, or no other system, to compare."
+
+
+def _ci(ci: list[float] | None) -> str:
+    return f"[{ci[0]:.2f}, {ci[1]:.2f}]" if ci else "[—]"
+
+
 SHORT = {"wide_power": "WPw", "wide_precision": "WPr", "basic_power": "BPw", "basic_precision": "BPr", "pincher": "Pin"}
 
 
@@ -48,6 +116,10 @@ def summarise(results: list[dict]) -> dict[str, dict]:
             "successes": successes,
             "failures": attempts - successes,
             "removal_rate": removed / initial if initial else 0.0,
+            "success_ci": wilson(successes, attempts),
+            "removal_ci": wilson(removed, initial),
+            "attempts_per_trial": attempts / len(rs),
+            "attempts_per_trial_ci": bootstrap_mean_ci([r["attempts"] for r in rs]),
             "removed": removed,
             "initial_objects": initial,
             "types_executed": dict(sorted(Counter(a["type"] for a in log).items())),
@@ -72,14 +144,18 @@ def summarise(results: list[dict]) -> dict[str, dict]:
 
 def table_markdown(summary: dict[str, dict]) -> str:
     lines = [
-        "| system | trials | success rate | attempts | removal rate | paper (success / attempts / removal, 10 trials) |",
+        ("| system | trials | success rate [95 % CI] | attempts (per trial [95 % CI]) | removal rate [95 % CI] | "
+         "paper (success / attempts / removal, 10 trials) |"),
         "|---|---|---|---|---|---|",
     ]
     for system, s in summary.items():
         p = s["paper"]
         ref = f"{p['success_rate']:.3f} / {p['attempts']} / {p['removal_rate']:.3f}" if p else "—"
-        lines.append(f"| {system} | {s['trials']} | {s['success_rate']:.3f} ({s['successes']}/{s['attempts']}) | "
-                     f"{s['attempts']} | {s['removal_rate']:.3f} ({s['removed']}/{s['initial_objects']}) | {ref} |")
+        apt = s.get("attempts_per_trial_ci")
+        per = f"{s['attempts_per_trial']:.1f} [{apt[0]:.1f}, {apt[1]:.1f}]" if apt else "—"
+        lines.append(f"| {system} | {s['trials']} | {s['success_rate']:.3f} ({s['successes']}/{s['attempts']}) "
+                     f"{_ci(s.get('success_ci'))} | {s['attempts']} ({per}) | {s['removal_rate']:.3f} "
+                     f"({s['removed']}/{s['initial_objects']}) {_ci(s.get('removal_ci'))} | {ref} |")
     return "\n".join(lines)
 
 
@@ -110,12 +186,18 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
     (out / "report.json").write_text(json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1))
     md = [
         "# Clearing benchmark (paper Table II protocol, simulated)", "",
-        (f"{meta.get('trials')} trial(s) per system, seed {meta.get('seed')}, "
+        (f"{meta.get('trials')} trial(s) per system, seed(s) {', '.join(map(str, meta.get('seeds') or [meta.get('seed')]))}, "
         f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split."), "",
-        table_markdown(summary), "", "## Failure analysis", "", details_markdown(summary), "",
+        table_markdown(summary), "",
+        ("Intervals: Wilson 95 % for the rates (removal pooled over trials), a seeded bootstrap over trials "
+         "for attempts per trial. Does 5type's removal beat each other system beyond the intervals "
+         "(non-overlapping)?"), "", comparison_markdown(summary), "",
+        "## Failure analysis", "", details_markdown(summary), "",
         "Paper, 5Type over its 10 trials: " + ", ".join(f"{t} {n}" for t, n in PAPER["5type"]["types_executed"].items())
         + " grasps executed.", "",
-        ("Per-attempt log: `attempts.jsonl`; per-trial pictures: `trials/*.png` (initial scene, executed grasps "
+        ("Per-attempt log: `attempts.jsonl`; per-trial pictures: "
+         + ("`seed*/trials/*.png`" if len(meta.get("seeds") or []) > 1 else "`trials/*.png`")
+         + " (initial scene, executed grasps "
         "coloured by outcome: green success, purple missed, red not lifted, orange dropped in transit, grey simulator failure; "
          "each marker is where that grasp was aimed, on the objects as they lay at the time, which may have moved "
          "since the picture)."),
@@ -161,7 +243,11 @@ def trial_png(path: Path, rgb: np.ndarray, pose: np.ndarray, result: dict, spec)
 def print_summary(summary: dict[str, dict], file=None) -> None:
     print(table_markdown(summary), file=file)
     print(file=file)
+    if len(summary) > 1:
+        print(comparison_markdown(summary), file=file)
+        print(file=file)
     print(details_markdown(summary), file=file)
 
 
-__all__ = ["PAPER", "print_summary", "summarise", "table_markdown", "trial_png", "write"]
+__all__ = ["PAPER", "bootstrap_mean_ci", "comparison_markdown", "print_summary", "removal_comparison", "summarise",
+           "table_markdown", "trial_png", "wilson", "write"]

@@ -12,6 +12,15 @@ Systems (the paper's Table II): ``5type`` (all five types), ``2type`` (basic pow
 precision), ``1type`` (pincher). Each is served by its own model; the request also names the
 system's types (``grasp_types``), so a system served by a model that scores more types is
 *masked* to its own — the report says which happened.
+
+Beyond the paper (issue 18), on the same trials, scenes and 5-type model: ``5type+history``
+keeps the trial's failed attempts (each as the service returned it: palm pose and type, world
+frame) and sends them with every request (``failed_grasps``), so the service down-weights a
+grasp that just failed (:mod:`multigrasp.history`); ``5type+segments`` asks for object-aware
+candidates (``segments``, :mod:`multigrasp.segments`).
+
+Several seeds (:func:`run_seeds`): each seed is its own resumable run under ``OUT/seed{S}``,
+and their trials are pooled (two seeds × 10 trials = 20 trials per system).
 """
 
 from __future__ import annotations
@@ -23,7 +32,7 @@ import sys
 import time
 from collections import Counter
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from multiprocessing import get_context
 from pathlib import Path
 
@@ -35,7 +44,19 @@ SYSTEMS: dict[str, list[str] | None] = {
     "5type": None,  # every type of the gripper
     "2type": ["basic_power", "basic_precision"],
     "1type": ["pincher"],
+    "5type+history": None,  # 5type + the trial's failures sent with each request
+    "5type+segments": None,  # 5type + object-aware candidates
 }
+# what each system asks of the service beyond its types
+FEATURES: dict[str, frozenset[str]] = {
+    "5type+history": frozenset({"history"}),
+    "5type+segments": frozenset({"segments"}),
+}
+
+
+def base_system(system: str) -> str:
+    """The paper system whose model serves ``system`` (``5type+history`` → ``5type``)."""
+    return system.split("+", 1)[0]
 
 
 @dataclass
@@ -57,6 +78,7 @@ class ClearConfig:
     gripper: str = "robotiq_3f"
     timeout_s: float = 120.0
     api_key: str | None = None
+    report_outcomes: bool = False  # report each executed grasp's outcome through the SDK (issue 20)
 
     def validate(self) -> None:
         for s in self.systems:
@@ -72,7 +94,7 @@ class ClearConfig:
     def fingerprint(self) -> str:
         """What a trial's result depends on (not the URL, the worker count or the trial count)."""
         keep = {k: v for k, v in asdict(self).items() if k not in ("urls", "out", "workers", "trials", "systems",
-                                                                    "timeout_s", "api_key")}
+                                                                    "timeout_s", "api_key", "report_outcomes")}
         return hashlib.sha256(json.dumps(keep, sort_keys=True).encode()).hexdigest()[:12]
 
 
@@ -123,17 +145,20 @@ class Plan:
     service_counts: dict = field(default_factory=dict)
     latency_ms: list[float] = field(default_factory=list)
     server_ms: list[float] = field(default_factory=list)
+    result: object | None = None  # the service's response the grasp came from (for its outcome report)
 
     def log(self) -> dict:
         return {"client_rounds": self.client_rounds, "service_rounds": self.service_rounds,
                 "rejected": dict(self.rejected), "service_counts": self.service_counts}
 
 
-def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[int]) -> Plan:
+def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[int],
+               extra: dict | None = None) -> Plan:
     """Ask the service for grasps and take the best reachable one of its top ``rules.top_n``;
     if none is, ask again with twice the candidates (``rules.candidate_rounds``). When the
     service returns nothing it has already regenerated itself (``max_retries=2``), so the
-    step ends there."""
+    step ends there. ``extra``: the system's further request options (``failed_grasps``,
+    ``segments``)."""
     from multigrasp_client import InvalidRequest
 
     from multigrasp.sim.clearing import cameras
@@ -147,7 +172,8 @@ def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[i
         t0 = time.perf_counter()
         try:
             res = client.detect(cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=world.workspace,
-                                num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2, seed=seeds[rnd])
+                                num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2, seed=seeds[rnd],
+                                **(extra or {}))
         except InvalidRequest as exc:  # e.g. too few points left: the scene's fault, not the run's
             plan.rejected[f"service_4xx:{exc.code}"] += 1
             return plan
@@ -160,7 +186,7 @@ def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[i
                                   rules.top_n)
         plan.rejected.update(why)
         if g is not None:
-            plan.grasp = g
+            plan.grasp, plan.result = g, res
             return plan
         if not res.grasps:  # nothing feasible even after the service's own regenerations
             plan.rejected["nothing_feasible"] += 1
@@ -174,6 +200,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     from multigrasp_client import GraspClient
 
     from multigrasp.gripper import load_gripper
+    from multigrasp.history import MAX_FAILURES
     from multigrasp.sim.clearing import cameras, report
     from multigrasp.sim.clearing.executor import SIM_FAILURE, ClearingWorld, ExecResult
     from multigrasp.sim.clearing.protocol import Rules, TrialProtocol
@@ -182,6 +209,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     spec = load_gripper(cfg.gripper)
     rules = Rules(top_n=cfg.top_n, rounds=cfg.rounds, k=cfg.k, max_attempts=cfg.max_attempts)
     types = SYSTEMS[system]
+    features = FEATURES.get(system, frozenset())
     out = Path(cfg.out)
     scene = _scene(out, trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile)
     world = ClearingWorld(spec, scene)
@@ -194,6 +222,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
         server_ms: list[float] = []
         put_backs = 0
         iteration = 0
+        failed: list = []  # the trial's failed grasps, as the service returned them (world frame)
         with GraspClient(cfg.urls[system], api_key=cfg.api_key, timeout=cfg.timeout_s) as client:
             card = client.model_card()
             served = _types_served(card)
@@ -204,8 +233,10 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             masked = set(served) != set(wanted)
             while (reason := proto.stop_reason(len(world.remaining()))) is None:
                 cap = world.capture(np.random.default_rng([cfg.seed, trial, iteration, 3]))
+                sent = failed[-MAX_FAILURES:] if "history" in features else []
+                extra = {"failed_grasps": sent or None, "segments": True if "segments" in features else None}
                 plan = plan_grasp(client, world, cap, types, rules,
-                                  [_request_seed(cfg.seed, trial, iteration, r) for r in range(rules.rounds)])
+                                  [_request_seed(cfg.seed, trial, iteration, r) for r in range(rules.rounds)], extra)
                 latencies += plan.latency_ms
                 server_ms += plan.server_ms
                 chosen = plan.grasp
@@ -222,6 +253,10 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                     print(f"trial {trial} {system}: execution raised {exc!r}", file=sys.stderr)
                 put_backs += len(done.put_back)
                 proto.record_attempt(target, chosen.type, done.cause)
+                if done.outcome != "success" and done.cause != SIM_FAILURE:  # a simulator failure is no outcome
+                    failed.append(chosen)
+                if cfg.report_outcomes and done.cause != SIM_FAILURE:  # a simulator failure is no outcome
+                    report_outcome(client, plan.result, chosen, done.outcome == "success", done.cause)
                 obj = scene.objects[target] if target is not None else None
                 attempts.append({
                     "system": system, "trial": trial, "attempt": len(attempts), "iteration": iteration,
@@ -234,6 +269,9 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                     "held_ids": [scene.objects[i].object_id for i in done.held], "multi_object": len(done.held) > 1,
                     "lifted": done.lifted, "touched": done.touched, "put_back": done.put_back,
                     **{k: v for k, v in plan.log().items() if k != "service_counts"},
+                    "failures_sent": len(sent), "history_failures": plan.service_counts.get("history_failures"),
+                    "history_downweighted": plan.service_counts.get("history_downweighted"),
+                    "segments": plan.service_counts.get("segments"),
                     "sim_seconds": round(done.seconds, 3),
                 })
                 iteration += 1
@@ -258,6 +296,22 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
         return result
     finally:
         world.close()
+
+
+# the executor's failure causes → the outcome API's
+OUTCOME_CAUSES = {"missed": "missed", "not_lifted": "slipped", "dropped_in_transit": "dropped"}
+
+
+def report_outcome(client, result, grasp, success: bool, cause: str) -> None:
+    """``POST /grasps/{id}/outcomes`` for one executed grasp; a failed report is logged, not fatal
+    (the service must run with MULTIGRASP_OUTCOMES=true)."""
+    from multigrasp_client import GraspServiceError
+
+    try:
+        client.report_outcome(result, grasp, success=success,
+                              cause=None if success else OUTCOME_CAUSES.get(cause, "other"))
+    except (GraspServiceError, ValueError) as exc:
+        print(f"outcome report failed: {exc}", file=sys.stderr)
 
 
 def _scene(out: Path, seed: int, n_large: int, n_pile: int):
@@ -308,6 +362,20 @@ def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tu
     return done
 
 
+def run_seeds(cfg: ClearConfig, seeds: list[int] | None = None, progress: bool = True, log=print) -> list[dict]:
+    """:func:`run` for each seed in ``seeds`` (default ``[cfg.seed]``), pooled. One seed runs in
+    ``cfg.out`` itself; several each run in ``cfg.out/seed{S}`` (each resumable on its own)."""
+    seeds = [cfg.seed] if not seeds else [int(s) for s in seeds]
+    if len(set(seeds)) != len(seeds):
+        raise InputError(f"seeds {seeds} repeat a seed: the same trials would count twice", field="seeds")
+    if len(seeds) == 1:
+        return run(replace(cfg, seed=seeds[0]), progress, log)
+    out = []
+    for s in seeds:
+        out += run(replace(cfg, seed=s, out=str(Path(cfg.out) / f"seed{s}")), progress, log)
+    return out
+
+
 def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     """Every (system, trial) not already done, ``cfg.workers`` at a time; all results."""
     from tqdm import tqdm
@@ -341,4 +409,5 @@ def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     return [results[(s, t)] for s in cfg.systems for t in range(cfg.trials)]
 
 
-__all__ = ["SYSTEMS", "ClearConfig", "load_done", "run", "run_trial", "trial_seed"]
+__all__ = ["FEATURES", "SYSTEMS", "ClearConfig", "base_system", "load_done", "run", "run_seeds", "run_trial",
+           "trial_seed"]

@@ -170,7 +170,7 @@ def make_scene(seed: int, n_large: int = 3, n_pile: int = 10, pool: list[str] | 
     that they stay upright); the number of swaps is recorded in ``notes``."""
     rng = np.random.default_rng([seed, 6])
     # 150 iterations: what bench/results/clear_table* was made with (switch at its next rerun)
-    params = params or SimParams.fast_150()
+    params = params or SimParams.fast()
     objects = choose_objects(rng, n_large, n_pile, pool)
     p = connect(params, render=False)
     try:

@@ -8,6 +8,7 @@ arguments once here, and the core's arrays back to JSON once here.
 
 from __future__ import annotations
 
+import base64
 import json
 import logging
 import re
@@ -22,10 +23,10 @@ from multigrasp.service.batching import MicroBatcher
 from multigrasp.service.checks import check_target_hit
 from multigrasp.service.decoding import TooLarge, decode_request
 from multigrasp.service.metrics import Metrics
-from multigrasp.service.schemas import GraspRequest, Plane
+from multigrasp.service.schemas import GraspRequest, Plane, PoseIn
 from multigrasp.service.settings import Settings
 
-log = logging.getLogger("multigrasp.service.pipeline")
+log = logging.getLogger("multigrasp.service.engine")
 
 # the core names fields by its own arguments; the API by the request's JSON paths
 _FIELD_MAP = [
@@ -64,6 +65,8 @@ def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
 
 class Engine:
     """Model + gripper spec + micro-batching scorer of one worker process."""
+
+    on_served: Any = None  # called with every answered detection (multigrasp.outcomes stores it)
 
     def __init__(self, settings: Settings, metrics: Metrics, spec: Any, scorer: Any):
         self.settings = settings
@@ -160,6 +163,24 @@ class Engine:
             "multipart/form-data; boundary=warmup", body + b"--warmup--\r\n", self.settings.max_points
         )
         GraspRequest.model_validate(payload)
+        # a depth PNG (imports Pillow) and a PointCloud2, so the first camera's request is not the slow one
+        from PIL import Image
+
+        side = int(min(48, np.sqrt(self.settings.max_points / 2)))  # both clouds within the point limit
+        if side < 1:
+            return
+        png = io.BytesIO()
+        Image.fromarray(np.full((side, side), 600, np.uint16)).save(png, format="PNG")
+        layout = {"height": side, "width": side, "point_step": 12, "row_step": 12 * side,
+                  "fields": [{"name": a, "offset": 4 * j, "datatype": 7, "count": 1} for j, a in enumerate("xyz")]}
+        entries = [
+            {"depth": {"data": base64.b64encode(png.getvalue()).decode()},
+             "intrinsics": {"fx": 50.0, "fy": 50.0, "cx": side / 2, "cy": side / 2}},
+            {"pointcloud2": {**layout, "data": base64.b64encode(np.ones((side * side, 3), "<f4").tobytes()).decode()}},
+        ]
+        payload, _ = decode_request("application/json", json.dumps({"clouds": entries}).encode(),
+                                    self.settings.max_points)
+        GraspRequest.model_validate(payload)
 
     def card_json(self) -> dict[str, Any]:
         card = dict(self.scorer.card)
@@ -212,6 +233,14 @@ class Engine:
                 raise InputError(
                     f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types"
                 )
+        posed = [c.camera_pose is not None for c in request.clouds]
+        if any(posed) and not all(posed):
+            i = posed.index(False)
+            raise InputError(
+                "missing camera pose: give every cloud its camera→world pose, or none of them (then the points "
+                "stay in the camera frame: identity)",
+                field=f"clouds[{i}].camera_pose",
+            )
         frames = {c.frame_id for c in request.clouds if c.frame_id is not None}
         if len(frames) > 1:
             raise InputError(
@@ -232,6 +261,8 @@ class Engine:
         from multigrasp.detect import DetectOptions
 
         table: Any = request.table
+        if table == "none":
+            table = None
         if isinstance(table, Plane):
             table = (table.a, table.b, table.c, table.d)
         target = request.target
@@ -251,7 +282,28 @@ class Engine:
             seed=request.seed,
             obstacles=[o.model_dump() for o in request.obstacles] or None,
             n_points=self.scorer.n_points,  # crop only as many points as the model reads
+            segments=self._segments(request),
+            history=self._history(request),
         )
+
+    @staticmethod
+    def _segments(request: GraspRequest) -> Any:
+        from multigrasp.segments import SegmentOptions
+
+        seg = request.segments
+        if seg is None or not seg.enabled:
+            return None
+        return SegmentOptions(eps=seg.eps, min_points=seg.min_points)
+
+    def _history(self, request: GraspRequest) -> Any:
+        from multigrasp.history import from_failures
+
+        h = request.history
+        if h is None or not h.failures:
+            return None
+        failures = [(f.pose.model_dump() if isinstance(f.pose, PoseIn) else f.pose, f.type) for f in h.failures]
+        return from_failures(failures, self.spec.type_names, self.spec.palm_offsets, radius=h.radius,
+                             angle_deg=h.angle_deg, factor=h.factor)
 
     def detect(
         self,
@@ -265,7 +317,8 @@ class Engine:
 
         self._check(request, arrays)
         poses = [
-            c.camera_pose.model_dump() if hasattr(c.camera_pose, "model_dump") else c.camera_pose
+            np.eye(4) if c.camera_pose is None  # camera frame only: documented identity
+            else c.camera_pose.model_dump() if hasattr(c.camera_pose, "model_dump") else c.camera_pose
             for c in request.clouds
         ]
         options = self._options(request, arrays)
@@ -273,13 +326,15 @@ class Engine:
         try:
             result = detect(arrays, poses, options, self.spec, self.batcher)
         except InputError as exc:
-            exc.field = api_field(exc.field)
+            exc.field = _kind_field(api_field(exc.field), request)
             raise
         check_target_hit(request, result)  # a target holding no points is the caller's mistake: 422
         total_ms = (time.perf_counter() - t0) * 1e3
         t1 = time.perf_counter()
         out = self.response(result, request, request_id, total_ms)
         out["timings_ms"]["serialise"] = (time.perf_counter() - t1) * 1e3  # handle() adds the JSON encoding
+        if record and self.on_served is not None:
+            self.on_served(self, request, arrays, result, out, request_id)
         if record:
             self.metrics.observe_detection(
                 out["timings_ms"], out["counts"], out["rounds"], [g["type"] for g in out["grasps"]]
@@ -315,6 +370,7 @@ class Engine:
         counts = {k: int(v) for k, v in result.counts.items()}
         if "after_voxel" in counts:
             counts["after_preprocess"] = counts["after_voxel"]
+        warnings, checks = scene_report(result.proposal.scene, request)
         return {
             "request_id": request_id or "",
             "frame_id": frame,
@@ -324,7 +380,47 @@ class Engine:
             "rounds": int(result.rounds),
             "num_candidates": int(result.num_candidates),
             "model": dict(self.model_ref),
+            "warnings": warnings,
+            "checks": checks,
         }
+
+
+def _kind_field(field: str | None, request: GraspRequest) -> str | None:
+    """``clouds[i].points`` of the core → ``clouds[i].depth`` / ``.pointcloud2`` when that is
+    what cloud i was sent as (the core only ever sees points)."""
+    m = re.match(r"^clouds\[(\d+)\]\.points$", field or "")
+    if m and int(m.group(1)) < len(request.clouds):
+        c = request.clouds[int(m.group(1))]
+        if c.pointcloud2 is not None:
+            return f"clouds[{m.group(1)}].pointcloud2"
+        if c.intrinsics is not None:
+            return f"clouds[{m.group(1)}].depth"
+    return field
+
+
+def scene_report(scene: Any, request: GraspRequest) -> tuple[list[dict[str, str]], dict[str, Any]]:
+    """The response's ``warnings`` (the core's, plus what the service assumed) and ``checks``
+    (which table was used, and so whether approaches from below it were refused)."""
+    warnings = [dict(w) for w in getattr(scene, "warnings", [])]
+    if all(c.camera_pose is None for c in request.clouds):
+        warnings.append({
+            "code": "camera_frame",
+            "message": "no camera pose given: the identity is assumed, so points and grasps are in the camera "
+            "frame (x right, y down, z forward); send camera_pose for grasps in the robot's frame",
+        })
+    plane = scene.table_plane
+    if request.table is None or request.table == "none":
+        table = "none"
+    elif request.table == "auto":
+        table = "found" if plane is not None else "not_found"
+    else:
+        table = "given"
+    checks = {
+        "table": table,
+        "table_plane": None if plane is None else [float(v) for v in plane],
+        "approach_from_below": "applied" if plane is not None else "skipped",
+    }
+    return warnings, checks
 
 
 # the core's timing keys → the API's (and the metrics') stage names

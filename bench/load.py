@@ -1,0 +1,356 @@
+"""Overload benchmark: goodput and admitted-request latency at 0.5×, 1×, 2× and 4× the bound.
+
+One ``multigrasp serve`` worker with the test's bound (``concurrency`` 2 + ``max_queue`` 8 =
+10 admitted requests), the standard request of ``bench/latency.py`` (the example scene,
+multipart ``.npy``, k = 400, no retries), and ``wrk`` as the load generator: C and epoll,
+so that on a 2-core machine the figure measures the server, not a Python client sharing
+its cores (the generator's CPU seconds are recorded with each level). ``bench/load.lua``
+times each answer and keeps the 200s apart from the 503s.
+
+Each level is a closed loop of N connections (N = 5, 10, 20, 40 for a bound of 10) that
+send the next request as soon as the previous one is answered, in two modes: ``no_backoff``
+— a 503 included, the worst case for shedding, since every shed request comes straight back
+and the shed requests take CPU from the admitted ones — and ``retry_after``, where a shed
+client waits the ``Retry-After`` it was sent (what the SDK does) before trying again.
+
+Before the levels, ``shed_cost`` measures the server's CPU per shed request alone: the bound
+held full by 10 uploads that never finish (nothing is computed), 40 connections hammering.
+
+    python bench/load.py                       # both models, 20 s a level, both modes
+    python bench/load.py --tag after --tiny-model /tmp/tiny.pt
+    python bench/load.py --tag before --src ../before --tiny-model /tmp/tiny.pt   # an older checkout
+
+Needs ``wrk`` (``apt-get install -y wrk``; ``make system`` installs it). Writes
+``bench/results/load.json``: ``runs.TAG.models.MODEL.MODE.levels["0.5x"|"1x"|"2x"|"4x"]`` with
+clients, goodput_rps (200s per second), shed_rps, admitted_p50_ms / admitted_p99_ms (the 200s
+alone), shed_p50_ms, errors (statuses other than 200/503, failed or timed-out connections),
+the server's and wrk's CPU; ``verdict`` against the issue's target; ``load_generator`` (wrk's
+CPU seconds in all) and ``machine`` (CPU model, load average, what else ran). Runs are kept by
+tag, so a "before"/"after" pair survives a later run with another tag. ``--src`` serves the
+code of another checkout (its ``service/`` and ``client/`` first on ``PYTHONPATH``) with the
+same client, body and generator.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).parent))
+from _machine import cpu_name
+
+ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "bench" / "results" / "load.json"
+SCENE = ROOT / "service" / "multigrasp" / "examples" / "scene.npz"
+FIXTURE = ROOT / "tests" / "fixtures" / "shard-fixture.npz"
+LUA = Path(__file__).with_name("load.lua")
+TABLE_PLANE = (0.0, 0.0, 1.0, 0.0)  # bench/latency.py's standard request
+WORKSPACE = ((-0.35, -0.35, -0.05), (0.35, 0.35, 0.5))
+CONCURRENCY, MAX_QUEUE = 2, 8
+TARGET = {"goodput_vs_bound": 0.90, "p50_vs_bound": 1.20}
+MODES = ("no_backoff", "retry_after")
+
+
+def prepared_body(k: int) -> tuple[bytes, str]:
+    """The SDK's multipart ``.npy`` body of the standard request, built once."""
+    from multigrasp_client.client import build_options, encode_request
+
+    scene = np.load(SCENE)
+    clouds = [scene["points_0"], scene["points_1"]]
+    poses = [scene["camera_pose_0"], scene["camera_pose_1"]]
+    options = build_options(num_candidates=k, table=TABLE_PLANE, workspace=WORKSPACE, max_retries=0, seed=0)
+    req = httpx.Request("POST", "http://127.0.0.1/grasps", **encode_request(clouds, poses, options))
+    return req.read(), req.headers["content-type"]
+
+
+def proc_cpu_s(pid: int) -> float:
+    return sum(proc_user_sys_s(pid))
+
+
+def proc_user_sys_s(pid: int) -> tuple[float, float]:
+    """(user, system) CPU seconds of ``pid`` (all its threads)."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    tick = os.sysconf("SC_CLK_TCK")
+    return int(fields[11]) / tick, int(fields[12]) / tick
+
+
+def rss_mib(pid: int) -> float:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024
+    return float("nan")
+
+
+def others_running() -> list[str]:
+    """What else used the CPU while we measured (the machine is shared)."""
+    import psutil
+
+    me = {os.getpid(), *(p.pid for p in psutil.Process().children(recursive=True))}
+    busy = []
+    for p in psutil.process_iter(["pid", "cmdline", "cpu_times"]):
+        if p.info["pid"] in me or not p.info["cmdline"]:
+            continue
+        cmd = " ".join(p.info["cmdline"])[:100]
+        if any(w in cmd for w in ("datagen", "pytest", "bench/", "multigrasp", "yes", "train")):
+            busy.append(cmd)
+    return busy
+
+
+def _pct(values_ms: np.ndarray, p: float) -> float | None:
+    return round(float(np.percentile(values_ms, p)), 2) if len(values_ms) else None
+
+
+def run_level(url: str, pid: int, connections: int, seconds: float, body: Path, ctype: str, tmp: Path,
+              honour_retry_after: bool = False) -> dict:
+    """One closed-loop level: ``connections`` wrk connections for ``seconds``."""
+    out = tmp / f"wrk-{connections}.json"
+    out.unlink(missing_ok=True)
+    env = {**os.environ, "LOAD_BODY": str(body), "LOAD_CTYPE": ctype, "LOAD_OUT": str(out),
+           "LOAD_HONOUR_RETRY_AFTER": "1" if honour_retry_after else "0"}
+    cmd = ["wrk", "-t", str(connections), "-c", str(connections), "-d", f"{seconds:g}s", "--timeout", "60s",
+           "-s", str(LUA), f"{url}/grasps"]
+    cpu0, t0 = proc_cpu_s(pid), time.monotonic()
+    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    text = proc.stdout.read().decode(errors="replace")
+    wall, server_cpu = time.monotonic() - t0, proc_cpu_s(pid) - cpu0
+    if proc.returncode != 0 or not out.exists():
+        raise RuntimeError(f"wrk failed ({proc.returncode}):\n{text}")
+    r = json.loads(out.read_text())
+    seconds_run = r["wrk_duration_us"] / 1e6
+    ok = np.array(r["ok_us"], float) / 1e3
+    shed = np.array(r["shed_us"], float) / 1e3
+    sock = r["socket_errors"]
+    wrk_cpu = usage.ru_utime + usage.ru_stime
+    return {
+        "clients": connections,
+        "seconds": round(seconds_run, 1),
+        "served": len(ok),
+        "goodput_rps": round(len(ok) / seconds_run, 2),
+        "admitted_p50_ms": _pct(ok, 50),
+        "admitted_p90_ms": _pct(ok, 90),
+        "admitted_p99_ms": _pct(ok, 99),
+        "shed": len(shed),
+        "shed_rps": round(len(shed) / seconds_run, 1),
+        "shed_p50_ms": _pct(shed, 50),
+        "shed_p99_ms": _pct(shed, 99),
+        "shed_without_retry_after": r["shed_no_retry_after"],
+        # anything but a 200 or a 503: other statuses, and connections that failed or timed out
+        # (wrk's "status" count is every non-2xx/3xx, the 503s included, so it is not added)
+        "errors": sum(r["other"].values()) + sock["connect"] + sock["read"] + sock["timeout"],
+        "other_status": r["other"],
+        "socket_errors": sock,
+        "server_cpu_s_per_s": round(server_cpu / wall, 2),
+        "wrk_cpu_s": round(wrk_cpu, 2),
+        "wrk_cpu_s_per_s": round(wrk_cpu / wall, 3),
+    }
+
+
+def shed_cost(url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp: Path, seconds: float = 5.0) -> dict:
+    """Server CPU per shed request, alone: the bound held full by requests still sending their
+    bodies (nothing is being computed), 40 wrk connections hammering — every answer a 503."""
+    import socket
+
+    from prometheus_client.parser import text_string_to_metric_families
+
+    host, port = url.removeprefix("http://").split(":")
+    head = (f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {ctype}\r\nContent-Length: {len(body)}"
+            "\r\nConnection: close\r\n\r\n").encode()
+    held = []
+    try:
+        for _ in range(CONCURRENCY + MAX_QUEUE):
+            sock = socket.create_connection((host, int(port)), timeout=120)
+            sock.sendall(head + body[:1])
+            held.append(sock)
+        deadline = time.monotonic() + 60
+        while True:
+            text = httpx.get(f"{url}/metrics", timeout=60).text
+            flying = sum(x.value for f in text_string_to_metric_families(text) for x in f.samples
+                         if x.name == "multigrasp_http_requests_in_flight")
+            if flying - 1 >= len(held) or time.monotonic() > deadline:
+                break
+            time.sleep(0.05)
+        u0, s0 = proc_user_sys_s(pid)
+        r = run_level(url, pid, 40, seconds, body_path, ctype, tmp)
+        u1, s1 = proc_user_sys_s(pid)
+    finally:
+        for sock in held:
+            sock.close()
+    n = max(1, r["shed"])
+    return {"clients": 40, "seconds": r["seconds"], "shed": r["shed"], "other_status": r["other_status"],
+            "errors": r["errors"], "shed_rps": r["shed_rps"], "shed_p50_ms": r["shed_p50_ms"],
+            "server_cpu_us_per_shed": round((u1 - u0 + s1 - s0) / n * 1e6, 1),
+            "server_user_us_per_shed": round((u1 - u0) / n * 1e6, 1),
+            "server_system_us_per_shed": round((s1 - s0) / n * 1e6, 1),
+            "wrk_cpu_us_per_shed": round(r["wrk_cpu_s"] / n * 1e6, 1)}
+
+
+def bench_model(name: str, model: Path, levels: list[float], seconds: float, k: int, tmp: Path,
+                src: Path | None, modes: tuple[str, ...]) -> dict:
+    from multigrasp.sim.clearing.servers import LocalServer
+
+    body, ctype = prepared_body(k)
+    body_path = tmp / "body.bin"
+    body_path.write_bytes(body)
+    env = {"MULTIGRASP_CONCURRENCY": str(CONCURRENCY), "MULTIGRASP_MAX_QUEUE": str(MAX_QUEUE),
+           "MULTIGRASP_RETRY_AFTER_S": "1", "MULTIGRASP_LOG_LEVEL": "warning",
+           "MULTIGRASP_REQUEST_TIMEOUT_S": "600"}  # a 504 would measure the budget, not the shedding
+    if src is not None:  # the server's code from another checkout (e.g. a `git worktree` of an older commit)
+        env["PYTHONPATH"] = os.pathsep.join([str(src / "service"), str(src / "client")])
+    srv = LocalServer(model, tmp / f"serve-{name}.log", threads=1, extra_env=env, cwd=src or ROOT)
+    try:
+        srv.wait_ready()
+        for _ in range(3):  # warm every path once
+            r = httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
+            r.raise_for_status()
+        rss0 = rss_mib(srv.proc.pid)
+        cost = shed_cost(srv.url, srv.proc.pid, body, body_path, ctype, tmp)
+        print(f"{name:8s} shed cost: {cost}", flush=True)
+        time.sleep(3)
+        bound = CONCURRENCY + MAX_QUEUE
+        out = {}
+        for mode in modes:
+            rows = {}
+            for x in levels:
+                rows[f"{x:g}x"] = run_level(srv.url, srv.proc.pid, max(1, round(x * bound)), seconds,
+                                            body_path, ctype, tmp, mode == "retry_after")
+                print(_row(f"{name}/{mode}", x, rows[f"{x:g}x"]), flush=True)
+                time.sleep(3)  # let the admitted backlog of this level drain before the next
+            out[mode] = {"levels": rows, "verdict": verdict(rows)}
+        after = httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
+        return {"model": str(model.relative_to(ROOT)) if model.is_relative_to(ROOT) else name,
+                "body_bytes": len(body), "shed_cost": cost, **out,
+                "rss_mib": {"start": round(rss0, 1), "end": round(rss_mib(srv.proc.pid), 1)},
+                "after_storm_status": after.status_code}
+    finally:
+        srv.stop()
+
+
+def verdict(rows: dict[str, dict]) -> dict:
+    """The issue's target: goodput at 2× and 4× ≥ 90 % of that at the bound, admitted p50
+    within 20 % of its value there."""
+    base = rows.get("1x")
+    if not base or not base["goodput_rps"] or not base["admitted_p50_ms"]:
+        return {}
+    out = {}
+    for x in ("2x", "4x"):
+        if x in rows and rows[x]["admitted_p50_ms"]:
+            g = rows[x]["goodput_rps"] / base["goodput_rps"]
+            p = rows[x]["admitted_p50_ms"] / base["admitted_p50_ms"]
+            out[x] = {"goodput_vs_1x": round(g, 3), "p50_vs_1x": round(p, 3),
+                      "met": bool(g >= TARGET["goodput_vs_bound"] and p <= TARGET["p50_vs_bound"])}
+    return out
+
+
+def _row(model: str, x: float, r: dict) -> str:
+    return (f"{model:20s} {x:>4g}x  clients {r['clients']:>3}  goodput {r['goodput_rps']:6.2f}/s  "
+            f"p50 {r['admitted_p50_ms']} ms  p99 {r['admitted_p99_ms']} ms  shed {r['shed_rps']:7.1f}/s "
+            f"(p50 {r['shed_p50_ms']} ms)  errors {r['errors']} {r['socket_errors']}  "
+            f"server CPU {r['server_cpu_s_per_s']}/s  wrk CPU {r['wrk_cpu_s']} s")
+
+
+def _wrk_version() -> str:
+    r = subprocess.run(["wrk", "-v"], capture_output=True, text=True, check=False)
+    return (r.stdout + r.stderr).splitlines()[0].strip() if (r.stdout + r.stderr) else "wrk"
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--models", default="default,tiny",
+                    help="comma list: default (models/default.pt), tiny (trained for seconds on the fixture), "
+                         "or model files")
+    ap.add_argument("--tiny-model", type=Path, help="where the tiny model is (trained there if missing), "
+                                                   "so that runs of several checkouts use the same weights")
+    ap.add_argument("--levels", default="0.5,1,2,4", help="offered load as multiples of the bound (10 admitted)")
+    ap.add_argument("--seconds", type=float, default=20.0, help="per level")
+    ap.add_argument("--k", type=int, default=400, help="num_candidates of the request")
+    ap.add_argument("--modes", default=",".join(MODES), help=f"comma list of {', '.join(MODES)}")
+    ap.add_argument("--src", type=Path, help="serve the code of another checkout (its service/ and client/ "
+                                             "first on PYTHONPATH), e.g. a `git worktree` of an older commit")
+    ap.add_argument("--tag", default="current", help="the key under `runs` in the results (e.g. before, after)")
+    ap.add_argument("--out", type=Path, default=RESULTS)
+    args = ap.parse_args()
+    if not shutil.which("wrk"):
+        print("wrk not found: apt-get install -y wrk", file=sys.stderr)
+        return 2
+    levels = [float(x) for x in args.levels.split(",")]
+    modes = tuple(m for m in args.modes.split(",") if m)
+    if set(modes) - set(MODES):
+        ap.error(f"--modes: one of {MODES}")
+    src = args.src.resolve() if args.src else None
+    load0 = os.getloadavg()
+    others = others_running()
+    result: dict = {"models": {}}
+    with tempfile.TemporaryDirectory(prefix="mg-load-") as td:
+        tmp = Path(td)
+        for name in args.models.split(","):
+            if name == "default":
+                model = ROOT / "models" / "default.pt"
+            elif name == "tiny":
+                model = args.tiny_model or tmp / "tiny.pt"
+                if not model.exists():
+                    from multigrasp.train.quick import train_quick
+
+                    model.parent.mkdir(parents=True, exist_ok=True)
+                    train_quick(FIXTURE, model, 0, 60)  # the test suite's model (tests/conftest.py)
+            else:
+                model = Path(name)
+            load_m, others_m = os.getloadavg()[0], others_running()
+            result["models"][name] = bench_model(name, model, levels, args.seconds, args.k, tmp, src, modes)
+            result["models"][name]["load"] = {"load_average_1m_before": round(load_m, 2),
+                                              "load_average_1m_after": round(os.getloadavg()[0], 2),
+                                              "others_running": others_m}
+    code_dir = src or ROOT
+    result.update({
+        "when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+        "code": subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=code_dir, capture_output=True,
+                               text=True, check=False).stdout.strip(),
+        "load_generator": {"name": _wrk_version(), "cpu_s_total": None},  # summed below, all models
+        "machine": {"cpu": cpu_name(), "cpus": os.cpu_count(), "python": platform.python_version(),
+                    "load_average_1m_before": round(load0[0], 2),
+                    "load_average_1m_after": round(os.getloadavg()[0], 2),
+                    "others_running": others},
+    })
+    doc = json.loads(args.out.read_text()) if args.out.exists() else {}
+    if "runs" not in doc:  # an older layout (tests/test_load.py wrote here once): start afresh
+        doc = {"runs": {}}
+    doc.update({
+        "what": "goodput and admitted-request latency of one `multigrasp serve` worker (concurrency 2 + "
+                "max_queue 8) under wrk closed-loop load at 0.5/1/2/4x the bound; bench/load.py",
+        "request": {"scene": "service/multigrasp/examples/scene.npz", "encoding": "multipart .npy",
+                    "num_candidates": args.k, "max_retries": 0},
+        "generator": "wrk (bench/load.lua), one connection per thread; modes: no_backoff (the next "
+                     "request right after a 503) and retry_after (waits the 503's Retry-After, as the SDK does)",
+        "target": TARGET,
+    })
+    # a run of some models under a tag keeps that tag's other models (runs can be interleaved:
+    # after/default, before/default, after/tiny, ... so that the machine's load falls on both alike)
+    kept = doc["runs"].get(args.tag, {}).get("models", {})
+    result["models"] = {**kept, **result["models"]}
+    result["load_generator"]["cpu_s_total"] = round(sum(
+        lv["wrk_cpu_s"] for m in result["models"].values() for mode in MODES if mode in m
+        for lv in m[mode]["levels"].values()), 2)
+    doc["runs"][args.tag] = result
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(doc, indent=1) + "\n")
+    print(f"wrote {args.out} (runs.{args.tag})")
+    for name, m in result["models"].items():
+        for mode in modes:
+            print(f"{name}/{mode}: {m[mode]['verdict']}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

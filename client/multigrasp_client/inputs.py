@@ -1,0 +1,160 @@
+"""What a camera driver gives, as the client sends it: depth images and ROS PointCloud2 messages.
+
+Why classes and not more ``detect`` arguments: one request may mix cameras (a RealSense depth
+image beside a Zivid cloud), so each cloud in ``client.detect([...])`` is an N×3 array, a
+:class:`DepthImage` or a :class:`PointCloud2`. Nothing here needs ROS, Pillow or OpenCV: a
+depth image travels as the PNG file the caller already has, or as ``.npy`` of the array; a
+PointCloud2 as its layout (JSON) and its ``data`` bytes, untouched.
+"""
+
+from __future__ import annotations
+
+import base64
+import io
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def _get(obj: Any, key: str, default: Any = None) -> Any:
+    if isinstance(obj, Mapping):
+        return obj.get(key, default)
+    return getattr(obj, key, default)
+
+
+def intrinsics_json(intrinsics: Any) -> dict[str, Any]:
+    """``{fx, fy, cx, cy[, width, height]}``, a dict with ``K``/``k`` (CameraInfo), a ROS
+    ``CameraInfo`` message (its ``k``/``K``, ``width``, ``height``), or a 3×3 / 9-number K."""
+    if isinstance(intrinsics, Mapping) and any(k in intrinsics for k in ("fx", "K", "k")):
+        out = {}
+        for key, value in intrinsics.items():
+            if key in ("K", "k"):
+                out["K"] = [float(v) for v in np.asarray(value, dtype=np.float64).reshape(-1)]
+            elif key in ("width", "height"):
+                out[key] = int(value)
+            else:
+                out[key] = float(value)
+        return out
+    k = _get(intrinsics, "k", None)
+    if k is None:
+        k = _get(intrinsics, "K", None)
+    if k is not None:  # a CameraInfo message (ROS 2 ``k``, ROS 1 ``K``)
+        out = {"K": [float(v) for v in np.asarray(k, dtype=np.float64).reshape(-1)]}
+        for key in ("width", "height"):
+            v = _get(intrinsics, key)
+            if v:
+                out[key] = int(v)
+        return out
+    arr = np.asarray(intrinsics, dtype=np.float64).reshape(-1)
+    if arr.shape != (9,):
+        raise ValueError("intrinsics: give {fx, fy, cx, cy, width, height}, a CameraInfo, or the 9 numbers of K")
+    return {"K": arr.tolist()}
+
+
+@dataclass(frozen=True)
+class DepthImage:
+    """One depth camera's image and its pinhole intrinsics (rectified).
+
+    ``depth``: an H×W array (uint16 millimetres, or float metres), the bytes of a 16-bit PNG /
+    ``.npy`` file, or the path of one. ``depth_scale``: metres per unit when it is not the
+    default (0.001 for integer images, 1.0 for float ones; e.g. 0.0001 for a RealSense L515).
+    """
+
+    depth: Any
+    intrinsics: Any
+    depth_scale: float | None = None
+
+    def file(self) -> tuple[str, bytes, str]:
+        """(filename, bytes, content type) of the image as it travels."""
+        data = self.depth
+        if isinstance(data, (str, Path)):
+            data = Path(data).read_bytes()
+        if isinstance(data, (bytes, bytearray, memoryview)):
+            data = bytes(data)
+            if data.startswith(PNG_MAGIC):
+                return "depth.png", data, "image/png"
+            return "depth.npy", data, "application/x-npy"
+        arr = np.asarray(data)
+        if arr.ndim != 2 or arr.dtype.kind not in "uif":
+            raise ValueError(f"depth: give an H×W uint16 or float array, got {arr.dtype} of shape {arr.shape}")
+        buf = io.BytesIO()
+        np.save(buf, np.ascontiguousarray(arr), allow_pickle=False)
+        return "depth.npy", buf.getvalue(), "application/x-npy"
+
+    def entry(self) -> dict[str, Any]:
+        """The cloud entry's fields other than the image data."""
+        out: dict[str, Any] = {"intrinsics": intrinsics_json(self.intrinsics)}
+        if self.depth_scale is not None:
+            out["depth_scale"] = float(self.depth_scale)
+        return out
+
+
+@dataclass(frozen=True)
+class PointCloud2:
+    """A ``sensor_msgs/PointCloud2``'s layout and data, without ROS: build it with
+    :meth:`from_msg` (a ROS 1/2 message, a rosbridge dict, or any object with the same
+    attributes) or from the pieces."""
+
+    fields: Sequence[Any]
+    data: bytes
+    point_step: int
+    width: int
+    height: int = 1
+    row_step: int | None = None
+    is_bigendian: bool = False
+
+    @classmethod
+    def from_msg(cls, msg: Any) -> PointCloud2:
+        data = _get(msg, "data")
+        if isinstance(data, str):  # rosbridge JSON: base64
+            data = base64.b64decode(data)
+        elif not isinstance(data, (bytes, bytearray, memoryview)):
+            data = bytes(np.asarray(data, dtype=np.uint8))  # a ROS 2 array('B') or list of ints
+        return cls(
+            fields=list(_get(msg, "fields") or []),
+            data=bytes(data),
+            point_step=int(_get(msg, "point_step")),
+            width=int(_get(msg, "width")),
+            height=int(_get(msg, "height", 1) or 1),
+            row_step=None if _get(msg, "row_step") is None else int(_get(msg, "row_step")),
+            is_bigendian=bool(_get(msg, "is_bigendian", False)),
+        )
+
+    def layout(self) -> dict[str, Any]:
+        fields = [
+            {
+                "name": str(_get(f, "name")),
+                "offset": int(_get(f, "offset")),
+                "datatype": _get(f, "datatype") if isinstance(_get(f, "datatype"), str) else int(_get(f, "datatype")),
+                "count": int(_get(f, "count", 1) or 1),
+            }
+            for f in self.fields
+        ]
+        out: dict[str, Any] = {
+            "height": int(self.height),
+            "width": int(self.width),
+            "fields": fields,
+            "is_bigendian": bool(self.is_bigendian),
+            "point_step": int(self.point_step),
+        }
+        if self.row_step is not None:
+            out["row_step"] = int(self.row_step)
+        return out
+
+
+def as_input(cloud: Any) -> Any:
+    """A cloud argument as one of the three kinds: a PointCloud2-shaped message or dict →
+    :class:`PointCloud2`; DepthImage / PointCloud2 as they are; anything else an array."""
+    if isinstance(cloud, (DepthImage, PointCloud2)):
+        return cloud
+    if _get(cloud, "point_step") is not None and _get(cloud, "fields") is not None:
+        return PointCloud2.from_msg(cloud)
+    return cloud
+
+
+__all__ = ["DepthImage", "PointCloud2", "as_input", "intrinsics_json"]

@@ -1,0 +1,177 @@
+"""Reported outcomes as training examples: ``multigrasp outcomes export --out DIR`` writes them,
+``multigrasp train --data DIR`` reads them (:func:`load_examples`, via ``train.dataset``).
+
+One example per executed grasp: the crop the network scored (N×3, gripper frame, float16 as
+stored), and a label row over the gripper's grasp types where the *executed* type is 1
+(held) or 0 (failed) and every other type is −1 — unknown, which the loss
+(:func:`multigrasp.network.loss.summed_cross_entropy`) leaves out of that type's term, exactly
+as it does for a simulator failure. Crops of one served request share a ``sample`` index, so
+a split by sample never puts two grasps of one scene on both sides.
+
+File: ``DIR/outcomes-<hash>.examples.npz`` (``crops``, ``labels``, ``object_id`` = request id,
+``sample``, ``probability`` = the served probability of the executed type, ``meta`` JSON:
+format, type names, gripper, n_points, counts per type, the models that served them) plus
+``DIR/examples.json`` with the same meta for people. The file name carries a hash of the
+content, so a re-export of the same outcomes writes the same file.
+
+This module needs numpy only (the trainer imports it; no database driver).
+"""
+
+from __future__ import annotations
+
+import datetime as dt
+import hashlib
+import json
+import os
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multigrasp.errors import InputError
+
+FORMAT = "multigrasp-outcome-examples"
+FORMAT_VERSION = 1
+SUFFIX = ".examples.npz"
+
+
+def example_files(data: str | Path) -> list[Path]:
+    """The example files of ``data`` (a folder or one file); [] when it holds none."""
+    data = Path(data)
+    if data.is_file():
+        return [data] if data.name.endswith(SUFFIX) else []
+    if not data.is_dir():
+        return []
+    return sorted(p for p in data.glob(f"*{SUFFIX}") if ".tmp" not in p.name)
+
+
+def export_examples(
+    rows: list[dict], out: str | Path, gripper_hash: str | None = None, source: str = ""
+) -> dict[str, Any]:
+    """Write ``rows`` (from :meth:`OutcomeStore.examples`) to ``out``; returns the meta.
+
+    Only rows of one gripper (``gripper_hash``, default: the one with the most outcomes) and
+    one crop size can go into one file; others are counted in ``meta["skipped"]``."""
+    out = Path(out)
+    skipped: Counter = Counter()
+    usable = [r for r in rows if r["crop"] is not None]
+    skipped["no_crop"] = len(rows) - len(usable)
+    if not usable:
+        raise InputError("no reported outcome with a stored crop to export", field="outcomes")
+    if gripper_hash is None:
+        gripper_hash = Counter(r["gripper_hash"] for r in usable).most_common(1)[0][0]
+    mine = [r for r in usable if r["gripper_hash"] == gripper_hash]
+    skipped["other_gripper"] = len(usable) - len(mine)
+    if not mine:
+        raise InputError(f"no outcome of gripper hash {gripper_hash}", field="gripper")
+    n_points = Counter(r["crop_points"] for r in mine).most_common(1)[0][0]
+    skipped["other_crop_size"] = sum(r["crop_points"] != n_points for r in mine)
+    mine = [r for r in mine if r["crop_points"] == n_points]
+    type_names = list(mine[0]["type_names"])
+    samples: dict[str, int] = {}
+    crops = np.zeros((len(mine), n_points, 3), np.float16)
+    labels = np.full((len(mine), len(type_names)), -1, np.int8)
+    sample = np.zeros(len(mine), np.int64)
+    prob = np.zeros(len(mine), np.float32)
+    per_type: dict[str, Counter] = {t: Counter() for t in type_names}
+    for i, r in enumerate(mine):
+        if list(r["type_names"]) != type_names:
+            raise InputError("outcomes of one gripper hash name different grasp types", field="outcomes")
+        crops[i] = np.frombuffer(r["crop"], np.float16).reshape(n_points, 3)
+        labels[i, r["type_index"]] = 1 if r["success"] else 0
+        sample[i] = samples.setdefault(r["request_id"], len(samples))
+        prob[i] = r["probability"]
+        per_type[r["type"]]["executed"] += 1
+        per_type[r["type"]]["succeeded"] += int(r["success"])
+    object_id = np.array([r["request_id"] for r in mine])
+    digest = hashlib.sha256()
+    for arr in (crops, labels, sample):
+        digest.update(np.ascontiguousarray(arr).tobytes())
+    content_hash = digest.hexdigest()[:16]
+    meta = {
+        "format": FORMAT,
+        "format_version": FORMAT_VERSION,
+        "hash": content_hash,
+        "type_names": type_names,
+        "gripper_name": mine[0]["gripper_name"],
+        "gripper_hash": gripper_hash,
+        "n_points": int(n_points),
+        "examples": len(mine),
+        "requests": len(samples),
+        "per_type": {t: dict(c) for t, c in per_type.items() if c},
+        "models": dict(
+            Counter(f"{r['model_name']} {r['model_version']} ({r['model_hash'][:12]})" for r in mine)
+        ),
+        "reported": [
+            min(r["reported_at"] for r in mine).isoformat(),
+            max(r["reported_at"] for r in mine).isoformat(),
+        ],
+        "skipped": {k: v for k, v in skipped.items() if v},
+        "source": source,
+        "exported_at": dt.datetime.now(dt.UTC).isoformat(timespec="seconds"),
+        "labels": "executed type: 1 held / 0 failed; every other type −1 (unknown, left out of the loss)",
+    }
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"outcomes-{content_hash}{SUFFIX}"
+    tmp = out / f".outcomes-{content_hash}.{os.getpid()}.tmp.npz"
+    np.savez_compressed(
+        tmp,
+        crops=crops,
+        labels=labels,
+        object_id=object_id,
+        sample=sample,
+        probability=prob,
+        meta=json.dumps(meta),
+    )
+    tmp.replace(path)
+    (out / "examples.json").write_text(json.dumps({**meta, "file": path.name}, indent=1) + "\n")
+    meta["file"] = str(path)
+    return meta
+
+
+def load_examples(data: str | Path, n_points: int):
+    """A :class:`multigrasp.train.dataset.CropDataset` of every example file in ``data``."""
+    from multigrasp.train.dataset import CropDataset
+
+    paths = example_files(data)
+    if not paths:
+        raise InputError(
+            f"no outcome examples (*{SUFFIX}) in {data}; run `multigrasp outcomes export`", field="data"
+        )
+    parts, metas, base = [], [], 0
+    for p in paths:
+        with np.load(p, allow_pickle=False) as z:
+            meta = json.loads(str(z["meta"]))
+            if meta.get("format") != FORMAT or meta.get("format_version") != FORMAT_VERSION:
+                raise InputError(
+                    f"{p} is not a multigrasp outcome-example file of version {FORMAT_VERSION}", field="data"
+                )
+            if meta["n_points"] != n_points:
+                raise InputError(
+                    f"{p} holds crops of {meta['n_points']} points; the model takes {n_points} "
+                    "(export outcomes served by a model of this input size)",
+                    field="data",
+                )
+            parts.append({k: z[k] for k in ("crops", "labels", "object_id", "sample")})
+            parts[-1]["sample"] = parts[-1]["sample"] + base
+            base = int(parts[-1]["sample"].max(initial=base - 1)) + 1
+            metas.append(meta)
+    first = metas[0]
+    for p, m in zip(paths, metas, strict=True):
+        if m["type_names"] != first["type_names"] or m["gripper_hash"] != first["gripper_hash"]:
+            raise InputError(
+                f"{p} was exported for another gripper or type list than {paths[0]}", field="data"
+            )
+    h = hashlib.sha256("".join(m["hash"] for m in metas).encode()).hexdigest()[:16]
+    return CropDataset(
+        np.concatenate([q["crops"] for q in parts]),
+        np.concatenate([q["labels"] for q in parts]),
+        np.concatenate([q["object_id"] for q in parts]).astype(str),
+        np.concatenate([q["sample"] for q in parts]),
+        list(first["type_names"]),
+        str(first["gripper_hash"]),
+        h,
+        [p.name for p in paths],
+        {},
+    )

@@ -1,0 +1,467 @@
+"""The outcome store inside a running service: remember what was served, accept reports.
+
+Why a writer thread: ``POST /grasps`` must not wait for a database (a commit with fsync, a
+PostgreSQL round trip, or a database that is down and answers only after its timeout). The
+request thread only gathers references to what it already has — the returned grasps, their
+crops cast to float16 — and queues them (tens of µs, ``timings_ms.store``); the writer commits
+batches a few ms later. What is queued while the database is down stays queued (bounded by
+``MULTIGRASP_OUTCOMES_QUEUE``; beyond it the response's ``outcome_id`` is null and a metric
+counts the drop) and is written when the database is back.
+
+An outcome report is the opposite: it is committed before it is acknowledged, so an
+acknowledged outcome survives ``kill -9``. A served record still in the queue when the
+process is killed is lost — its request can then no longer be reported on (404), which the
+robot learns at once; nothing it was told was stored is ever missing.
+"""
+
+from __future__ import annotations
+
+import contextvars
+import hashlib
+import io
+import logging
+import re
+import threading
+import time
+import uuid
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from multigrasp.outcomes.settings import OutcomeSettings
+from multigrasp.outcomes.store import (
+    NotFound,
+    OutcomeStore,
+    ReportResult,
+    ServedGrasp,
+    ServedRecord,
+    StoreUnavailable,
+    utcnow,
+)
+
+log = logging.getLogger("multigrasp.outcomes")
+
+# True while the request being handled brought its own X-Request-ID (set by api.TraceOrigin):
+# then the stored id is a fresh UUID4, because a caller-chosen id may be guessable
+client_chose_id: contextvars.ContextVar[bool] = contextvars.ContextVar("client_chose_id", default=False)
+_HEX32 = re.compile(r"^[0-9a-f]{32}$")
+BATCH = 64
+POSE_KEYS = ("pose", "pregrasp", "contact_point", "approach", "closing", "axis", "candidate_index")
+
+
+def file_sha256(path: str | Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+@dataclass
+class _Job:
+    """What the request thread hands over: references, converted in the writer thread."""
+
+    id: str
+    created_at: Any
+    trace_id: str | None
+    engine: Any
+    request: Any
+    grasps: list[dict]
+    crops: np.ndarray | None
+    arrays: list[np.ndarray] | None
+    arrays_seen: list[int]
+    record: ServedRecord | None = None
+
+
+class OutcomeMetrics:
+    """The outcome series, on the service's registry (summed over workers like the rest)."""
+
+    def __init__(self, registry) -> None:
+        from prometheus_client import Counter, Gauge, Histogram
+
+        self.outcomes = Counter(
+            "multigrasp_grasp_outcomes_total",
+            "outcomes reported, by grasp type",
+            ["type", "result"],
+            registry=registry,
+        )
+        self.predicted = Histogram(
+            "multigrasp_grasp_outcome_predicted_probability",
+            "served probability of each reported grasp, by type and result (sum/count = mean predicted)",
+            ["type", "result"],
+            buckets=tuple(b / 10 for b in range(1, 11)),
+            registry=registry,
+        )
+        self.up = Gauge(
+            "multigrasp_outcome_store_up",
+            "1 while the outcome database answers",
+            registry=registry,
+            multiprocess_mode="livemin",
+        )
+        self.errors = Counter(
+            "multigrasp_outcome_store_errors_total",
+            "failed outcome-store operations",
+            ["op"],
+            registry=registry,
+        )
+        self.records = Counter(
+            "multigrasp_outcome_served_records_total",
+            "served requests, stored or dropped",
+            ["result"],
+            registry=registry,
+        )
+        self.queue = Gauge(
+            "multigrasp_outcome_store_queue",
+            "served records waiting for the database",
+            registry=registry,
+            multiprocess_mode="livesum",
+        )
+
+    def preset(self, type_names: list[str]) -> None:
+        """Zero-valued series for every type and result, so a dashboard's ratios exist (and
+        read 0 / no data, not "no such metric") before the first outcome."""
+        for t in type_names:
+            for result in ("success", "failure"):
+                self.outcomes.labels(t, result)
+                self.predicted.labels(t, result)
+        for op in ("migrate", "write"):
+            self.errors.labels(op)
+        for result in ("stored", "dropped"):
+            self.records.labels(result)
+
+
+class OutcomeService:
+    """One worker's outcome storage: the store, the writer thread, the request hook."""
+
+    def __init__(self, settings: OutcomeSettings, model_path: str | Path, registry) -> None:
+        self.settings = settings
+        self.metrics = OutcomeMetrics(registry)
+        self.model_path = Path(model_path)
+        self.model_hash = ""
+        self.store: OutcomeStore | None = None
+        self.ready = False  # migrated and answering
+        self._up: bool | None = None
+        self._queue: deque[_Job] = deque()
+        self._pending: set[str] = set()
+        self._cv = threading.Condition()
+        self._stop = False
+        self._thread: threading.Thread | None = None
+        self._ready_lock = threading.Lock()
+        self._next_prune = 0.0
+
+    @property
+    def enabled(self) -> bool:
+        return self.settings.enabled
+
+    # ---------------------------------------------------------------------- life cycle
+    def start(self) -> None:
+        if not self.enabled or self._thread is not None:
+            return
+        self.store = OutcomeStore(self.settings.url, self.settings.outcomes_db_timeout_s)
+        self.model_hash = file_sha256(self.model_path) if self.model_path.is_file() else ""
+        self.metrics.up.set(0)
+        self._thread = threading.Thread(target=self._run, name="multigrasp-outcomes", daemon=True)
+        self._thread.start()
+        log.info(
+            "outcome storage on",
+            extra={"store": self.store.describe(), "store_clouds": self.settings.store_clouds},
+        )
+
+    def close(self, timeout: float = 10.0) -> None:
+        """Stop the writer after it has written what is queued (up to ``timeout``)."""
+        if self._thread is None:
+            return
+        self.flush(timeout)
+        with self._cv:
+            self._stop = True
+            self._cv.notify_all()
+        self._thread.join(timeout)
+        if self._queue:
+            log.warning("served records not written at shutdown", extra={"records": len(self._queue)})
+        if self.store is not None:
+            self.store.close()
+
+    def _mark(self, up: bool, error: BaseException | None = None, op: str = "") -> None:
+        if not up:
+            self.metrics.errors.labels(op or "unknown").inc()
+        if up != self._up:
+            if up:
+                log.info(
+                    "outcome store available", extra={"store": self.store.describe() if self.store else None}
+                )
+            else:
+                log.warning(
+                    "outcome store unavailable: grasps are still served, their records queue",
+                    extra={
+                        "store": self.store.describe() if self.store else None,
+                        "error": str(error),
+                        "queued": len(self._queue),
+                    },
+                )
+            self._up = up
+        self.metrics.up.set(1 if up else 0)
+
+    def ensure_ready(self) -> None:
+        """Migrate on first use; :class:`StoreUnavailable` while the database is down."""
+        if self.ready:
+            return
+        if self.store is None:
+            raise StoreUnavailable("outcome storage has not started")
+        with self._ready_lock:
+            if self.ready:
+                return
+            try:
+                rev = self.store.migrate()
+            except StoreUnavailable as exc:
+                self._mark(False, exc, "migrate")
+                raise
+            self.ready = True
+            self._mark(True)
+            log.info("outcome store schema ready", extra={"revision": rev})
+
+    # ---------------------------------------------------------------- the request hook
+    def on_served(
+        self,
+        engine: Any,
+        request: Any,
+        arrays: list[np.ndarray],
+        result: Any,
+        out: dict,
+        request_id: str | None,
+    ) -> None:
+        """Called by the engine with every answered detection (request thread): queue its
+        record and put ``outcome_id`` into the response."""
+        t0 = time.perf_counter()
+        if not self.enabled or self._thread is None:
+            return
+        trace = request_id or None
+        rid = trace if trace and _HEX32.match(trace) and not client_chose_id.get() else uuid.uuid4().hex
+        prop = result.proposal
+        crops = None
+        if result.grasps:
+            want = np.fromiter((g.candidate_index for g in result.grasps), np.int64, len(result.grasps))
+            rows = np.searchsorted(prop.crop_index, want)
+            if (rows < len(prop.crop_index)).all() and (
+                prop.crop_index[np.minimum(rows, len(prop.crop_index) - 1)] == want
+            ).all():
+                crops = prop.crops[rows].astype(np.float16)
+        job = _Job(
+            rid,
+            utcnow(),
+            trace,
+            engine,
+            request,
+            out["grasps"],
+            crops,
+            list(arrays) if self.settings.store_clouds else None,
+            [len(a) for a in arrays],
+        )
+        with self._cv:
+            if len(self._queue) >= self.settings.outcomes_queue:
+                accepted = False
+            else:
+                self._queue.append(job)
+                self._pending.add(rid)
+                self._cv.notify()
+                accepted = True
+        if accepted:
+            self.metrics.queue.inc()
+        else:
+            self.metrics.records.labels("dropped").inc()
+            log.warning(
+                "outcome record queue full: this request cannot be reported on",
+                extra={"queued": len(self._queue)},
+            )
+        out["outcome_id"] = rid if accepted else None
+        out["timings_ms"]["store"] = (time.perf_counter() - t0) * 1e3
+
+    def _to_record(self, job: _Job) -> ServedRecord:
+        eng = job.engine
+        req = job.request
+        options = req.model_dump(mode="json", exclude={"clouds", "target"})
+        options["clouds"] = [
+            {
+                "camera_pose": c.camera_pose
+                if c.camera_pose is None or isinstance(c.camera_pose, list)
+                else c.camera_pose.model_dump(),
+                "frame_id": c.frame_id,
+                "points": int(n),
+            }
+            for c, n in zip(req.clouds, job.arrays_seen, strict=False)
+        ]
+        if req.target is not None:
+            options["target"] = (
+                {"box": req.target.box.model_dump()}
+                if req.target.box is not None
+                else {"mask_points": [int(sum(m)) for m in req.target.mask]}
+            )
+        else:
+            options["target"] = None
+        n_points = eng.scorer.n_points if job.crops is None else int(job.crops.shape[1])
+        grasps = []
+        for i, g in enumerate(job.grasps):
+            crop = job.crops[i].tobytes() if job.crops is not None else None
+            grasps.append(
+                ServedGrasp(
+                    grasp_id=int(g["id"]),
+                    type=g["type"],
+                    type_index=int(g["type_index"]),
+                    probability=float(g["probability"]),
+                    probabilities=dict(g["probabilities"]),
+                    pose=_compact_pose(g),
+                    crop=crop,
+                    crop_points=n_points,
+                )
+            )
+        clouds, n_cloud = None, 0
+        if job.arrays is not None:
+            buf = io.BytesIO()
+            named = {f"points_{i}": np.asarray(a, np.float32) for i, a in enumerate(job.arrays)}
+            for i, c in enumerate(options["clouds"]):
+                pose = c["camera_pose"]
+                named[f"camera_pose_{i}"] = (
+                    np.eye(4)
+                    if pose is None
+                    else np.asarray(pose)
+                    if isinstance(pose, list)
+                    else _pose_matrix(pose)
+                )
+            np.savez_compressed(buf, **named)
+            clouds, n_cloud = buf.getvalue(), int(sum(len(a) for a in job.arrays))
+        return ServedRecord(
+            id=job.id,
+            created_at=job.created_at,
+            trace_id=job.trace_id,
+            model_name=eng.model_ref["name"],
+            model_version=eng.model_ref["version"],
+            model_hash=self.model_hash,
+            gripper_name=eng.spec.name,
+            gripper_hash=eng.spec.hash,
+            type_names=list(eng.spec.type_names),
+            options=options,
+            grasps=grasps,
+            clouds=clouds,
+            cloud_points=n_cloud,
+        )
+
+    # -------------------------------------------------------------------- writer thread
+    def _run(self) -> None:
+        backoff = 0.2
+        while True:
+            with self._cv:
+                while not self._queue and not self._stop and time.monotonic() < self._next_prune:
+                    self._cv.wait(max(0.01, self._next_prune - time.monotonic()))
+                if self._stop and (not self._queue or not self.ready):
+                    return
+                batch = [self._queue[i] for i in range(min(BATCH, len(self._queue)))]
+            try:
+                self.ensure_ready()
+                if time.monotonic() >= self._next_prune:
+                    self._prune()
+                if batch:
+                    self._write(batch)
+                backoff = 0.2
+            except StoreUnavailable as exc:
+                self._mark(False, exc, "write")
+                with self._cv:
+                    if self._stop:
+                        return
+                    self._cv.wait(backoff)
+                backoff = min(5.0, backoff * 2)
+            except Exception:
+                log.exception("outcome writer failed; dropping its batch")
+                self.metrics.errors.labels("write").inc()
+                self._done(batch, "dropped")
+
+    def _write(self, batch: list[_Job]) -> None:
+        import sqlalchemy as sa
+
+        records = []
+        for job in batch:
+            if job.record is None:
+                job.record = self._to_record(job)
+            records.append(job.record)
+        try:
+            self.store.record(records)
+        except sa.exc.IntegrityError:
+            # a batch whose commit reached the database before the connection broke: write
+            # one by one, skipping what is already there
+            for rec in records:
+                if not self.store.has_request(rec.id):
+                    self.store.record([rec])
+        self._mark(True)
+        self._done(batch, "stored")
+
+    def _done(self, batch: list[_Job], result: str) -> None:
+        with self._cv:
+            for job in batch:
+                if self._queue and self._queue[0] is job:
+                    self._queue.popleft()
+                self._pending.discard(job.id)
+            self._cv.notify_all()
+        self.metrics.queue.dec(len(batch))
+        self.metrics.records.labels(result).inc(len(batch))
+
+    def _prune(self) -> None:
+        s = self.settings
+        self._next_prune = time.monotonic() + s.outcomes_retention_interval_s
+        if not (s.outcomes_retention_days or s.outcomes_retention_rows or s.outcomes_unreported_hours):
+            return
+        removed = self.store.prune(
+            s.outcomes_retention_days, s.outcomes_retention_rows, s.outcomes_unreported_hours
+        )
+        if any(removed.values()):
+            log.info("outcome retention", extra={"removed": removed})
+
+    def flush(self, timeout: float = 5.0) -> bool:
+        """Wait until everything queued so far is written (False on timeout)."""
+        deadline = time.monotonic() + timeout
+        with self._cv:
+            while self._queue:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return False
+                self._cv.wait(left)
+        return True
+
+    # -------------------------------------------------------------------------- reports
+    def report(self, request_id: str, entries: list[dict]) -> ReportResult:
+        """Commit outcomes before answering. A request still in this worker's queue is
+        written first; one served by another worker moments ago gets a short grace."""
+        self.ensure_ready()
+        try:
+            result = self.store.report(request_id, entries)
+        except NotFound:
+            if request_id in self._pending:
+                if not self.flush(self.settings.outcomes_db_timeout_s):
+                    raise StoreUnavailable("the served request is still waiting for the database") from None
+            else:
+                time.sleep(0.25)  # another worker's writer commits within milliseconds
+            result = self.store.report(request_id, entries)
+        for o in result.outcomes:
+            if o["new"]:
+                label = "success" if o["success"] else "failure"
+                self.metrics.outcomes.labels(o["type"], label).inc()
+                self.metrics.predicted.labels(o["type"], label).observe(o["probability"])
+        return result
+
+
+def _compact_pose(grasp: dict) -> dict:
+    """The grasp's geometry without the 4×4 matrices (they follow from position + quaternion)."""
+    out = {k: grasp[k] for k in POSE_KEYS if k in grasp}
+    for key in ("pose", "pregrasp"):
+        if isinstance(out.get(key), dict):
+            out[key] = {k: v for k, v in out[key].items() if k != "matrix"}
+    return out
+
+
+def _pose_matrix(pose: dict) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    m = np.eye(4)
+    m[:3, :3] = Rotation.from_quat(pose["quaternion"]).as_matrix()
+    m[:3, 3] = pose["position"]
+    return m

@@ -1,0 +1,35 @@
+"""Settings of the web page and its recent-requests buffer (``MULTIGRASP_UI*``).
+
+Why a settings class of its own (like :mod:`multigrasp.outcomes.settings`): the page is an
+optional part of the service with its own knobs, and adding them must not touch the
+service's :class:`~multigrasp.service.settings.Settings` that several people edit.
+"""
+
+from __future__ import annotations
+
+from pydantic import Field, ValidationError
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+from multigrasp.service.settings import SettingsError
+
+
+class UISettings(BaseSettings):
+    """The page at ``GET /ui`` and the in-memory buffer of recent requests it shows."""
+
+    model_config = SettingsConfigDict(env_prefix="MULTIGRASP_", extra="ignore", frozen=True)
+
+    ui: bool = Field(True, description="serve the page at /ui and keep the recent-requests buffer")
+    ui_recent: int = Field(20, ge=1, le=1000, description="requests kept for GET /requests/recent (newest first)")
+    ui_recent_points: int = Field(
+        20_000, ge=100, le=500_000, description="points kept per recent request (the cloud downsampled for display)"
+    )
+    ui_stats_window_s: float = Field(60.0, gt=0, le=3600, description="window of /stats rates and latency quantiles")
+
+
+def load_ui_settings(**overrides: object) -> UISettings:
+    """Settings from the environment, or :class:`SettingsError` naming the bad variables."""
+    try:
+        return UISettings(**overrides)
+    except ValidationError as exc:
+        lines = [f"  MULTIGRASP_{'.'.join(map(str, e['loc'])).upper()}: {e['msg']}" for e in exc.errors()]
+        raise SettingsError("invalid UI settings:\n" + "\n".join(lines)) from None

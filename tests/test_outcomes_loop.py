@@ -1,0 +1,54 @@
+"""bench/outcomes_loop.py's own logic, without its hours of trials: the collection scenes come
+from the training split (the clearing scene draws from the test split only, so the benchmark
+swaps the lists while it makes them), and the verdict reads non-overlapping intervals.
+
+The whole loop (services, trials, export, fine-tune) is checked by ``--smoke`` (minutes).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+BENCH = Path(__file__).resolve().parent.parent / "bench"
+
+
+@pytest.fixture(scope="module")
+def loop():
+    with pytest.MonkeyPatch.context() as mp:
+        mp.syspath_prepend(str(BENCH))  # the script imports bench/_machine.py as a sibling
+        spec = importlib.util.spec_from_file_location("outcomes_loop", BENCH / "outcomes_loop.py")
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+    return module
+
+
+def test_collection_scenes_are_training_split_and_cached_where_the_runner_looks(loop, tmp_path):
+    from multigrasp.sim.clearing.runner import ClearConfig, _scene, trial_seed
+    from multigrasp.sim.objects import load_split
+
+    cfg = ClearConfig(urls={}, out=str(tmp_path), systems=["5type"], trials=1, seed=3, n_large=1, n_pile=2)
+    loop.make_training_scenes(cfg)
+    files = list((tmp_path / "scenes").glob("*.json"))
+    assert len(files) == 1
+    ids = [o["object_id"] for o in json.loads(files[0].read_text())["objects"]]
+    assert len(ids) == 3 and set(ids) <= set(load_split()["train"])
+    # the runner reads the cached scene, not a new test-split one
+    scene = _scene(tmp_path, trial_seed(cfg.seed, 0), cfg.n_large, cfg.n_pile)
+    assert [o.object_id for o in scene.objects] == ids
+    loop.check_split([{"scene": scene.to_json()}], "train")
+    with pytest.raises(SystemExit, match="outside the test split"):
+        loop.check_split([{"scene": scene.to_json()}], "test")
+
+
+def test_verdict_needs_intervals_apart(loop):
+    assert loop.verdict([0.4, 0.6], [0.61, 0.8]) == "helped"
+    assert loop.verdict([0.4, 0.6], [0.2, 0.39]) == "hurt"
+    assert loop.verdict([0.4, 0.6], [0.55, 0.9]) == "within noise"
+    assert loop.verdict(None, [0.5, 0.6]) == "no data"
+    assert loop.overall(["helped", "within noise"]) == "helped"
+    assert loop.overall(["helped", "hurt"]) == "mixed"
+    assert loop.overall(["within noise", "within noise"]) == "within noise"
