@@ -30,13 +30,13 @@ from __future__ import annotations
 
 import io
 import json
-import os
 import zipfile
 from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
 
+from multigrasp import atomic
 from multigrasp.errors import InputError
 
 # The support plane the simulator rests every object on (``multigrasp.sim.label.TABLE_PLANE``,
@@ -165,15 +165,8 @@ def pack(samples: list, meta: dict, n_types: int, max_points: int, rng: np.rando
 
 
 def write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` via a temp file in the same directory + rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "wb") as fh:
-        fh.write(data)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    """Write a shard's bytes so a resume never mistakes half a shard for a whole one."""
+    atomic.write_bytes(path, data)
 
 
 def load_shard(path: str | Path) -> dict[str, np.ndarray]:

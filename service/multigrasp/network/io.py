@@ -20,7 +20,7 @@ from typing import Any
 import torch
 from torch import nn
 
-from .. import __version__
+from .. import __version__, atomic
 from .model import CROP_BOX, EnsembleNets, NetConfig, build_model, count_parameters
 
 FORMAT_VERSION = 1
@@ -83,11 +83,8 @@ def save_model(
         "created": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
         **(extra or {}),
     }
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    torch.save({"card": card, "state_dict": state}, tmp)
-    tmp.replace(path)
+    with atomic.atomic_open(path) as fh:  # a service may be loading the old file right now
+        torch.save({"card": card, "state_dict": state}, fh)
     return card
 
 

@@ -22,13 +22,13 @@ from __future__ import annotations
 import datetime as dt
 import hashlib
 import json
-import os
 from collections import Counter
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from multigrasp import atomic
 from multigrasp.errors import InputError
 
 FORMAT = "multigrasp-outcome-examples"
@@ -114,18 +114,17 @@ def export_examples(
     }
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"outcomes-{content_hash}{SUFFIX}"
-    tmp = out / f".outcomes-{content_hash}.{os.getpid()}.tmp.npz"
-    np.savez_compressed(
-        tmp,
-        crops=crops,
-        labels=labels,
-        object_id=object_id,
-        sample=sample,
-        probability=prob,
-        meta=json.dumps(meta),
-    )
-    tmp.replace(path)
-    (out / "examples.json").write_text(json.dumps({**meta, "file": path.name}, indent=1) + "\n")
+    with atomic.atomic_open(path) as fh:
+        np.savez_compressed(
+            fh,
+            crops=crops,
+            labels=labels,
+            object_id=object_id,
+            sample=sample,
+            probability=prob,
+            meta=json.dumps(meta),
+        )
+    atomic.write_json(out / "examples.json", {**meta, "file": path.name})
     meta["file"] = str(path)
     return meta
 

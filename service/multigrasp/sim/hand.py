@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 import pybullet
 
+from multigrasp import atomic
 from multigrasp.gripper import GripperSpec, GripperSpecError
 
 LINK_NAMES = ("scissor", "proximal", "middle", "distal")
@@ -116,10 +117,8 @@ def urdf_path(spec: GripperSpec) -> Path:
     text = hand_urdf(spec)
     digest = hashlib.sha256(text.encode()).hexdigest()[:12]
     path = Path(tempfile.gettempdir()) / f"multigrasp-hand-{spec.name}-{digest}.urdf"
-    if not path.exists():
-        tmp = path.with_suffix(f".{np.random.default_rng().integers(1 << 30)}.tmp")
-        tmp.write_text(text)
-        tmp.replace(path)
+    if not path.exists():  # every datagen worker may get here at once
+        atomic.write_text(path, text)
     return path
 
 

@@ -13,14 +13,13 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
 
-from .. import encode
+from .. import atomic, encode
 from ..errors import InputError
 from ..gen import Candidates
 from ..shards import SUPPORT_PLANE, off_support_samples, shard_points  # the shard format: no PyBullet
@@ -186,13 +185,11 @@ def load_dataset(
         [p.name for p in paths],
         {"off_support": int(sum(q["n_off_support"] for q in parts))},
     )
-    cache_dir.mkdir(parents=True, exist_ok=True)
-    tmp = cache.with_name(f"{cache.name}.{os.getpid()}.tmp.npz")  # concurrent trainings build it side by side
-    np.savez(
-        tmp, crops=ds.crops, labels=ds.labels, object_id=ds.object_id, sample=ds.sample,
-        type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash, excluded=json.dumps(ds.excluded),
-    )
-    tmp.replace(cache)
+    with atomic.atomic_open(cache) as fh:  # concurrent trainings may build it side by side
+        np.savez(
+            fh, crops=ds.crops, labels=ds.labels, object_id=ds.object_id, sample=ds.sample,
+            type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash, excluded=json.dumps(ds.excluded),
+        )
     return ds
 
 

@@ -8,13 +8,13 @@ their type.
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
 import numpy as np
 from scipy.stats import rankdata
 
+from .. import atomic
 from ..errors import InputError
 
 
@@ -113,11 +113,7 @@ def _jsonable(obj):
 
 
 def write_json(path: str | Path, data: dict) -> None:
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(_jsonable(data), indent=1) + "\n")
-    tmp.replace(path)
+    atomic.write_json(path, _jsonable(data))
 
 
 def evaluate_scorer(scorer, crops: np.ndarray, labels: np.ndarray, type_names: list[str]) -> dict:

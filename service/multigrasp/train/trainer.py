@@ -20,6 +20,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from .. import atomic
 from ..errors import InputError
 from ..gripper import load_gripper
 from ..network import (
@@ -302,15 +303,15 @@ def train(opts: TrainOptions) -> dict:
         if opts.progress:
             tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} AUC {val_auc:.3f} "
                        f"(best epoch {state['best_epoch']})")
-        torch.save(
-            {
-                "model": model.state_dict(), "optim": optim.state_dict(), "sched": sched.state_dict(),
-                "state": state, "best_model": best_state, "torch_rng": torch.get_rng_state(),
-                "dataset_hash": ds.hash, "options": asdict(opts),
-            },
-            ckpt_path.with_name(ckpt_path.name + ".tmp"),
-        )
-        ckpt_path.with_name(ckpt_path.name + ".tmp").replace(ckpt_path)
+        with atomic.atomic_open(ckpt_path) as fh:  # a kill mid-save must leave the last checkpoint
+            torch.save(
+                {
+                    "model": model.state_dict(), "optim": optim.state_dict(), "sched": sched.state_dict(),
+                    "state": state, "best_model": best_state, "torch_rng": torch.get_rng_state(),
+                    "dataset_hash": ds.hash, "options": asdict(opts),
+                },
+                fh,
+            )
         if state["bad"] >= opts.patience:
             stop_reason = "early stop"
             break
