@@ -3,8 +3,9 @@
 ``propose`` runs stages 1–5 (assembly, GEN, filters, TF) and needs no network;
 ``detect`` adds EVAL through a ``scorer`` callable — crops (k×N×3 float32) → k×n
 probabilities — so this module never imports torch. Ranking takes the max entries of S
-over feasible (candidate, type) pairs. When nothing is feasible it regenerates up to
-``max_retries`` more times, doubling k, as the paper's real-robot run does.
+over feasible (candidate, type) pairs. When nothing is feasible, or nothing scores above
+``min_probability``, it regenerates up to ``max_retries`` more times, doubling k, as the
+paper's real-robot run does (one loop: ``_rounds``).
 
 Two options beyond the paper, both off unless asked for: ``segments`` (object-aware
 candidates: a filter after the paper's, :mod:`multigrasp.segments`) and ``history``
@@ -15,8 +16,8 @@ candidates: a filter after the paper's, :mod:`multigrasp.segments`) and ``histor
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -181,6 +182,69 @@ def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed
     return Proposal(scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels)
 
 
+@dataclass
+class _Assembled:
+    """An assembled (and, with ``segments`` on, segmented) scene, ready for proposal rounds."""
+
+    cloud: cloud_mod.SceneCloud
+    labels: np.ndarray | None
+    counts: dict[str, int]
+    timings: dict[str, float]
+    started: float
+
+
+def _assemble(clouds, camera_poses, options: DetectOptions) -> _Assembled:
+    t0 = time.perf_counter()
+    scene = cloud_mod.assemble(
+        clouds, camera_poses, workspace=options.workspace, table=options.table,
+        voxel_size=options.voxel_size, masks=options.target_mask, seed=options.seed,
+    )
+    t1 = time.perf_counter()
+    timings = {"assembly_ms": (t1 - t0) * 1e3, **scene.timings}
+    labels, counts = None, dict(scene.counts)
+    if options.segments is not None:  # once per scene: every round filters against the same objects
+        labels = segments_mod.segment(scene.points, options.segments)
+        counts |= {"segments": len(np.unique(labels[labels >= 0])),
+                   "segment_noise_points": int((labels < 0).sum())}
+        timings["segments_ms"] = (time.perf_counter() - t1) * 1e3
+    return _Assembled(scene, labels, counts, timings, t0)
+
+
+def _rounds(sc: _Assembled, options: DetectOptions, spec: GripperSpec) -> Iterator[Proposal]:
+    """The paper's retry protocol, written once: round r (0 … ``max_retries``) samples
+    k·2^r candidates with seed + r. The caller stops pulling when a round gives it what it
+    needs (``propose``: a feasible candidate; ``detect``: a grasp above ``min_probability``).
+    Each yielded proposal's stage timings are summed over the rounds so far."""
+    if len(sc.cloud.points) == 0:
+        return
+    type_mask = options.type_mask(spec)
+    spent: dict[str, float] = {}
+    for r in range(options.max_retries + 1):
+        prop = _propose_once(sc.cloud, options, spec, int(options.num_candidates) << r, options.seed + r,
+                             type_mask, sc.labels)
+        prop.rounds = r + 1
+        spent = {k: spent.get(k, 0.0) + v for k, v in prop.timings.items()}
+        prop.timings = dict(spent)
+        yield prop
+
+
+def _finish(sc: _Assembled, prop: Proposal | None, options: DetectOptions, spec: GripperSpec) -> Proposal:
+    """The last round's proposal with the scene's timings and counts (an empty one, with
+    the counts that explain it, when assembly left no points)."""
+    if prop is None:
+        empty = Candidates(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros(0, np.int64))
+        feas = feasibility(sc.cloud, empty, spec)
+        prop = Proposal(sc.cloud, empty, feas, feas.mask, np.zeros((0, options.n_points, 3), np.float32),
+                        np.zeros(0, np.int64), {}, dict(feas.counts), 0)
+    prop.timings = {**sc.timings, **prop.timings}
+    if sc.labels is not None:  # the segmentation exists only for the filter: counted in the filters' stage
+        prop.timings["filters_ms"] = prop.timings.get("filters_ms", 0.0) + sc.timings["segments_ms"]
+        prop.segment_labels = sc.labels
+    prop.timings["proposal_ms"] = (time.perf_counter() - sc.started) * 1e3
+    prop.counts = {**sc.counts, **prop.counts, "rounds": prop.rounds}
+    return prop
+
+
 def propose(
     clouds, camera_poses, options: DetectOptions | None = None, spec: GripperSpec | None = None
 ) -> Proposal:
@@ -188,42 +252,12 @@ def propose(
     while nothing is feasible). Timings in ms; counts explain an empty result."""
     spec = spec or load_gripper()
     options = (options or DetectOptions()).validated(spec)
-    t0 = time.perf_counter()
-    scene = cloud_mod.assemble(
-        clouds, camera_poses, workspace=options.workspace, table=options.table,
-        voxel_size=options.voxel_size, masks=options.target_mask, seed=options.seed,
-    )
-    t1 = time.perf_counter()
-    labels, seg_extra = None, {}
-    if options.segments is not None:  # once per scene: every round filters against the same objects
-        labels = segments_mod.segment(scene.points, options.segments)
-        seg_extra = {"segments": len(np.unique(labels[labels >= 0])),
-                     "segment_noise_points": int((labels < 0).sum())}
-    t1s = time.perf_counter()
-    type_mask = options.type_mask(spec)
-    k = int(options.num_candidates)
+    sc = _assemble(clouds, camera_poses, options)
     prop = None
-    for round_ in range(options.max_retries + 1):
-        if len(scene.points) == 0:
-            break
-        prop = _propose_once(scene, options, spec, k, options.seed + round_, type_mask, labels)
-        prop.rounds = round_ + 1
+    for prop in _rounds(sc, options, spec):
         if len(prop.crop_index):
             break
-        k *= 2
-    if prop is None:  # nothing left after assembly: an empty proposal with the counts
-        empty = Candidates(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros(0, np.int64))
-        feas = feasibility(scene, empty, spec)
-        prop = Proposal(scene, empty, feas, feas.mask, np.zeros((0, options.n_points, 3), np.float32),
-                        np.zeros(0, np.int64), {}, dict(feas.counts), 0)
-    prop.timings = {"assembly_ms": (t1 - t0) * 1e3, **scene.timings, **prop.timings}
-    if labels is not None:  # the segmentation exists only for the filter: counted in the filters' stage
-        prop.timings["segments_ms"] = (t1s - t1) * 1e3
-        prop.timings["filters_ms"] = prop.timings.get("filters_ms", 0.0) + prop.timings["segments_ms"]
-        prop.segment_labels = labels
-    prop.timings["proposal_ms"] = (time.perf_counter() - t0) * 1e3
-    prop.counts = {**scene.counts, **seg_extra, **prop.counts, "rounds": prop.rounds}
-    return prop
+    return _finish(sc, prop, options, spec)
 
 
 def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectOptions) -> list[Grasp]:
@@ -255,21 +289,23 @@ def detect(
     clouds, camera_poses, options: DetectOptions | None = None, spec: GripperSpec | None = None,
     scorer: Scorer | None = None,
 ) -> DetectionResult:
-    """``propose`` + EVAL (``scorer``) + ranking. If every feasible candidate scores below
-    ``min_probability``, the retry protocol runs again with doubled k."""
+    """``propose`` + EVAL (``scorer``) + ranking, in the same retry protocol: a round runs
+    again with doubled k when nothing is feasible or every feasible candidate scores below
+    ``min_probability``."""
     if scorer is None:
         raise ValueError("detect needs a scorer: crops (k×N×3 float32) → k×n probabilities")
     spec = spec or load_gripper()
     options = (options or DetectOptions()).validated(spec)
-    t0 = time.perf_counter()
-    prop = propose(clouds, camera_poses, options, spec)
+    sc = _assemble(clouds, camera_poses, options)
     eval_ms = 0.0
     grasps: list[Grasp] = []
-    rounds_left = options.max_retries + 1 - prop.rounds
     history_counts: dict[str, int] = {}
-    while True:
+    prop = None
+    for prop in _rounds(sc, options, spec):
+        if not len(prop.crop_index):
+            continue
         t = time.perf_counter()
-        scores = scorer(prop.crops) if len(prop.crop_index) else np.zeros((0, spec.n_types))
+        scores = scorer(prop.crops)
         eval_ms += (time.perf_counter() - t) * 1e3
         if options.history is not None:  # after EVAL, before ranking
             ci = prop.crop_index
@@ -279,19 +315,10 @@ def detect(
             )
             history_counts = {"history_failures": len(options.history), "history_downweighted": lowered}
         grasps = rank(prop, scores, spec, options)
-        if grasps or rounds_left <= 0 or len(prop.scene.points) == 0:
+        if grasps:
             break
-        # feasible but nothing good enough: regenerate with doubled k (paper's retry)
-        bigger = replace(options, num_candidates=int(len(prop.candidates) * 2) or options.num_candidates * 2,
-                         seed=options.seed + prop.rounds, max_retries=0)
-        again = _propose_once(prop.scene, bigger, spec, bigger.num_candidates, bigger.seed, bigger.type_mask(spec),
-                              prop.segment_labels)
-        again.rounds = prop.rounds + 1
-        again.timings = {**prop.timings, **{k: prop.timings.get(k, 0) + v for k, v in again.timings.items()}}
-        again.counts = {**prop.counts, **again.counts, "rounds": again.rounds}
-        prop = again
-        rounds_left -= 1
-    timings = {**prop.timings, "eval_ms": eval_ms, "total_ms": (time.perf_counter() - t0) * 1e3}
+    prop = _finish(sc, prop, options, spec)
+    timings = {**prop.timings, "eval_ms": eval_ms, "total_ms": (time.perf_counter() - sc.started) * 1e3}
     counts = {**prop.counts, **history_counts, "scored": len(prop.crop_index), "returned": len(grasps)}
     return DetectionResult(grasps, prop, timings, counts)
 
