@@ -8,6 +8,7 @@ from __future__ import annotations
 import datetime as dt
 import math
 import uuid
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -256,7 +257,7 @@ def test_export_examples_label_only_the_executed_type(store, tmp_path):
     meta = export_examples(list(store.examples()), tmp_path / "ex", source=store.describe())
     assert meta["examples"] == 6 and meta["requests"] == 6 and meta["n_points"] == N_POINTS
     again = export_examples(list(store.examples()), tmp_path / "ex")
-    assert again["file"] == meta["file"]  # same outcomes, same file
+    assert again["file"] == meta["file"] and again["replaced"] == []  # same outcomes, same file
     ds = load_examples(tmp_path / "ex", N_POINTS)
     assert ds.type_names == TYPES and ds.labels.shape == (6, 5) and ds.crops.dtype == np.float16
     for row, rid in enumerate(ds.object_id):
@@ -268,3 +269,18 @@ def test_export_examples_label_only_the_executed_type(store, tmp_path):
     assert len(set(ds.sample.tolist())) == 6
     with pytest.raises(Exception, match="points"):
         load_examples(tmp_path / "ex", 256)
+
+
+def test_a_second_export_into_one_folder_replaces_the_first_so_nothing_counts_twice(store, tmp_path):
+    rng = np.random.default_rng(5)
+    records = [served(rng, 2) for _ in range(5)]
+    store.record(records)
+    for rec in records[:3]:
+        store.report(rec.id, [{"grasp_id": rec.grasps[0].grasp_id, "success": True}])
+    first = export_examples(list(store.examples()), tmp_path / "ex")
+    for rec in records[3:]:  # the robot reports two more; the user exports again into the same folder
+        store.report(rec.id, [{"grasp_id": rec.grasps[1].grasp_id, "success": False}])
+    second = export_examples(list(store.examples()), tmp_path / "ex")
+    assert second["file"] != first["file"] and second["replaced"] == [Path(first["file"]).name]
+    ds = load_examples(tmp_path / "ex", N_POINTS)
+    assert len(ds.labels) == 5 and sorted(ds.object_id.tolist()) == sorted(r.id for r in records)

@@ -51,7 +51,9 @@ def export_examples(
 ) -> dict[str, Any]:
     """Write ``rows`` (from :meth:`OutcomeStore.examples`) to ``out``; returns the meta.
 
-    Only rows of one gripper (``gripper_hash``, default: the one with the most outcomes) and
+    An export is a snapshot of the store: it replaces any earlier export in ``out`` (listed
+    in ``meta["replaced"]``), since training reads every example file in a folder and two
+    snapshots of one store would count each outcome they share twice. Only rows of one gripper (``gripper_hash``, default: the one with the most outcomes) and
     one crop size can go into one file; others are counted in ``meta["skipped"]``."""
     out = Path(out)
     skipped: Counter = Counter()
@@ -124,6 +126,10 @@ def export_examples(
             probability=prob,
             meta=json.dumps(meta),
         )
+    replaced = [old for old in example_files(out) if old != path]
+    for old in replaced:  # after the new file is in place: a crash here loses nothing
+        old.unlink()
+    meta["replaced"] = [old.name for old in replaced]
     atomic.write_json(out / "examples.json", {**meta, "file": path.name})
     meta["file"] = str(path)
     return meta
