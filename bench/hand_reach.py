@@ -20,9 +20,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-
-sys.path.insert(0, str(Path(__file__).parent))
-from _machine import cpu_name
+from _machine import cpu_name  # bench/ is on sys.path when run as a script
 
 
 def main(argv: list[str] | None = None) -> dict:

@@ -30,7 +30,7 @@ from _machine import cpu_name
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results" / "image.json"
 SERVING_MODULES = ("multigrasp.commands.serve, multigrasp.service.app, multigrasp.detect, "
-                   "multigrasp.network.scorer, multigrasp.cloud, open3d")
+                   "multigrasp.network.scorer, multigrasp.cloud")
 
 
 def _du_mb(path: Path) -> float:

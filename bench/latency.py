@@ -38,7 +38,6 @@ import json
 import os
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -47,9 +46,8 @@ import time
 from pathlib import Path
 
 import numpy as np
-
-sys.path.insert(0, str(Path(__file__).parent))
-from _machine import cpu_name, matmul_peak
+from _machine import cpu_name, matmul_peak  # bench/ is on sys.path when run as a script
+from multigrasp.net import free_port
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "latency.json"
@@ -61,7 +59,7 @@ CONTAINER_ENV = {
     "MALLOC_MMAP_THRESHOLD_": str(1 << 30),
     "MALLOC_TRIM_THRESHOLD_": str(1 << 30),
 }
-# the standard request (bench/_scenes.py's table and workspace; no retries so that every
+# the standard request (multigrasp.testing.scenes's table and workspace; no retries so that every
 # request does the same work)
 TABLE_PLANE = (0.0, 0.0, 1.0, 0.0)
 WORKSPACE = ((-0.35, -0.35, -0.05), (0.35, 0.35, 0.5))
@@ -97,12 +95,6 @@ def flops_per_crop(model_path: Path) -> tuple[float, dict]:
 
 
 # ------------------------------------------------------------------------------- service
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 class Service:
     """``multigrasp serve`` in a subprocess, with an RSS sampler on its process tree."""
 
@@ -301,7 +293,7 @@ def main() -> int:
         "--scene",
         choices=["example", "analytic"],
         default="example",
-        help="example: examples/scene.npz (the standard scene); analytic: bench/_scenes.py's full 2 × 640×480 "
+        help="example: examples/scene.npz (the standard scene); analytic: multigrasp.testing.scenes's full 2 × 640×480 "
         "ray-cast table (more feasible candidates reach the network)",
     )
     ap.add_argument("--clients", default="1,2,4", help="client counts for the throughput runs ('' = none)")
@@ -350,11 +342,10 @@ def main() -> int:
         env["MULTIGRASP_REQUEST_TIMEOUT_S"] = "3600"  # paper-size requests are slow; measure, don't 504
         env.setdefault("MULTIGRASP_LOG_JSON", "true")
         if args.scene == "analytic":
-            sys.path.insert(0, str(ROOT / "bench"))
-            from _scenes import two_camera_scene
+            from multigrasp.testing.scenes import two_camera_scene
 
             clouds, poses = two_camera_scene()
-            scene_name = "bench/_scenes.py analytic ray-cast, 2 × 640×480"
+            scene_name = "multigrasp.testing.scenes analytic ray-cast, 2 × 640×480"
         else:
             clouds, poses = load_scene(SCENE)
             scene_name = str(SCENE.relative_to(ROOT))

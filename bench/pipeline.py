@@ -3,7 +3,7 @@
 ``bench/results/pipeline.json``.
 
 Scenes: the headline figures are on the analytic ray-cast table scene of
-``bench/_scenes.py`` — two full 640×480 views (614 400 points), which is what the issue asks
+``multigrasp.testing.scenes`` — two full 640×480 views (614 400 points), which is what the issue asks
 to time. The simulator's ``service/multigrasp/examples/scene.npz`` (PyBullet-rendered, but
 subsampled to 150 k points per view to keep the file small) is timed too when it exists,
 under ``other_scenes``. The table plane is given (the service's usual case); ``--table
@@ -23,21 +23,19 @@ import json
 import os
 import platform
 import statistics
-import sys
 import time
 from pathlib import Path
 
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE))
 EXAMPLE = HERE.parent / "service" / "multigrasp" / "examples" / "scene.npz"
 
 STAGES = [
     ("assembly_ms", "assembly (merge, workspace, table, voxel, neighbour grid)"),
     ("merge_crop_ms", "  transform + workspace + table (fused)"),
     ("voxel_ms", "  voxel grid 3 mm"),
-    ("kdtree_ms", "  neighbour grid (KD-tree without numba)"),
+    ("kdtree_ms", "  neighbour grid"),
     ("normals_ms", "normals (only where GEN needs them)"),
     ("gen_ms", "GEN incl. normals"),
     ("cloud_filters_ms", "filters: cloud collision + points between fingers"),
@@ -50,11 +48,11 @@ STAGES = [
 
 def load_scenes():
     """[(name, clouds, poses, description)], the full-resolution analytic scene first."""
-    from _scenes import two_camera_scene
+    from multigrasp.testing.scenes import two_camera_scene
 
     clouds, poses = two_camera_scene()
     out = [("analytic_640x480", clouds, poses,
-            "bench/_scenes.py analytic ray-cast (table + 6 objects), 2 × 640×480 = 614 400 points")]
+            "multigrasp.testing.scenes analytic ray-cast (table + 6 objects), 2 × 640×480 = 614 400 points")]
     if EXAMPLE.exists():
         from multigrasp.cloud_io import load_scene as load
 
@@ -129,15 +127,6 @@ def side_by_side(clouds, poses, options, spec):
 
     out["gen_neighbours_grid_build_and_query_ms"] = best(grid_query)
     out["gen_neighbours_kdtree_build_and_query_ms"] = best(kdtree_query)
-    from multigrasp.detect import propose
-
-    saved = _kernels.HAVE_NUMBA
-    _kernels.HAVE_NUMBA = False
-    try:
-        t = propose(clouds, poses, options, spec).timings
-        out["numpy_reference"] = {k: round(t.get(k, 0.0), 1) for k, _ in STAGES}
-    finally:
-        _kernels.HAVE_NUMBA = saved
     return out
 
 
@@ -150,9 +139,9 @@ def main() -> int:
     parser.add_argument("--no-compare", action="store_true", help="skip the numpy/open3d comparisons")
     args = parser.parse_args()
 
-    from _scenes import TABLE_PLANE, WORKSPACE
     from multigrasp.detect import DetectOptions
     from multigrasp.gripper import load_gripper
+    from multigrasp.testing.scenes import TABLE_PLANE, WORKSPACE
 
     spec = load_gripper()
     scenes = load_scenes()

@@ -37,12 +37,10 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from _machine import cpu_name, matmul_peak  # bench/ is on sys.path when run as a script
 from multigrasp.network import build_model, count_parameters
 from multigrasp.network.scorer import Scorer, cpu_has_amx, probe_crops
 from torch.utils.flop_counter import FlopCounterMode
-
-sys.path.insert(0, str(Path(__file__).parent))
-from _machine import cpu_name, matmul_peak
 
 RESULTS = Path(__file__).parent / "results" / "score.json"
 

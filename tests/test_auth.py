@@ -13,7 +13,7 @@ import time
 import httpx
 import numpy as np
 import pytest
-from conftest import start_server
+from helpers.server import start_server
 from multigrasp_client import GraspClient
 from multigrasp_client.errors import Unauthorized
 

@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 import pytest
-from conftest import GUARD_KEY, AdmissionHold, json_request
+from helpers.server import GUARD_KEY, AdmissionHold, json_request
 from multigrasp_client import (
     AsyncGraspClient,
     ConnectionFailed,
@@ -162,7 +162,7 @@ def test_detect_verb_writes_grasps_and_a_plot(server, scene, tmp_path):
     import sys
 
     import numpy as np
-    from conftest import ROOT
+    from helpers.paths import ROOT
 
     path = tmp_path / "scene.npz"
     np.savez(
@@ -227,7 +227,7 @@ def test_readme_example_runs_against_the_live_service(server, capsys):
     """The snippet in client/README.md, verbatim but for the URL, on the bundled example scene."""
     import re
 
-    from conftest import ROOT
+    from helpers.paths import ROOT
 
     text = (ROOT / "client" / "README.md").read_text()
     code = re.search(r"```python\n(.*?)```", text, re.DOTALL).group(1)
@@ -253,7 +253,7 @@ def test_client_needs_only_numpy_and_httpx(tmp_path):
     import subprocess
     import sys
 
-    from conftest import ROOT
+    from helpers.paths import ROOT
 
     code = (
         "import sys, numpy as np, multigrasp_client as m\n"

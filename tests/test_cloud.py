@@ -3,10 +3,19 @@
 from __future__ import annotations
 
 import numpy as np
+import oracles
 import pytest
-from analytic import Box, Sphere, view, views
+from helpers.scenes import view, views
 from multigrasp import _kernels
-from multigrasp.cloud import assemble, pose_to_matrix, voxel_downsample
+from multigrasp.cloud import (
+    NORMAL_RADIUS,
+    TABLE_THRESHOLD_M,
+    SceneCloud,
+    assemble,
+    pose_to_matrix,
+    valid_rows,
+    voxel_downsample,
+)
 from multigrasp.cloud_io import (
     load_scene,
     read_npy_bytes,
@@ -17,6 +26,7 @@ from multigrasp.cloud_io import (
     write_ply,
 )
 from multigrasp.errors import InputError
+from multigrasp.testing.scenes import Box, Sphere
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
@@ -73,17 +83,83 @@ def test_workspace_crop_and_voxel_grid():
     assert len(pts) == 2 and np.allclose(pts[0], [0.0005, 0, 0])
 
 
-def test_compiled_and_numpy_assembly_agree(monkeypatch):
+def test_assembly_matches_the_oracles():
+    """``assemble``'s compiled merge (transform, crop, table) and voxel grid against the numpy
+    references, step by step."""
     clouds, poses = views([SPHERE, Box((0.15, 0.1, 0.02), (0.02, 0.04, 0.02))], EYES, noise=0.001)
     masks = [c[:, 0] > 0 for c in clouds]
-    kw = {"table": (0, 0, 1, 0), "workspace": ((-0.25, -0.25, -0.1), (0.25, 0.25, 0.3)), "masks": masks}
-    fast = assemble(clouds, poses, **kw)
-    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
-    ref = assemble(clouds, poses, **kw)
-    assert fast.counts == ref.counts
-    assert np.allclose(fast.points, ref.points, atol=1e-12)
-    assert np.array_equal(fast.camera_index, ref.camera_index)
-    assert np.array_equal(fast.target_mask, ref.target_mask) and 0 < fast.target_mask.sum() < len(fast)
+    ws = np.array([(-0.25, -0.25, -0.1), (0.25, 0.25, 0.3)])
+    plane = np.array([0.0, 0, 1, 0])
+    fast = assemble(clouds, poses, table=plane, workspace=ws, masks=masks)
+    parts, cams, kept, n_box = [], [], [], 0
+    for i, (c, p) in enumerate(zip(clouds, poses)):
+        valid = valid_rows(c)
+        c, m = (c, masks[i]) if valid is None else (c[valid], masks[i][valid])
+        pts, keep, inside, _ = oracles.transform_filter(c, p[:3, :3], p[:3, 3], ws[0], ws[1], True, plane,
+                                                        TABLE_THRESHOLD_M, True)
+        parts.append(pts)
+        cams.append(np.full(len(pts), i, np.int16))
+        kept.append(m[keep])
+        n_box += inside
+    world = np.concatenate(parts)
+    assert fast.counts["after_workspace"] == n_box and fast.counts["after_table"] == len(world)
+    points, cam, mask = oracles.voxel_downsample(world, 0.003, np.concatenate(cams), np.concatenate(kept))
+    assert np.allclose(fast.points, points, atol=1e-12)
+    assert np.array_equal(fast.camera_index, cam)
+    assert np.array_equal(fast.target_mask, mask) and 0 < fast.target_mask.sum() < len(fast)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_transform_filter_matches_its_oracle(seed):
+    rng = np.random.default_rng(seed)
+    pts = rng.uniform(-0.5, 0.5, (5000, 3))
+    rot = Rotation.random(random_state=seed).as_matrix()
+    trans = rng.uniform(-0.2, 0.2, 3)
+    lo, hi = np.array([-0.3, -0.25, -0.2]), np.array([0.25, 0.3, 0.35])
+    plane = np.r_[rng.normal(size=3), 0.05]
+    plane[:3] /= np.linalg.norm(plane[:3])
+    for use_box in (True, False):
+        for use_plane in (True, False):
+            got = _kernels.transform_filter(pts, rot, trans, lo, hi, use_box, plane, 0.01, use_plane)
+            ref = oracles.transform_filter(pts, rot, trans, lo, hi, use_box, plane, 0.01, use_plane)
+            assert np.array_equal(got[1], ref[1]) and got[2] == ref[2] and got[3] == ref[3]
+            assert np.allclose(got[0], ref[0], atol=1e-12)
+            assert 0 < got[1].sum() < len(pts) or not (use_box or use_plane)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_voxel_hash_matches_the_sorting_oracle(seed):
+    rng = np.random.default_rng(seed)
+    pts = rng.uniform(-0.1, 0.1, (20000, 3))
+    cam = rng.integers(0, 3, len(pts)).astype(np.int16)
+    mask = rng.random(len(pts)) < 0.1
+    got = voxel_downsample(pts, 0.004, cam, mask)
+    ref = oracles.voxel_downsample(pts, 0.004, cam, mask)
+    assert len(got[0]) == len(ref[0]) < len(pts)
+    assert np.allclose(got[0], ref[0], atol=1e-12)
+    assert np.array_equal(got[1], ref[1]) and np.array_equal(got[2], ref[2])
+    only_cam = voxel_downsample(pts, 0.004, cam)
+    assert np.array_equal(only_cam[1], oracles.voxel_downsample(pts, 0.004, cam)[1])
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_grid_knn_and_radius_normals_match_their_oracles(seed):
+    """GEN's neighbour query and the PCA normals on a random cloud: a noisy surface (defined
+    normals) plus scattered points (sparse neighbourhoods), against scipy."""
+    rng = np.random.default_rng(seed)
+    surface = rng.uniform(-0.05, 0.05, (3000, 3)) * [1, 1, 0] + rng.normal(0, 0.0005, (3000, 3))
+    pts = np.concatenate([surface, rng.uniform(-0.06, 0.06, (1000, 3))])
+    cams = np.array([[0.0, 0.0, 0.5], [0.3, 0.0, 0.3]])
+    scene = SceneCloud(pts, rng.integers(0, 2, len(pts)), cams, None, {})
+    idx = rng.choice(len(pts), 500, replace=False)
+    dist, nn = scene.neighbours(idx, 24, 0.008)
+    ref_dist, ref_nn = oracles.grid_knn(pts, idx, 24, 0.008)
+    assert np.array_equal(nn, ref_nn) and np.isinf(dist).any() and np.isfinite(dist).any()
+    assert np.allclose(dist, ref_dist, atol=1e-12)
+    normals = scene.normals_at(idx)
+    ref = oracles.radius_normals(pts, idx, NORMAL_RADIUS, cams[scene.camera_index[idx]])
+    assert np.allclose(normals, ref, atol=1e-6)
+    assert 0.5 < (np.linalg.norm(normals, axis=1) > 0).mean() < 1
 
 
 def test_pose_forms_agree():
@@ -105,18 +181,18 @@ GOOD = np.random.default_rng(0).uniform(-0.1, 0.1, (50, 3))
     ("clouds", "poses", "field"),
     [
         ([], [], "clouds"),
-        ([np.zeros((0, 3))], [np.eye(4)], "clouds[0]"),
-        ([GOOD[:, :2]], [np.eye(4)], "clouds[0]"),
-        ([np.array([["a", "b", "c"]])], [np.eye(4)], "clouds[0]"),
-        ([np.full((5, 3), np.nan)], [np.eye(4)], "clouds[0]"),  # no valid point (some invalid ones are dropped)
-        ([GOOD, np.array([[0, np.inf, 0], [0.0, 0.0, 0.0]])], [np.eye(4), np.eye(4)], "clouds[1]"),
-        ([GOOD * 1000], [np.eye(4)], "clouds[0]"),  # millimetres
+        ([np.zeros((0, 3))], [np.eye(4)], "clouds[0].points"),
+        ([GOOD[:, :2]], [np.eye(4)], "clouds[0].points"),
+        ([np.array([["a", "b", "c"]])], [np.eye(4)], "clouds[0].points"),
+        ([np.full((5, 3), np.nan)], [np.eye(4)], "clouds[0].points"),  # no valid point (some invalid ones are dropped)
+        ([GOOD, np.array([[0, np.inf, 0], [0.0, 0.0, 0.0]])], [np.eye(4), np.eye(4)], "clouds[1].points"),
+        ([GOOD * 1000], [np.eye(4)], "clouds[0].points"),  # millimetres
         ([GOOD, GOOD], [np.eye(4)], "camera_poses"),
-        ([GOOD], [np.diag([2.0, 2, 2, 1])], "camera_poses[0]"),  # scale is not a rotation
-        ([GOOD], [np.diag([1.0, 1, -1, 1])], "camera_poses[0]"),  # mirror
-        ([GOOD], [np.ones((3, 3))], "camera_poses[0]"),
-        ([GOOD], [([0, 0, 0], [0, 0, 0, 0])], "camera_poses[0].quaternion"),
-        ([GOOD], [([0, 0, np.nan], [0, 0, 0, 1])], "camera_poses[0].position"),
+        ([GOOD], [np.diag([2.0, 2, 2, 1])], "clouds[0].camera_pose"),  # scale is not a rotation
+        ([GOOD], [np.diag([1.0, 1, -1, 1])], "clouds[0].camera_pose"),  # mirror
+        ([GOOD], [np.ones((3, 3))], "clouds[0].camera_pose"),
+        ([GOOD], [([0, 0, 0], [0, 0, 0, 0])], "clouds[0].camera_pose.quaternion"),
+        ([GOOD], [([0, 0, np.nan], [0, 0, 0, 1])], "clouds[0].camera_pose.position"),
     ],
 )
 def test_bad_input_names_the_field(clouds, poses, field):
@@ -241,13 +317,12 @@ def test_a_damaged_npy_header_is_an_input_error():
             read_npy_bytes(data)
 
 
-def test_normals_face_the_camera_and_both_paths_agree(monkeypatch):
+def test_normals_face_the_camera_and_match_the_oracle():
     clouds, poses = views([SPHERE], EYES)
     scene = assemble(clouds, poses, table=(0, 0, 1, 0))
     idx = np.arange(len(scene))
     fast = scene.normals_at(idx)
-    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
-    ref = scene.normals_at(idx)
+    ref = oracles.radius_normals(scene.points, idx, NORMAL_RADIUS, scene.camera_positions[scene.camera_index])
     assert np.allclose(np.abs(np.einsum("ij,ij->i", fast, ref)), np.linalg.norm(fast, axis=1) ** 2, atol=1e-9)
     defined = np.linalg.norm(fast, axis=1) > 0
     assert defined.mean() > 0.95  # zero only where < 3 neighbours or all on a line

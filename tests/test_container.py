@@ -23,7 +23,8 @@ from pathlib import Path
 import httpx
 import pytest
 import yaml
-from conftest import ROOT, json_request, start_server
+from helpers.paths import ROOT
+from helpers.server import json_request, start_server
 from prometheus_client.parser import text_string_to_metric_families
 
 DOCKERFILE = ROOT / "Dockerfile"

@@ -6,11 +6,12 @@ import json
 
 import numpy as np
 import pytest
-from analytic import DEFAULT_OBJECTS, TABLE_PLANE, Box, Sphere, views
+from helpers.scenes import views
 from multigrasp import cli
 from multigrasp.detect import DetectOptions, detect, propose
 from multigrasp.errors import InputError
 from multigrasp.gripper import load_gripper
+from multigrasp.testing.scenes import DEFAULT_OBJECTS, TABLE_PLANE, Box, Sphere
 
 SPEC = load_gripper()
 EYES = [(0.4, -0.6, 0.6), (-0.4, -0.6, 0.6)]

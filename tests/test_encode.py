@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from analytic import DEFAULT_OBJECTS, TABLE_PLANE, views
-from multigrasp import _kernels
+import oracles
+from helpers.scenes import views
 from multigrasp.cloud import assemble
 from multigrasp.encode import CROP_BOX, crop
 from multigrasp.gen import Candidates, generate
+from multigrasp.testing.scenes import DEFAULT_OBJECTS, TABLE_PLANE
 from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
@@ -24,14 +25,9 @@ def _sorted(a):
 
 
 def _both(points, cands, n, seed=0):
-    """The compiled crop and the numpy reference: they must be identical."""
+    """The compiled crop and its numpy oracle: they must be identical."""
     fast = crop(points, cands, n_points=n, seed=seed)
-    saved = _kernels.HAVE_NUMBA
-    _kernels.HAVE_NUMBA = False
-    try:
-        ref = crop(points, cands, n_points=n, seed=seed)
-    finally:
-        _kernels.HAVE_NUMBA = saved
+    ref = oracles.crop(points, cands, n, seed=seed)
     assert np.array_equal(fast[1], ref[1])
     assert np.allclose(fast[0], ref[0], atol=1e-6)
     return fast
@@ -82,3 +78,19 @@ def test_crops_of_a_scene_for_many_candidates():
     assert crops.shape == (50, 256, 3) and valid.all()
     # the candidate point itself is at the origin of its frame: the crop holds points near it
     assert np.all(np.linalg.norm(crops, axis=2).min(axis=1) < 0.01)
+
+
+def test_crop_resample_matches_its_oracle_on_random_inputs():
+    """Random candidates around a random cloud: crops with fewer and more points than N, and
+    empty ones, point for point as the numpy reference."""
+    rng = np.random.default_rng(7)
+    points = rng.uniform(-0.25, 0.25, (6000, 3))
+    k = 60
+    cands = Candidates(rng.uniform(-0.45, 0.45, (k, 3)), Rotation.random(k, random_state=7).as_matrix(),
+                       np.zeros(k, np.int64))
+    crops, valid = _both(points, cands, n=128, seed=5)
+    local = np.einsum("knj,kji->kni", points[None] - cands.positions[:, None], cands.rotations)
+    inside = np.all((local > CROP_BOX[0]) & (local < CROP_BOX[1]), axis=2).sum(axis=1)
+    assert (inside == 0).any() and ((0 < inside) & (inside < 128)).any() and (inside > 128).any()
+    assert np.array_equal(valid, inside > 0)
+    assert np.all((crops[valid] > CROP_BOX[0]) & (crops[valid] < CROP_BOX[1]))

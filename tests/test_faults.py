@@ -28,7 +28,8 @@ import httpx
 import numpy as np
 import psutil
 import pytest
-from conftest import ROOT, start_server
+from helpers.paths import ROOT
+from helpers.server import start_server
 from multigrasp_client import GraspClient
 from multigrasp_client.client import encode_request
 from prometheus_client.parser import text_string_to_metric_families

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import oracles
 import pytest
-from analytic import DEFAULT_OBJECTS, TABLE_PLANE, box_points, plane_patch, views
-from multigrasp import _kernels
+from helpers.scenes import box_points, plane_patch, views
 from multigrasp.cloud import assemble
 from multigrasp.errors import InputError
 from multigrasp.filters import (
@@ -18,6 +18,7 @@ from multigrasp.filters import (
 )
 from multigrasp.gen import Candidates, generate
 from multigrasp.gripper import load_gripper
+from multigrasp.testing.scenes import DEFAULT_OBJECTS, TABLE_PLANE
 from scipy.spatial.transform import Rotation
 
 SPEC = load_gripper()
@@ -124,18 +125,34 @@ def test_no_approach_from_below_the_table():
     assert approach_ok(cands, None).all()
 
 
-def test_compiled_and_numpy_cloud_filters_agree(monkeypatch):
+def test_compiled_cloud_filters_match_the_oracle():
     clouds, poses = views(DEFAULT_OBJECTS, [(0.4, -0.6, 0.6), (-0.4, -0.6, 0.6)])
     scene = assemble(clouds, poses, table=TABLE_PLANE)
     cands = generate(scene, 60, seed=2)
     fast = feasibility(scene, cands, SPEC)
-    monkeypatch.setattr(_kernels, "HAVE_NUMBA", False)
-    ref = feasibility(scene, cands, SPEC)
-    assert np.array_equal(fast.cloud_collision, ref.cloud_collision)
-    assert np.abs(fast.points_between - ref.points_between).max() <= 1  # float rounding on box faces
-    assert np.array_equal(fast.enough_points, ref.enough_points)
-    assert fast.counts == ref.counts
+    collides, between = oracles.cloud_filters(scene.points, cands, SPEC)
+    assert np.array_equal(fast.cloud_collision, collides)
+    assert np.abs(fast.points_between - between).max() <= 1  # float rounding on box faces
+    assert np.array_equal(fast.enough_points, between >= SPEC.min_points_between_fingers)
     assert 0 < fast.counts["after_scene"] < fast.counts["after_collision"] < fast.counts["generated"]
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_gripper_bits_match_the_oracle_on_random_inputs(seed):
+    """Random points (a noisy box and a scatter) and randomly turned candidates near them:
+    both outcomes of the collision test and a range of counts between the fingers."""
+    rng = np.random.default_rng(seed)
+    box = box_points((0.0, 0.0, 0.03), (0.02, 0.03, 0.03), spacing=0.004) + rng.normal(0, 0.001, (1, 3))
+    points = np.concatenate([box, rng.uniform(-0.4, 0.4, (200, 3))])
+    k = 80
+    cands = Candidates(rng.uniform(-0.25, 0.25, (k, 3)), Rotation.random(k, random_state=seed).as_matrix(),
+                       np.zeros(k, np.int64))
+    collides, between = oracles.cloud_filters(points, cands, SPEC)
+    assert np.array_equal(cloud_collision(points, cands, SPEC), collides)
+    got = points_between_fingers(points, cands, SPEC)
+    assert np.array_equal(got == -1, between == -1)
+    assert np.abs(got - between).max() <= 1  # float rounding on box faces
+    assert collides.any() and not collides.all() and (between > 0).any()
 
 
 def test_feasibility_counts_are_a_funnel():

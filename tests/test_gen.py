@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from analytic import Box, Cylinder, Sphere, view, views
+from helpers.scenes import view, views
 from multigrasp.cloud import assemble
 from multigrasp.errors import InputError
 from multigrasp.gen import generate
+from multigrasp.testing.scenes import Box, Cylinder, Sphere
 
 
 def _orthonormal_proper(r: np.ndarray) -> None:
@@ -90,6 +91,6 @@ def test_bad_target_box_is_an_input_error():
     scene = assemble([cloud], [pose])
     with pytest.raises(InputError) as err:
         generate(scene, 10, target_box=((0, 0, 0), (-1, 1, 1)))
-    assert err.value.field == "target_box"
+    assert err.value.field == "target.box"
     with pytest.raises(InputError):
         generate(scene, 10, target_mask=np.ones(3, bool))

@@ -14,7 +14,7 @@ import json
 import httpx
 import numpy as np
 import pytest
-from conftest import json_request
+from helpers.server import json_request
 from multigrasp.errors import InputError
 from multigrasp.gripper import load_gripper
 from multigrasp.history import DEFAULT_FACTOR, MAX_FAILURES, apply, from_failures, matches

@@ -37,7 +37,9 @@ import httpx
 import numpy as np
 import psutil
 import pytest
-from conftest import ROOT, SERVER_ENV, free_port, start_server
+from helpers.paths import ROOT
+from helpers.server import SERVER_ENV, start_server
+from multigrasp.net import free_port
 
 pytestmark = [pytest.mark.image, pytest.mark.timeout(2400)]
 

@@ -206,12 +206,12 @@ def test_assembly_drops_counts_and_warns_about_invalid_points():
     assert scene.target_mask.sum() == 40  # masks follow their points through the drop
     with pytest.raises(InputError) as err:
         assemble([good, bad], [np.eye(4), np.eye(4)])
-    assert err.value.field == "clouds[1]" and err.value.code == "no_valid_points"
+    assert err.value.field == "clouds[1].points" and err.value.code == "no_valid_points"
 
 
 # ------------------------------------------------------------------------------ auto table
 def _example():
-    from conftest import ROOT
+    from helpers.paths import ROOT
 
     z = np.load(ROOT / "service/multigrasp/examples/scene.npz")
     return [z["points_0"], z["points_1"]], [z["camera_pose_0"], z["camera_pose_1"]]

@@ -20,7 +20,8 @@ import httpx
 import msgpack
 import numpy as np
 import pytest
-from conftest import ROOT, json_request
+from helpers.paths import ROOT
+from helpers.server import json_request
 from multigrasp import depth as depth_mod
 from multigrasp.cloud_io import write_pcd, write_ply
 from multigrasp_client import NO_TABLE, DepthImage, GraspClient, InvalidRequest, PointCloud2

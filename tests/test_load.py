@@ -31,7 +31,8 @@ from pathlib import Path
 import httpx
 import numpy as np
 import pytest
-from conftest import ROOT, AdmissionHold, start_server
+from helpers.paths import ROOT
+from helpers.server import AdmissionHold, start_server
 from multigrasp_client import GraspClient
 from multigrasp_client.errors import ServiceUnavailable
 from prometheus_client.parser import text_string_to_metric_families

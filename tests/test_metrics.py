@@ -10,7 +10,9 @@ from pathlib import Path
 import httpx
 import pytest
 import yaml
-from conftest import ROOT, free_port, json_request, listens_on
+from helpers.paths import ROOT
+from helpers.server import json_request, listens_on
+from multigrasp.net import free_port
 from prometheus_client.parser import text_string_to_metric_families
 
 PROM_CONFIG = ROOT / "deploy" / "prometheus" / "prometheus.yml"

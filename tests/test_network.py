@@ -13,6 +13,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import oracles
 import pytest
 import torch
 from multigrasp import encode
@@ -29,6 +30,7 @@ from multigrasp.network import (
     save_model,
     summed_cross_entropy,
 )
+from multigrasp.network.pointconv import PointConv, _gather_sub_relu, batched_gather, square_distance
 from multigrasp.network.scorer import BF16_BATCH_STEP, BF16_MIN_SPEEDUP, Scorer, cpu_has_amx
 
 torch.set_num_threads(1)
@@ -106,6 +108,34 @@ def test_fused_inference_path_equals_training_graph(config):
         plain = model(x)
         fused = model.fuse_()(x)
     assert torch.allclose(plain, fused, atol=1e-4, rtol=1e-4)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_fps_knn_matches_its_oracle_and_the_torch_grouping(seed):
+    """The compiled FPS + k nearest (``_kernels.fps_knn``) against the numpy oracle and the
+    torch ops kept for autograd: the same centres, the same neighbour sets, the same density."""
+    torch.manual_seed(seed)
+    xyz = torch.rand(3, 300, 3) * 0.1
+    layer = PointConv(0, [8, 16], k=24, sigma=0.02, npoint=64, radius=0.04)
+    centres, nbr, density = layer._group_knn(xyz)
+    ref_c, ref_n = oracles.fps_knn(square_distance(xyz, xyz).numpy(), 64, 24)
+    assert np.array_equal(centres.numpy(), ref_c)
+    assert np.array_equal(np.sort(nbr.numpy(), -1), np.sort(ref_n, -1))
+    t_c, t_n, t_d = layer._group_knn_torch(xyz, 24)
+    assert torch.equal(centres, t_c) and torch.equal(nbr.sort(-1).values, t_n.sort(-1).values)
+    assert torch.equal(density, t_d)
+
+
+def test_gather_sub_relu_matches_its_oracle_and_the_torch_ops():
+    rng = np.random.default_rng(3)
+    per_point = rng.normal(size=(4, 200, 40)).astype(np.float32)
+    nbr = rng.integers(0, 200, (4, 50, 16))
+    shift = rng.normal(size=(4, 50, 40)).astype(np.float32)
+    got = _gather_sub_relu(torch.from_numpy(per_point), torch.from_numpy(nbr), torch.from_numpy(shift))
+    assert np.array_equal(got.numpy(), oracles.gather_sub_relu(per_point, nbr, shift))
+    pp, sh = torch.from_numpy(per_point), torch.from_numpy(shift)
+    assert torch.equal(got, torch.relu_(batched_gather(pp, torch.from_numpy(nbr)).sub_(sh.unsqueeze(2))))
+    assert 0 < (got > 0).float().mean() < 1
 
 
 def test_crop_box_agrees_with_encode():
@@ -326,7 +356,7 @@ def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
 def test_shipped_models_load_for_this_gripper_and_score(name, types):
     """The files in models/ are what `make run` and the container serve: they must load
     against this code's gripper spec, carry their test metrics, and score real crops."""
-    from conftest import ROOT
+    from helpers.paths import ROOT
 
     spec = load_gripper()
     scorer = load_model(ROOT / "models" / f"{name}.pt", spec, bf16=False)

@@ -1,4 +1,4 @@
-"""The outcome store against a real SQLite file and a real PostgreSQL server (tests/pg.py):
+"""The outcome store against a real SQLite file and a real PostgreSQL server (tests/helpers/postgres.py):
 migrations from empty and from the previous revision, report semantics, the calibration
 summary against figures computed here independently, retention, and export to examples
 the trainer reads."""
@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sqlalchemy as sa
+from helpers.postgres import PostgresServer
 from multigrasp.outcomes import schema as S
 from multigrasp.outcomes.examples import export_examples, load_examples
 from multigrasp.outcomes.stats import summarise
@@ -26,7 +27,6 @@ from multigrasp.outcomes.store import (
     ServedRecord,
     utcnow,
 )
-from pg import PostgresServer
 
 TYPES = ["wide_power", "wide_precision", "basic_power", "basic_precision", "pincher"]
 N_POINTS = 16

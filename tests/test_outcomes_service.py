@@ -16,9 +16,10 @@ import time
 import httpx
 import numpy as np
 import pytest
-from conftest import ROOT, start_server
+from helpers.paths import ROOT
+from helpers.postgres import PostgresServer
+from helpers.server import start_server
 from multigrasp_client import AsyncGraspClient, GraspClient, InvalidRequest
-from pg import PostgresServer
 from prometheus_client.parser import text_string_to_metric_families
 
 KEY = "outcome-test-key-" + "x" * 16

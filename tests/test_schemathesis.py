@@ -16,7 +16,8 @@ import msgpack
 import numpy as np
 import pytest
 import schemathesis
-from conftest import start_server, tabletop_scene
+from helpers.scenes import tabletop_scene
+from helpers.server import start_server
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from hypothesis.errors import Unsatisfiable

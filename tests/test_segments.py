@@ -11,14 +11,14 @@ from __future__ import annotations
 import httpx
 import numpy as np
 import pytest
-from analytic import TABLE_PLANE, Box, two_camera_scene
-from conftest import json_request
+from helpers.server import json_request
 from multigrasp.cloud import assemble
 from multigrasp.detect import DetectOptions, propose
 from multigrasp.filters import cloud_collision, points_between_fingers
 from multigrasp.gen import Candidates
 from multigrasp.gripper import load_gripper
 from multigrasp.segments import SegmentOptions, multi_object, segment, segments_held
+from multigrasp.testing.scenes import TABLE_PLANE, Box, two_camera_scene
 
 SPEC = load_gripper()
 PINCHER = SPEC.type_index("pincher")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from conftest import start_server
+from helpers.server import start_server
 
 
 def _environ(pid: int) -> dict[str, str]:

@@ -12,7 +12,8 @@ import httpx
 import msgpack
 import numpy as np
 import pytest
-from conftest import GUARD_KEY, ROOT, AdmissionHold, json_request, start_server
+from helpers.paths import ROOT
+from helpers.server import GUARD_KEY, AdmissionHold, json_request, start_server
 from multigrasp.gripper import load_gripper
 
 SPEC = load_gripper()

@@ -14,20 +14,21 @@ import subprocess
 import sys
 import tomllib
 
-from conftest import ROOT, SERVER_ENV
+from helpers.paths import ROOT
+from helpers.server import SERVER_ENV
 
 # modules only the extras install (open3d: dev, for a test fixture), and our sim / train packages. (Not tqdm: torch.hub imports
 # it whenever it is installed, and the image test shows serving runs without it.)
 EXTRA_ONLY = ("pybullet", "pybullet_data", "matplotlib", "ray", "open3d", "multigrasp.sim", "multigrasp.train")
 
 SERVE_AND_DETECT = r"""
-import json, os, socket, sys, threading, time
+import json, os, sys, threading, time
 import httpx, numpy as np, uvicorn
+from multigrasp.net import free_port
 from multigrasp.service.app import create_app
 from multigrasp_client import GraspClient
 
-with socket.socket() as s:
-    s.bind(("127.0.0.1", 0)); port = s.getsockname()[1]
+port = free_port()
 server = uvicorn.Server(uvicorn.Config(create_app, factory=True, host="127.0.0.1", port=port, log_level="warning"))
 thread = threading.Thread(target=server.run, daemon=True)
 thread.start()

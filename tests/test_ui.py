@@ -21,7 +21,8 @@ from pathlib import Path
 import httpx
 import numpy as np
 import pytest
-from conftest import ROOT, start_server
+from helpers.paths import ROOT
+from helpers.server import start_server
 from prometheus_client.parser import text_string_to_metric_families
 
 KEY = "ui-test-key-" + "u" * 20

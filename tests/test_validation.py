@@ -29,7 +29,7 @@ import httpx
 import msgpack
 import numpy as np
 import pytest
-from conftest import start_server
+from helpers.server import start_server
 from multigrasp.service.schemas import ErrorResponse
 
 TIMEOUT = 60

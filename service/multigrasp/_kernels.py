@@ -1,16 +1,17 @@
-"""Compiled hot loops (numba) for the proposal side; numpy equivalents stay the reference.
+"""Compiled hot loops (numba, a pinned dependency) for the proposal side and the network's grouping.
 
 Why: the filters and the crop look at every (candidate, point) pair — 400 × ~10 k here.
 In numpy that is ~10⁶ surviving pairs, each materialised, gathered and reduced several
 times (≈ 300 ms). One fused loop per candidate that transforms a point, drops it when it
 is outside the gripper's region, and answers all grasp types from the rasterised grid
-does the same work in a few milliseconds. ``tests/test_filters.py`` and
-``tests/test_encode.py`` check that both paths agree exactly.
+does the same work in a few milliseconds. There is no numpy fallback: the numpy references
+live in ``tests/oracles.py`` (or stay in the callers where they also serve inputs a kernel
+cannot take), and the tests check every kernel against its reference.
 
 Also here: GEN's neighbour query on the normals' cell grid (``grid_knn``, the answer of
 ``cKDTree.query``) and, for the network's ``knn`` grouping, farthest point sampling with the
 k-nearest selection (``fps_knn``) and the grouped pre-activations (``gather_sub_relu``); the
-torch ops they replace stay in ``network/pointconv.py`` for other devices.
+torch ops they replace stay in ``network/pointconv.py`` for autograd and other devices.
 """
 
 from __future__ import annotations
@@ -35,25 +36,14 @@ def _cache_dir() -> None:
 
 _cache_dir()
 
-try:  # numba is a pinned dependency; the numpy paths still work without it
-    import numba as nb
-
-    HAVE_NUMBA = os.environ.get("MULTIGRASP_NO_NUMBA", "") == ""
-except ImportError:  # pragma: no cover
-    nb = None
-    HAVE_NUMBA = False
+import numba as nb  # after _cache_dir: numba reads NUMBA_CACHE_DIR when imported
 
 
 def _njit(parallel=False):
-    def wrap(fn):
-        if nb is None:
-            return fn
-        return nb.njit(cache=True, parallel=parallel, fastmath=False, nogil=True)(fn)
-
-    return wrap
+    return nb.njit(cache=True, parallel=parallel, fastmath=False, nogil=True)
 
 
-_prange = nb.prange if nb is not None else range
+_prange = nb.prange
 
 # Serial by default: on the shared 2-core machine OpenMP worker threads spin-wait against
 # other processes and cost more than they gain (bench/pipeline.py measured it);

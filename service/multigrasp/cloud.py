@@ -6,8 +6,8 @@ the objects, which is what keeps assembly inside the proposal budget.
 
 Normals are *not* computed for the whole cloud. GEN only needs them on the neighbourhoods
 of its k/2 sampled points, so :meth:`SceneCloud.normals_at` estimates them there (PCA of
-the k nearest neighbours, batched ``eigh``) and flips each toward a camera that saw the
-point, as GPD does.
+the neighbours within the normal radius, ``_kernels.radius_normals``) and flips each toward
+a camera that saw the point, as GPD does.
 """
 
 from __future__ import annotations
@@ -56,11 +56,12 @@ class SceneCloud:
     def neighbours(self, index: np.ndarray, k: int, radius: float) -> tuple[np.ndarray, np.ndarray]:
         """(distances m×k, indices m×k) of the k nearest points closer than ``radius`` to
         ``points[index]``, nearest first; inf / N where fewer — ``kdtree.query``'s answer
-        (``_kernels.grid_knn`` on the normals' cell grid when compiled)."""
+        (``_kernels.grid_knn`` on the normals' cell grid)."""
         index = np.asarray(index, dtype=np.int64)
-        if _k.HAVE_NUMBA and len(self.points):
+        if len(self.points):
             sorted_pts, starts, dims, lo, cell, order = self._normal_grid()
             return _k.grid_knn(self.points, sorted_pts, order, starts, dims, lo, cell, index, int(k), float(radius))
+        # not a twin: an empty cloud has no cell grid to build
         dist, nn = self.kdtree.query(self.points[index], k=k, distance_upper_bound=radius)
         return dist.reshape(len(index), k), nn.reshape(len(index), k)
 
@@ -100,27 +101,8 @@ class SceneCloud:
             return np.zeros((0, 3))
         radius = min(radius, NORMAL_RADIUS)
         cams = self.camera_positions[self.camera_index[index]]
-        if _k.HAVE_NUMBA:
-            sorted_pts, starts, dims, lo, cell, _ = self._normal_grid()
-            return _k.radius_normals(self.points, sorted_pts, starts, dims, lo, cell, index, radius, cams)
-        # reference path: ragged ball queries, covariance by bincount
-        lists = self.kdtree.query_ball_point(self.points[index], radius)
-        counts = np.array([len(x) for x in lists])
-        owner = np.repeat(np.arange(len(index)), counts)
-        d = self.points[np.concatenate(lists).astype(np.int64)] - self.points[index][owner]
-        n = np.maximum(counts, 1)[:, None]
-        mean = np.stack([np.bincount(owner, d[:, j], len(index)) for j in range(3)], axis=1) / n
-        prod = np.einsum("pi,pj->pij", d, d).reshape(-1, 9)
-        second = np.stack([np.bincount(owner, prod[:, j], len(index)) for j in range(9)], axis=1) / n
-        cov = second.reshape(-1, 3, 3) - np.einsum("pi,pj->pij", mean, mean)
-        vals, vecs = np.linalg.eigh(cov)
-        normals = vecs[:, :, 0]
-        to_cam = cams - self.points[index]
-        undefined = (counts < 3) | ~(vals[:, 1] > _k.DEGENERATE * vals[:, 2])
-        normals[undefined] = 0.0
-        flip = np.einsum("pi,pi->p", normals, to_cam) < 0
-        normals[flip] *= -1
-        return normals
+        sorted_pts, starts, dims, lo, cell, _ = self._normal_grid()
+        return _k.radius_normals(self.points, sorted_pts, starts, dims, lo, cell, index, radius, cams)
 
 
 # ---- validation ------------------------------------------------------------------------
@@ -183,7 +165,7 @@ def as_pose(pose, field_name: str, frame: str = "camera→world") -> np.ndarray:
 
 
 def _as_cloud(cloud, index: int) -> np.ndarray:
-    name = f"clouds[{index}]"
+    name = f"clouds[{index}].points"
     if cloud is None:
         raise InputError("is missing", name)
     try:
@@ -246,15 +228,6 @@ def _as_workspace(workspace) -> np.ndarray:
 
 
 # ---- steps -------------------------------------------------------------------------------
-def _in_box(points: np.ndarray, lo, hi) -> np.ndarray:
-    """Column-wise box test: ~10× faster than ``np.all(..., axis=1)`` on 600 k points."""
-    keep = (points[:, 0] >= lo[0]) & (points[:, 0] <= hi[0])
-    for j in (1, 2):
-        keep &= points[:, j] >= lo[j]
-        keep &= points[:, j] <= hi[j]
-    return keep
-
-
 def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tuple[np.ndarray, ...]:
     """Centroid per occupied voxel; ``extra`` per-point arrays keep the value of the voxel's
     first point (camera index) or are OR-ed when boolean (target masks).
@@ -265,7 +238,7 @@ def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tu
     it is ~10× slower here (bench/pipeline.py)."""
     if len(points) == 0 or voxel <= 0:
         return (points, *extra)
-    if _k.HAVE_NUMBA and 1 <= len(extra) <= 2 and extra[0].dtype != bool and (len(extra) == 1 or extra[1].dtype == bool):
+    if 1 <= len(extra) <= 2 and extra[0].dtype != bool and (len(extra) == 1 or extra[1].dtype == bool):
         mask = extra[1] if len(extra) == 2 else np.zeros(0, bool)
         sums, counts, cam, anym, keys = _k.voxel_hash(points, voxel, extra[0], mask, len(extra) == 2)
         order = np.argsort(keys)  # the same (sorted-key) order as the numpy path
@@ -273,6 +246,12 @@ def voxel_downsample(points: np.ndarray, voxel: float, *extra: np.ndarray) -> tu
         if len(extra) == 2:
             out.append(anym[order])
         return tuple(out)
+    return _voxel_by_sort(points, voxel, extra)
+
+
+def _voxel_by_sort(points: np.ndarray, voxel: float, extra: Sequence[np.ndarray]) -> tuple[np.ndarray, ...]:
+    """``voxel_downsample`` by a sort of the voxel keys, for any ``extra`` arrays. Not a twin:
+    it serves the extras ``_kernels.voxel_hash`` does not take (and is its test reference)."""
     lo = points.min(axis=0)
     q = np.floor((points - lo) / voxel).astype(np.int64)
     dims = q.max(axis=0) + 1
@@ -454,8 +433,8 @@ def assemble(
             "camera_poses",
         )
     if masks is not None and len(masks) != len(clouds):
-        raise InputError(f"{len(masks)} masks for {len(clouds)} clouds; give one per cloud", "target_mask")
-    poses = [as_pose(p, f"camera_poses[{i}]") for i, p in enumerate(camera_poses)]
+        raise InputError(f"{len(masks)} masks for {len(clouds)} clouds; give one per cloud", "target.mask")
+    poses = [as_pose(p, f"clouds[{i}].camera_pose") for i, p in enumerate(camera_poses)]
     arrays = [_as_cloud(c, i) for i, c in enumerate(clouds)]
     mask_arrays = None
     if masks is not None:
@@ -463,7 +442,9 @@ def assemble(
         for i, (m, c) in enumerate(zip(masks, arrays)):
             m = np.asarray(m)
             if m.shape != (len(c),) or m.dtype != bool:
-                raise InputError(f"must be a bool array of length {len(c)} (one per point)", f"target_mask[{i}]")
+                got = f"{len(m)} flags" if m.ndim == 1 else f"shape {m.shape}"
+                raise InputError(f"has {got} for {len(c)} points; give one bool per point of cloud {i}",
+                                 f"target.mask[{i}]")
             mask_arrays.append(m)
     if voxel_size is None or not np.isfinite(voxel_size) or voxel_size < 0 or voxel_size > 0.05:
         raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
@@ -479,7 +460,7 @@ def assemble(
             raise InputError(
                 f"holds no valid point: all {len(c)} are NaN, inf or (0, 0, 0) (invalid depth pixels); check "
                 "the camera (range, exposure) and that this is the right cloud",
-                f"clouds[{i}]",
+                f"clouds[{i}].points",
                 code="no_valid_points",
             )
         if bad > INVALID_WARN_FRACTION * len(c):
@@ -497,7 +478,7 @@ def assemble(
         if extent > MAX_EXTENT_M:
             raise InputError(
                 f"cloud spans {extent:.0f} units; clouds must be in metres (millimetres? divide by 1000)",
-                f"clouds[{i}]",
+                f"clouds[{i}].points",
                 code="wrong_units",
             )
 
@@ -515,36 +496,24 @@ def assemble(
 
     auto = isinstance(table, str) and table == "auto"
     fused_plane = plane is not None and not auto
-    if _k.HAVE_NUMBA:
-        # one fused pass per camera: transform, workspace crop and (known plane) table removal
-        parts, cams, masks_kept, n_box = [], [], [], 0
-        lo, hi = (box if box is not None else np.zeros((2, 3)))
-        pl = plane if fused_plane else np.zeros(4)
-        for i, (c, p) in enumerate(zip(arrays, poses)):
-            pts, keep, in_box, extent = _k.transform_filter(
-                c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, fused_plane
-            )
-            check_units(i, extent)
-            parts.append(pts)
-            cams.append(np.full(len(pts), i, np.int16))
-            n_box += in_box
-            if mask_arrays is not None:
-                masks_kept.append(mask_arrays[i][keep])
-        world = np.concatenate(parts)
-        cam_index = np.concatenate(cams)
-        mask = np.concatenate(masks_kept) if mask_arrays is not None else None
-        counts["after_workspace"] = n_box
-    else:
-        for i, c in enumerate(arrays):
-            check_units(i, max(float(c[:, j].max() - c[:, j].min()) for j in range(3)))
-        world = np.concatenate([c @ p[:3, :3].T + p[:3, 3] for c, p in zip(arrays, poses)])
-        cam_index = np.repeat(np.arange(len(arrays), dtype=np.int16), [len(c) for c in arrays])
-        mask = np.concatenate(mask_arrays) if mask_arrays is not None else None
-        if box is not None:
-            keep = _in_box(world, box[0], box[1])
-            world, cam_index = world[keep], cam_index[keep]
-            mask = mask[keep] if mask is not None else None
-        counts["after_workspace"] = len(world)
+    # one fused pass per camera: transform, workspace crop and (known plane) table removal
+    parts, cams, masks_kept, n_box = [], [], [], 0
+    lo, hi = (box if box is not None else np.zeros((2, 3)))
+    pl = plane if fused_plane else np.zeros(4)
+    for i, (c, p) in enumerate(zip(arrays, poses)):
+        pts, keep, in_box, extent = _k.transform_filter(
+            c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, fused_plane
+        )
+        check_units(i, extent)
+        parts.append(pts)
+        cams.append(np.full(len(pts), i, np.int16))
+        n_box += in_box
+        if mask_arrays is not None:
+            masks_kept.append(mask_arrays[i][keep])
+    world = np.concatenate(parts)
+    cam_index = np.concatenate(cams)
+    mask = np.concatenate(masks_kept) if mask_arrays is not None else None
+    counts["after_workspace"] = n_box
     t1 = time.perf_counter()
     if auto:
         if len(world) < 3:
@@ -553,7 +522,7 @@ def assemble(
         plane, why = accept_table(world, fitted, cam_pos, table_threshold, seed)
         if plane is None:
             warnings.append({"code": "table_not_found", "message": why})
-    if plane is not None and not (_k.HAVE_NUMBA and fused_plane):
+    if plane is not None and not fused_plane:  # table="auto": RANSAC's plane, found after the crop
         keep = world @ plane[:3] + plane[3] > table_threshold
         world, cam_index = world[keep], cam_index[keep]
         mask = mask[keep] if mask is not None else None
@@ -577,8 +546,8 @@ def assemble(
     )
     if len(world):
         # the neighbour index, built now so its cost is accounted to assembly: the cell grid
-        # GEN's queries and the normals use when compiled, else scipy's KD-tree
-        _ = scene._normal_grid() if _k.HAVE_NUMBA else scene.kdtree
+        # GEN's queries and the normals use
+        _ = scene._normal_grid()
     t4 = time.perf_counter()
     scene.timings = {
         "merge_crop_ms": (t1 - t0) * 1e3,

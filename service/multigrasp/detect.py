@@ -71,9 +71,8 @@ class DetectOptions:
         if self.grasp_types is not None:
             unknown = [t for t in self.grasp_types if t not in spec.type_names]
             if unknown or len(self.grasp_types) == 0:
-                raise InputError(
-                    f"unknown or empty grasp types {unknown}; choose from {', '.join(spec.type_names)}", "grasp_types"
-                )
+                what = f"unknown grasp types {unknown}" if unknown else "no grasp types"
+                raise InputError(f"{what}; this gripper's types are {', '.join(spec.type_names)}", "grasp_types")
         as_obstacles(self.obstacles)  # raises InputError naming the obstacle
         if self.segments is not None:
             if not isinstance(self.segments, segments_mod.SegmentOptions):
@@ -333,7 +332,7 @@ def warm_up(spec: GripperSpec | None = None) -> float:
     cloud = np.concatenate([top, side])  # world frame: table patch at z = 0
     pose = np.eye(4)
     pose[2, 3] = 0.6  # a camera 60 cm above a table patch with a small box on it
-    for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # RANSAC (imports open3d) and the fused known-plane pass
+    for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # the RANSAC table fit and the fused known-plane pass
         propose([cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec)
     return time.perf_counter() - t0
 

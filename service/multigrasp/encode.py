@@ -2,10 +2,11 @@
 
 Two paths with identical output. The compiled one (``_kernels.crop_resample``) walks, per
 candidate, the coarse buckets of points that can reach its crop box and transforms only
-those. The numpy reference (:func:`local_points` + :func:`resample`) transforms every point
-into every frame with one matrix product per chunk of candidates and keeps the
-(candidate, point) pairs inside the box — simple, exact, and ~10× slower. Both see the
-points in the same (bucketed) order, so their resamples agree point for point.
+those. The numpy one (:func:`local_points` + :func:`resample`) transforms every point into
+every frame with one matrix product per chunk of candidates and keeps the (candidate, point)
+pairs inside the box — simple, exact, and ~10× slower; it serves pairs precomputed for the
+filters (and is the kernel's test reference). Both see the points in the same (bucketed)
+order, so their resamples agree point for point.
 """
 
 from __future__ import annotations
@@ -159,7 +160,7 @@ def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: i
     if local is None:
         # both paths see the points in bucket order, so their resamples are identical
         b = buckets(points)
-        if _k.HAVE_NUMBA and len(b.points) and len(candidates):
+        if len(b.points) and len(candidates):
             crops, counts = _k.crop_resample(
                 b.points, b.centers, b.starts, b.radius,
                 np.ascontiguousarray(candidates.positions, np.float64),
@@ -167,6 +168,7 @@ def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: i
                 CROP_BOX[0], CROP_BOX[1], _phases(len(candidates), seed), n_points,
             )
             return crops, counts > 0
+        # not a twin: no points or no candidates, local_points' empty answer
         local = local_points(b.points, candidates.positions, candidates.rotations, CROP_BOX)
     elif not np.allclose(local.box, CROP_BOX):
         if np.any(local.box[0] > CROP_BOX[0]) or np.any(local.box[1] < CROP_BOX[1]):

@@ -8,7 +8,11 @@ from __future__ import annotations
 
 
 class InputError(ValueError):
-    """Bad caller input. ``field`` is a dotted path (``clouds[1]``, ``camera_poses[0]``)."""
+    """Bad caller input. ``field`` is the HTTP API's JSON path of the value (``clouds[1].points``,
+    ``clouds[0].camera_pose.quaternion``, ``target.box``): one vocabulary for the core and the
+    API, so the service passes it through as it is. From Python, ``clouds[i].points`` is the
+    i-th cloud, ``clouds[i].camera_pose`` the i-th camera pose, ``target.*`` the ``target_*``
+    options."""
 
     code = "invalid_input"
 

@@ -271,12 +271,12 @@ def _per_candidate(local: LocalPoints, spec: GripperSpec, cell: float):
 
 def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None, cell=GRID_CELL,
                    probe_stride: int = _k.PROBE_STRIDE):
-    """(collides k×n bool, between k×n int): the compiled kernel when available and no
-    precomputed pairs are given, else the numpy reference over (candidate, point) pairs."""
+    """(collides k×n bool, between k×n int): the compiled kernel, or — for precomputed pairs
+    or a grid that does not pack into 64 bits — the numpy path over (candidate, point) pairs."""
     points = np.ascontiguousarray(points, dtype=np.float64)
     k, n = len(candidates), spec.n_types
     g = _grid_for(spec.hash, spec, cell)
-    if local is None and _k.HAVE_NUMBA and g.packed is not None:
+    if local is None and g.packed is not None:
         if k == 0 or len(points) == 0:
             return np.zeros((k, n), bool), np.zeros((k, n), np.int64)
         bc, bs = g.boxes["coll"], g.boxes["swept"]
@@ -292,6 +292,7 @@ def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None
         )
         collides = ((collide[:, None] >> np.arange(n, dtype=np.uint32)) & 1).astype(bool)
         return collides, between
+    # not a twin: it serves the inputs the kernel cannot (pairs given, grid not packed)
     if local is None:
         local = local_points(points, candidates.positions, candidates.rotations, gripper_region(spec, cell))
     return _per_candidate(local, spec, cell)

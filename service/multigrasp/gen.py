@@ -45,14 +45,14 @@ def _eligible(scene: SceneCloud, target_box, target_mask) -> np.ndarray:
         try:
             box = np.asarray(target_box, dtype=np.float64)
         except (TypeError, ValueError) as exc:
-            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] in metres", "target_box") from exc
+            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] in metres", "target.box") from exc
         if box.shape != (2, 3) or not np.all(np.isfinite(box)) or np.any(box[0] >= box[1]):
-            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] with min < max, metres", "target_box")
+            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] with min < max, metres", "target.box")
         ok &= np.all((scene.points >= box[0]) & (scene.points <= box[1]), axis=1)
     if target_mask is not None:
         mask = np.asarray(target_mask)
         if mask.shape != (len(scene.points),) or mask.dtype != bool:
-            raise InputError(f"must be a bool array over the {len(scene.points)} scene points", "target_mask")
+            raise InputError(f"must be a bool array over the {len(scene.points)} scene points", "target.mask")
         ok &= mask
     return np.flatnonzero(ok)
 

@@ -17,7 +17,7 @@ neighbourhood is found — which is where the time goes on a CPU
   their rows are already there — no second search). On the CPU, FPS and the k-nearest
   selection run compiled (``_kernels.fps_knn``, a few crops at a time while their matrices
   are in cache) on torch's own distances, so they choose exactly what the torch ops
-  (``_group_knn_torch``, kept for other devices) choose.
+  (``_group_knn_torch``, kept for autograd and other devices) choose.
 * ``"serial"`` (the ``compact`` config's): points are put in Z-order (Morton code over the
   crop box) once at the input; centres are every ``stride``-th point of that order and a
   neighbourhood is the window of ``K`` consecutive points around its centre — the
@@ -260,7 +260,8 @@ class PointConv(nn.Module):
     def _group_knn(self, xyz: torch.Tensor):
         bsz, n, _ = xyz.shape
         k = min(self.k, n)
-        compiled = (_k.HAVE_NUMBA and xyz.device.type == "cpu" and xyz.dtype == torch.float32
+        # the torch ops for autograd, other devices and dtypes, and m ≥ n
+        compiled = (xyz.device.type == "cpu" and xyz.dtype == torch.float32
                     and self.npoint < n and not xyz.requires_grad)
         if not compiled:
             return self._group_knn_torch(xyz, k)
@@ -287,7 +288,7 @@ class PointConv(nn.Module):
         return kern.sum(-1)  # ≥ 1: each point counts itself
 
     def _group_knn_torch(self, xyz: torch.Tensor, k: int):
-        """The same grouping in plain torch ops (any device, or without numba)."""
+        """The same grouping in plain torch ops (autograd, any device; the kernel's test reference)."""
         sq = square_distance(xyz, xyz)
         centres = farthest_point_sample(sq, self.npoint)  # (B×M)
         rows = batched_gather(sq, centres)  # (B×M×N): the centres' rows, no second search
@@ -363,7 +364,7 @@ class PointConv(nn.Module):
         if self.grouping == "knn":
             centres, nbr, density = self._group_knn(xyz)
             new_xyz = batched_gather(xyz, centres)
-            compiled = _k.HAVE_NUMBA and per_point.device.type == "cpu" and per_point.dtype == torch.float32
+            compiled = per_point.device.type == "cpu" and per_point.dtype == torch.float32  # else torch ops
             # B×M×K×(h+W), gathered later together with the centre subtraction and ReLU
             g = None if compiled else batched_gather(per_point, nbr)
             g_dens = batched_gather(density.unsqueeze(-1), nbr).squeeze(-1)

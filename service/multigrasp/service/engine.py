@@ -28,27 +28,6 @@ from multigrasp.service.settings import Settings
 
 log = logging.getLogger("multigrasp.service.engine")
 
-# the core names fields by its own arguments; the API by the request's JSON paths
-_FIELD_MAP = [
-    (re.compile(r"^camera_poses\[(\d+)\]"), r"clouds[\1].camera_pose"),
-    (re.compile(r"^clouds\[(\d+)\]$"), r"clouds[\1].points"),
-    (re.compile(r"^target_mask\[(\d+)\]"), r"target.mask[\1]"),
-    (re.compile(r"^target_mask$"), "target.mask"),
-    (re.compile(r"^target_box$"), "target.box"),
-    (re.compile(r"^k$"), "num_candidates"),
-]
-
-
-def api_field(field: str | None) -> str | None:
-    if not field:
-        return field
-    for pattern, repl in _FIELD_MAP:
-        new, n = pattern.subn(repl, field)
-        if n:
-            return new
-    return field
-
-
 def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
     """m×4×4 poses → JSON dicts. One ``Rotation.from_matrix`` over the whole stack: per-matrix
     calls cost ≈ 0.16 ms each (20 per response at top_k 10), the stacked call as much as one,
@@ -222,17 +201,10 @@ class Engine:
                 "(MULTIGRASP_MAX_CANDIDATES)",
                 field="num_candidates",
             )
-        if request.grasp_types is not None:
-            unknown = [t for t in request.grasp_types if t not in self.spec.type_names]
-            if unknown:
-                raise InputError(
-                    f"unknown grasp types {unknown}; this gripper's types are {', '.join(self.spec.type_names)}",
-                    field="grasp_types",
-                )
-            if not any(t in self.scorer.type_names for t in request.grasp_types):
-                raise InputError(
-                    f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types"
-                )
+        # the gripper's types are the core's to check (DetectOptions.validated); the model's are ours
+        types = request.grasp_types
+        if types is not None and set(types) <= set(self.spec.type_names) and not set(types) & set(self.scorer.type_names):
+            raise InputError(f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types")
         posed = [c.camera_pose is not None for c in request.clouds]
         if any(posed) and not all(posed):
             i = posed.index(False)
@@ -247,15 +219,6 @@ class Engine:
                 f"camera poses are given in different frames {sorted(frames)}; express them in one",
                 field="clouds",
             )
-        if request.target is not None and request.target.mask is not None:
-            mask = request.target.mask
-            if len(mask) != len(arrays):
-                raise InputError(
-                    f"{len(mask)} masks for {len(arrays)} clouds; give one per cloud", field="target.mask"
-                )
-            for i, (m, a) in enumerate(zip(mask, arrays)):
-                if len(m) != len(a):
-                    raise InputError(f"{len(m)} flags for {len(a)} points", field=f"target.mask[{i}]")
 
     def _options(self, request: GraspRequest, arrays: list[np.ndarray]) -> Any:
         from multigrasp.detect import DetectOptions
@@ -326,7 +289,7 @@ class Engine:
         try:
             result = detect(arrays, poses, options, self.spec, self.batcher)
         except InputError as exc:
-            exc.field = _kind_field(api_field(exc.field), request)
+            exc.field = _kind_field(exc.field, request)
             raise
         check_target_hit(request, result)  # a target holding no points is the caller's mistake: 422
         total_ms = (time.perf_counter() - t0) * 1e3

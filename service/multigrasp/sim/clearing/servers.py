@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -18,11 +17,7 @@ from pathlib import Path
 
 import httpx
 
-
-def _free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+from multigrasp.net import free_port
 
 
 class LocalServer:
@@ -36,7 +31,7 @@ class LocalServer:
     def __init__(self, model: str | Path | None, log_path: str | Path, threads: int = 1,
                  extra_env: dict | None = None, argv: list[str] | None = None,
                  cwd: str | Path | None = None, port: int | None = None):
-        self.port = port or _free_port()
+        self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.log_path = Path(log_path)
         env = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")}

@@ -1,8 +1,9 @@
 """Analytic depth cameras: ray-cast a table with boxes, cylinders and spheres.
 
-Why: the benchmark and the tests need realistic two-camera clouds (640×480, points on the
-table and on objects, self-occlusion, the far sides unseen) without a renderer. Each
-pixel's ray is intersected exactly with every primitive; the nearest hit wins.
+Why: the benchmarks and the tests need realistic two-camera clouds (640×480, points on the
+table and on objects, self-occlusion, the far sides unseen) without a renderer (no
+simulator: numpy only). Each pixel's ray is intersected exactly with every primitive; the
+nearest hit wins.
 
 Camera convention (OpenCV): +z forward, +x right, +y down; poses are camera→world.
 Clouds come back in the camera frame, as a depth camera would give them.
@@ -13,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
 from multigrasp.cloud import look_at
 
 
@@ -143,3 +145,16 @@ def two_camera_scene(objects=DEFAULT_OBJECTS, width=640, height=480, noise=0.001
 
 TABLE_PLANE = (0.0, 0.0, 1.0, 0.0)
 WORKSPACE = ((-0.35, -0.35, -0.05), (0.35, 0.35, 0.5))
+
+
+__all__ = [
+    "DEFAULT_OBJECTS",
+    "TABLE_PLANE",
+    "WORKSPACE",
+    "Box",
+    "Cylinder",
+    "Sphere",
+    "render",
+    "two_camera_poses",
+    "two_camera_scene",
+]

@@ -21,6 +21,7 @@ import uuid
 from pathlib import Path
 
 import pytest
+from multigrasp.net import free_port
 
 
 def pg_bindir() -> Path | None:
@@ -46,12 +47,6 @@ def require_pg() -> Path:
     return bindir
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 class PostgresServer:
     """One throw-away cluster. ``url(db)`` for SQLAlchemy/psycopg; ``stop``/``start`` to
     simulate an outage; ``close`` stops it and removes its folder."""
@@ -64,7 +59,7 @@ class PostgresServer:
             shutil.chown(self.dir, "postgres", "postgres")
         os.chmod(self.dir, 0o700)
         self.data = self.dir / "data"
-        self.port = _free_port()
+        self.port = free_port()
         self._run("initdb", "-D", str(self.data), "-U", "postgres", "--auth=trust", "-E", "UTF8", "--no-sync")
         self.start()
 
@@ -128,3 +123,6 @@ class PostgresServer:
                 self.stop()
         finally:
             shutil.rmtree(self.dir, ignore_errors=True)
+
+
+__all__ = ["PostgresServer", "pg_bindir", "require_pg"]
