@@ -9,8 +9,8 @@ subsampled to 150 k points per view to keep the file small) is timed too when it
 under ``other_scenes``. The table plane is given (the service's usual case); ``--table
 auto`` measures RANSAC instead.
 
-Also measured, to justify the hand-written paths: the numpy reference of the fused
-kernels, open3d's voxel grid and normals against ours. The machine is shared: CPU time
+Also measured, to justify the hand-written paths: open3d's voxel grid and normals against
+ours (the kernels' numpy references live in ``tests/oracles.py`` as test oracles). The machine is shared: CPU time
 (``cpu_ms``) is printed beside wall time so a busy neighbour shows up as the difference.
 
     .venv/bin/python bench/pipeline.py [--repeats 15] [--k 400]
