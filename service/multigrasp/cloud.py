@@ -12,6 +12,7 @@ a camera that saw the point, as GPD does.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
@@ -416,123 +417,30 @@ def assemble(
     ``SceneCloud.target_mask``. Invalid points (:func:`valid_rows`) are dropped first and
     counted in ``counts["invalid_points"]``; a cloud with no valid point is an error.
     """
-    import time
-
     t0 = time.perf_counter()
-    if isinstance(clouds, np.ndarray) and clouds.ndim == 2:
-        clouds = [clouds]
-    if clouds is None or len(clouds) == 0:
-        raise InputError("no clouds given; send at least one N×3 cloud", "clouds")
-    if camera_poses is None:
-        raise InputError("give one camera pose per cloud", "camera_poses")
-    if isinstance(camera_poses, np.ndarray) and camera_poses.shape == (4, 4):
-        camera_poses = [camera_poses]
-    if len(camera_poses) != len(clouds):
-        raise InputError(
-            f"{len(camera_poses)} camera poses for {len(clouds)} clouds; give exactly one pose per cloud",
-            "camera_poses",
-        )
-    if masks is not None and len(masks) != len(clouds):
-        raise InputError(f"{len(masks)} masks for {len(clouds)} clouds; give one per cloud", "target.mask")
+    clouds, camera_poses = _as_inputs(clouds, camera_poses, masks)
     poses = [as_pose(p, f"clouds[{i}].camera_pose") for i, p in enumerate(camera_poses)]
     arrays = [_as_cloud(c, i) for i, c in enumerate(clouds)]
-    mask_arrays = None
-    if masks is not None:
-        mask_arrays = []
-        for i, (m, c) in enumerate(zip(masks, arrays)):
-            m = np.asarray(m)
-            if m.shape != (len(c),) or m.dtype != bool:
-                got = f"{len(m)} flags" if m.ndim == 1 else f"shape {m.shape}"
-                raise InputError(f"has {got} for {len(c)} points; give one bool per point of cloud {i}",
-                                 f"target.mask[{i}]")
-            mask_arrays.append(m)
-    if voxel_size is None or not np.isfinite(voxel_size) or voxel_size < 0 or voxel_size > 0.05:
-        raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
+    mask_arrays = _as_masks(masks, arrays) if masks is not None else None
+    _check_voxel_size(voxel_size)
     warnings: list[dict[str, str]] = []
     received = int(sum(len(c) for c in arrays))
-    invalid = 0
-    for i, c in enumerate(arrays):
-        keep = valid_rows(c)
-        if keep is None:
-            continue
-        bad = len(c) - int(keep.sum())
-        if bad == len(c):
-            raise InputError(
-                f"holds no valid point: all {len(c)} are NaN, inf or (0, 0, 0) (invalid depth pixels); check "
-                "the camera (range, exposure) and that this is the right cloud",
-                f"clouds[{i}].points",
-                code="no_valid_points",
-            )
-        if bad > INVALID_WARN_FRACTION * len(c):
-            warnings.append({
-                "code": "many_invalid_points",
-                "message": f"clouds[{i}]: {bad} of {len(c)} points ({bad / len(c):.0%}) are invalid (NaN, inf or "
-                "zero depth) and were dropped; the camera may be out of range or blinded",
-            })
-        arrays[i] = np.ascontiguousarray(c[keep])
-        if mask_arrays is not None:
-            mask_arrays[i] = mask_arrays[i][keep]
-        invalid += bad
-
-    def check_units(i: int, extent: float) -> None:
-        if extent > MAX_EXTENT_M:
-            raise InputError(
-                f"cloud spans {extent:.0f} units; clouds must be in metres (millimetres? divide by 1000)",
-                f"clouds[{i}].points",
-                code="wrong_units",
-            )
-
+    invalid = _drop_invalid(arrays, mask_arrays, warnings)
     cam_pos = np.array([p[:3, 3] for p in poses])
     box = _as_workspace(workspace) if workspace is not None else None
-    plane = None
-    if table is False or (isinstance(table, str) and table.lower() == "none"):
-        table = None
-    if table is not None and isinstance(table, str):
-        if table != "auto":
-            raise InputError(f"unknown table {table!r}; give None, 'auto' or a plane (a, b, c, d)", "table")
-    elif table is not None:
-        plane = _orient(_as_plane(table), cam_pos)
+    auto, plane = _table_option(table, cam_pos)
     counts = {"points_in": received - invalid, "points_received": received, "invalid_points": invalid}
 
-    auto = isinstance(table, str) and table == "auto"
-    fused_plane = plane is not None and not auto
-    # one fused pass per camera: transform, workspace crop and (known plane) table removal
-    parts, cams, masks_kept, n_box = [], [], [], 0
-    lo, hi = (box if box is not None else np.zeros((2, 3)))
-    pl = plane if fused_plane else np.zeros(4)
-    for i, (c, p) in enumerate(zip(arrays, poses)):
-        pts, keep, in_box, extent = _k.transform_filter(
-            c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, fused_plane
-        )
-        check_units(i, extent)
-        parts.append(pts)
-        cams.append(np.full(len(pts), i, np.int16))
-        n_box += in_box
-        if mask_arrays is not None:
-            masks_kept.append(mask_arrays[i][keep])
-    world = np.concatenate(parts)
-    cam_index = np.concatenate(cams)
-    mask = np.concatenate(masks_kept) if mask_arrays is not None else None
-    counts["after_workspace"] = n_box
+    world, cam_index, mask, counts["after_workspace"] = _transform_crop(
+        arrays, poses, mask_arrays, box, plane, table_threshold
+    )
     t1 = time.perf_counter()
-    if auto:
-        if len(world) < 3:
-            raise InputError("no points left in the workspace to find a table in", "workspace")
-        fitted = fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold))
-        plane, why = accept_table(world, fitted, cam_pos, table_threshold, seed)
-        if plane is None:
-            warnings.append({"code": "table_not_found", "message": why})
-    if plane is not None and not fused_plane:  # table="auto": RANSAC's plane, found after the crop
-        keep = world @ plane[:3] + plane[3] > table_threshold
-        world, cam_index = world[keep], cam_index[keep]
-        mask = mask[keep] if mask is not None else None
+    if auto:  # the plane is fitted to what the crop left, then cut
+        plane, world, cam_index, mask = _cut_auto_table(world, cam_index, mask, cam_pos, table_threshold, seed, warnings)
     t2 = time.perf_counter()
     counts["after_table"] = len(world)
 
-    extra = (cam_index,) if mask is None else (cam_index, mask)
-    out = voxel_downsample(world, voxel_size, *extra)
-    world, cam_index = out[0], out[1]
-    mask = out[2] if mask is not None else None
+    world, cam_index, mask = _voxelise(world, cam_index, mask, voxel_size)
     counts["after_voxel"] = len(world)
     t3 = time.perf_counter()
     scene = SceneCloud(
@@ -556,6 +464,153 @@ def assemble(
         "kdtree_ms": (t4 - t3) * 1e3,
     }
     return scene
+
+
+# ---- assemble's steps -----------------------------------------------------------------------
+def _as_inputs(clouds, camera_poses, masks) -> tuple[Sequence, Sequence]:
+    """(clouds, camera poses) as sequences of one per camera, their counts checked against each other."""
+    if isinstance(clouds, np.ndarray) and clouds.ndim == 2:
+        clouds = [clouds]
+    if clouds is None or len(clouds) == 0:
+        raise InputError("no clouds given; send at least one N×3 cloud", "clouds")
+    if camera_poses is None:
+        raise InputError("give one camera pose per cloud", "camera_poses")
+    if isinstance(camera_poses, np.ndarray) and camera_poses.shape == (4, 4):
+        camera_poses = [camera_poses]
+    if len(camera_poses) != len(clouds):
+        raise InputError(
+            f"{len(camera_poses)} camera poses for {len(clouds)} clouds; give exactly one pose per cloud",
+            "camera_poses",
+        )
+    if masks is not None and len(masks) != len(clouds):
+        raise InputError(f"{len(masks)} masks for {len(clouds)} clouds; give one per cloud", "target.mask")
+    return clouds, camera_poses
+
+
+def _as_masks(masks: Sequence, arrays: list[np.ndarray]) -> list[np.ndarray]:
+    """The target masks as arrays, each one bool per point of its (validated) cloud."""
+    mask_arrays = []
+    for i, (m, c) in enumerate(zip(masks, arrays)):
+        m = np.asarray(m)
+        if m.shape != (len(c),) or m.dtype != bool:
+            got = f"dtype {m.dtype}" if m.shape == (len(c),) else f"{len(m)} flags" if m.ndim == 1 else f"shape {m.shape}"
+            raise InputError(f"has {got} for {len(c)} points; give one bool per point of cloud {i}",
+                             f"target.mask[{i}]")
+        mask_arrays.append(m)
+    return mask_arrays
+
+
+def _check_voxel_size(voxel_size) -> None:
+    """Refuse a voxel size that is missing, not finite, negative or coarser than 5 cm."""
+    if voxel_size is None or not np.isfinite(voxel_size) or voxel_size < 0 or voxel_size > 0.05:
+        raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
+
+
+def _drop_invalid(arrays: list[np.ndarray], mask_arrays: list[np.ndarray] | None, warnings: list) -> int:
+    """Drop each cloud's invalid points (and their mask flags) in place, warning where most are; returns how many."""
+    invalid = 0
+    for i, c in enumerate(arrays):
+        keep = valid_rows(c)
+        if keep is None:
+            continue
+        bad = len(c) - int(keep.sum())
+        if bad == len(c):
+            raise InputError(
+                f"holds no valid point: all {len(c)} are NaN, inf or (0, 0, 0) (invalid depth pixels); check "
+                "the camera (range, exposure) and that this is the right cloud",
+                f"clouds[{i}].points",
+                code="no_valid_points",
+            )
+        if bad > INVALID_WARN_FRACTION * len(c):
+            warnings.append({
+                "code": "many_invalid_points",
+                "message": f"clouds[{i}]: {bad} of {len(c)} points ({bad / len(c):.0%}) are invalid (NaN, inf or "
+                "zero depth) and were dropped; the camera may be out of range or blinded",
+            })
+        arrays[i] = np.ascontiguousarray(c[keep])
+        if mask_arrays is not None:
+            mask_arrays[i] = mask_arrays[i][keep]
+        invalid += bad
+    return invalid
+
+
+def _table_option(table, cam_pos: np.ndarray) -> tuple[bool, np.ndarray | None]:
+    """(whether the table is "auto", the given plane oriented toward the cameras or None) from ``table``."""
+    if table is None or table is False or (isinstance(table, str) and table.lower() == "none"):
+        return False, None
+    if isinstance(table, str):
+        if table != "auto":
+            raise InputError(f"unknown table {table!r}; give None, 'auto' or a plane (a, b, c, d)", "table")
+        return True, None
+    return False, _orient(_as_plane(table), cam_pos)
+
+
+def _check_units(i: int, extent: float) -> None:
+    """Refuse a cloud wider than ``MAX_EXTENT_M``: it is almost certainly not in metres."""
+    if extent > MAX_EXTENT_M:
+        raise InputError(
+            f"cloud spans {extent:.0f} units; clouds must be in metres (millimetres? divide by 1000)",
+            f"clouds[{i}].points",
+            code="wrong_units",
+        )
+
+
+def _transform_crop(
+    arrays: list[np.ndarray],
+    poses: list[np.ndarray],
+    mask_arrays: list[np.ndarray] | None,
+    box: np.ndarray | None,
+    plane: np.ndarray | None,
+    table_threshold: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, int]:
+    """(world points, camera index, mask, points in the workspace): one compiled pass per camera
+    transforms, crops to ``box`` and cuts a known ``plane`` (``_kernels.transform_filter``)."""
+    parts, cams, masks_kept, n_box = [], [], [], 0
+    lo, hi = (box if box is not None else np.zeros((2, 3)))
+    pl = plane if plane is not None else np.zeros(4)
+    for i, (c, p) in enumerate(zip(arrays, poses)):
+        pts, keep, in_box, extent = _k.transform_filter(
+            c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, plane is not None
+        )
+        _check_units(i, extent)
+        parts.append(pts)
+        cams.append(np.full(len(pts), i, np.int16))
+        n_box += in_box
+        if mask_arrays is not None:
+            masks_kept.append(mask_arrays[i][keep])
+    mask = np.concatenate(masks_kept) if mask_arrays is not None else None
+    return np.concatenate(parts), np.concatenate(cams), mask, n_box
+
+
+def _cut_auto_table(
+    world: np.ndarray,
+    cam_index: np.ndarray,
+    mask: np.ndarray | None,
+    cam_pos: np.ndarray,
+    table_threshold: float,
+    seed: int,
+    warnings: list,
+) -> tuple[np.ndarray | None, np.ndarray, np.ndarray, np.ndarray | None]:
+    """(plane, world, camera index, mask) for table="auto": RANSAC's plane, if it looks like a
+    table, and the points above it; else None, the points kept and a ``table_not_found`` warning."""
+    if len(world) < 3:
+        raise InputError("no points left in the workspace to find a table in", "workspace")
+    fitted = fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold))
+    plane, why = accept_table(world, fitted, cam_pos, table_threshold, seed)
+    if plane is None:
+        warnings.append({"code": "table_not_found", "message": why})
+        return None, world, cam_index, mask
+    keep = world @ plane[:3] + plane[3] > table_threshold
+    return plane, world[keep], cam_index[keep], (mask[keep] if mask is not None else None)
+
+
+def _voxelise(
+    world: np.ndarray, cam_index: np.ndarray, mask: np.ndarray | None, voxel_size: float
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    """(points, camera index, mask) voxel-downsampled, the mask OR-ed per voxel."""
+    extra = (cam_index,) if mask is None else (cam_index, mask)
+    out = voxel_downsample(world, voxel_size, *extra)
+    return out[0], out[1], (out[2] if mask is not None else None)
 
 
 

@@ -212,11 +212,51 @@ def train(opts: TrainOptions) -> dict:
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
     spec = load_gripper()
+    cfg = _network_config(opts)
+    ds, types, split = _training_data(opts, cfg, spec)
+    model, warm = _build_model(opts, cfg, types, device)
+    lr, optim, sched = _optimiser(opts, model)
+    weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device) if opts.balance else None
+    run = _Run(opts, ds, split, model, optim, sched, weights, device, _prepare_checkpoint(opts))
+    _resume(run)
+    stop_reason = _fit(run)
+    model = _best_model_on_cpu(run)
+    extra = _card_extra(run, model, cfg, lr, threads, warm, stop_reason)
+    common = {"type_names": list(types), "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}
+    return _write_model(Path(opts.out), model, ds, split, common, extra)
+
+
+@dataclass
+class _Run:
+    """What a training run carries from epoch to epoch, and into its checkpoint."""
+
+    opts: TrainOptions
+    ds: CropDataset
+    split: Split
+    model: torch.nn.Module
+    optim: torch.optim.Optimizer
+    sched: torch.optim.lr_scheduler.ReduceLROnPlateau
+    weights: torch.Tensor | None  # class weights (--balance) or None
+    device: torch.device
+    ckpt_path: Path
+    state: dict = field(default_factory=lambda: {
+        "epoch": 0, "best_val": -float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0,
+    })
+    best_state: dict | None = None  # the best epoch's weights so far
+
+
+def _network_config(opts: TrainOptions):
+    """The named network config with this run's dropout and input-size overrides."""
     cfg = resolve_config(opts.config)
     if opts.dropout is not None:
         cfg = dataclasses.replace(cfg, dropout=opts.dropout)
     if opts.n_points is not None:
         cfg = dataclasses.replace(cfg, n_points=opts.n_points)
+    return cfg
+
+
+def _training_data(opts: TrainOptions, cfg, spec) -> tuple[CropDataset, list[str], Split]:
+    """(dataset, grasp types, split): the shards' crops, refused when simulated for another gripper."""
     ds = load_dataset(opts.data, cfg.n_points, cache_dir=opts.cache_dir, progress=opts.progress)
     if ds.gripper_hash and ds.gripper_hash != spec.hash:
         raise InputError(
@@ -229,103 +269,157 @@ def train(opts: TrainOptions) -> dict:
     split = make_split(ds, opts.split, opts.seed)
     if len(split.train) == 0:
         raise InputError("no training candidates after the split", field="data")
+    return ds, types, split
+
+
+def _build_model(opts: TrainOptions, cfg, types: list[str], device) -> tuple[torch.nn.Module, dict | None]:
+    """(model on ``device``, warm-start record or None): built from the seeded torch RNG, so a seed fixes it."""
     torch.manual_seed(opts.seed)
     model = build_model(cfg, len(types), opts.arch)
     warm = warm_start_weights(model, opts.warm_start, opts.config, types, opts.arch, opts.seed) if opts.warm_start else None
-    model = model.to(device)
+    return model.to(device), warm
+
+
+def _optimiser(opts: TrainOptions, model: torch.nn.Module):
+    """(learning rate, AdamW, LR halving on a validation plateau); the default LR is per config."""
     lr = opts.lr or (1e-3 if opts.config == "compact" else 3e-4)
     optim = torch.optim.AdamW(model.parameters(), lr=lr, weight_decay=opts.weight_decay)
     sched = torch.optim.lr_scheduler.ReduceLROnPlateau(optim, mode="max", factor=0.5, patience=3)
-    weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device) if opts.balance else None
-    n_recal = opts.bn_recal or (1024 if opts.config == "compact" else 256)
-    out = Path(opts.out)
-    ckpt_path = Path(opts.checkpoint) if opts.checkpoint else _checkpoint_path(out)
+    return lr, optim, sched
+
+
+def _prepare_checkpoint(opts: TrainOptions) -> Path:
+    """The checkpoint's path (default ``<out>.ckpt``), its folder created."""
+    ckpt_path = Path(opts.checkpoint) if opts.checkpoint else _checkpoint_path(Path(opts.out))
     ckpt_path.parent.mkdir(parents=True, exist_ok=True)
-    state = {"epoch": 0, "best_val": -float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0}
-    best_state = None
-    if opts.resume and ckpt_path.is_file():
-        ck = torch.load(ckpt_path, map_location=device, weights_only=False)
-        if ck["dataset_hash"] == ds.hash and ck["options"]["config"] == opts.config:
-            model.load_state_dict(ck["model"])
-            optim.load_state_dict(ck["optim"])
-            sched.load_state_dict(ck["sched"])
-            state, best_state = ck["state"], ck["best_model"]
-            torch.set_rng_state(ck["torch_rng"])
-            print(f"resumed {ckpt_path} at epoch {state['epoch']}")
+    return ckpt_path
+
+
+def _resume(run: _Run) -> None:
+    """Continue from the checkpoint when there is one of this dataset and config (weights, optimiser, RNG)."""
+    if not (run.opts.resume and run.ckpt_path.is_file()):
+        return
+    ck = torch.load(run.ckpt_path, map_location=run.device, weights_only=False)
+    if ck["dataset_hash"] == run.ds.hash and ck["options"]["config"] == run.opts.config:
+        run.model.load_state_dict(ck["model"])
+        run.optim.load_state_dict(ck["optim"])
+        run.sched.load_state_dict(ck["sched"])
+        run.state, run.best_state = ck["state"], ck["best_model"]
+        torch.set_rng_state(ck["torch_rng"])
+        print(f"resumed {run.ckpt_path} at epoch {run.state['epoch']}")
+
+
+def _fit(run: _Run) -> str:
+    """Epochs of training, validation and a checkpoint until a stop; returns why it stopped."""
+    opts, state = run.opts, run.state
+    n_recal = opts.bn_recal or (1024 if opts.config == "compact" else 256)
+    # seeded per epoch, so a resumed run draws what an uninterrupted one would have
     rng = np.random.default_rng(opts.seed + 1000 * state["epoch"])
     gen = torch.Generator().manual_seed(opts.seed + 1000 * state["epoch"])
     start = time.monotonic()
-    stop_reason = "epochs"
     while state["epoch"] < opts.epochs:
-        model.train()
-        bar = tqdm(
-            list(_batches(len(split.train), opts.batch_size, rng)),
-            desc=f"epoch {state['epoch'] + 1}/{opts.epochs}",
-            disable=not opts.progress,
-            leave=False,
-        )
-        run_loss, run_acc = 0.0, 0.0
-        for i, b in enumerate(bar):
-            sel = split.train[b]
-            if len(sel) < 2:
-                continue  # batch norm needs two examples
-            x = augment(torch.from_numpy(ds.crops[sel]), opts.jitter, gen, opts.mirror).to(device)
-            y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(device)
-            logits = model(x)
-            loss = summed_cross_entropy(logits, y, weights)
-            optim.zero_grad(set_to_none=True)
-            loss.backward()
-            optim.step()
-            state["steps"] += 1
-            ok = y >= 0
-            acc = (((logits.argmax(-1) == y) & ok).sum() / ok.sum().clamp(min=1)).item()
-            run_loss, run_acc = 0.9 * run_loss + 0.1 * loss.item(), 0.9 * run_acc + 0.1 * acc
-            if i % 5 == 0:
-                bar.set_postfix(loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}")
-            if opts.max_steps and state["steps"] >= opts.max_steps:
-                break
-        recalibrate_batch_norm(model, _recal_crops(ds, split.train, n_recal, rng), device)
-        val_loss, val_acc, val_auc = _validate(model, ds, split.val, weights, device)
-        score = _selection_score(opts.select, val_acc, val_auc)
-        state["epoch"] += 1
-        state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss,
-                                 "val_acc": val_acc, "val_auc": val_auc})
-        # model selection on validation accuracy, not loss: on our small data the loss rises
-        # (over-confidence) for epochs while accuracy still improves (measured: best loss
-        # at epoch 2, best accuracy at epoch 7)
-        if not np.isnan(score):
-            sched.step(score)
-        if np.isnan(score) or score > state["best_val"]:
-            state["best_val"], state["best_epoch"], state["bad"] = score, state["epoch"], 0
-            best_state = {k: v.detach().clone() for k, v in model.state_dict().items()}
-        else:
-            state["bad"] += 1
-        if opts.progress:
-            tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} AUC {val_auc:.3f} "
-                       f"(best epoch {state['best_epoch']})")
-        with atomic.atomic_open(ckpt_path) as fh:  # a kill mid-save must leave the last checkpoint
-            torch.save(
-                {
-                    "model": model.state_dict(), "optim": optim.state_dict(), "sched": sched.state_dict(),
-                    "state": state, "best_model": best_state, "torch_rng": torch.get_rng_state(),
-                    "dataset_hash": ds.hash, "options": asdict(opts),
-                },
-                fh,
-            )
-        if state["bad"] >= opts.patience:
-            stop_reason = "early stop"
-            break
-        if opts.max_minutes and (time.monotonic() - start) / 60 > opts.max_minutes:
-            stop_reason = "time budget"
-            break
+        run_loss = _train_epoch(run, rng, gen)
+        recalibrate_batch_norm(run.model, _recal_crops(run.ds, run.split.train, n_recal, rng), run.device)
+        _validate_epoch(run, run_loss)
+        _save_checkpoint(run)
+        stop_reason = _stop_reason(opts, state, start)
+        if stop_reason:
+            return stop_reason
+    return "epochs"
+
+
+def _train_epoch(run: _Run, rng: np.random.Generator, gen: torch.Generator) -> float:
+    """One pass over the shuffled, augmented training crops (or up to the step budget); returns the running loss."""
+    opts, ds, state = run.opts, run.ds, run.state
+    run.model.train()
+    bar = tqdm(
+        list(_batches(len(run.split.train), opts.batch_size, rng)),
+        desc=f"epoch {state['epoch'] + 1}/{opts.epochs}",
+        disable=not opts.progress,
+        leave=False,
+    )
+    run_loss, run_acc = 0.0, 0.0
+    for i, b in enumerate(bar):
+        sel = run.split.train[b]
+        if len(sel) < 2:
+            continue  # batch norm needs two examples
+        x = augment(torch.from_numpy(ds.crops[sel]), opts.jitter, gen, opts.mirror).to(run.device)
+        y = torch.from_numpy(ds.labels[sel].astype(np.int64)).to(run.device)
+        logits = run.model(x)
+        loss = summed_cross_entropy(logits, y, run.weights)
+        run.optim.zero_grad(set_to_none=True)
+        loss.backward()
+        run.optim.step()
+        state["steps"] += 1
+        ok = y >= 0
+        acc = (((logits.argmax(-1) == y) & ok).sum() / ok.sum().clamp(min=1)).item()
+        run_loss, run_acc = 0.9 * run_loss + 0.1 * loss.item(), 0.9 * run_acc + 0.1 * acc
+        if i % 5 == 0:
+            bar.set_postfix(loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}")
         if opts.max_steps and state["steps"] >= opts.max_steps:
-            stop_reason = "step budget"
             break
-    if best_state is not None:
-        model.load_state_dict(best_state)
-    model = model.cpu().eval()
-    extra = {
-        "split": split.describe(),
+    return run_loss
+
+
+def _validate_epoch(run: _Run, run_loss: float) -> None:
+    """Score the epoch on the validation set, record it, step the LR schedule and keep the best weights."""
+    opts, state = run.opts, run.state
+    val_loss, val_acc, val_auc = _validate(run.model, run.ds, run.split.val, run.weights, run.device)
+    score = _selection_score(opts.select, val_acc, val_auc)
+    state["epoch"] += 1
+    state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss,
+                             "val_acc": val_acc, "val_auc": val_auc})
+    # model selection on validation accuracy, not loss: on our small data the loss rises
+    # (over-confidence) for epochs while accuracy still improves (measured: best loss
+    # at epoch 2, best accuracy at epoch 7)
+    if not np.isnan(score):
+        run.sched.step(score)
+    if np.isnan(score) or score > state["best_val"]:
+        state["best_val"], state["best_epoch"], state["bad"] = score, state["epoch"], 0
+        run.best_state = {k: v.detach().clone() for k, v in run.model.state_dict().items()}
+    else:
+        state["bad"] += 1
+    if opts.progress:
+        tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} AUC {val_auc:.3f} "
+                   f"(best epoch {state['best_epoch']})")
+
+
+def _save_checkpoint(run: _Run) -> None:
+    """Write everything a resume needs, atomically: a kill mid-save must leave the last checkpoint."""
+    with atomic.atomic_open(run.ckpt_path) as fh:
+        torch.save(
+            {
+                "model": run.model.state_dict(), "optim": run.optim.state_dict(), "sched": run.sched.state_dict(),
+                "state": run.state, "best_model": run.best_state, "torch_rng": torch.get_rng_state(),
+                "dataset_hash": run.ds.hash, "options": asdict(run.opts),
+            },
+            fh,
+        )
+
+
+def _stop_reason(opts: TrainOptions, state: dict, start: float) -> str | None:
+    """Why training stops after this epoch (early stop, time or step budget), or None to go on."""
+    if state["bad"] >= opts.patience:
+        return "early stop"
+    if opts.max_minutes and (time.monotonic() - start) / 60 > opts.max_minutes:
+        return "time budget"
+    if opts.max_steps and state["steps"] >= opts.max_steps:
+        return "step budget"
+    return None
+
+
+def _best_model_on_cpu(run: _Run) -> torch.nn.Module:
+    """The model with the best epoch's weights, on the CPU in eval mode: what ships."""
+    if run.best_state is not None:
+        run.model.load_state_dict(run.best_state)
+    return run.model.cpu().eval()
+
+
+def _card_extra(run: _Run, model, cfg, lr: float, threads: int, warm: dict | None, stop_reason: str) -> dict:
+    """What the model card records about this run besides the network: data, recipe, history."""
+    opts, ds, state, weights = run.opts, run.ds, run.state, run.weights
+    return {
+        "split": run.split.describe(),
         "shards": ds.shards,
         "arch_params": count_parameters(model),
         "trained_epochs": state["epoch"],
@@ -335,20 +429,24 @@ def train(opts: TrainOptions) -> dict:
         "training": {"lr": lr, "batch_size": opts.batch_size, "jitter_m": opts.jitter, "seed": opts.seed,
                      "mirror": opts.mirror, "select": opts.select, "weight_decay": opts.weight_decay, "dropout": cfg.dropout,
                      "class_weights": weights.cpu().tolist() if weights is not None else None,
-                     "threads": threads, "device": str(device)},
+                     "threads": threads, "device": str(run.device)},
         "excluded": ds.excluded,
         "inference": {"mirror_average": opts.mirror_average},
         "history": state["history"],
         **({"warm_start": warm} if warm else {}),
         **opts.extra,
     }
-    common = {"type_names": list(types), "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}
+
+
+def _write_model(out: Path, model, ds: CropDataset, split: Split, common: dict, extra: dict) -> dict:
+    """Save the model file, then again with the test metrics of the saved file, and ``<out>.json``; returns the card."""
     save_model(out, model, **common, extra=extra)
     # metrics from the saved (fp16) file, so the card describes exactly what ships
     metrics = test_metrics(out, ds, split)
     card = save_model(out, model, **common, metrics={split.kind: metrics}, extra=extra)
     write_json(out.with_suffix(".json"), summary(card))
     return card
+
 
 
 def test_metrics(model_path: Path, ds: CropDataset, split: Split) -> dict:
