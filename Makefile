@@ -41,9 +41,9 @@ IMAGE ?= multigrasp:0.1.0
 image:
 	bash scripts/build-image.sh $(IMAGE)
 
-# Builds the image from the repo, runs it, checks it against the host (tests/test_image.py).
+# Builds the image from the repo, runs it, checks it against the host (tests/deploy/test_image.py).
 image-test: install
-	timeout --kill-after=60 25m $(VENV)/bin/python -m pytest -q -m image tests/test_image.py
+	timeout --kill-after=60 25m $(VENV)/bin/python -m pytest -q -m image tests/deploy/test_image.py
 
 # vfs storage copies every layer: drop the built images and containers (keeps the cached base).
 image-clean:

@@ -1,9 +1,9 @@
 """The serving image and the serving install: sizes, largest packages, cold start, import time.
 
-    .venv/bin/python bench/image.py                       # build + run the image (tests/test_image.py)
+    .venv/bin/python bench/image.py                       # build + run the image (tests/deploy/test_image.py)
     .venv/bin/python bench/image.py --venvs OLD NEW       # also compare two serving venvs
 
-The image part runs the image test (``pytest -m image tests/test_image.py``: it builds the
+The image part runs the image test (``pytest -m image tests/deploy/test_image.py``: it builds the
 image from this tree with ``scripts/build-image.sh``, runs it twice from cold and removes it)
 and reads the figures it records: image size, build time, cold start to ``/readyz`` and the
 largest packages in the image. ``--venvs`` compares two virtual environments holding a
@@ -74,7 +74,7 @@ def compare_venvs(venvs: list[Path], repeats: int = 5) -> dict:
 def run_image_test() -> dict:
     with tempfile.TemporaryDirectory() as tmp:
         report = Path(tmp) / "image.json"
-        r = subprocess.run([sys.executable, "-m", "pytest", "-q", "-m", "image", "tests/test_image.py"], cwd=ROOT,
+        r = subprocess.run([sys.executable, "-m", "pytest", "-q", "-m", "image", "tests/deploy/test_image.py"], cwd=ROOT,
                            env={**os.environ, "MULTIGRASP_IMAGE_REPORT": str(report)}, check=False)
         if r.returncode != 0 or not report.exists():
             raise SystemExit(f"the image test failed ({r.returncode}); no figures")

@@ -322,7 +322,7 @@ def main() -> int:
                     "others_running": others},
     })
     doc = json.loads(args.out.read_text()) if args.out.exists() else {}
-    if "runs" not in doc:  # an older layout (tests/test_load.py wrote here once): start afresh
+    if "runs" not in doc:  # an older layout (tests/service/test_load.py wrote here once): start afresh
         doc = {"runs": {}}
     doc.update({
         "what": "goodput and admitted-request latency of one `multigrasp serve` worker (concurrency 2 + "

@@ -2,7 +2,7 @@
 # System packages the project needs: libusb-1.0 + libgomp (open3d), Mesa EGL (PyBullet's
 # headless renderer), prometheus (promtool + a real Prometheus for the scrape test), postgresql
 # (the outcome-store tests start their own server with its initdb/pg_ctl, as the postgres user).
-# chromium + chromium-driver: the page tests (tests/test_ui.py) drive Debian's browser through Selenium.
+# chromium + chromium-driver: the page tests (tests/service/test_ui.py) drive Debian's browser through Selenium.
 # buildah + debootstrap: `make image` / `make image-test` without a Docker daemon (scripts/build-image.sh).
 # wrk: the overload benchmark's load generator (bench/load.py).
 # Installs only what is missing; needs root or sudo.

@@ -1,4 +1,4 @@
-"""The real service with two injected faults, for tests/test_faults.py (run as a script).
+"""The real service with two injected faults, for tests/service/test_faults.py (run as a script).
 
 Why injection: the faults that matter — a bug that raises inside one request's pipeline, a
 model call that blows up — cannot be provoked by any correct request to a correct service,

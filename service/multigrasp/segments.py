@@ -23,7 +23,7 @@ Parameters, and why:
 
 Deterministic: DBSCAN has no randomness (KD-tree neighbours, clusters grown in point order),
 and the point order is the assembled cloud's, itself a function of the request; the same
-request gives the same labels (tests/test_segments.py runs it repeatedly).
+request gives the same labels (tests/core/test_segments.py runs it repeatedly).
 
 Off by default: the issue makes it "on by default only if it measures better", and that
 measurement (the clearing table's ``5type+segments`` system) needs the retrained models.

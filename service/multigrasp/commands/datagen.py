@@ -42,7 +42,8 @@ def _interrupt(signum, frame) -> None:
 def main(args: argparse.Namespace) -> int:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     from multigrasp.errors import InputError
-    from multigrasp.sim.datagen import DatagenConfig, run, trial_overrides, write_card
+    from multigrasp.sim.card import write_card
+    from multigrasp.sim.datagen import DatagenConfig, run, trial_overrides
 
     log = lambda msg: print(msg, file=sys.stderr, flush=True)
     try:

@@ -10,7 +10,9 @@ module                 what it holds
 ``grasp``              one grasp attempt (pre-grasp → palm pose → close → plane removed → hold)
 ``label``              one labelled sample: object at rest, two views, GEN, n attempts each
 ``shards``             moved to ``multigrasp.shards`` (the shard format, shared with train)
-``datagen``            shard tasks on local processes or Ray; resume; retries; dataset card
+``datagen``            shard tasks on local processes or Ray; resume; retries
+``pool``               the one local process-pool runner (crash recovery, retry budget)
+``card``               the dataset card (``data/dataset.json``) and its Markdown README
 ``agreement``          fixed trial sets to compare trial settings (fast vs converged)
 ``scenes``             the bundled cluttered-table demo scene (``examples/scene.npz``)
 ``clearing``           the Table II clearing benchmark

@@ -3,7 +3,7 @@
 Why: the production trial (``SimParams.fast()``) is about twice as cheap as the slow,
 converged one (``SimParams.converged()``: full-length close and hold, no early exits). Its labels are only worth having if they are the same labels, so this module builds
 a fixed, seeded set of (object, resting pose, candidate, type) trials once and labels it
-with any settings; tests/test_sim_agreement.py and bench/datagen.py compare the two.
+with any settings; tests/sim/test_sim_agreement.py and bench/datagen.py compare the two.
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ Cost: ``SimParams.fast()`` (dt 1/240, 300 solver iterations, the stepped approac
 the fingers' stepped free travel — the same trajectory as the converged trial — but a close
 that ends once the grip is quasi-static, and a hold that ends once the object has fallen
 ``drop_m`` or rests in the hand) is compared against ``SimParams.converged()`` in
-tests/test_sim_agreement.py and bench/sim_convergence.py. The older ``fast_150()`` trial
+tests/sim/test_sim_agreement.py and bench/sim_convergence.py. The older ``fast_150()`` trial
 (teleported approach, kinematic finger travel ``skip_free_space``) changes the trajectory
 and with it 5–8 % of the labels.
 """

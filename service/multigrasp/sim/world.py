@@ -26,7 +26,7 @@ LATE_OPTIONS: tuple[str, ...] = ("close_static_rad",)
 @dataclass(frozen=True)
 class SimParams:
     """Physics and trial-phase settings. ``converged()`` is the slow reference; ``fast()`` the
-    production trial whose labels are tested to agree with it (tests/test_sim_agreement.py);
+    production trial whose labels are tested to agree with it (tests/sim/test_sim_agreement.py);
     ``fast_150()`` the older trial of ``data/fast-150`` (no longer committed).
 
     Why 300 solver iterations, and why the fast trial keeps the stepped approach and the

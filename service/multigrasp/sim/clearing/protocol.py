@@ -1,7 +1,7 @@
 """The paper's trial protocol (Sec. VI) as pure logic: when to regenerate, when to stop.
 
 Why pure: the stopping rules decide every number in Table II, so they are tested on scripted
-sequences (tests/test_clearing.py) without a simulator or a service in the loop.
+sequences (tests/sim/test_clearing.py) without a simulator or a service in the loop.
 
 * **Regenerate** — if the service finds nothing feasible, or none of the top 25 grasps is
   reachable, candidate generation is repeated up to two more times, each time with twice as

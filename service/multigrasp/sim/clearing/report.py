@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from multigrasp.atomic import write_text
 from multigrasp.outcomes.stats import wilson
 
 # Paper Table II (real robot, 10 trials of 13 objects).
@@ -174,16 +175,16 @@ def details_markdown(summary: dict[str, dict]) -> str:
 
 
 def write(out: str | Path, results: list[dict], meta: dict) -> dict:
-    """report.md, report.json and attempts.jsonl under ``out``; returns the summary."""
+    """report.md, report.json and attempts.jsonl under ``out`` (each written atomically);
+    returns the summary."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(results)
-    with open(out / "attempts.jsonl", "w") as fh:
-        for r in results:
-            fh.writelines(json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n" for a in r["attempt_log"])
+    write_text(out / "attempts.jsonl", "".join(json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n"
+                                               for r in results for a in r["attempt_log"]))
     per_trial = [{k: v for k, v in r.items() if k not in ("attempt_log", "scene", "latency_ms", "server_ms")}
                  for r in results]
-    (out / "report.json").write_text(json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1))
+    write_text(out / "report.json", json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1))
     md = [
         "# Clearing benchmark (paper Table II protocol, simulated)", "",
         (f"{meta.get('trials')} trial(s) per system, seed(s) {', '.join(map(str, meta.get('seeds') or [meta.get('seed')]))}, "
@@ -202,7 +203,7 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
          "each marker is where that grasp was aimed, on the objects as they lay at the time, which may have moved "
          "since the picture)."),
     ]
-    (out / "report.md").write_text("\n".join(md) + "\n")
+    write_text(out / "report.md", "\n".join(md) + "\n")
     return summary
 
 

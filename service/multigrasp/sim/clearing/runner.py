@@ -31,14 +31,14 @@ import os
 import sys
 import time
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass, field, replace
-from multiprocessing import get_context
+from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
 
+from multigrasp.atomic import write_json
 from multigrasp.errors import InputError
+from multigrasp.sim.pool import TaskPool
 
 SYSTEMS: dict[str, list[str] | None] = {
     "5type": None,  # every type of the gripper
@@ -52,6 +52,9 @@ FEATURES: dict[str, frozenset[str]] = {
     "5type+history": frozenset({"history"}),
     "5type+segments": frozenset({"segments"}),
 }
+
+
+MAX_RETRIES = 3  # a trial whose worker process dies (OOM killer, segfault) is run again this often
 
 
 def base_system(system: str) -> str:
@@ -152,6 +155,115 @@ class Plan:
                 "rejected": dict(self.rejected), "service_counts": self.service_counts}
 
 
+class _Record:
+    def as_json(self) -> dict:
+        """The record as the trial files hold it: its fields in order, as they are."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass
+class PlanningRecord(_Record):
+    """A planning step that found no reachable grasp (an item of ``planning_log``)."""
+
+    iteration: int
+    client_rounds: int
+    service_rounds: list[int]
+    rejected: dict[str, int]  # reason -> count
+    service_counts: dict
+    points_sent: int
+
+
+@dataclass
+class AttemptRecord(_Record):
+    """One executed grasp (an item of ``attempt_log``, a line of ``attempts.jsonl``): the
+    grasp the service returned, the object it was aimed at, and what the executor saw."""
+
+    system: str
+    trial: int
+    attempt: int  # its number within the trial
+    iteration: int  # the planning step it came from
+    object: int | None  # index of the scene object it was aimed at
+    object_id: str | None
+    object_role: str | None
+    object_size: str | None
+    type: str
+    type_index: int
+    probability: float
+    rank: int  # the grasp's id in the service's response
+    position: list[float]  # palm pose, world frame
+    quaternion: list[float]
+    contact_point: list[float]
+    approach: list[float]
+    outcome: str  # success | failure
+    cause: str  # the executor's cause (success, missed, not_lifted, dropped_in_transit, sim_failure)
+    held: list[int]  # scene object indices removed
+    held_ids: list[str]
+    multi_object: bool = field(init=False)  # more than one object removed
+    lifted: list[int]
+    touched: list[int]
+    put_back: list[int]
+    client_rounds: int  # candidate rounds this step asked the service for (Plan)
+    service_rounds: list[int]
+    rejected: dict[str, int]  # why the grasps before it were passed over: reason -> count
+    failures_sent: int  # earlier failures sent with the request (5type+history)
+    history_failures: int | None  # the service's counts, None where the feature was off
+    history_downweighted: int | None
+    segments: int | None
+    sim_seconds: float
+
+    def __post_init__(self) -> None:
+        self.multi_object = len(self.held) > 1
+
+
+@dataclass
+class TrialRecord(_Record):
+    """One trial's result (``trials/SYSTEM-trialNN.json``); the counts are worked out from
+    the logs."""
+
+    system: str
+    trial: int
+    seed: int
+    scene_seed: int
+    fingerprint: str  # ClearConfig.fingerprint
+    model: str | None
+    model_id: str
+    model_types: list[str]  # the types the service's model scores
+    masked: bool  # the model scores more types than the system's
+    initial_objects: int
+    removed: int
+    removal_rate: float = field(init=False)
+    attempts: int = field(init=False)
+    successes: int = field(init=False)
+    failures: int = field(init=False)
+    stop_reason: str
+    planning_failures: int = field(init=False)
+    put_backs: int
+    types_executed: dict[str, int] = field(init=False)
+    multi_object_picks: int = field(init=False)
+    failures_by_cause: dict[str, int] = field(init=False)
+    latency_ms: list[float]  # per service request, as the client measured it
+    server_ms: list[float]  # per service request, the service's own total
+    scene: dict  # ClearingScene.to_json
+    attempt_log: list[AttemptRecord]
+    planning_log: list[PlanningRecord]
+    seconds: float
+
+    def __post_init__(self) -> None:
+        log = self.attempt_log
+        self.removal_rate = self.removed / self.initial_objects
+        self.attempts = len(log)
+        self.successes = sum(a.outcome == "success" for a in log)
+        self.failures = self.attempts - self.successes
+        self.planning_failures = len(self.planning_log)
+        self.types_executed = dict(Counter(a.type for a in log))
+        self.multi_object_picks = sum(a.multi_object for a in log)
+        self.failures_by_cause = dict(Counter(a.cause for a in log if a.outcome != "success"))
+
+    def as_json(self) -> dict:
+        return {**super().as_json(), "attempt_log": [a.as_json() for a in self.attempt_log],
+                "planning_log": [p.as_json() for p in self.planning_log]}
+
+
 def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[int],
                extra: dict | None = None) -> Plan:
     """Ask the service for grasps and take the best reachable one of its top ``rules.top_n``;
@@ -195,7 +307,8 @@ def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[i
 
 
 def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
-    """One trial of ``system`` on scene ``trial``; returns its result (and writes its PNG)."""
+    """One trial of ``system`` on scene ``trial``; returns its result (``TrialRecord.as_json``)
+    and writes its PNG."""
     import pybullet
     from multigrasp_client import GraspClient
 
@@ -216,8 +329,8 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     try:
         rgb0 = cameras.render_rgb(world.p, cameras.overview_pose())
         proto = TrialProtocol(rules)
-        attempts: list[dict] = []
-        planning: list[dict] = []
+        attempts: list[AttemptRecord] = []
+        planning: list[PlanningRecord] = []
         latencies: list[float] = []
         server_ms: list[float] = []
         put_backs = 0
@@ -242,7 +355,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                 chosen = plan.grasp
                 if chosen is None:
                     proto.record_no_reachable()
-                    planning.append({"iteration": iteration, **plan.log(), "points_sent": cap.n_points})
+                    planning.append(PlanningRecord(iteration=iteration, **plan.log(), points_sent=cap.n_points))
                     iteration += 1
                     continue
                 target = world.target_object(chosen.contact_point, cap)
@@ -258,39 +371,31 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                 if cfg.report_outcomes and done.cause != SIM_FAILURE:  # a simulator failure is no outcome
                     report_outcome(client, plan.result, chosen, done.outcome == "success", done.cause)
                 obj = scene.objects[target] if target is not None else None
-                attempts.append({
-                    "system": system, "trial": trial, "attempt": len(attempts), "iteration": iteration,
-                    "object": target, "object_id": obj.object_id if obj else None,
-                    "object_role": obj.role if obj else None, "object_size": obj.size_class if obj else None,
-                    "type": chosen.type, "type_index": chosen.type_index, "probability": chosen.probability,
-                    "rank": int(chosen.id), "position": chosen.position.tolist(), "quaternion": chosen.quaternion.tolist(),
-                    "contact_point": chosen.contact_point.tolist(), "approach": chosen.approach.tolist(),
-                    "outcome": done.outcome, "cause": done.cause, "held": done.held,
-                    "held_ids": [scene.objects[i].object_id for i in done.held], "multi_object": len(done.held) > 1,
-                    "lifted": done.lifted, "touched": done.touched, "put_back": done.put_back,
+                attempts.append(AttemptRecord(
+                    system=system, trial=trial, attempt=len(attempts), iteration=iteration,
+                    object=target, object_id=obj.object_id if obj else None,
+                    object_role=obj.role if obj else None, object_size=obj.size_class if obj else None,
+                    type=chosen.type, type_index=chosen.type_index, probability=chosen.probability,
+                    rank=int(chosen.id), position=chosen.position.tolist(), quaternion=chosen.quaternion.tolist(),
+                    contact_point=chosen.contact_point.tolist(), approach=chosen.approach.tolist(),
+                    outcome=done.outcome, cause=done.cause, held=done.held,
+                    held_ids=[scene.objects[i].object_id for i in done.held],
+                    lifted=done.lifted, touched=done.touched, put_back=done.put_back,
                     **{k: v for k, v in plan.log().items() if k != "service_counts"},
-                    "failures_sent": len(sent), "history_failures": plan.service_counts.get("history_failures"),
-                    "history_downweighted": plan.service_counts.get("history_downweighted"),
-                    "segments": plan.service_counts.get("segments"),
-                    "sim_seconds": round(done.seconds, 3),
-                })
+                    failures_sent=len(sent), history_failures=plan.service_counts.get("history_failures"),
+                    history_downweighted=plan.service_counts.get("history_downweighted"),
+                    segments=plan.service_counts.get("segments"),
+                    sim_seconds=round(done.seconds, 3),
+                ))
                 iteration += 1
-        removed = len(scene) - len(world.remaining())
-        n_ok = sum(a["outcome"] == "success" for a in attempts)
-        result = {
-            "system": system, "trial": trial, "seed": cfg.seed, "scene_seed": scene.seed,
-            "fingerprint": cfg.fingerprint(), "model": card.get("name"), "model_id": model_id(card),
-            "model_types": served, "masked": masked,
-            "initial_objects": len(scene), "removed": removed, "removal_rate": removed / len(scene),
-            "attempts": len(attempts), "successes": n_ok, "failures": len(attempts) - n_ok,
-            "stop_reason": reason, "planning_failures": len(planning), "put_backs": put_backs,
-            "types_executed": dict(Counter(a["type"] for a in attempts)),
-            "multi_object_picks": sum(a["multi_object"] for a in attempts),
-            "failures_by_cause": dict(Counter(a["cause"] for a in attempts if a["outcome"] != "success")),
-            "latency_ms": latencies, "server_ms": server_ms,
-            "scene": scene.to_json(), "attempt_log": attempts, "planning_log": planning,
-            "seconds": time.perf_counter() - t_start,
-        }
+        result = TrialRecord(
+            system=system, trial=trial, seed=cfg.seed, scene_seed=scene.seed,
+            fingerprint=cfg.fingerprint(), model=card.get("name"), model_id=model_id(card),
+            model_types=served, masked=masked, initial_objects=len(scene),
+            removed=len(scene) - len(world.remaining()), stop_reason=reason, put_backs=put_backs,
+            latency_ms=latencies, server_ms=server_ms, scene=scene.to_json(), attempt_log=attempts,
+            planning_log=planning, seconds=time.perf_counter() - t_start,
+        ).as_json()
         (out / "trials").mkdir(parents=True, exist_ok=True)
         report.trial_png(out / "trials" / f"{system}-trial{trial:02d}.png", rgb0, cameras.overview_pose(), result, spec)
         return result
@@ -322,7 +427,7 @@ def _scene(out: Path, seed: int, n_large: int, n_pile: int):
     if path.exists():
         return ClearingScene.from_json(json.loads(path.read_text()))
     scene = make_scene(seed, n_large, n_pile)
-    _write_atomic(path, scene.to_json())
+    write_json(path, scene.to_json(), indent=None)
     return scene
 
 
@@ -330,17 +435,12 @@ def _trial_path(cfg: ClearConfig, system: str, trial: int) -> Path:
     return Path(cfg.out) / "trials" / f"{system}-trial{trial:02d}.json"
 
 
-def _write_atomic(path: Path, data: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(f".{os.getpid()}.tmp")
-    tmp.write_text(json.dumps(data))
-    tmp.replace(path)
-
-
-def _task(cfg: ClearConfig, system: str, trial: int) -> dict:
+def _task(key: tuple[str, int], cfg: ClearConfig) -> dict:
+    """Trial ``key`` = (system, trial), written as soon as it ends (a resume keeps it)."""
     os.environ.setdefault("OMP_NUM_THREADS", "1")
+    system, trial = key
     result = run_trial(cfg, system, trial)
-    _write_atomic(_trial_path(cfg, system, trial), result)
+    write_json(_trial_path(cfg, system, trial), result, indent=None)
     return result
 
 
@@ -389,21 +489,26 @@ def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     results = dict(done)
     bar = tqdm(total=len(todo), desc="clear-table", unit="trial", disable=not progress, file=sys.stderr,
                dynamic_ncols=True)
+
+    def finished(key: tuple[str, int], r: dict) -> None:
+        results[key] = r
+        bar.set_postfix(system=key[0], removed=f"{r['removed']}/{r['initial_objects']}")
+        bar.update(1)
+
     try:
         if cfg.workers <= 1:
-            for s, t in todo:
-                results[(s, t)] = _task(cfg, s, t)
-                r = results[(s, t)]
-                bar.set_postfix(system=s, removed=f"{r['removed']}/{r['initial_objects']}")
-                bar.update(1)
+            for key in todo:
+                finished(key, _task(key, cfg))
         else:
-            with ProcessPoolExecutor(max_workers=cfg.workers, mp_context=get_context("spawn")) as pool:
-                futures = {pool.submit(_task, cfg, s, t): (s, t) for s, t in todo}
-                for fut in as_completed(futures):
-                    key = futures[fut]
-                    results[key] = fut.result()
-                    bar.set_postfix(system=key[0], removed=f"{results[key]['removed']}/{results[key]['initial_objects']}")
-                    bar.update(1)
+            # a crashed worker's trial runs again; a trial that raises stops the run (after
+            # the trials in flight), as it does in one process
+            pool = TaskPool(_task, (cfg,), workers=cfg.workers, on_result=finished, max_retries=MAX_RETRIES,
+                            noun="trial", label=lambda key: f"{key[0]} trial {key[1]}", retry_errors=False,
+                            log=log, prefix="multigrasp-clear-")
+            lost = pool.run(todo)
+            if lost:
+                raise RuntimeError(f"{', '.join(f'{s} trial {t}' for s, t in lost)}: the worker process died "
+                                   f"{MAX_RETRIES + 1} times; the other trials are written, a rerun resumes")
     finally:
         bar.close()
     return [results[(s, t)] for s in cfg.systems for t in range(cfg.trials)]

@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from multigrasp.atomic import write_text
 from multigrasp.errors import InputError
 from multigrasp.sim.objects import ObjectInstance, get_model, load_split, sample_instance, spawn
 from multigrasp.sim.world import SimParams, add_plane, connect
@@ -80,7 +81,7 @@ class ClearingScene:
 
     def save(self, path: str | Path) -> Path:
         path = Path(path)
-        path.write_text(json.dumps(self.to_json(), indent=1))
+        write_text(path, json.dumps(self.to_json(), indent=1))
         return path
 
 

@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import dataclasses
 import json
-from pathlib import Path
 
 import numpy as np
 import oracles
 import pytest
 import torch
+from helpers.paths import FIXTURE_SHARD
 from multigrasp import encode
 from multigrasp.errors import InputError
 from multigrasp.gen import Candidates
@@ -157,7 +157,7 @@ def test_loss_is_sum_of_per_type_binary_cross_entropies_hand_computed():
     assert summed_cross_entropy(logits, labels, w).item() == pytest.approx(t0w + t1, rel=1e-6)
 
 
-FIXTURE = Path(__file__).parent / "fixtures" / "shard-fixture.npz"
+FIXTURE = FIXTURE_SHARD
 
 
 def _overfit_set(tmp_path) -> tuple[np.ndarray, np.ndarray]:
@@ -303,7 +303,7 @@ def test_bf16_autocast_stays_within_0_02_of_fp32(tmp_path):
 
 def test_bf16_batches_come_in_few_shapes_and_padding_changes_no_score(tmp_path):
     """With AMX, oneDNN compiles and keeps kernels for every input shape: fed every batch size,
-    the service grew by hundreds of MB (tests/test_load.py caught it on an AMX machine). bf16
+    the service grew by hundreds of MB (tests/service/test_load.py caught it on an AMX machine). bf16
     batches are padded to multiples of BF16_BATCH_STEP; the padding must not leak into any
     real crop's score."""
     spec = load_gripper()

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers.paths import ROOT
 from multigrasp.errors import InputError
 from multigrasp.shards import (
     POINT_QUANTUM,
@@ -23,7 +24,8 @@ from multigrasp.shards import (
     load_shard,
     shard_name,
 )
-from multigrasp.sim.datagen import CRASH_ENV, HOLD_ENV, DatagenConfig, dataset_card, make_shard, run
+from multigrasp.sim.card import dataset_card
+from multigrasp.sim.datagen import CRASH_ENV, HOLD_ENV, DatagenConfig, make_shard, run
 
 TINY = {"seed": 3, "shards": 3, "candidates_per_shard": 2, "max_samples_per_shard": 4, "k": 40, "max_kept": 2}
 ARRAYS = ("points", "point_offsets", "point_view", "camera_poses", "object_id", "object_scale", "object_mass",
@@ -138,7 +140,7 @@ def test_a_crash_between_wait_and_submit_loses_nothing(reference, tmp_path, monk
     """One worker: shard 1's worker dies right after the driver has written shard 0 and
     before it submits shard 2 — the driver is held in its write until the pool is marked
     broken, so that ``submit`` itself raises BrokenProcessPool (the job used to die of it)."""
-    from multigrasp.sim import datagen
+    from multigrasp.sim import datagen, pool
 
     pools: list[ProcessPoolExecutor] = []
 
@@ -168,7 +170,7 @@ def test_a_crash_between_wait_and_submit_loses_nothing(reference, tmp_path, monk
                 time.sleep(0.01)
 
     real_write = datagen.write_atomic
-    monkeypatch.setattr(datagen, "ProcessPoolExecutor", Recorded)
+    monkeypatch.setattr(pool, "ProcessPoolExecutor", Recorded)
     monkeypatch.setattr(datagen, "write_atomic", write_then_wait_for_the_crash)
     out = tmp_path / "shards"
     marker = tmp_path / "crashed"
@@ -286,7 +288,7 @@ def test_committed_shards_stay_resumable_with_the_default_trial():
     from multigrasp.sim.datagen import pending, trial_overrides
     from multigrasp.sim.world import LATE_OPTIONS, SimParams
 
-    data = Path(__file__).parents[1] / "data" / "shards"
+    data = ROOT / "data" / "shards"
     shards = list_shards(data)
     meta = load_shard(min(shards.values()))["meta_dict"]
     assert meta["sim"] == SimParams.fast().as_dict()

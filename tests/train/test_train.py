@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from helpers.paths import FIXTURE_SHARD
 from multigrasp.gripper import load_gripper
 from multigrasp.network import load_model
 from multigrasp.train.dataset import load_dataset, make_split
@@ -23,7 +24,7 @@ from multigrasp.train.quick import train_quick
 from multigrasp.train.trainer import TrainOptions, train
 
 torch.set_num_threads(1)
-FIXTURE = Path(__file__).parent / "fixtures" / "shard-fixture.npz"
+FIXTURE = FIXTURE_SHARD
 
 
 def write_box_shard(path: Path, n_samples: int = 48, per_sample: int = 6, seed: int = 0) -> Path:

@@ -332,7 +332,7 @@ CASES = [
     ("json-points-a-number", lambda s: as_json(s, points=3), 422, "clouds[0].points", None),
     ("json-points-missing", lambda s: {"json": {"clouds": entries(s)}}, 422, "clouds[0].points", None),
     ("json-3d-array", lambda s: as_json(s, points=[[[0, 0, 0]]]), 422, "clouds[0].points", None),
-    (  # some invalid points are dropped (tests/test_inputs_http.py); none valid is a 422
+    (  # some invalid points are dropped (tests/service/test_inputs_http.py); none valid is a 422
         "json-inf",
         lambda s: _raw_points(s, "[[-1e400, 0.2, 0.6], [1e400, 0, 0.6]]"),
         422,

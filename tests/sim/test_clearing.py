@@ -350,3 +350,29 @@ def test_the_report_says_whether_5type_beats_each_system_beyond_the_intervals():
     assert "beats 2type beyond the 95 % intervals" in text
     assert "does not beat 1type beyond the 95 % intervals" in text
     assert "is below 5type+history" in text
+
+
+# ---- the process pool the trials run on (shared with datagen) --------------------------------------------
+def test_the_trial_pool_retries_a_dead_worker_and_stops_at_an_error():
+    """``TaskPool`` as the runner uses it for ``--workers N``: a task whose worker dies every
+    time is given up on after its retries; one that raises stops the run with its error
+    (``retry_errors=False``: a trial's error is not retried)."""
+    import operator
+    import os
+
+    from multigrasp.sim.pool import TaskPool
+
+    logs: list[str] = []
+    dies = TaskPool(os._exit, workers=1, on_result=lambda k, r: None, max_retries=1, log=logs.append)
+    assert dies.run([17]) == [17]
+    assert logs == ["task 17: its worker process died (exit code 17); retrying (1/1)",
+                    "task 17: giving up after 1 retries (its worker process died (exit code 17))"], logs
+    got: dict = {}
+    halves = TaskPool(operator.truediv, (2,), workers=2, on_result=got.__setitem__, retry_errors=False)
+    assert halves.run([4, 6, 8]) == [] and got == {4: 2.0, 6: 3.0, 8: 4.0}
+    got.clear()
+    by_zero = TaskPool(operator.truediv, (0,), workers=1, on_result=got.__setitem__, retry_errors=False,
+                       log=logs.append)
+    with pytest.raises(ZeroDivisionError):
+        by_zero.run([1])
+    assert got == {}

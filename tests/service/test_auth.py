@@ -1,7 +1,7 @@
 """Access control: the optional API key, which routes need it, and CORS — on live servers.
 
 The default settings (/metrics needs the key, /healthz and /readyz do not) are covered in
-tests/test_service.py; here the opposite settings show both are settings, and every way of
+tests/service/test_service.py; here the opposite settings show both are settings, and every way of
 *almost* presenting the key is refused. CORS is off unless origins are configured, and then
 only those origins get CORS headers.
 """
@@ -189,4 +189,4 @@ def test_cors_only_for_configured_origins(keyed):
     assert "access-control-allow-origin" not in other.headers
     simple = httpx.get(f"{keyed.url}/metrics", headers={"Origin": "http://evil.example"}, timeout=10)
     assert "access-control-allow-origin" not in simple.headers
-    # CORS off by default (no origins configured): tests/test_service.py::test_cors_off_by_default
+    # CORS off by default (no origins configured): tests/service/test_service.py::test_cors_off_by_default
