@@ -34,6 +34,7 @@ test: install
 	timeout --kill-after=60 75m $(VENV)/bin/python -m pytest -q
 
 lint: install
+	$(VENV)/bin/ruff format --check service client tests bench
 	$(VENV)/bin/ruff check service client tests bench
 
 # The serving image (docker if an engine answers, else buildah with a cached stand-in base).

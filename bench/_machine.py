@@ -21,8 +21,9 @@ def cpu_name() -> str:
     return platform.processor() or platform.machine()
 
 
-def matmul_peak(dtype, size: int = 2048, threads: int | None = None, repeats: int = 5,
-                budget_s: float = 40.0) -> float:
+def matmul_peak(
+    dtype, size: int = 2048, threads: int | None = None, repeats: int = 5, budget_s: float = 40.0
+) -> float:
     """Best-of GFLOP/s of a size² matmul (on ``threads`` threads, default: torch's current
     setting). Stops early after ``budget_s`` (bf16 without AMX is emulated: seconds a call)."""
     import torch

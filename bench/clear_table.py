@@ -56,8 +56,12 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--trials", type=int, default=10, help="trials per seed and system")
     ap.add_argument("--seed", type=int, default=0, help="one seed (see --seeds)")
-    ap.add_argument("--seeds", help="comma-separated seeds, each with --trials trials (e.g. 0,1: 20 per system)")
-    ap.add_argument("--k", type=int, default=400, help="candidates in the first generation round (num_candidates)")
+    ap.add_argument(
+        "--seeds", help="comma-separated seeds, each with --trials trials (e.g. 0,1: 20 per system)"
+    )
+    ap.add_argument(
+        "--k", type=int, default=400, help="candidates in the first generation round (num_candidates)"
+    )
     ap.add_argument("--systems", default=",".join(SYSTEMS))
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--models-dir", default="models")
@@ -70,7 +74,10 @@ def main() -> int:
     seeds = [int(v) for v in args.seeds.split(",") if v.strip()] if args.seeds else [args.seed]
     unknown = [s for s in systems if s not in SYSTEMS]
     if unknown:
-        print(f"bench/clear_table.py: unknown system(s) {unknown}; choose from {', '.join(SYSTEMS)}", file=sys.stderr)
+        print(
+            f"bench/clear_table.py: unknown system(s) {unknown}; choose from {', '.join(SYSTEMS)}",
+            file=sys.stderr,
+        )
         return 2
     mdir = Path(args.models_dir)
     overrides = dict(item.split("=", 1) for item in args.model or [])
@@ -82,46 +89,93 @@ def main() -> int:
         elif (mdir / "default.pt").is_file():
             models[s], masked_by_file[s] = mdir / "default.pt", True
         else:
-            print(f"bench/clear_table.py: no model for {s}: neither {own} nor {mdir / 'default.pt'} exists",
-                  file=sys.stderr)
+            print(
+                f"bench/clear_table.py: no model for {s}: neither {own} nor {mdir / 'default.pt'} exists",
+                file=sys.stderr,
+            )
             return 2
     t0 = time.perf_counter()
-    cfg = ClearConfig(urls={}, out=args.out, systems=systems, trials=args.trials, seed=seeds[0],
-                      k=args.k, workers=args.workers)
+    cfg = ClearConfig(
+        urls={},
+        out=args.out,
+        systems=systems,
+        trials=args.trials,
+        seed=seeds[0],
+        k=args.k,
+        workers=args.workers,
+    )
     with serving(models, Path(args.out) / "logs", threads=args.server_threads) as urls:
         cfg.urls = urls
         results = run_seeds(cfg, seeds)
     wall = time.perf_counter() - t0
     n_trials = cfg.trials * len(seeds)
-    meta = {"trials": n_trials, "trials_per_seed": cfg.trials, "seed": seeds[0], "seeds": seeds,
-            "n_large": cfg.n_large, "n_pile": cfg.n_pile, "systems": systems, "k": cfg.k,
-            "fingerprint": cfg.fingerprint()}
+    meta = {
+        "trials": n_trials,
+        "trials_per_seed": cfg.trials,
+        "seed": seeds[0],
+        "seeds": seeds,
+        "n_large": cfg.n_large,
+        "n_pile": cfg.n_pile,
+        "systems": systems,
+        "k": cfg.k,
+        "fingerprint": cfg.fingerprint(),
+    }
     summary = report.write(args.out, results, meta)
     report.print_summary(summary)
-    keys = ("success_rate", "success_ci", "attempts", "attempts_per_trial", "attempts_per_trial_ci", "removal_rate",
-            "removal_ci", "types_executed", "successes", "failures", "removed",
-            "initial_objects", "types_succeeded", "multi_object_picks", "multi_object_contacts", "failures_by_cause", "stop_reasons",
-            "planning_failures", "put_backs", "service_requests", "mean_service_latency_ms",
-            "p50_service_latency_ms", "mean_server_total_ms", "model", "model_types", "masked")
+    keys = (
+        "success_rate",
+        "success_ci",
+        "attempts",
+        "attempts_per_trial",
+        "attempts_per_trial_ci",
+        "removal_rate",
+        "removal_ci",
+        "types_executed",
+        "successes",
+        "failures",
+        "removed",
+        "initial_objects",
+        "types_succeeded",
+        "multi_object_picks",
+        "multi_object_contacts",
+        "failures_by_cause",
+        "stop_reasons",
+        "planning_failures",
+        "put_backs",
+        "service_requests",
+        "mean_service_latency_ms",
+        "p50_service_latency_ms",
+        "mean_server_total_ms",
+        "model",
+        "model_types",
+        "masked",
+    )
     out = {
         "note": f"{n_trials} trial(s) per system: {cfg.trials} on each of seed(s) {', '.join(map(str, seeds))} "
-                "(the paper: 10 real-robot trials); simulated (PyBullet), objects from the test split, grasps "
-                "from the live service over HTTP; 95 % intervals: Wilson for rates, bootstrap over trials for "
-                "attempts per trial.",
+        "(the paper: 10 real-robot trials); simulated (PyBullet), objects from the test split, grasps "
+        "from the live service over HTTP; 95 % intervals: Wilson for rates, bootstrap over trials for "
+        "attempts per trial.",
         "trials": n_trials,
         "trials_per_seed": cfg.trials,
         "seed": seeds[0],
         "seeds": seeds,
         "k": cfg.k,
         "scene": f"{cfg.n_large} large upright + {cfg.n_pile} small/medium objects dumped from a box",
-        "systems": {s: {k: summary[s][k] for k in keys} | {"model_file": str(models[s]),
-                                                            "masked_from_default": bool(masked_by_file.get(s))}
-                    for s in systems},
+        "systems": {
+            s: {k: summary[s][k] for k in keys}
+            | {"model_file": str(models[s]), "masked_from_default": bool(masked_by_file.get(s))}
+            for s in systems
+        },
         "removal_comparison": report.removal_comparison(summary),
         "paper": report.PAPER,
         "wall_s": round(wall, 1),
         "workers": cfg.workers,
-        "machine": {"cpu": cpu_name(), "cpus": os.cpu_count(), "platform": platform.platform(), "python": platform.python_version()},
+        "machine": {
+            "cpu": cpu_name(),
+            "cpus": os.cpu_count(),
+            "platform": platform.platform(),
+            "python": platform.python_version(),
+        },
         "report": str(Path(args.out) / "report.md"),
     }
     Path(args.results).parent.mkdir(parents=True, exist_ok=True)

@@ -52,16 +52,28 @@ OUT = Path(__file__).parent / "results" / "crop_density.json"
 CLASSES = ("small", "medium", "large")
 
 
-def stored_cloud(points: np.ndarray, views: np.ndarray, poses: np.ndarray, max_points: int,
-                 rng: np.random.Generator) -> np.ndarray:
+def stored_cloud(
+    points: np.ndarray, views: np.ndarray, poses: np.ndarray, max_points: int, rng: np.random.Generator
+) -> np.ndarray:
     """``points`` as a training shard holds them: through datagen's own ``pack`` (seeded
     subsample to ``max_points``, compact int16 layout) and back through ``shard_points``."""
     from multigrasp.shards import pack, shard_points
     from multigrasp.sim.label import Sample
 
     n = 5
-    sample = Sample("x", 1.0, 0.1, points, views, poses, np.zeros((0, 3)), np.zeros((0, 3, 3)),
-                    np.zeros((0, n), np.int8), {}, collided=np.zeros((0, n), bool))
+    sample = Sample(
+        "x",
+        1.0,
+        0.1,
+        points,
+        views,
+        poses,
+        np.zeros((0, 3)),
+        np.zeros((0, 3, 3)),
+        np.zeros((0, n), np.int8),
+        {},
+        collided=np.zeros((0, n), bool),
+    )
     data = pack([sample], {"sim": {}}, n, max_points, rng)
     with np.load(io.BytesIO(data), allow_pickle=False) as z:
         return shard_points(z).astype(np.float64)
@@ -77,7 +89,7 @@ def crop_stats(cloud: np.ndarray, cands, n_points: int, seed: int) -> dict:
     counts = np.diff(local.starts)
     spacing = np.full(len(counts), np.nan)
     for i in np.nonzero(counts >= 2)[0]:
-        xyz = local.xyz[local.starts[i]:local.starts[i + 1]]
+        xyz = local.xyz[local.starts[i] : local.starts[i + 1]]
         spacing[i] = cKDTree(xyz).query(xyz, k=2)[0][:, 1].mean()
     crops, valid = crop(cloud, cands, n_points=n_points, seed=seed)
     uniq = np.zeros(len(counts), np.int64)
@@ -87,8 +99,14 @@ def crop_stats(cloud: np.ndarray, cands, n_points: int, seed: int) -> dict:
         uniq[i] = len(u)
         if len(u) >= 2:
             in_spacing[i] = cKDTree(u).query(u, k=2)[0][:, 1].mean()
-    return {"counts": counts, "spacing": spacing, "crops": crops, "valid": valid, "unique": uniq,
-            "input_spacing": in_spacing}
+    return {
+        "counts": counts,
+        "spacing": spacing,
+        "crops": crops,
+        "valid": valid,
+        "unique": uniq,
+        "input_spacing": in_spacing,
+    }
 
 
 def scene(world, cls: str, rng: np.random.Generator, pool: list[str]):
@@ -122,7 +140,9 @@ def scene_bootstrap(x: np.ndarray, scene: np.ndarray, seed: int, reps: int = 200
     ids = np.unique(scene)
     per = [x[scene == s] for s in ids]
     rng = np.random.default_rng(seed)
-    means = [np.concatenate([per[j] for j in rng.integers(len(per), size=len(per))]).mean() for _ in range(reps)]
+    means = [
+        np.concatenate([per[j] for j in rng.integers(len(per), size=len(per))]).mean() for _ in range(reps)
+    ]
     lo, hi = np.percentile(means, [2.5, 97.5])
     return {"mean": float(x.mean()), "ci95": [float(lo), float(hi)], "scenes": len(ids)}
 
@@ -137,8 +157,13 @@ def committed_dataset(shards: Path, max_points: int) -> dict | None:
         with np.load(p, allow_pickle=False) as z:
             sizes.append(np.diff(z["point_offsets"]))
     s = np.concatenate(sizes)
-    return {"shards": len(paths), "samples": len(s), "max_points": max_points,
-            "subsampled_fraction": float((s >= max_points).mean()), "stored_points": pct(s)}
+    return {
+        "shards": len(paths),
+        "samples": len(s),
+        "max_points": max_points,
+        "subsampled_fraction": float((s >= max_points).mean()),
+        "stored_points": pct(s),
+    }
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -164,8 +189,9 @@ def main(argv: list[str] | None = None) -> dict:
     from tqdm import tqdm
 
     card_path = Path(args.shards).parent / "dataset.json"
-    max_points = args.max_points or (json.loads(card_path.read_text())["config"]["max_points"]
-                                     if card_path.is_file() else 2500)
+    max_points = args.max_points or (
+        json.loads(card_path.read_text())["config"]["max_points"] if card_path.is_file() else 2500
+    )
     cfg = DatagenConfig(out="", seed=args.seed, max_points=max_points)
     voxel = LabelSettings().voxel_size
     scorer = load_model(args.model, threads=1, bf16=False)
@@ -194,8 +220,9 @@ def main(argv: list[str] | None = None) -> dict:
                 skip(ci, "under_20_points")
                 continue
             auto = assemble(clouds, poses, table="auto", voxel_size=voxel)  # the service's default table
-            train = stored_cloud(serve.points, serve.camera_index.astype(np.uint8), np.array(poses),
-                                 max_points, rng)
+            train = stored_cloud(
+                serve.points, serve.camera_index.astype(np.uint8), np.array(poses), max_points, rng
+            )
             cands = generate(serve, args.k, seed=int(rng.integers(1 << 31)))
             if len(cands) == 0:
                 skip(ci, "no_candidates")
@@ -208,23 +235,34 @@ def main(argv: list[str] | None = None) -> dict:
             floor_crops, _ = crop(serve.points, cands, n_points=n_points, seed=seed + 1)
             perm = np.random.default_rng([args.seed, CLASSES.index(ci), i, 1]).permutation(len(serve.points))
             order_crops, _ = crop(serve.points[perm], cands, n_points=n_points, seed=seed)
-            ps, pt, pf, po = (scorer.score(x[both]) for x in (s["crops"], t["crops"], floor_crops, order_crops))
+            ps, pt, pf, po = (
+                scorer.score(x[both]) for x in (s["crops"], t["crops"], floor_crops, order_crops)
+            )
             d = per[ci]
-            for key, val in (("object", [oid]), ("extent", [extent]), ("cloud_serving", [len(serve.points)]),
-                             ("cloud_training", [len(train)]), ("cloud_auto", [len(auto.points)]),
-                             ("revoxel", [len(voxel_downsample(train, voxel)[0]) / len(train)]),
-                             ("revoxel_serving", [len(voxel_downsample(serve.points, voxel)[0]) / len(serve.points)]),
-                             ("raw_serving", s["counts"]), ("raw_training", t["counts"]),
-                             ("spacing_serving", s["spacing"]), ("spacing_training", t["spacing"]),
-                             ("unique_serving", s["unique"][both]), ("unique_training", t["unique"][both]),
-                             ("input_spacing_serving", s["input_spacing"][both]),
-                             ("input_spacing_training", t["input_spacing"][both]),
-                             ("ratio", t["counts"][s["counts"] > 0] / s["counts"][s["counts"] > 0]),
-                             ("scene", np.full(int(both.sum()), i)),
-                             ("dp_skew", np.abs(pt - ps).mean(1)), ("dp_floor", np.abs(pf - ps).mean(1)),
-                             ("dp_order", np.abs(po - ps).mean(1)),
-                             ("top_changed_skew", (pt.argmax(1) != ps.argmax(1)).astype(float)),
-                             ("top_changed_floor", (pf.argmax(1) != ps.argmax(1)).astype(float))):
+            for key, val in (
+                ("object", [oid]),
+                ("extent", [extent]),
+                ("cloud_serving", [len(serve.points)]),
+                ("cloud_training", [len(train)]),
+                ("cloud_auto", [len(auto.points)]),
+                ("revoxel", [len(voxel_downsample(train, voxel)[0]) / len(train)]),
+                ("revoxel_serving", [len(voxel_downsample(serve.points, voxel)[0]) / len(serve.points)]),
+                ("raw_serving", s["counts"]),
+                ("raw_training", t["counts"]),
+                ("spacing_serving", s["spacing"]),
+                ("spacing_training", t["spacing"]),
+                ("unique_serving", s["unique"][both]),
+                ("unique_training", t["unique"][both]),
+                ("input_spacing_serving", s["input_spacing"][both]),
+                ("input_spacing_training", t["input_spacing"][both]),
+                ("ratio", t["counts"][s["counts"] > 0] / s["counts"][s["counts"] > 0]),
+                ("scene", np.full(int(both.sum()), i)),
+                ("dp_skew", np.abs(pt - ps).mean(1)),
+                ("dp_floor", np.abs(pf - ps).mean(1)),
+                ("dp_order", np.abs(po - ps).mean(1)),
+                ("top_changed_skew", (pt.argmax(1) != ps.argmax(1)).astype(float)),
+                ("top_changed_floor", (pf.argmax(1) != ps.argmax(1)).astype(float)),
+            ):
                 d.setdefault(key, []).extend(np.asarray(val).tolist())
     finally:
         world.close()
@@ -238,36 +276,58 @@ def main(argv: list[str] | None = None) -> dict:
             continue
         a = {k: np.asarray(v) for k, v in d.items() if k != "object"}
         classes[c] = {
-            "scenes": len(d["object"]), "skipped": skipped[c], "objects": d["object"],
+            "scenes": len(d["object"]),
+            "skipped": skipped[c],
+            "objects": d["object"],
             "max_extent_m": pct(a["extent"]),
             "crops": len(a["raw_serving"]),
             "cloud_points": {w: pct(a[f"cloud_{w}"]) for w in ("serving", "training")},
             "clouds_subsampled_fraction": float((a["cloud_serving"] > max_points).mean()),
             "cloud_points_auto_table_over_known_plane": pct(a["cloud_auto"] / a["cloud_serving"]),
             # a second 3 mm pass is not a no-op (its grid starts at another corner): the floor
-            "revoxelised_3mm_kept_fraction": {"training": pct(a["revoxel"]), "serving": pct(a["revoxel_serving"])},
+            "revoxelised_3mm_kept_fraction": {
+                "training": pct(a["revoxel"]),
+                "serving": pct(a["revoxel_serving"]),
+            },
             "raw_crop_points": {w: pct(a[f"raw_{w}"]) for w in ("serving", "training")},
             "raw_ratio_training_over_serving": pct(a["ratio"]),
             "nn_spacing_mm": {w: pct(1e3 * a[f"spacing_{w}"]) for w in ("serving", "training")},
-            "below_n_points_fraction": {w: float((a[f"raw_{w}"] < n_points).mean()) for w in ("serving", "training")},
-            f"below_paper_{paper_points}_fraction": {w: float((a[f"raw_{w}"] < paper_points).mean()) for w in ("serving", "training")},
+            "below_n_points_fraction": {
+                w: float((a[f"raw_{w}"] < n_points).mean()) for w in ("serving", "training")
+            },
+            f"below_paper_{paper_points}_fraction": {
+                w: float((a[f"raw_{w}"] < paper_points).mean()) for w in ("serving", "training")
+            },
             "empty_fraction": {w: float((a[f"raw_{w}"] == 0).mean()) for w in ("serving", "training")},
             "input_unique_points": {w: pct(a[f"unique_{w}"]) for w in ("serving", "training")},
             "input_nn_spacing_mm": {w: pct(1e3 * a[f"input_spacing_{w}"]) for w in ("serving", "training")},
-            "score_mean_abs_diff": {"training_vs_serving": float(a["dp_skew"].mean()),
-                                    "floor_resample_seed": float(a["dp_floor"].mean()),
-                                    "floor_point_order": float(a["dp_order"].mean())},
+            "score_mean_abs_diff": {
+                "training_vs_serving": float(a["dp_skew"].mean()),
+                "floor_resample_seed": float(a["dp_floor"].mean()),
+                "floor_point_order": float(a["dp_order"].mean()),
+            },
             "score_excess_over_floor": {
                 "resample_seed": scene_bootstrap(a["dp_skew"] - a["dp_floor"], a["scene"], args.seed),
-                "point_order": scene_bootstrap(a["dp_skew"] - a["dp_order"], a["scene"], args.seed)},
-            "top_type_changed_fraction": {"training_vs_serving": float(a["top_changed_skew"].mean()),
-                                          "floor_resample_seed": float(a["top_changed_floor"].mean())},
+                "point_order": scene_bootstrap(a["dp_skew"] - a["dp_order"], a["scene"], args.seed),
+            },
+            "top_type_changed_fraction": {
+                "training_vs_serving": float(a["top_changed_skew"].mean()),
+                "floor_resample_seed": float(a["top_changed_floor"].mean()),
+            },
         }
     result = {
-        "benchmark": "crop_density", "cpu": cpu_name(), "seed": args.seed, "objects_per_class": args.objects,
-        "k": args.k, "max_points": max_points, "voxel_size": voxel, "n_points": n_points,
-        "model": os.path.relpath(args.model, ROOT), "seconds": round(seconds, 1),
-        "classes": classes, "committed_dataset": committed_dataset(Path(args.shards), max_points),
+        "benchmark": "crop_density",
+        "cpu": cpu_name(),
+        "seed": args.seed,
+        "objects_per_class": args.objects,
+        "k": args.k,
+        "max_points": max_points,
+        "voxel_size": voxel,
+        "n_points": n_points,
+        "model": os.path.relpath(args.model, ROOT),
+        "seconds": round(seconds, 1),
+        "classes": classes,
+        "committed_dataset": committed_dataset(Path(args.shards), max_points),
     }
     print_table(result)
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
@@ -280,30 +340,38 @@ def print_table(r: dict) -> None:
     def m(x, f="{:.0f}"):
         return "—" if x["median"] is None else (f"{f} [{f}–{f}]").format(x["median"], x["p10"], x["p90"])
 
-    print(f"\ncrop density, training (max {r['max_points']} points/cloud) vs serving ({r['voxel_size'] * 1e3:.0f} mm "
-          f"voxels); n_points {r['n_points']}; seed {r['seed']}; {r['cpu']}")
+    print(
+        f"\ncrop density, training (max {r['max_points']} points/cloud) vs serving ({r['voxel_size'] * 1e3:.0f} mm "
+        f"voxels); n_points {r['n_points']}; seed {r['seed']}; {r['cpu']}"
+    )
     print("median [p10–p90]; S = serving, T = training")
-    hdr = (f"{'class':7} {'scenes':>6} {'crops':>5} {'cloud pts S':>18} {'cloud pts T':>18} {'crop pts S':>16} "
-           f"{'crop pts T':>16} {'NN mm S':>16} {'NN mm T':>16} {'<N S':>5} {'<N T':>5} {'in NN S':>5} "
-           f"{'in NN T':>5} {'|dp| skew':>9} {'floor seed':>10} {'floor order':>11}")
+    hdr = (
+        f"{'class':7} {'scenes':>6} {'crops':>5} {'cloud pts S':>18} {'cloud pts T':>18} {'crop pts S':>16} "
+        f"{'crop pts T':>16} {'NN mm S':>16} {'NN mm T':>16} {'<N S':>5} {'<N T':>5} {'in NN S':>5} "
+        f"{'in NN T':>5} {'|dp| skew':>9} {'floor seed':>10} {'floor order':>11}"
+    )
     print(hdr)
     for c, x in r["classes"].items():
         if not x.get("scenes"):
             print(f"{c:7} {0:>6}")
             continue
-        print(f"{c:7} {x['scenes']:>6} {x['crops']:>5} {m(x['cloud_points']['serving']):>18} "
-              f"{m(x['cloud_points']['training']):>18} {m(x['raw_crop_points']['serving']):>16} "
-              f"{m(x['raw_crop_points']['training']):>16} {m(x['nn_spacing_mm']['serving'], '{:.1f}'):>16} "
-              f"{m(x['nn_spacing_mm']['training'], '{:.1f}'):>16} {x['below_n_points_fraction']['serving']:>5.2f} "
-              f"{x['below_n_points_fraction']['training']:>5.2f} {x['input_nn_spacing_mm']['serving']['median']:>5.1f} "
-              f"{x['input_nn_spacing_mm']['training']['median']:>5.1f} "
-              f"{x['score_mean_abs_diff']['training_vs_serving']:>9.3f} "
-              f"{x['score_mean_abs_diff']['floor_resample_seed']:>10.3f} "
-              f"{x['score_mean_abs_diff']['floor_point_order']:>11.3f}")
+        print(
+            f"{c:7} {x['scenes']:>6} {x['crops']:>5} {m(x['cloud_points']['serving']):>18} "
+            f"{m(x['cloud_points']['training']):>18} {m(x['raw_crop_points']['serving']):>16} "
+            f"{m(x['raw_crop_points']['training']):>16} {m(x['nn_spacing_mm']['serving'], '{:.1f}'):>16} "
+            f"{m(x['nn_spacing_mm']['training'], '{:.1f}'):>16} {x['below_n_points_fraction']['serving']:>5.2f} "
+            f"{x['below_n_points_fraction']['training']:>5.2f} {x['input_nn_spacing_mm']['serving']['median']:>5.1f} "
+            f"{x['input_nn_spacing_mm']['training']['median']:>5.1f} "
+            f"{x['score_mean_abs_diff']['training_vs_serving']:>9.3f} "
+            f"{x['score_mean_abs_diff']['floor_resample_seed']:>10.3f} "
+            f"{x['score_mean_abs_diff']['floor_point_order']:>11.3f}"
+        )
     cd = r.get("committed_dataset")
     if cd:
-        print(f"committed dataset: {cd['samples']} clouds in {cd['shards']} shards, "
-              f"{cd['subsampled_fraction']:.1%} stored at the {cd['max_points']}-point cap")
+        print(
+            f"committed dataset: {cd['samples']} clouds in {cd['shards']} shards, "
+            f"{cd['subsampled_fraction']:.1%} stored at the {cd['max_points']}-point cap"
+        )
 
 
 if __name__ == "__main__":

@@ -33,7 +33,9 @@ OUT = Path(__file__).parent / "results" / "datagen.json"
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--samples", type=int, default=30, help="labelled samples for the throughput figures")
-    ap.add_argument("--agreement-candidates", type=int, default=60, help="candidates in the fixed agreement set")
+    ap.add_argument(
+        "--agreement-candidates", type=int, default=60, help="candidates in the fixed agreement set"
+    )
     ap.add_argument("--seed", type=int, default=11)
     args = ap.parse_args()
     load_start = os.getloadavg()[0]

@@ -69,23 +69,35 @@ def main(argv: list[str] | None = None) -> dict:
         if not hits:
             return {"candidates": 0}
         h = np.array(hits)
-        return {"candidates": len(h), "all_types_collide": float(h.all(1).mean()),
-                "no_type_collides": float((~h).all(1).mean()),
-                "collides": {name: float(h[:, i].mean()) for i, name in enumerate(spec.type_names)}}
+        return {
+            "candidates": len(h),
+            "all_types_collide": float(h.all(1).mean()),
+            "no_type_collides": float((~h).all(1).mean()),
+            "collides": {name: float(h[:, i].mean()) for i, name in enumerate(spec.type_names)},
+        }
 
     result = {
-        "gripper_hash": spec.hash, "samples": args.samples, "seed": args.seed, "k": args.k,
+        "gripper_hash": spec.hash,
+        "samples": args.samples,
+        "seed": args.seed,
+        "k": args.k,
         "overall": summary([r for v in rows.values() for r in v]),
         "by_size": {c: summary(v) for c, v in rows.items()},
-        "seconds": time.perf_counter() - t0, "cpu": cpu_name(),
+        "seconds": time.perf_counter() - t0,
+        "cpu": cpu_name(),
     }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
-    print(f"{'size':8} {'cands':>6} {'all collide':>12} {'none':>6}  " + " ".join(f"{t[:12]:>12}" for t in spec.type_names))
+    print(
+        f"{'size':8} {'cands':>6} {'all collide':>12} {'none':>6}  "
+        + " ".join(f"{t[:12]:>12}" for t in spec.type_names)
+    )
     for name, sm in [("all", result["overall"])] + list(result["by_size"].items()):
         if sm["candidates"]:
-            print(f"{name:8} {sm['candidates']:6d} {sm['all_types_collide']:12.3f} {sm['no_type_collides']:6.3f}  "
-                  + " ".join(f"{sm['collides'][t]:12.3f}" for t in spec.type_names))
+            print(
+                f"{name:8} {sm['candidates']:6d} {sm['all_types_collide']:12.3f} {sm['no_type_collides']:6.3f}  "
+                + " ".join(f"{sm['collides'][t]:12.3f}" for t in spec.type_names)
+            )
     return result
 
 

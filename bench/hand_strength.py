@@ -59,8 +59,13 @@ def main() -> dict:
                 break
         out[name] = {"heaviest_held_kg": held, "first_dropped_kg": dropped, "outcomes": trace}
     bar.close()
-    result = {"gripper_hash": spec.hash, "setup": "upright cylinder r 3.2 cm × 16 cm, side grasp at mid-height, "
-              "trial fast", "types": out, "seconds": time.perf_counter() - t0, "cpu": cpu_name()}
+    result = {
+        "gripper_hash": spec.hash,
+        "setup": "upright cylinder r 3.2 cm × 16 cm, side grasp at mid-height, trial fast",
+        "types": out,
+        "seconds": time.perf_counter() - t0,
+        "cpu": cpu_name(),
+    }
     path = Path(__file__).parent / "results" / "hand_strength.json"
     path.write_text(json.dumps(result, indent=2) + "\n")
     print(f"{'type':16} {'held (kg)':>10} {'dropped (kg)':>13}")

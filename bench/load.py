@@ -109,15 +109,40 @@ def _pct(values_ms: np.ndarray, p: float) -> float | None:
     return round(float(np.percentile(values_ms, p)), 2) if len(values_ms) else None
 
 
-def run_level(url: str, pid: int, connections: int, seconds: float, body: Path, ctype: str, tmp: Path,
-              honour_retry_after: bool = False) -> dict:
+def run_level(
+    url: str,
+    pid: int,
+    connections: int,
+    seconds: float,
+    body: Path,
+    ctype: str,
+    tmp: Path,
+    honour_retry_after: bool = False,
+) -> dict:
     """One closed-loop level: ``connections`` wrk connections for ``seconds``."""
     out = tmp / f"wrk-{connections}.json"
     out.unlink(missing_ok=True)
-    env = {**os.environ, "LOAD_BODY": str(body), "LOAD_CTYPE": ctype, "LOAD_OUT": str(out),
-           "LOAD_HONOUR_RETRY_AFTER": "1" if honour_retry_after else "0"}
-    cmd = ["wrk", "-t", str(connections), "-c", str(connections), "-d", f"{seconds:g}s", "--timeout", "60s",
-           "-s", str(LUA), f"{url}/grasps"]
+    env = {
+        **os.environ,
+        "LOAD_BODY": str(body),
+        "LOAD_CTYPE": ctype,
+        "LOAD_OUT": str(out),
+        "LOAD_HONOUR_RETRY_AFTER": "1" if honour_retry_after else "0",
+    }
+    cmd = [
+        "wrk",
+        "-t",
+        str(connections),
+        "-c",
+        str(connections),
+        "-d",
+        f"{seconds:g}s",
+        "--timeout",
+        "60s",
+        "-s",
+        str(LUA),
+        f"{url}/grasps",
+    ]
     cpu0, t0 = proc_cpu_s(pid), time.monotonic()
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     _, status, usage = os.wait4(proc.pid, 0)
@@ -156,7 +181,9 @@ def run_level(url: str, pid: int, connections: int, seconds: float, body: Path, 
     }
 
 
-def shed_cost(url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp: Path, seconds: float = 5.0) -> dict:
+def shed_cost(
+    url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp: Path, seconds: float = 5.0
+) -> dict:
     """Server CPU per shed request, alone: the bound held full by requests still sending their
     bodies (nothing is being computed), 40 wrk connections hammering — every answer a 503."""
     import socket
@@ -164,8 +191,10 @@ def shed_cost(url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp:
     from prometheus_client.parser import text_string_to_metric_families
 
     host, port = url.removeprefix("http://").split(":")
-    head = (f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {ctype}\r\nContent-Length: {len(body)}"
-            "\r\nConnection: close\r\n\r\n").encode()
+    head = (
+        f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {ctype}\r\nContent-Length: {len(body)}"
+        "\r\nConnection: close\r\n\r\n"
+    ).encode()
     held = []
     try:
         for _ in range(CONCURRENCY + MAX_QUEUE):
@@ -175,8 +204,12 @@ def shed_cost(url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp:
         deadline = time.monotonic() + 60
         while True:
             text = httpx.get(f"{url}/metrics", timeout=60).text
-            flying = sum(x.value for f in text_string_to_metric_families(text) for x in f.samples
-                         if x.name == "multigrasp_http_requests_in_flight")
+            flying = sum(
+                x.value
+                for f in text_string_to_metric_families(text)
+                for x in f.samples
+                if x.name == "multigrasp_http_requests_in_flight"
+            )
             if flying - 1 >= len(held) or time.monotonic() > deadline:
                 break
             time.sleep(0.05)
@@ -187,24 +220,43 @@ def shed_cost(url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp:
         for sock in held:
             sock.close()
     n = max(1, r["shed"])
-    return {"clients": 40, "seconds": r["seconds"], "shed": r["shed"], "other_status": r["other_status"],
-            "errors": r["errors"], "shed_rps": r["shed_rps"], "shed_p50_ms": r["shed_p50_ms"],
-            "server_cpu_us_per_shed": round((u1 - u0 + s1 - s0) / n * 1e6, 1),
-            "server_user_us_per_shed": round((u1 - u0) / n * 1e6, 1),
-            "server_system_us_per_shed": round((s1 - s0) / n * 1e6, 1),
-            "wrk_cpu_us_per_shed": round(r["wrk_cpu_s"] / n * 1e6, 1)}
+    return {
+        "clients": 40,
+        "seconds": r["seconds"],
+        "shed": r["shed"],
+        "other_status": r["other_status"],
+        "errors": r["errors"],
+        "shed_rps": r["shed_rps"],
+        "shed_p50_ms": r["shed_p50_ms"],
+        "server_cpu_us_per_shed": round((u1 - u0 + s1 - s0) / n * 1e6, 1),
+        "server_user_us_per_shed": round((u1 - u0) / n * 1e6, 1),
+        "server_system_us_per_shed": round((s1 - s0) / n * 1e6, 1),
+        "wrk_cpu_us_per_shed": round(r["wrk_cpu_s"] / n * 1e6, 1),
+    }
 
 
-def bench_model(name: str, model: Path, levels: list[float], seconds: float, k: int, tmp: Path,
-                src: Path | None, modes: tuple[str, ...]) -> dict:
+def bench_model(
+    name: str,
+    model: Path,
+    levels: list[float],
+    seconds: float,
+    k: int,
+    tmp: Path,
+    src: Path | None,
+    modes: tuple[str, ...],
+) -> dict:
     from multigrasp.sim.clearing.servers import LocalServer
 
     body, ctype = prepared_body(k)
     body_path = tmp / "body.bin"
     body_path.write_bytes(body)
-    env = {"MULTIGRASP_CONCURRENCY": str(CONCURRENCY), "MULTIGRASP_MAX_QUEUE": str(MAX_QUEUE),
-           "MULTIGRASP_RETRY_AFTER_S": "1", "MULTIGRASP_LOG_LEVEL": "warning",
-           "MULTIGRASP_REQUEST_TIMEOUT_S": "600"}  # a 504 would measure the budget, not the shedding
+    env = {
+        "MULTIGRASP_CONCURRENCY": str(CONCURRENCY),
+        "MULTIGRASP_MAX_QUEUE": str(MAX_QUEUE),
+        "MULTIGRASP_RETRY_AFTER_S": "1",
+        "MULTIGRASP_LOG_LEVEL": "warning",
+        "MULTIGRASP_REQUEST_TIMEOUT_S": "600",
+    }  # a 504 would measure the budget, not the shedding
     if src is not None:  # the server's code from another checkout (e.g. a `git worktree` of an older commit)
         env["PYTHONPATH"] = os.pathsep.join([str(src / "service"), str(src / "client")])
     srv = LocalServer(model, tmp / f"serve-{name}.log", threads=1, extra_env=env, cwd=src or ROOT)
@@ -222,16 +274,28 @@ def bench_model(name: str, model: Path, levels: list[float], seconds: float, k: 
         for mode in modes:
             rows = {}
             for x in levels:
-                rows[f"{x:g}x"] = run_level(srv.url, srv.proc.pid, max(1, round(x * bound)), seconds,
-                                            body_path, ctype, tmp, mode == "retry_after")
+                rows[f"{x:g}x"] = run_level(
+                    srv.url,
+                    srv.proc.pid,
+                    max(1, round(x * bound)),
+                    seconds,
+                    body_path,
+                    ctype,
+                    tmp,
+                    mode == "retry_after",
+                )
                 print(_row(f"{name}/{mode}", x, rows[f"{x:g}x"]), flush=True)
                 time.sleep(3)  # let the admitted backlog of this level drain before the next
             out[mode] = {"levels": rows, "verdict": verdict(rows)}
         after = httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
-        return {"model": str(model.relative_to(ROOT)) if model.is_relative_to(ROOT) else name,
-                "body_bytes": len(body), "shed_cost": cost, **out,
-                "rss_mib": {"start": round(rss0, 1), "end": round(rss_mib(srv.proc.pid), 1)},
-                "after_storm_status": after.status_code}
+        return {
+            "model": str(model.relative_to(ROOT)) if model.is_relative_to(ROOT) else name,
+            "body_bytes": len(body),
+            "shed_cost": cost,
+            **out,
+            "rss_mib": {"start": round(rss0, 1), "end": round(rss_mib(srv.proc.pid), 1)},
+            "after_storm_status": after.status_code,
+        }
     finally:
         srv.stop()
 
@@ -247,16 +311,21 @@ def verdict(rows: dict[str, dict]) -> dict:
         if x in rows and rows[x]["admitted_p50_ms"]:
             g = rows[x]["goodput_rps"] / base["goodput_rps"]
             p = rows[x]["admitted_p50_ms"] / base["admitted_p50_ms"]
-            out[x] = {"goodput_vs_1x": round(g, 3), "p50_vs_1x": round(p, 3),
-                      "met": bool(g >= TARGET["goodput_vs_bound"] and p <= TARGET["p50_vs_bound"])}
+            out[x] = {
+                "goodput_vs_1x": round(g, 3),
+                "p50_vs_1x": round(p, 3),
+                "met": bool(g >= TARGET["goodput_vs_bound"] and p <= TARGET["p50_vs_bound"]),
+            }
     return out
 
 
 def _row(model: str, x: float, r: dict) -> str:
-    return (f"{model:20s} {x:>4g}x  clients {r['clients']:>3}  goodput {r['goodput_rps']:6.2f}/s  "
-            f"p50 {r['admitted_p50_ms']} ms  p99 {r['admitted_p99_ms']} ms  shed {r['shed_rps']:7.1f}/s "
-            f"(p50 {r['shed_p50_ms']} ms)  errors {r['errors']} {r['socket_errors']}  "
-            f"server CPU {r['server_cpu_s_per_s']}/s  wrk CPU {r['wrk_cpu_s']} s")
+    return (
+        f"{model:20s} {x:>4g}x  clients {r['clients']:>3}  goodput {r['goodput_rps']:6.2f}/s  "
+        f"p50 {r['admitted_p50_ms']} ms  p99 {r['admitted_p99_ms']} ms  shed {r['shed_rps']:7.1f}/s "
+        f"(p50 {r['shed_p50_ms']} ms)  errors {r['errors']} {r['socket_errors']}  "
+        f"server CPU {r['server_cpu_s_per_s']}/s  wrk CPU {r['wrk_cpu_s']} s"
+    )
 
 
 def _wrk_version() -> str:
@@ -266,18 +335,33 @@ def _wrk_version() -> str:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--models", default="default,tiny",
-                    help="comma list: default (models/default.pt), tiny (trained for seconds on the fixture), "
-                         "or model files")
-    ap.add_argument("--tiny-model", type=Path, help="where the tiny model is (trained there if missing), "
-                                                   "so that runs of several checkouts use the same weights")
-    ap.add_argument("--levels", default="0.5,1,2,4", help="offered load as multiples of the bound (10 admitted)")
+    ap.add_argument(
+        "--models",
+        default="default,tiny",
+        help="comma list: default (models/default.pt), tiny (trained for seconds on the fixture), "
+        "or model files",
+    )
+    ap.add_argument(
+        "--tiny-model",
+        type=Path,
+        help="where the tiny model is (trained there if missing), "
+        "so that runs of several checkouts use the same weights",
+    )
+    ap.add_argument(
+        "--levels", default="0.5,1,2,4", help="offered load as multiples of the bound (10 admitted)"
+    )
     ap.add_argument("--seconds", type=float, default=20.0, help="per level")
     ap.add_argument("--k", type=int, default=400, help="num_candidates of the request")
     ap.add_argument("--modes", default=",".join(MODES), help=f"comma list of {', '.join(MODES)}")
-    ap.add_argument("--src", type=Path, help="serve the code of another checkout (its service/ and client/ "
-                                             "first on PYTHONPATH), e.g. a `git worktree` of an older commit")
-    ap.add_argument("--tag", default="current", help="the key under `runs` in the results (e.g. before, after)")
+    ap.add_argument(
+        "--src",
+        type=Path,
+        help="serve the code of another checkout (its service/ and client/ "
+        "first on PYTHONPATH), e.g. a `git worktree` of an older commit",
+    )
+    ap.add_argument(
+        "--tag", default="current", help="the key under `runs` in the results (e.g. before, after)"
+    )
     ap.add_argument("--out", type=Path, default=RESULTS)
     args = ap.parse_args()
     if not shutil.which("wrk"):
@@ -307,39 +391,65 @@ def main() -> int:
                 model = Path(name)
             load_m, others_m = os.getloadavg()[0], others_running()
             result["models"][name] = bench_model(name, model, levels, args.seconds, args.k, tmp, src, modes)
-            result["models"][name]["load"] = {"load_average_1m_before": round(load_m, 2),
-                                              "load_average_1m_after": round(os.getloadavg()[0], 2),
-                                              "others_running": others_m}
+            result["models"][name]["load"] = {
+                "load_average_1m_before": round(load_m, 2),
+                "load_average_1m_after": round(os.getloadavg()[0], 2),
+                "others_running": others_m,
+            }
     code_dir = src or ROOT
-    result.update({
-        "when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
-        "code": subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=code_dir, capture_output=True,
-                               text=True, check=False).stdout.strip(),
-        "load_generator": {"name": _wrk_version(), "cpu_s_total": None},  # summed below, all models
-        "machine": {"cpu": cpu_name(), "cpus": os.cpu_count(), "python": platform.python_version(),
-                    "load_average_1m_before": round(load0[0], 2),
-                    "load_average_1m_after": round(os.getloadavg()[0], 2),
-                    "others_running": others},
-    })
+    result.update(
+        {
+            "when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+            "code": subprocess.run(
+                ["git", "rev-parse", "--short", "HEAD"],
+                cwd=code_dir,
+                capture_output=True,
+                text=True,
+                check=False,
+            ).stdout.strip(),
+            "load_generator": {"name": _wrk_version(), "cpu_s_total": None},  # summed below, all models
+            "machine": {
+                "cpu": cpu_name(),
+                "cpus": os.cpu_count(),
+                "python": platform.python_version(),
+                "load_average_1m_before": round(load0[0], 2),
+                "load_average_1m_after": round(os.getloadavg()[0], 2),
+                "others_running": others,
+            },
+        }
+    )
     doc = json.loads(args.out.read_text()) if args.out.exists() else {}
     if "runs" not in doc:  # an older layout (tests/service/test_load.py wrote here once): start afresh
         doc = {"runs": {}}
-    doc.update({
-        "what": "goodput and admitted-request latency of one `multigrasp serve` worker (concurrency 2 + "
-                "max_queue 8) under wrk closed-loop load at 0.5/1/2/4x the bound; bench/load.py",
-        "request": {"scene": "service/multigrasp/examples/scene.npz", "encoding": "multipart .npy",
-                    "num_candidates": args.k, "max_retries": 0},
-        "generator": "wrk (bench/load.lua), one connection per thread; modes: no_backoff (the next "
-                     "request right after a 503) and retry_after (waits the 503's Retry-After, as the SDK does)",
-        "target": TARGET,
-    })
+    doc.update(
+        {
+            "what": "goodput and admitted-request latency of one `multigrasp serve` worker (concurrency 2 + "
+            "max_queue 8) under wrk closed-loop load at 0.5/1/2/4x the bound; bench/load.py",
+            "request": {
+                "scene": "service/multigrasp/examples/scene.npz",
+                "encoding": "multipart .npy",
+                "num_candidates": args.k,
+                "max_retries": 0,
+            },
+            "generator": "wrk (bench/load.lua), one connection per thread; modes: no_backoff (the next "
+            "request right after a 503) and retry_after (waits the 503's Retry-After, as the SDK does)",
+            "target": TARGET,
+        }
+    )
     # a run of some models under a tag keeps that tag's other models (runs can be interleaved:
     # after/default, before/default, after/tiny, ... so that the machine's load falls on both alike)
     kept = doc["runs"].get(args.tag, {}).get("models", {})
     result["models"] = {**kept, **result["models"]}
-    result["load_generator"]["cpu_s_total"] = round(sum(
-        lv["wrk_cpu_s"] for m in result["models"].values() for mode in MODES if mode in m
-        for lv in m[mode]["levels"].values()), 2)
+    result["load_generator"]["cpu_s_total"] = round(
+        sum(
+            lv["wrk_cpu_s"]
+            for m in result["models"].values()
+            for mode in MODES
+            if mode in m
+            for lv in m[mode]["levels"].values()
+        ),
+        2,
+    )
     doc["runs"][args.tag] = result
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(doc, indent=1) + "\n")

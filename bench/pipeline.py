@@ -51,15 +51,27 @@ def load_scenes():
     from multigrasp.testing.scenes import two_camera_scene
 
     clouds, poses = two_camera_scene()
-    out = [("analytic_640x480", clouds, poses,
-            "multigrasp.testing.scenes analytic ray-cast (table + 6 objects), 2 × 640×480 = 614 400 points")]
+    out = [
+        (
+            "analytic_640x480",
+            clouds,
+            poses,
+            "multigrasp.testing.scenes analytic ray-cast (table + 6 objects), 2 × 640×480 = 614 400 points",
+        )
+    ]
     if EXAMPLE.exists():
         from multigrasp.cloud_io import load_scene as load
 
         clouds, poses = load(EXAMPLE)
         n = sum(len(c) for c in clouds)
-        out.append(("simulator_example", clouds, poses,
-                    f"{EXAMPLE.relative_to(HERE.parent)} (PyBullet, {len(clouds)} views, {n} points)"))
+        out.append(
+            (
+                "simulator_example",
+                clouds,
+                poses,
+                f"{EXAMPLE.relative_to(HERE.parent)} (PyBullet, {len(clouds)} views, {n} points)",
+            )
+        )
     return out
 
 
@@ -98,22 +110,31 @@ def side_by_side(clouds, poses, options, spec):
 
     out["voxel_ours_ms (keeps camera index)"] = best(lambda: voxel_downsample(pts, 0.003, scene.camera_index))
     out["voxel_open3d_ms (no camera index)"] = best(
-        lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample(0.003))
+        lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample(0.003)
+    )
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     out["voxel_open3d_and_trace_ms (keeps indices)"] = best(
-        lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample_and_trace(0.003, lo, hi))
+        lambda: o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts)).voxel_down_sample_and_trace(
+            0.003, lo, hi
+        )
+    )
     vox = assemble(clouds, poses, workspace=options.workspace, table=options.table)
     vpc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(vox.points))
     out["normals_open3d_all_points_ms (radius 1 cm)"] = best(
-        lambda: vpc.estimate_normals(o3d.geometry.KDTreeSearchParamRadius(0.01)), n=3)
+        lambda: vpc.estimate_normals(o3d.geometry.KDTreeSearchParamRadius(0.01)), n=3
+    )
     from multigrasp.cloud import SceneCloud
     from multigrasp.filters import _cloud_filters
     from multigrasp.gen import generate
 
     # the cloud filters' first pass (every PROBE_STRIDE-th point) against one full scan
     cands = generate(vox, options.num_candidates, seed=options.seed)
-    out[f"cloud_filters_probe_stride_{_kernels.PROBE_STRIDE}_ms"] = best(lambda: _cloud_filters(vox.points, cands, spec))
-    out["cloud_filters_single_full_scan_ms"] = best(lambda: _cloud_filters(vox.points, cands, spec, probe_stride=1))
+    out[f"cloud_filters_probe_stride_{_kernels.PROBE_STRIDE}_ms"] = best(
+        lambda: _cloud_filters(vox.points, cands, spec)
+    )
+    out["cloud_filters_single_full_scan_ms"] = best(
+        lambda: _cloud_filters(vox.points, cands, spec, probe_stride=1)
+    )
     # GEN's frame neighbours: the cell grid (built once, shared with the normals) vs a KD-tree
     sample = np.random.default_rng(0).choice(len(vox.points), options.num_candidates // 2, replace=False)
 
@@ -145,8 +166,12 @@ def main() -> int:
 
     spec = load_gripper()
     scenes = load_scenes()
-    options = DetectOptions(num_candidates=args.k, table=TABLE_PLANE if args.table == "plane" else "auto",
-                            workspace=np.array(WORKSPACE), max_retries=0)
+    options = DetectOptions(
+        num_candidates=args.k,
+        table=TABLE_PLANE if args.table == "plane" else "auto",
+        workspace=np.array(WORKSPACE),
+        max_retries=0,
+    )
     result: dict = {}
     for n_scene, (name, clouds, poses, source) in enumerate(scenes):
         med, cpu_ms, prop = run(clouds, poses, options, spec, args.repeats)
@@ -157,18 +182,31 @@ def main() -> int:
         print(f"{'whole proposal, best run':<55} {med['proposal_best_ms']:8.1f}")
         print(f"{'whole proposal, CPU time (all threads)':<55} {cpu_ms:8.1f}")
         c = prop.counts
-        print(f"points {c['points_in']} → workspace {c['after_workspace']} → table {c['after_table']} → voxel "
-              f"{c['after_voxel']}; pairs {c['generated']} → collision {c['after_collision']} → points "
-              f"{c['after_point_count']} → approach {c['after_approach']} → scene {c['after_scene']}; "
-              f"{c['cropped_candidates']} candidates cropped")
+        print(
+            f"points {c['points_in']} → workspace {c['after_workspace']} → table {c['after_table']} → voxel "
+            f"{c['after_voxel']}; pairs {c['generated']} → collision {c['after_collision']} → points "
+            f"{c['after_point_count']} → approach {c['after_approach']} → scene {c['after_scene']}; "
+            f"{c['cropped_candidates']} candidates cropped"
+        )
         figures = {k: round(v, 2) for k, v in med.items()}
-        figures.update({"proposal_cpu_ms": round(cpu_ms, 2), "scene": source,
-                        "counts": {k: int(v) for k, v in c.items()}})
+        figures.update(
+            {
+                "proposal_cpu_ms": round(cpu_ms, 2),
+                "scene": source,
+                "counts": {k: int(v) for k, v in c.items()},
+            }
+        )
         if n_scene == 0:
             result.update(figures)
-            result.update({"k": args.k, "repeats": args.repeats, "table": args.table,
-                           "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average "
-                                      f"{os.getloadavg()[0]:.2f} at the end of the run"})
+            result.update(
+                {
+                    "k": args.k,
+                    "repeats": args.repeats,
+                    "table": args.table,
+                    "machine": f"{platform.machine()}, {os.cpu_count()} CPUs, load average "
+                    f"{os.getloadavg()[0]:.2f} at the end of the run",
+                }
+            )
             first = (clouds, poses)
         else:
             result.setdefault("other_scenes", {})[name] = figures

@@ -53,8 +53,13 @@ def make_scorer(config: str, bf16: bool) -> Scorer:
         x = torch.from_numpy(probe_crops(model.config.n_points, 32, seed=1))
         for _ in range(2):
             model(x)
-    card = {"n_points": model.config.n_points, "type_names": [f"t{i}" for i in range(5)],
-            "config": model.config.to_dict(), "arch": "combined", "params": count_parameters(model)}
+    card = {
+        "n_points": model.config.n_points,
+        "type_names": [f"t{i}" for i in range(5)],
+        "config": model.config.to_dict(),
+        "arch": "combined",
+        "params": count_parameters(model),
+    }
     return Scorer(model, card, bf16=bf16)
 
 
@@ -84,6 +89,7 @@ def stage_split(scorer: Scorer, crops: np.ndarray) -> dict[str, float]:
                 return fn(*a, **kw)
             finally:
                 spent[key] += time.perf_counter() - t
+
         setattr(owner, name, timed)
 
     wrap(pc.PointConv, "_group_knn", "grouping")
@@ -121,9 +127,13 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configs", default="compact,paper")
     ap.add_argument("--k", type=int, default=400, help="crops per call")
-    ap.add_argument("--paper-k", type=int, default=108,
-                    help="crops per call for the paper config (108: what reaches the network on the "
-                         "analytic 2 × 640×480 scene, bench/latency.py --scene analytic)")
+    ap.add_argument(
+        "--paper-k",
+        type=int,
+        default=108,
+        help="crops per call for the paper config (108: what reaches the network on the "
+        "analytic 2 × 640×480 scene, bench/latency.py --scene analytic)",
+    )
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--paper-repeats", type=int, default=5)
@@ -146,35 +156,65 @@ def main() -> int:
             split = stage_split(scorer, crops)
             med = float(np.median(ts))
             peak = peak16 if bf16 else peak32
-            rows.append({
-                "config": config, "dtype": "bf16" if bf16 else "fp32", "k": k,
-                "n_points": scorer.n_points, "params": scorer.card["params"],
-                "median_ms": med * 1000, "min_ms": min(ts) * 1000, "cpu_ms": float(np.median(cpu)) * 1000,
-                "gflops_per_cpu_s": flops / float(np.median(cpu)) / 1e9, "us_per_crop": med / k * 1e6,
-                "gflop": flops / 1e9, "gflops": flops / med / 1e9, "peak_gflops": peak,
-                "fraction_of_peak": flops / med / 1e9 / peak, "repeats": reps, "chunk": scorer.chunk,
-                "split_ms": {key: round(v, 1) for key, v in split.items()},
-            })
+            rows.append(
+                {
+                    "config": config,
+                    "dtype": "bf16" if bf16 else "fp32",
+                    "k": k,
+                    "n_points": scorer.n_points,
+                    "params": scorer.card["params"],
+                    "median_ms": med * 1000,
+                    "min_ms": min(ts) * 1000,
+                    "cpu_ms": float(np.median(cpu)) * 1000,
+                    "gflops_per_cpu_s": flops / float(np.median(cpu)) / 1e9,
+                    "us_per_crop": med / k * 1e6,
+                    "gflop": flops / 1e9,
+                    "gflops": flops / med / 1e9,
+                    "peak_gflops": peak,
+                    "fraction_of_peak": flops / med / 1e9 / peak,
+                    "repeats": reps,
+                    "chunk": scorer.chunk,
+                    "split_ms": {key: round(v, 1) for key, v in split.items()},
+                }
+            )
     peak32_after = matmul_peak(torch.float32, size=1024, repeats=8)
     torch.set_num_threads(1)
-    peak32_1t = matmul_peak(torch.float32, size=1024, repeats=8)  # one core: compare with GFLOP per CPU-second
+    peak32_1t = matmul_peak(
+        torch.float32, size=1024, repeats=8
+    )  # one core: compare with GFLOP per CPU-second
     torch.set_num_threads(args.threads)
-    print(f"threads {args.threads}; AMX {amx}; matmul peak fp32 {peak32:.0f} (after: {peak32_after:.0f}) "
-          f"GFLOP/s, bf16 {peak16:.1f} GFLOP/s")
-    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; one-thread fp32 peak "
-          f"{peak32_1t:.0f} GFLOP/s (compare with GFLOP per CPU-second, which other load does not stretch)")
-    print("| config | dtype | params | input pts | k | median ms | CPU ms | µs/crop | GFLOP | GFLOP/s | of peak "
-          "| GFLOP/CPU-s | of 1-core peak |")
+    print(
+        f"threads {args.threads}; AMX {amx}; matmul peak fp32 {peak32:.0f} (after: {peak32_after:.0f}) "
+        f"GFLOP/s, bf16 {peak16:.1f} GFLOP/s"
+    )
+    print(
+        f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; one-thread fp32 peak "
+        f"{peak32_1t:.0f} GFLOP/s (compare with GFLOP per CPU-second, which other load does not stretch)"
+    )
+    print(
+        "| config | dtype | params | input pts | k | median ms | CPU ms | µs/crop | GFLOP | GFLOP/s | of peak "
+        "| GFLOP/CPU-s | of 1-core peak |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r['config']} | {r['dtype']} | {r['params']:,} | {r['n_points']} | {r['k']} | {r['median_ms']:.0f} | "
-              f"{r['cpu_ms']:.0f} | "
-              f"{r['us_per_crop']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} | "
-              f"{r['gflops_per_cpu_s']:.1f} | {r['gflops_per_cpu_s'] / peak32_1t:.0%} |")
+        print(
+            f"| {r['config']} | {r['dtype']} | {r['params']:,} | {r['n_points']} | {r['k']} | {r['median_ms']:.0f} | "
+            f"{r['cpu_ms']:.0f} | "
+            f"{r['us_per_crop']:.0f} | {r['gflop']:.2f} | {r['gflops']:.1f} | {r['fraction_of_peak']:.0%} | "
+            f"{r['gflops_per_cpu_s']:.1f} | {r['gflops_per_cpu_s'] / peak32_1t:.0%} |"
+        )
     result = {
-        "machine": {"cpu": cpu_name(), "load_avg": os.getloadavg(), "threads": args.threads, "amx": amx,
-                    "torch": torch.__version__, "capability": torch.backends.cpu.get_cpu_capability()},
-        "peak_fp32_gflops": peak32, "peak_fp32_gflops_after": peak32_after, "peak_bf16_gflops": peak16,
+        "machine": {
+            "cpu": cpu_name(),
+            "load_avg": os.getloadavg(),
+            "threads": args.threads,
+            "amx": amx,
+            "torch": torch.__version__,
+            "capability": torch.backends.cpu.get_cpu_capability(),
+        },
+        "peak_fp32_gflops": peak32,
+        "peak_fp32_gflops_after": peak32_after,
+        "peak_bf16_gflops": peak16,
         "peak_fp32_gflops_1thread": peak32_1t,
         "rows": rows,
     }
@@ -182,8 +222,10 @@ def main() -> int:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(result, indent=1) + "\n")
     for r in rows:
-        print(f"{r['config']} {r['dtype']} ({r['k']} crops), one call split: "
-              + ", ".join(f"{key} {v:.0f} ms" for key, v in r["split_ms"].items()))
+        print(
+            f"{r['config']} {r['dtype']} ({r['k']} crops), one call split: "
+            + ", ".join(f"{key} {v:.0f} ms" for key, v in r["split_ms"].items())
+        )
     print(f"wrote {out}")
     return 0
 

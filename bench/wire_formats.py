@@ -51,7 +51,10 @@ def build(name: str, clouds, poses) -> tuple[bytes, str]:
     entries = [{"camera_pose": p.tolist()} for p in poses]
     if name == "json base64 float32":
         for e, c in zip(entries, clouds):
-            e["points"] = {"data": base64.b64encode(c.astype("<f4").tobytes()).decode(), "shape": list(c.shape)}
+            e["points"] = {
+                "data": base64.b64encode(c.astype("<f4").tobytes()).decode(),
+                "shape": list(c.shape),
+            }
         return json.dumps({"clouds": entries}).encode(), "application/json"
     if name == "msgpack raw float32":
         for e, c in zip(entries, clouds):
@@ -91,7 +94,9 @@ def main() -> None:
     for name, r in rows.items():
         print(f"{name:<26} {r['body_mb']:>8} {r['encode_ms']:>10} {r['decode_ms']:>10}")
     OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps({"points": 2 * 640 * 480, "repeats": args.repeats, "encodings": rows}, indent=2) + "\n")
+    OUT.write_text(
+        json.dumps({"points": 2 * 640 * 480, "repeats": args.repeats, "encodings": rows}, indent=2) + "\n"
+    )
     print(f"-> {OUT}")
 
 

@@ -38,10 +38,14 @@ def pytest_sessionfinish(session, exitstatus) -> None:
 def pytest_unconfigure(config) -> None:
     """A thread a test forgot to stop must not keep the interpreter (and CI) alive after the
     summary: the run exits with its own status and names the stray threads."""
-    stray = [t for t in threading.enumerate() if t is not threading.main_thread() and t.is_alive() and not t.daemon]
+    stray = [
+        t for t in threading.enumerate() if t is not threading.main_thread() and t.is_alive() and not t.daemon
+    ]
     if stray:
         sys.stdout.flush()
-        sys.stderr.write(f"\nconftest: non-daemon threads still running after the session: {stray}; exiting\n")
+        sys.stderr.write(
+            f"\nconftest: non-daemon threads still running after the session: {stray}; exiting\n"
+        )
         sys.stderr.flush()
         os._exit(_EXIT_STATUS[-1] if _EXIT_STATUS else 1)
 

@@ -87,7 +87,9 @@ def cloud_filters(points, candidates, spec, cell=filters.GRID_CELL) -> tuple[np.
     between k×n) from all (candidate, point) pairs (the filters' numpy path, kept for
     precomputed pairs)."""
     points = np.ascontiguousarray(points, dtype=np.float64)
-    local = encode.local_points(points, candidates.positions, candidates.rotations, filters.gripper_region(spec, cell))
+    local = encode.local_points(
+        points, candidates.positions, candidates.rotations, filters.gripper_region(spec, cell)
+    )
     return filters._per_candidate(local, spec, cell)
 
 

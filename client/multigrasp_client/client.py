@@ -54,14 +54,19 @@ RETRY_EXCEPTIONS = (
 def _pose_json(pose: Any) -> Any:
     """4×4 array → nested lists; (position, quaternion) or dict → {position, quaternion}."""
     if isinstance(pose, Mapping):
-        return {"position": [float(v) for v in pose["position"]], "quaternion": [float(v) for v in pose["quaternion"]]}
+        return {
+            "position": [float(v) for v in pose["position"]],
+            "quaternion": [float(v) for v in pose["quaternion"]],
+        }
     if isinstance(pose, (tuple, list)) and len(pose) == 2:
         return {"position": [float(v) for v in pose[0]], "quaternion": [float(v) for v in pose[1]]}
     arr = np.asarray(pose, dtype=np.float64)
     if arr.shape == (7,):
         return {"position": arr[:3].tolist(), "quaternion": arr[3:].tolist()}
     if arr.shape != (4, 4):
-        raise ValueError(f"camera pose: give a 4×4 camera→world matrix or (position, quaternion xyzw), got {arr.shape}")
+        raise ValueError(
+            f"camera pose: give a 4×4 camera→world matrix or (position, quaternion xyzw), got {arr.shape}"
+        )
     return arr.tolist()
 
 
@@ -82,17 +87,22 @@ def _failure_json(item: Any, i: int) -> dict[str, Any]:
         pose, kind = item.matrix, item.type
     elif isinstance(item, Mapping):
         if "pose" not in item or "type" not in item:
-            raise ValueError(f"failed_grasps[{i}]: give {{'pose': ..., 'type': ...}}, a Grasp or (pose, type)")
+            raise ValueError(
+                f"failed_grasps[{i}]: give {{'pose': ..., 'type': ...}}, a Grasp or (pose, type)"
+            )
         pose, kind = item["pose"], item["type"]
     elif isinstance(item, (tuple, list)) and len(item) == 2 and isinstance(item[1], str):
         pose, kind = item
     else:
-        raise ValueError(f"failed_grasps[{i}]: give a Grasp, {{'pose': ..., 'type': ...}} or (pose, type name)")
+        raise ValueError(
+            f"failed_grasps[{i}]: give a Grasp, {{'pose': ..., 'type': ...}} or (pose, type name)"
+        )
     try:
         return {"pose": _pose_json(pose), "type": str(kind)}
     except (ValueError, TypeError, KeyError) as exc:
-        raise ValueError(f"failed_grasps[{i}].pose: give the grasp's 4×4 palm pose or (position, quaternion xyzw)"
-                         ) from exc
+        raise ValueError(
+            f"failed_grasps[{i}].pose: give the grasp's 4×4 palm pose or (position, quaternion xyzw)"
+        ) from exc
 
 
 def build_options(
@@ -158,7 +168,11 @@ def build_options(
     history: dict[str, Any] = {}
     if failed_grasps:
         history["failures"] = [_failure_json(g, i) for i, g in enumerate(failed_grasps)]
-    for name, value in (("radius", history_radius), ("angle_deg", history_angle_deg), ("factor", history_factor)):
+    for name, value in (
+        ("radius", history_radius),
+        ("angle_deg", history_angle_deg),
+        ("factor", history_factor),
+    ):
         if value is not None:
             history[name] = float(value)
     if history:
@@ -195,7 +209,9 @@ def encode_request(
     ):
         clouds = [clouds]
     if camera_poses is not None and len(clouds) != len(camera_poses):
-        raise ValueError(f"{len(clouds)} clouds but {len(camera_poses)} camera poses: give one pose per cloud")
+        raise ValueError(
+            f"{len(clouds)} clouds but {len(camera_poses)} camera poses: give one pose per cloud"
+        )
     items = [as_input(c) for c in clouds]
     items = [c if isinstance(c, (DepthImage, PointCloud2)) else _as_cloud(c, i) for i, c in enumerate(items)]
     entries = []
@@ -221,7 +237,9 @@ def encode_request(
         body = json.dumps({"clouds": entries, **options}).encode()
         return {"content": body, "headers": {"Content-Type": "application/json"}}
     if encoding == "npy":
-        files = [("request", ("request.json", json.dumps({"clouds": entries, **options}), "application/json"))]
+        files = [
+            ("request", ("request.json", json.dumps({"clouds": entries, **options}), "application/json"))
+        ]
         for i, item in enumerate(items):
             if isinstance(item, DepthImage):
                 name, data, ctype = item.file()
@@ -269,15 +287,19 @@ def _retry_delay(attempt: int, backoff: float, max_backoff: float, response: htt
 OUTCOME_CAUSES = ("missed", "slipped", "dropped", "collision", "other")
 
 
-def outcome_request(result: Any, grasp: Any, success: bool, cause: str | None, note: str | None) -> tuple[str, dict]:
+def outcome_request(
+    result: Any, grasp: Any, success: bool, cause: str | None, note: str | None
+) -> tuple[str, dict]:
     """(path, JSON body) of ``POST /grasps/{outcome_id}/outcomes`` for one executed grasp.
     ``result``: the :class:`GraspResult` (or its ``outcome_id``); ``grasp``: one of its grasps
     (or its ``id``)."""
     if isinstance(result, GraspResult):
         key = result.raw.get("outcome_id")
         if not key:
-            raise ValueError("this response was not stored, so its outcome cannot be reported: outcome storage is off "
-                             "on the service (MULTIGRASP_OUTCOMES=true) or its write queue was full")
+            raise ValueError(
+                "this response was not stored, so its outcome cannot be reported: outcome storage is off "
+                "on the service (MULTIGRASP_OUTCOMES=true) or its write queue was full"
+            )
     else:
         key = str(result)
     grasp_id = int(grasp.id if hasattr(grasp, "id") else grasp)
@@ -327,7 +349,9 @@ class GraspClient(_Base):
     ...     best = result.best                    # Grasp: .matrix, .pregrasp_matrix, .type
     """
 
-    def __init__(self, url: str = "http://127.0.0.1:8000", api_key: str | None = None, timeout: float = 30.0, **kw):
+    def __init__(
+        self, url: str = "http://127.0.0.1:8000", api_key: str | None = None, timeout: float = 30.0, **kw
+    ):
         super().__init__(url, api_key, timeout, **kw)
         self._http = httpx.Client(base_url=self.url, headers=self._headers, timeout=self._timeout)
 
@@ -396,7 +420,9 @@ class GraspClient(_Base):
     ) -> GraspResult:
         """Grasps from one ROS PointCloud2 (the message, a rosbridge dict, or a :class:`PointCloud2`)."""
         poses = None if camera_pose is None else [camera_pose]
-        return self.detect([as_input(msg) if not isinstance(msg, PointCloud2) else msg], poses, frame_id, **options)
+        return self.detect(
+            [as_input(msg) if not isinstance(msg, PointCloud2) else msg], poses, frame_id, **options
+        )
 
     def health(self) -> bool:
         try:
@@ -420,8 +446,15 @@ class GraspClient(_Base):
     def model_card(self) -> dict[str, Any]:
         return self._send("GET", "/model").json()
 
-    def report_outcome(self, result: GraspResult | str, grasp: Any, *, success: bool, cause: str | None = None,
-                       note: str | None = None) -> dict[str, Any]:
+    def report_outcome(
+        self,
+        result: GraspResult | str,
+        grasp: Any,
+        *,
+        success: bool,
+        cause: str | None = None,
+        note: str | None = None,
+    ) -> dict[str, Any]:
         """Tell the service what happened when ``grasp`` of ``result`` was executed (``cause``:
         missed, slipped, dropped, collision or other, for failures). Safe to retry: the same
         report twice is stored once; a different one for the same grasp raises (409)."""
@@ -437,7 +470,9 @@ class GraspClient(_Base):
 class AsyncGraspClient(_Base):
     """The same API for asyncio code: ``await client.detect(...)``."""
 
-    def __init__(self, url: str = "http://127.0.0.1:8000", api_key: str | None = None, timeout: float = 30.0, **kw):
+    def __init__(
+        self, url: str = "http://127.0.0.1:8000", api_key: str | None = None, timeout: float = 30.0, **kw
+    ):
         super().__init__(url, api_key, timeout, **kw)
         self._http = httpx.AsyncClient(base_url=self.url, headers=self._headers, timeout=self._timeout)
 
@@ -514,8 +549,15 @@ class AsyncGraspClient(_Base):
     async def model_card(self) -> dict[str, Any]:
         return (await self._send("GET", "/model")).json()
 
-    async def report_outcome(self, result: GraspResult | str, grasp: Any, *, success: bool,
-                             cause: str | None = None, note: str | None = None) -> dict[str, Any]:
+    async def report_outcome(
+        self,
+        result: GraspResult | str,
+        grasp: Any,
+        *,
+        success: bool,
+        cause: str | None = None,
+        note: str | None = None,
+    ) -> dict[str, Any]:
         """See :meth:`GraspClient.report_outcome`."""
         path, body = outcome_request(result, grasp, success, cause, note)
         return (await self._send("POST", path, json=body)).json()
@@ -526,5 +568,13 @@ class AsyncGraspClient(_Base):
         return (await self._send("GET", "/outcomes/summary", params=params)).json()
 
 
-__all__ = ["NO_TABLE", "AsyncGraspClient", "DepthImage", "GraspClient", "GraspServiceError", "PointCloud2",
-           "build_options", "encode_request"]
+__all__ = [
+    "NO_TABLE",
+    "AsyncGraspClient",
+    "DepthImage",
+    "GraspClient",
+    "GraspServiceError",
+    "PointCloud2",
+    "build_options",
+    "encode_request",
+]

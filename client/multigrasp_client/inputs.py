@@ -52,7 +52,9 @@ def intrinsics_json(intrinsics: Any) -> dict[str, Any]:
         return out
     arr = np.asarray(intrinsics, dtype=np.float64).reshape(-1)
     if arr.shape != (9,):
-        raise ValueError("intrinsics: give {fx, fy, cx, cy, width, height}, a CameraInfo, or the 9 numbers of K")
+        raise ValueError(
+            "intrinsics: give {fx, fy, cx, cy, width, height}, a CameraInfo, or the 9 numbers of K"
+        )
     return {"K": arr.tolist()}
 
 
@@ -81,7 +83,9 @@ class DepthImage:
             return "depth.npy", data, "application/x-npy"
         arr = np.asarray(data)
         if arr.ndim != 2 or arr.dtype.kind not in "uif":
-            raise ValueError(f"depth: give an H×W uint16 or float array, got {arr.dtype} of shape {arr.shape}")
+            raise ValueError(
+                f"depth: give an H×W uint16 or float array, got {arr.dtype} of shape {arr.shape}"
+            )
         buf = io.BytesIO()
         np.save(buf, np.ascontiguousarray(arr), allow_pickle=False)
         return "depth.npy", buf.getvalue(), "application/x-npy"
@@ -130,7 +134,9 @@ class PointCloud2:
             {
                 "name": str(_get(f, "name")),
                 "offset": int(_get(f, "offset")),
-                "datatype": _get(f, "datatype") if isinstance(_get(f, "datatype"), str) else int(_get(f, "datatype")),
+                "datatype": _get(f, "datatype")
+                if isinstance(_get(f, "datatype"), str)
+                else int(_get(f, "datatype")),
                 "count": int(_get(f, "count", 1) or 1),
             }
             for f in self.fields

@@ -94,10 +94,39 @@ PROBE_STRIDE = 32  # gripper_bits' first pass looks at every 32nd point (bench/p
 
 @_njit(parallel=PARALLEL)
 def gripper_bits(
-    xs, ys, zs, origin, points, b_center, b_start, b_half, positions, rotations, lo, cell, dims, packed,
-    sh_sw, sh_ic, sh_is, m_t, m_ic,
-    pal_c, pal_c_start, pal_s, pal_s_start, cen_c, rot_c, half_c, type_c, cen_s, rot_s, half_s, type_s,
-    n_types, stride,
+    xs,
+    ys,
+    zs,
+    origin,
+    points,
+    b_center,
+    b_start,
+    b_half,
+    positions,
+    rotations,
+    lo,
+    cell,
+    dims,
+    packed,
+    sh_sw,
+    sh_ic,
+    sh_is,
+    m_t,
+    m_ic,
+    pal_c,
+    pal_c_start,
+    pal_s,
+    pal_s_start,
+    cen_c,
+    rot_c,
+    half_c,
+    type_c,
+    cen_s,
+    rot_s,
+    half_s,
+    type_s,
+    n_types,
+    stride,
 ):  # pragma: no cover - compiled
     """Per candidate: OR of the collision type bits of all points (k uint32) and, per type,
     the number of points inside its swept boxes (k×n int64; −1 for every type when all
@@ -189,8 +218,17 @@ def gripper_bits(
                         x = dx * r[0, 0] + dy * r[1, 0] + dz * r[2, 0]
                         y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
                         z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
-                        bits = _exact_bits(bits | acc, pal_c[pal_c_start[ic]:pal_c_start[ic + 1]], x, y, z,
-                                           cen_c, rot_c, half_c, type_c)
+                        bits = _exact_bits(
+                            bits | acc,
+                            pal_c[pal_c_start[ic] : pal_c_start[ic + 1]],
+                            x,
+                            y,
+                            z,
+                            cen_c,
+                            rot_c,
+                            half_c,
+                            type_c,
+                        )
                     acc |= bits
                 if acc == full:
                     break
@@ -225,11 +263,29 @@ def gripper_bits(
                     y = dx * r[0, 1] + dy * r[1, 1] + dz * r[2, 1]
                     z = dx * r[0, 2] + dy * r[1, 2] + dz * r[2, 2]
                     if ic != 0 and (acc | bits) != full:
-                        bits = _exact_bits(bits | acc, pal_c[pal_c_start[ic]:pal_c_start[ic + 1]], x, y, z,
-                                           cen_c, rot_c, half_c, type_c)
+                        bits = _exact_bits(
+                            bits | acc,
+                            pal_c[pal_c_start[ic] : pal_c_start[ic + 1]],
+                            x,
+                            y,
+                            z,
+                            cen_c,
+                            rot_c,
+                            half_c,
+                            type_c,
+                        )
                     if isw != 0:
-                        sb = _exact_bits(sb, pal_s[pal_s_start[isw]:pal_s_start[isw + 1]], x, y, z,
-                                         cen_s, rot_s, half_s, type_s)
+                        sb = _exact_bits(
+                            sb,
+                            pal_s[pal_s_start[isw] : pal_s_start[isw + 1]],
+                            x,
+                            y,
+                            z,
+                            cen_s,
+                            rot_s,
+                            half_s,
+                            type_s,
+                        )
                 acc |= bits
                 hist[sb] += 1
         collide[c] = acc
@@ -246,7 +302,9 @@ def gripper_bits(
 
 
 @_njit(parallel=PARALLEL)
-def crop_resample(points, b_center, b_start, b_radius, positions, rotations, lo, hi, phases, n_out):  # pragma: no cover
+def crop_resample(
+    points, b_center, b_start, b_radius, positions, rotations, lo, hi, phases, n_out
+):  # pragma: no cover
     """Per candidate: points strictly inside the box [lo, hi] of its gripper frame, in
     (bucketed) point order, resampled to n_out exactly as ``encode.resample`` does."""
     k = positions.shape[0]
@@ -260,8 +318,22 @@ def crop_resample(points, b_center, b_start, b_radius, positions, rotations, lo,
         buf = np.empty((npts, 3), np.float64)
         m = 0
         for bk in range(nb_):
-            if not _bucket_near(r, px, py, pz, b_center[bk, 0], b_center[bk, 1], b_center[bk, 2],
-                                lo[0], lo[1], lo[2], hi[0], hi[1], hi[2], b_radius):
+            if not _bucket_near(
+                r,
+                px,
+                py,
+                pz,
+                b_center[bk, 0],
+                b_center[bk, 1],
+                b_center[bk, 2],
+                lo[0],
+                lo[1],
+                lo[2],
+                hi[0],
+                hi[1],
+                hi[2],
+                b_radius,
+            ):
                 continue
             for j in range(b_start[bk], b_start[bk + 1]):
                 dx = points[j, 0] - px
@@ -501,7 +573,7 @@ def lzf_decompress(src, out_len):  # pragma: no cover - compiled
             run = ctrl + 1
             if ip + run > n or op + run > out_len:
                 return np.empty(0, np.uint8)
-            out[op:op + run] = src[ip:ip + run]
+            out[op : op + run] = src[ip : ip + run]
             ip += run
             op += run
         else:  # back reference

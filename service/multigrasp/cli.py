@@ -18,17 +18,29 @@ VERBS: dict[str, tuple[str, str]] = {
     "detect": ("multigrasp.commands.detect", "send a scene to the service and save (and plot) its grasps"),
     "train": ("multigrasp.commands.train", "train a grasp-type network on simulation shards"),
     "evaluate": ("multigrasp.commands.evaluate", "Table I metrics of model files on their test split"),
-    "ensemble": ("multigrasp.commands.ensemble", "merge trained models (e.g. three seeds) into one averaging model file"),
+    "ensemble": (
+        "multigrasp.commands.ensemble",
+        "merge trained models (e.g. three seeds) into one averaging model file",
+    ),
     "datagen": ("multigrasp.commands.datagen", "label grasp candidates in PyBullet and write dataset shards"),
-    "clear-table": ("multigrasp.commands.clear_table", "the paper's Table II clearing benchmark in simulation"),
-    "outcomes": ("multigrasp.commands.outcomes", "list, summarise, plot and export the grasp outcomes robots reported"),
+    "clear-table": (
+        "multigrasp.commands.clear_table",
+        "the paper's Table II clearing benchmark in simulation",
+    ),
+    "outcomes": (
+        "multigrasp.commands.outcomes",
+        "list, summarise, plot and export the grasp outcomes robots reported",
+    ),
 }
 
 # The extras (pyproject.toml) a verb, or an option of any verb, needs beyond the base install;
 # checked after parsing (so --help works without them), named in the error when missing.
 VERB_EXTRAS: dict[str, tuple[str, ...]] = {
-    "train": ("train",), "evaluate": ("train",), "ensemble": ("train",),
-    "datagen": ("sim",), "clear-table": ("sim",),
+    "train": ("train",),
+    "evaluate": ("train",),
+    "ensemble": ("train",),
+    "datagen": ("sim",),
+    "clear-table": ("sim",),
 }
 OPTION_EXTRAS: dict[str, str] = {"plot": "sim", "ray": "cluster"}  # e.g. `detect --plot`, `datagen --ray`
 

@@ -61,7 +61,9 @@ class SceneCloud:
         index = np.asarray(index, dtype=np.int64)
         if len(self.points):
             sorted_pts, starts, dims, lo, cell, order = self._normal_grid()
-            return _k.grid_knn(self.points, sorted_pts, order, starts, dims, lo, cell, index, int(k), float(radius))
+            return _k.grid_knn(
+                self.points, sorted_pts, order, starts, dims, lo, cell, index, int(k), float(radius)
+            )
         # not a twin: an empty cloud has no cell grid to build
         dist, nn = self.kdtree.query(self.points[index], k=k, distance_upper_bound=radius)
         return dist.reshape(len(index), k), nn.reshape(len(index), k)
@@ -71,7 +73,9 @@ class SceneCloud:
         """scipy's cKDTree: batched C queries (open3d's KDTreeFlann answers one point
         per Python call, ~50× slower for the thousands of queries GEN makes)."""
         if self._tree is None:
-            self._tree = cKDTree(self.points, balanced_tree=False)  # median-of-range splits: 40 % faster build
+            self._tree = cKDTree(
+                self.points, balanced_tree=False
+            )  # median-of-range splits: 40 % faster build
         return self._tree
 
     def _normal_grid(self):
@@ -82,7 +86,10 @@ class SceneCloud:
             cell = NORMAL_RADIUS
             lo = np.array([self.points[:, j].min() for j in range(3)]) - 1e-9  # per column: fast
             q = np.floor((self.points - lo) / cell).astype(np.int64)
-            dims = np.floor((np.array([self.points[:, j].max() for j in range(3)]) - lo) / cell).astype(np.int64) + 1
+            dims = (
+                np.floor((np.array([self.points[:, j].max() for j in range(3)]) - lo) / cell).astype(np.int64)
+                + 1
+            )
             key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
             order = np.argsort(key, kind="stable")
             starts = np.r_[0, np.cumsum(np.bincount(key, minlength=int(np.prod(dims))))]
@@ -114,7 +121,9 @@ def pose_to_matrix(position: Sequence[float], quaternion_xyzw: Sequence[float], 
     quat = _finite_array(quaternion_xyzw, f"{field_name}.quaternion", (4,))
     norm = np.linalg.norm(quat)
     if norm < 1e-6:
-        raise InputError("quaternion has zero norm; give a unit quaternion x, y, z, w", f"{field_name}.quaternion")
+        raise InputError(
+            "quaternion has zero norm; give a unit quaternion x, y, z, w", f"{field_name}.quaternion"
+        )
     out = np.eye(4)
     out[:3, :3] = Rotation.from_quat(quat / norm).as_matrix()
     out[:3, 3] = pos
@@ -160,7 +169,8 @@ def as_pose(pose, field_name: str, frame: str = "camera→world") -> np.ndarray:
     rot = arr[:3, :3]
     if not np.allclose(rot.T @ rot, np.eye(3), atol=1e-4) or np.linalg.det(rot) < 0:
         raise InputError(
-            "rotation part is not a rotation (must be orthonormal with det +1; no scale or mirror)", field_name
+            "rotation part is not a rotation (must be orthonormal with det +1; no scale or mirror)",
+            field_name,
         )
     return arr
 
@@ -173,7 +183,9 @@ def _as_cloud(cloud, index: int) -> np.ndarray:
         arr = np.asarray(cloud)
     except (TypeError, ValueError) as exc:
         raise InputError("must be an N×3 array of numbers (metres)", name) from exc
-    if arr.dtype == object or not (np.issubdtype(arr.dtype, np.floating) or np.issubdtype(arr.dtype, np.integer)):
+    if arr.dtype == object or not (
+        np.issubdtype(arr.dtype, np.floating) or np.issubdtype(arr.dtype, np.integer)
+    ):
         raise InputError(f"has dtype {arr.dtype}; give an N×3 float array (metres)", name)
     if arr.ndim != 2 or arr.shape[1] != 3:
         raise InputError(f"has shape {arr.shape}; give an N×3 array of x, y, z in metres", name)
@@ -207,9 +219,13 @@ def _as_plane(table, field_name: str = "table") -> np.ndarray:
     try:
         plane = np.asarray(table, dtype=np.float64).reshape(-1)
     except (TypeError, ValueError) as exc:
-        raise InputError("give None, 'auto' or a plane (a, b, c, d) with a·x + b·y + c·z + d = 0", field_name) from exc
+        raise InputError(
+            "give None, 'auto' or a plane (a, b, c, d) with a·x + b·y + c·z + d = 0", field_name
+        ) from exc
     if plane.shape != (4,) or not np.all(np.isfinite(plane)):
-        raise InputError("a plane is four finite numbers (a, b, c, d) with a·x + b·y + c·z + d = 0", field_name)
+        raise InputError(
+            "a plane is four finite numbers (a, b, c, d) with a·x + b·y + c·z + d = 0", field_name
+        )
     norm = np.linalg.norm(plane[:3])
     if norm < 1e-9:
         raise InputError("plane normal (a, b, c) has zero length", field_name)
@@ -308,9 +324,9 @@ def fit_table_ransac(
     probe = sub[:score_points]  # already a random sample (or the whole, small, cloud)
     counts = np.empty(len(normals), np.int64)
     for s in range(0, len(normals), 64):
-        n, o = normals[s:s + 64], offsets[s:s + 64]
+        n, o = normals[s : s + 64], offsets[s : s + 64]
         d = probe[:, 0:1] * n[:, 0] + probe[:, 1:2] * n[:, 1] + probe[:, 2:3] * n[:, 2] + o
-        counts[s:s + 64] = np.count_nonzero(np.abs(d) <= threshold, axis=0)
+        counts[s : s + 64] = np.count_nonzero(np.abs(d) <= threshold, axis=0)
     best = int(np.argmax(counts))
     plane = np.r_[normals[best], offsets[best]]
     pts = sub[np.abs(sub @ plane[:3] + plane[3]) <= threshold]
@@ -332,7 +348,11 @@ def _fmt_plane(plane: np.ndarray) -> str:
 
 
 def accept_table(
-    points: np.ndarray, plane: np.ndarray, cam_pos: np.ndarray, threshold: float = TABLE_THRESHOLD_M, seed: int = 0
+    points: np.ndarray,
+    plane: np.ndarray,
+    cam_pos: np.ndarray,
+    threshold: float = TABLE_THRESHOLD_M,
+    seed: int = 0,
 ) -> tuple[np.ndarray | None, str | None]:
     """(oriented plane, None) when RANSAC's plane looks like a table, else (None, why not).
 
@@ -436,7 +456,9 @@ def assemble(
     )
     t1 = time.perf_counter()
     if auto:  # the plane is fitted to what the crop left, then cut
-        plane, world, cam_index, mask = _cut_auto_table(world, cam_index, mask, cam_pos, table_threshold, seed, warnings)
+        plane, world, cam_index, mask = _cut_auto_table(
+            world, cam_index, mask, cam_pos, table_threshold, seed, warnings
+        )
     t2 = time.perf_counter()
     counts["after_table"] = len(world)
 
@@ -493,9 +515,16 @@ def _as_masks(masks: Sequence, arrays: list[np.ndarray]) -> list[np.ndarray]:
     for i, (m, c) in enumerate(zip(masks, arrays)):
         m = np.asarray(m)
         if m.shape != (len(c),) or m.dtype != bool:
-            got = f"dtype {m.dtype}" if m.shape == (len(c),) else f"{len(m)} flags" if m.ndim == 1 else f"shape {m.shape}"
-            raise InputError(f"has {got} for {len(c)} points; give one bool per point of cloud {i}",
-                             f"target.mask[{i}]")
+            got = (
+                f"dtype {m.dtype}"
+                if m.shape == (len(c),)
+                else f"{len(m)} flags"
+                if m.ndim == 1
+                else f"shape {m.shape}"
+            )
+            raise InputError(
+                f"has {got} for {len(c)} points; give one bool per point of cloud {i}", f"target.mask[{i}]"
+            )
         mask_arrays.append(m)
     return mask_arrays
 
@@ -522,11 +551,13 @@ def _drop_invalid(arrays: list[np.ndarray], mask_arrays: list[np.ndarray] | None
                 code="no_valid_points",
             )
         if bad > INVALID_WARN_FRACTION * len(c):
-            warnings.append({
-                "code": "many_invalid_points",
-                "message": f"clouds[{i}]: {bad} of {len(c)} points ({bad / len(c):.0%}) are invalid (NaN, inf or "
-                "zero depth) and were dropped; the camera may be out of range or blinded",
-            })
+            warnings.append(
+                {
+                    "code": "many_invalid_points",
+                    "message": f"clouds[{i}]: {bad} of {len(c)} points ({bad / len(c):.0%}) are invalid (NaN, inf or "
+                    "zero depth) and were dropped; the camera may be out of range or blinded",
+                }
+            )
         arrays[i] = np.ascontiguousarray(c[keep])
         if mask_arrays is not None:
             mask_arrays[i] = mask_arrays[i][keep]
@@ -566,11 +597,19 @@ def _transform_crop(
     """(world points, camera index, mask, points in the workspace): one compiled pass per camera
     transforms, crops to ``box`` and cuts a known ``plane`` (``_kernels.transform_filter``)."""
     parts, cams, masks_kept, n_box = [], [], [], 0
-    lo, hi = (box if box is not None else np.zeros((2, 3)))
+    lo, hi = box if box is not None else np.zeros((2, 3))
     pl = plane if plane is not None else np.zeros(4)
     for i, (c, p) in enumerate(zip(arrays, poses)):
         pts, keep, in_box, extent = _k.transform_filter(
-            c, p[:3, :3].copy(), p[:3, 3].copy(), lo, hi, box is not None, pl, table_threshold, plane is not None
+            c,
+            p[:3, :3].copy(),
+            p[:3, 3].copy(),
+            lo,
+            hi,
+            box is not None,
+            pl,
+            table_threshold,
+            plane is not None,
         )
         _check_units(i, extent)
         parts.append(pts)
@@ -611,7 +650,6 @@ def _voxelise(
     extra = (cam_index,) if mask is None else (cam_index, mask)
     out = voxel_downsample(world, voxel_size, *extra)
     return out[0], out[1], (out[2] if mask is not None else None)
-
 
 
 def look_at(eye, target=(0.0, 0.0, 0.0), up=(0.0, 0.0, 1.0)) -> np.ndarray:

@@ -21,9 +21,22 @@ import numpy as np
 from multigrasp.errors import InputError
 
 _PLY_TYPES = {
-    "char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
-    "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
-    "float": "f4", "float32": "f4", "double": "f8", "float64": "f8",
+    "char": "i1",
+    "int8": "i1",
+    "uchar": "u1",
+    "uint8": "u1",
+    "short": "i2",
+    "int16": "i2",
+    "ushort": "u2",
+    "uint16": "u2",
+    "int": "i4",
+    "int32": "i4",
+    "uint": "u4",
+    "uint32": "u4",
+    "float": "f4",
+    "float32": "f4",
+    "double": "f8",
+    "float64": "f8",
 }
 
 
@@ -47,7 +60,9 @@ def _split_header(data: bytes, end_marker: bytes, field: str, limit: int = 65536
     while True:
         nl = data.find(b"\n", pos)
         if nl < 0 or nl > limit:
-            raise InputError(f"header has no '{end_marker.decode()}' line; file truncated or not this format", field)
+            raise InputError(
+                f"header has no '{end_marker.decode()}' line; file truncated or not this format", field
+            )
         line = data[pos:nl].decode("ascii", errors="replace").strip()
         lines.append(line)
         pos = nl + 1
@@ -110,7 +125,8 @@ def read_ply_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False
         need = n * dtype.itemsize
         if len(data) - body < need:
             raise InputError(
-                f"truncated: header promises {n} vertices ({need} bytes), file holds {len(data) - body}", field
+                f"truncated: header promises {n} vertices ({need} bytes), file holds {len(data) - body}",
+                field,
             )
         rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
         pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
@@ -149,7 +165,9 @@ def read_pcd_with_viewpoint(
         npts = int(head["POINTS"][0]) if "POINTS" in head else int(head["WIDTH"][0]) * int(head["HEIGHT"][0])
         mode = head["DATA"][0].lower()
     except (KeyError, IndexError, ValueError):
-        raise InputError("PCD header needs FIELDS, SIZE, TYPE, POINTS (or WIDTH/HEIGHT) and DATA", field) from None
+        raise InputError(
+            "PCD header needs FIELDS, SIZE, TYPE, POINTS (or WIDTH/HEIGHT) and DATA", field
+        ) from None
     if not (len(fields) == len(sizes) == len(types) == len(count)):
         raise InputError("PCD FIELDS, SIZE, TYPE and COUNT must have the same length", field)
     if not {"x", "y", "z"} <= set(fields):
@@ -158,15 +176,21 @@ def read_pcd_with_viewpoint(
         raise InputError("has no points", field)
     kinds = {"F": "f", "I": "i", "U": "u"}
     try:
-        dtype = np.dtype([(f"{nm}_{i}" if c > 1 else nm, "<" + kinds[t] + str(s), (c,) if c > 1 else ())
-                          for i, (nm, s, t, c) in enumerate(zip(fields, sizes, types, count))])
+        dtype = np.dtype(
+            [
+                (f"{nm}_{i}" if c > 1 else nm, "<" + kinds[t] + str(s), (c,) if c > 1 else ())
+                for i, (nm, s, t, c) in enumerate(zip(fields, sizes, types, count))
+            ]
+        )
     except (KeyError, TypeError):
         raise InputError(f"unsupported PCD TYPE/SIZE {types}/{sizes}", field) from None
     if mode == "ascii":
         rows = data[body:].decode("ascii", errors="replace").split()
         width = sum(count)
         if len(rows) < npts * width:
-            raise InputError(f"truncated: header promises {npts} points, file holds {len(rows) // width}", field)
+            raise InputError(
+                f"truncated: header promises {npts} points, file holds {len(rows) // width}", field
+            )
         try:
             table = np.array(rows[: npts * width], dtype=np.float64).reshape(npts, width)
         except ValueError:
@@ -176,15 +200,18 @@ def read_pcd_with_viewpoint(
     elif mode == "binary":
         need = npts * dtype.itemsize
         if len(data) - body < need:
-            raise InputError(f"truncated: header promises {npts} points ({need} bytes), file holds {len(data) - body}",
-                             field)
+            raise InputError(
+                f"truncated: header promises {npts} points ({need} bytes), file holds {len(data) - body}",
+                field,
+            )
         rec = np.frombuffer(data, dtype=dtype, count=npts, offset=body)
         pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
     elif mode == "binary_compressed":
         pts = _pcd_compressed(data[body:], npts, fields, sizes, count, dtype, field)
     else:
-        raise InputError(f"PCD DATA {mode!r} is not supported; save it as ascii, binary or binary_compressed",
-                         field)
+        raise InputError(
+            f"PCD DATA {mode!r} is not supported; save it as ascii, binary or binary_compressed", field
+        )
     pose = None
     if "VIEWPOINT" in head:
         try:
@@ -210,7 +237,9 @@ def _pcd_compressed(body: bytes, npts: int, fields, sizes, count, dtype, field: 
         raise InputError("truncated binary_compressed PCD (no size header)", field)
     comp, raw = (int(v) for v in np.frombuffer(body, "<u4", 2))
     if raw != npts * dtype.itemsize:
-        raise InputError(f"binary_compressed PCD holds {raw} bytes, header promises {npts * dtype.itemsize}", field)
+        raise InputError(
+            f"binary_compressed PCD holds {raw} bytes, header promises {npts * dtype.itemsize}", field
+        )
     if len(body) - 8 < comp:
         raise InputError(f"truncated: {comp} compressed bytes promised, file holds {len(body) - 8}", field)
     out = _kernels.lzf_decompress(np.frombuffer(body, np.uint8, comp, 8), raw)
@@ -220,7 +249,9 @@ def _pcd_compressed(body: bytes, npts: int, fields, sizes, count, dtype, field: 
     for name, size, t, c in zip(fields, sizes, dtype.descr, count):
         width = size * c * npts
         if name in "xyz":
-            col = np.frombuffer(out[offset:offset + width].tobytes(), np.dtype(t[1]) if len(t) == 2 else t[1])
+            col = np.frombuffer(
+                out[offset : offset + width].tobytes(), np.dtype(t[1]) if len(t) == 2 else t[1]
+            )
             cols[name] = col.reshape(npts, c)[:, 0].astype(np.float64)
         offset += width
     return np.stack([cols[a] for a in "xyz"], axis=1)
@@ -255,8 +286,9 @@ def read_npy_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False
         arr = np.load(io.BytesIO(data), allow_pickle=False)
     except Exception as exc:  # noqa: BLE001 - numpy's header parser on damaged bytes raises
         # SyntaxError, tokenize.TokenError, TypeError… as well as ValueError: all mean "not an .npy"
-        raise InputError(f"is not a readable .npy array ({type(exc).__name__}: {exc}); save it with np.save",
-                         field) from None
+        raise InputError(
+            f"is not a readable .npy array ({type(exc).__name__}: {exc}); save it with np.save", field
+        ) from None
     return _as_points(arr, field, keep_invalid)
 
 
@@ -303,7 +335,8 @@ def read_npz_bytes(data: bytes, field: str = "scene") -> tuple[list[np.ndarray],
     else:
         raise InputError(
             f"holds keys {sorted(keys)}; expected points_0, points_1, … (+ camera_pose_0, …) "
-            "or points + camera_poses", field
+            "or points + camera_poses",
+            field,
         )
     return clouds, poses
 

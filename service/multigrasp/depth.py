@@ -77,13 +77,22 @@ def parse_intrinsics(value: Any, field: str = "intrinsics") -> CameraIntrinsics:
 
     Focal lengths must be positive (a negative fx is a mirrored image, zero divides by zero)."""
     if isinstance(value, CameraIntrinsics):
-        value = {"fx": value.fx, "fy": value.fy, "cx": value.cx, "cy": value.cy, "width": value.width,
-                 "height": value.height, "skew": value.skew}
+        value = {
+            "fx": value.fx,
+            "fy": value.fy,
+            "cx": value.cx,
+            "cy": value.cy,
+            "width": value.width,
+            "height": value.height,
+            "skew": value.skew,
+        }
     if not isinstance(value, Mapping):
         try:
             value = {"K": np.asarray(value, dtype=np.float64).reshape(-1).tolist()}
         except (TypeError, ValueError):
-            raise InputError("give {fx, fy, cx, cy, width, height} or the 9 numbers of CameraInfo K", field) from None
+            raise InputError(
+                "give {fx, fy, cx, cy, width, height} or the 9 numbers of CameraInfo K", field
+            ) from None
     known = {"fx", "fy", "cx", "cy", "width", "height", "K", "k", "skew"}
     unknown = sorted(set(value) - known)
     if unknown:
@@ -101,7 +110,8 @@ def parse_intrinsics(value: Any, field: str = "intrinsics") -> CameraIntrinsics:
             raise InputError("K must be 9 finite numbers (CameraInfo.K, row-major)", f"{field}.{kname}")
         if not (k[3] == 0 and k[6] == 0 and k[7] == 0 and k[8] == 1):
             raise InputError(
-                "K must be [fx, s, cx, 0, fy, cy, 0, 0, 1] (a pinhole camera matrix, row-major)", f"{field}.{kname}"
+                "K must be [fx, s, cx, 0, fy, cy, 0, 0, 1] (a pinhole camera matrix, row-major)",
+                f"{field}.{kname}",
             )
         fx, skew, cx, fy, cy = k[0], k[1], k[2], k[4], k[5]
         names = {"fx": f"{field}.{kname}[0]", "fy": f"{field}.{kname}[4]"}
@@ -122,8 +132,13 @@ def parse_intrinsics(value: Any, field: str = "intrinsics") -> CameraIntrinsics:
                 names[name],
             )
     return CameraIntrinsics(
-        float(fx), float(fy), float(cx), float(cy),
-        _size(value.get("width"), f"{field}.width"), _size(value.get("height"), f"{field}.height"), float(skew),
+        float(fx),
+        float(fy),
+        float(cx),
+        float(cy),
+        _size(value.get("width"), f"{field}.width"),
+        _size(value.get("height"), f"{field}.height"),
+        float(skew),
     )
 
 
@@ -221,7 +236,9 @@ def _read_npy(data: bytes, field: str, max_pixels: int | None) -> np.ndarray:
     if len(shape) != 2:
         raise InputError(f"depth .npy has shape {shape}; give an H×W array (one depth per pixel)", field)
     if dtype.kind not in "uif" or dtype.itemsize > 8:
-        raise InputError(f"depth .npy has dtype {dtype}; give uint16 (millimetres) or float32 (metres)", field)
+        raise InputError(
+            f"depth .npy has dtype {dtype}; give uint16 (millimetres) or float32 (metres)", field
+        )
     _too_many(int(shape[0]) * int(shape[1]), max_pixels, field)
     try:
         arr = np.load(io.BytesIO(data), allow_pickle=False)
@@ -238,7 +255,9 @@ def as_depth(value: Any, field: str = "depth") -> np.ndarray:
     if arr.ndim != 2:
         raise InputError(f"depth image has shape {arr.shape}; give H×W (one depth per pixel)", field)
     if arr.dtype.kind not in "uif":
-        raise InputError(f"depth image has dtype {arr.dtype}; give uint16 (millimetres) or float32 (metres)", field)
+        raise InputError(
+            f"depth image has dtype {arr.dtype}; give uint16 (millimetres) or float32 (metres)", field
+        )
     return arr
 
 
@@ -250,7 +269,9 @@ def backproject(
 ) -> np.ndarray:
     """Depth image (H×W) → (H·W)×3 float32 points in the camera frame, row-major; invalid
     pixels (0, negative, NaN, inf) are NaN rows. Vectorised: one pass of array arithmetic."""
-    intr = intrinsics if isinstance(intrinsics, CameraIntrinsics) else parse_intrinsics(intrinsics, "intrinsics")
+    intr = (
+        intrinsics if isinstance(intrinsics, CameraIntrinsics) else parse_intrinsics(intrinsics, "intrinsics")
+    )
     depth = as_depth(depth, field)
     check_size(depth.shape, intr, "intrinsics")
     scale = default_scale(depth.dtype) if depth_scale is None else float(depth_scale)

@@ -72,7 +72,9 @@ class DetectOptions:
             unknown = [t for t in self.grasp_types if t not in spec.type_names]
             if unknown or len(self.grasp_types) == 0:
                 what = f"unknown grasp types {unknown}" if unknown else "no grasp types"
-                raise InputError(f"{what}; this gripper's types are {', '.join(spec.type_names)}", "grasp_types")
+                raise InputError(
+                    f"{what}; this gripper's types are {', '.join(spec.type_names)}", "grasp_types"
+                )
         as_obstacles(self.obstacles)  # raises InputError naming the obstacle
         if self.segments is not None:
             if not isinstance(self.segments, segments_mod.SegmentOptions):
@@ -143,8 +145,15 @@ class DetectionResult:
         return len(self.proposal.candidates)
 
 
-def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed: int, type_mask,
-                  labels: np.ndarray | None = None) -> Proposal:
+def _propose_once(
+    scene,
+    options: DetectOptions,
+    spec: GripperSpec,
+    k: int,
+    seed: int,
+    type_mask,
+    labels: np.ndarray | None = None,
+) -> Proposal:
     t0 = time.perf_counter()
     gen_t: dict = {}
     cands = generate(scene, k, seed=seed, target_box=options.target_box, timings=gen_t)
@@ -178,7 +187,9 @@ def _propose_once(scene, options: DetectOptions, spec: GripperSpec, k: int, seed
     }
     if labels is not None:
         timings["segment_filter_ms"] = (t2 - ts) * 1e3
-    return Proposal(scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels)
+    return Proposal(
+        scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels
+    )
 
 
 @dataclass
@@ -195,16 +206,23 @@ class _Assembled:
 def _assemble(clouds, camera_poses, options: DetectOptions) -> _Assembled:
     t0 = time.perf_counter()
     scene = cloud_mod.assemble(
-        clouds, camera_poses, workspace=options.workspace, table=options.table,
-        voxel_size=options.voxel_size, masks=options.target_mask, seed=options.seed,
+        clouds,
+        camera_poses,
+        workspace=options.workspace,
+        table=options.table,
+        voxel_size=options.voxel_size,
+        masks=options.target_mask,
+        seed=options.seed,
     )
     t1 = time.perf_counter()
     timings = {"assembly_ms": (t1 - t0) * 1e3, **scene.timings}
     labels, counts = None, dict(scene.counts)
     if options.segments is not None:  # once per scene: every round filters against the same objects
         labels = segments_mod.segment(scene.points, options.segments)
-        counts |= {"segments": len(np.unique(labels[labels >= 0])),
-                   "segment_noise_points": int((labels < 0).sum())}
+        counts |= {
+            "segments": len(np.unique(labels[labels >= 0])),
+            "segment_noise_points": int((labels < 0).sum()),
+        }
         timings["segments_ms"] = (time.perf_counter() - t1) * 1e3
     return _Assembled(scene, labels, counts, timings, t0)
 
@@ -219,8 +237,9 @@ def _rounds(sc: _Assembled, options: DetectOptions, spec: GripperSpec) -> Iterat
     type_mask = options.type_mask(spec)
     spent: dict[str, float] = {}
     for r in range(options.max_retries + 1):
-        prop = _propose_once(sc.cloud, options, spec, int(options.num_candidates) << r, options.seed + r,
-                             type_mask, sc.labels)
+        prop = _propose_once(
+            sc.cloud, options, spec, int(options.num_candidates) << r, options.seed + r, type_mask, sc.labels
+        )
         prop.rounds = r + 1
         spent = {k: spent.get(k, 0.0) + v for k, v in prop.timings.items()}
         prop.timings = dict(spent)
@@ -233,8 +252,17 @@ def _finish(sc: _Assembled, prop: Proposal | None, options: DetectOptions, spec:
     if prop is None:
         empty = Candidates(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros(0, np.int64))
         feas = feasibility(sc.cloud, empty, spec)
-        prop = Proposal(sc.cloud, empty, feas, feas.mask, np.zeros((0, options.n_points, 3), np.float32),
-                        np.zeros(0, np.int64), {}, dict(feas.counts), 0)
+        prop = Proposal(
+            sc.cloud,
+            empty,
+            feas,
+            feas.mask,
+            np.zeros((0, options.n_points, 3), np.float32),
+            np.zeros(0, np.int64),
+            {},
+            dict(feas.counts),
+            0,
+        )
     prop.timings = {**sc.timings, **prop.timings}
     if sc.labels is not None:  # the segmentation exists only for the filter: counted in the filters' stage
         prop.timings["filters_ms"] = prop.timings.get("filters_ms", 0.0) + sc.timings["segments_ms"]
@@ -276,16 +304,27 @@ def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectO
             break
         ci = int(prop.crop_index[row])
         c, r = prop.candidates.positions[ci], prop.candidates.rotations[ci]
-        grasps.append(Grasp(
-            position=c.copy(), rotation=r.copy(), type_index=t, type_name=spec.type_names[t],
-            probability=float(scores[row, t]), probabilities=scores[row].copy(),
-            palm_pose=spec.palm_pose(c, r, t), pregrasp_pose=spec.pregrasp_pose(c, r, t), candidate_index=ci,
-        ))
+        grasps.append(
+            Grasp(
+                position=c.copy(),
+                rotation=r.copy(),
+                type_index=t,
+                type_name=spec.type_names[t],
+                probability=float(scores[row, t]),
+                probabilities=scores[row].copy(),
+                palm_pose=spec.palm_pose(c, r, t),
+                pregrasp_pose=spec.pregrasp_pose(c, r, t),
+                candidate_index=ci,
+            )
+        )
     return grasps
 
 
 def detect(
-    clouds, camera_poses, options: DetectOptions | None = None, spec: GripperSpec | None = None,
+    clouds,
+    camera_poses,
+    options: DetectOptions | None = None,
+    spec: GripperSpec | None = None,
     scorer: Scorer | None = None,
 ) -> DetectionResult:
     """``propose`` + EVAL (``scorer``) + ranking, in the same retry protocol: a round runs
@@ -309,8 +348,11 @@ def detect(
         if options.history is not None:  # after EVAL, before ranking
             ci = prop.crop_index
             scores, lowered = history_mod.apply(
-                np.asarray(scores, np.float64).reshape(len(ci), spec.n_types), prop.candidates.positions[ci],
-                prop.candidates.rotations[ci], options.history, prop.mask[ci],
+                np.asarray(scores, np.float64).reshape(len(ci), spec.n_types),
+                prop.candidates.positions[ci],
+                prop.candidates.rotations[ci],
+                options.history,
+                prop.mask[ci],
             )
             history_counts = {"history_failures": len(options.history), "history_downweighted": lowered}
         grasps = rank(prop, scores, spec, options)
@@ -333,7 +375,9 @@ def warm_up(spec: GripperSpec | None = None) -> float:
     pose = np.eye(4)
     pose[2, 3] = 0.6  # a camera 60 cm above a table patch with a small box on it
     for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # the RANSAC table fit and the fused known-plane pass
-        propose([cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec)
+        propose(
+            [cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec
+        )
     return time.perf_counter() - t0
 
 

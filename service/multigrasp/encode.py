@@ -75,7 +75,9 @@ def local_points(points: np.ndarray, positions: np.ndarray, rotations: np.ndarra
         ci, pi = np.nonzero(keep)
         cands.append(ci + s)
         pts.append(pi)
-        xyzs.append(np.stack([local[ci, 0, pi], local[ci, 1, pi], local[ci, 2, pi]], axis=1).astype(np.float32))
+        xyzs.append(
+            np.stack([local[ci, 0, pi], local[ci, 1, pi], local[ci, 2, pi]], axis=1).astype(np.float32)
+        )
     cand = np.concatenate(cands).astype(np.int64)
     starts = np.r_[0, np.cumsum(np.bincount(cand, minlength=k))].astype(np.int64)
     return LocalPoints(cand, np.concatenate(pts).astype(np.int64), np.concatenate(xyzs), starts, box)
@@ -110,8 +112,16 @@ def buckets(points: np.ndarray, size: float = 0.03) -> Buckets:
     points = np.ascontiguousarray(points, dtype=np.float64)
     if len(points) == 0:
         empty = np.zeros(0, np.float32)
-        return Buckets(points, np.zeros(0, np.int64), np.zeros((0, 3)), np.zeros(1, np.int64), size,
-                       size / 2, np.zeros(3), (empty, empty, empty))
+        return Buckets(
+            points,
+            np.zeros(0, np.int64),
+            np.zeros((0, 3)),
+            np.zeros(1, np.int64),
+            size,
+            size / 2,
+            np.zeros(3),
+            (empty, empty, empty),
+        )
     lo = column_min(points)
     q = np.floor((points - lo) / size).astype(np.int64)
     dims = np.floor((column_max(points) - lo) / size).astype(np.int64) + 1
@@ -130,7 +140,9 @@ def _phases(k: int, seed: int) -> np.ndarray:
     return np.random.default_rng(seed).random(k)
 
 
-def resample(local: LocalPoints, n_points: int = DEFAULT_POINTS, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
+def resample(
+    local: LocalPoints, n_points: int = DEFAULT_POINTS, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray]:
     """Per candidate, ``n_points`` of its m points: stratified without replacement when
     m ≥ N (every (m/N)-th point with a seeded random phase, so the sample covers the crop
     evenly), all m points repeated cyclically when fewer. Returns (crops k×N×3 float32,
@@ -162,10 +174,16 @@ def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: i
         b = buckets(points)
         if len(b.points) and len(candidates):
             crops, counts = _k.crop_resample(
-                b.points, b.centers, b.starts, b.radius,
+                b.points,
+                b.centers,
+                b.starts,
+                b.radius,
                 np.ascontiguousarray(candidates.positions, np.float64),
                 np.ascontiguousarray(candidates.rotations, np.float64),
-                CROP_BOX[0], CROP_BOX[1], _phases(len(candidates), seed), n_points,
+                CROP_BOX[0],
+                CROP_BOX[1],
+                _phases(len(candidates), seed),
+                n_points,
             )
             return crops, counts > 0
         # not a twin: no points or no candidates, local_points' empty answer

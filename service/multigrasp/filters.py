@@ -72,7 +72,9 @@ def as_obstacles(obj) -> Obstacles:
                 if not (np.all(np.isfinite(c)) and np.all(np.isfinite(h)) and np.all(h > 0)):
                     raise ValueError
                 if np.linalg.norm(q) < 1e-6 or not np.all(np.isfinite(q)):
-                    raise InputError("quaternion must be non-zero and finite (x, y, z, w)", f"{name}.quaternion")
+                    raise InputError(
+                        "quaternion must be non-zero and finite (x, y, z, w)", f"{name}.quaternion"
+                    )
                 q = q / np.linalg.norm(q)
                 centers.append(c)
                 halves.append(h)
@@ -88,8 +90,10 @@ def as_obstacles(obj) -> Obstacles:
         except InputError:
             raise
         except (KeyError, TypeError, ValueError) as exc:
-            fix = "center (3), half_extents (3, > 0), optional quaternion" if item["type"] == "box" else (
-                "vertices (V×3) and faces (F×3 indices into vertices)"
+            fix = (
+                "center (3), half_extents (3, > 0), optional quaternion"
+                if item["type"] == "box"
+                else ("vertices (V×3) and faces (F×3 indices into vertices)")
             )
             raise InputError(f"bad {item['type']} obstacle; give {fix}", name) from exc
     boxes = Boxes(np.array(centers), np.array(rots), np.array(halves)) if centers else None
@@ -145,8 +149,12 @@ def _pack(sure: dict, maybe: dict, n_types: int):
     if bits > 64:
         return None, None, None
     u = np.uint64
-    word = (sure["coll"].astype(u) | (sure["swept"].astype(u) << u(sh_sw))
-            | (index["coll"] << u(sh_ic)) | (index["swept"] << u(sh_is)))
+    word = (
+        sure["coll"].astype(u)
+        | (sure["swept"].astype(u) << u(sh_sw))
+        | (index["coll"] << u(sh_ic))
+        | (index["swept"] << u(sh_is))
+    )
     word = np.r_[word, u(0)].astype(np.uint32 if bits <= 32 else np.uint64)
     layout = (u(sh_sw), u(sh_ic), u(sh_is), u((1 << n_types) - 1), u((1 << width["coll"]) - 1))
     return word, layout, palettes
@@ -214,7 +222,9 @@ def _build_grid(spec: GripperSpec, cell: float) -> _Grid:
         sure[kd], maybe[kd] = _rasterise(boxes[kd], box_type[kd], n, lo, dims, cell, radius)
     region = np.stack([lo + 0.5 * cell, hi - 0.5 * cell])  # keep lookups inside the grid
     packed, layout, palette = _pack(sure, maybe, n)
-    return _Grid(lo.astype(np.float32), cell, dims, sure, maybe, boxes, box_type, region, packed, layout, palette)
+    return _Grid(
+        lo.astype(np.float32), cell, dims, sure, maybe, boxes, box_type, region, packed, layout, palette
+    )
 
 
 def gripper_region(spec: GripperSpec, cell: float = GRID_CELL) -> np.ndarray:
@@ -269,8 +279,14 @@ def _per_candidate(local: LocalPoints, spec: GripperSpec, cell: float):
     return collides, between
 
 
-def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None, cell=GRID_CELL,
-                   probe_stride: int = _k.PROBE_STRIDE):
+def _cloud_filters(
+    points,
+    candidates: Candidates,
+    spec: GripperSpec,
+    local=None,
+    cell=GRID_CELL,
+    probe_stride: int = _k.PROBE_STRIDE,
+):
     """(collides k×n bool, between k×n int): the compiled kernel, or — for precomputed pairs
     or a grid that does not pack into 64 bits — the numpy path over (candidate, point) pairs."""
     points = np.ascontiguousarray(points, dtype=np.float64)
@@ -282,13 +298,31 @@ def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None
         bc, bs = g.boxes["coll"], g.boxes["swept"]
         bk = buckets(points)
         collide, between = _k.gripper_bits(
-            *bk.local32, bk.origin, bk.points, bk.centers, bk.starts, bk.half,
+            *bk.local32,
+            bk.origin,
+            bk.points,
+            bk.centers,
+            bk.starts,
+            bk.half,
             np.ascontiguousarray(candidates.positions, np.float64),
             np.ascontiguousarray(candidates.rotations, np.float64),
-            g.lo.astype(np.float64), float(g.cell), np.array(g.dims, np.int64), g.packed, *g.layout,
-            *g.palette["coll"], *g.palette["swept"],
-            bc.centers, bc.rotations, bc.half_extents, g.box_type["coll"],
-            bs.centers, bs.rotations, bs.half_extents, g.box_type["swept"], n, probe_stride,
+            g.lo.astype(np.float64),
+            float(g.cell),
+            np.array(g.dims, np.int64),
+            g.packed,
+            *g.layout,
+            *g.palette["coll"],
+            *g.palette["swept"],
+            bc.centers,
+            bc.rotations,
+            bc.half_extents,
+            g.box_type["coll"],
+            bs.centers,
+            bs.rotations,
+            bs.half_extents,
+            g.box_type["swept"],
+            n,
+            probe_stride,
         )
         collides = ((collide[:, None] >> np.arange(n, dtype=np.uint32)) & 1).astype(bool)
         return collides, between
@@ -298,7 +332,9 @@ def _cloud_filters(points, candidates: Candidates, spec: GripperSpec, local=None
     return _per_candidate(local, spec, cell)
 
 
-def cloud_collision(points, candidates: Candidates, spec: GripperSpec, local=None, cell=GRID_CELL) -> np.ndarray:
+def cloud_collision(
+    points, candidates: Candidates, spec: GripperSpec, local=None, cell=GRID_CELL
+) -> np.ndarray:
     """(k×n bool) True where a cloud point lies inside type i's palm or finger boxes."""
     return _cloud_filters(points, candidates, spec, local, cell)[0]
 
@@ -403,7 +439,9 @@ def scene_collision(
         palm = np.full(k, -np.inf)
         app = np.full(k, -np.inf)
         if table_plane is not None:
-            p, a = _plane_depth(spec, i, candidates.positions, candidates.rotations, np.asarray(table_plane), sweep)
+            p, a = _plane_depth(
+                spec, i, candidates.positions, candidates.rotations, np.asarray(table_plane), sweep
+            )
             palm, app = np.maximum(palm, p), np.maximum(app, a)
         if obst.boxes is not None and len(obst.boxes):
             p, a = _box_depth(spec, i, candidates.positions, candidates.rotations, obst.boxes, sweep)
@@ -434,23 +472,36 @@ def scene_collision_pybullet(
     on_app = np.zeros((k, n), bool)
     if k == 0 or (table_plane is None and obst.empty):
         return at_palm, on_app
-    steps = np.linspace(-spec.pregrasp_distance, 0.0, max(2, int(np.ceil(spec.pregrasp_distance / approach_step)) + 1))
+    steps = np.linspace(
+        -spec.pregrasp_distance, 0.0, max(2, int(np.ceil(spec.pregrasp_distance / approach_step)) + 1)
+    )
     cid = p.connect(p.DIRECT)
     try:
         static = []
         if table_plane is not None:
             plane = np.asarray(table_plane, float)
             shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=plane[:3].tolist(), physicsClientId=cid)
-            static.append(p.createMultiBody(0, shape, basePosition=(-plane[3] * plane[:3]).tolist(), physicsClientId=cid))
+            static.append(
+                p.createMultiBody(
+                    0, shape, basePosition=(-plane[3] * plane[:3]).tolist(), physicsClientId=cid
+                )
+            )
         if obst.boxes is not None:
             for c, r, h in zip(obst.boxes.centers, obst.boxes.rotations, obst.boxes.half_extents):
                 shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=h.tolist(), physicsClientId=cid)
                 quat = Rotation.from_matrix(r).as_quat().tolist()
-                static.append(p.createMultiBody(0, shape, basePosition=c.tolist(), baseOrientation=quat, physicsClientId=cid))
+                static.append(
+                    p.createMultiBody(
+                        0, shape, basePosition=c.tolist(), baseOrientation=quat, physicsClientId=cid
+                    )
+                )
         for v, f in obst.meshes:
             shape = p.createCollisionShape(
-                p.GEOM_MESH, vertices=v.tolist(), indices=f.reshape(-1).tolist(),
-                flags=p.GEOM_FORCE_CONCAVE_TRIMESH, physicsClientId=cid,
+                p.GEOM_MESH,
+                vertices=v.tolist(),
+                indices=f.reshape(-1).tolist(),
+                flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
+                physicsClientId=cid,
             )
             static.append(p.createMultiBody(0, shape, physicsClientId=cid))
         for body in static:
@@ -464,6 +515,7 @@ def scene_collision_pybullet(
 
         def park(b: int) -> list[float]:
             return (1000.0 * up + 10.0 * b * side).tolist()
+
         # create bodies lazily per distinct half extents (types share shapes)
         all_halves = {tuple(np.round(h, 9)) for i in range(n) for h in spec.collision_boxes(i).half_extents}
         for h in all_halves:
@@ -499,12 +551,13 @@ def scene_collision_pybullet(
                 for j, h in enumerate(keys):
                     b = bodies_for(h, used[h] + 1)[used[h]]
                     used[h] += 1
-                    p.resetBasePositionAndOrientation(b, (centers[c, j] + shift).tolist(), quats[c][j],
-                                                      physicsClientId=cid)
+                    p.resetBasePositionAndOrientation(
+                        b, (centers[c, j] + shift).tolist(), quats[c][j], physicsClientId=cid
+                    )
                     owner[b] = slot
                     parked.discard(b)
             for h, lst in pool_bodies.items():  # park unused bodies far apart, high above
-                for b in lst[used[h]:]:
+                for b in lst[used[h] :]:
                     if b not in parked:
                         p.resetBasePositionAndOrientation(b, park(b), [0, 0, 0, 1], physicsClientId=cid)
                         parked.add(b)

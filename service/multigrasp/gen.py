@@ -47,7 +47,9 @@ def _eligible(scene: SceneCloud, target_box, target_mask) -> np.ndarray:
         except (TypeError, ValueError) as exc:
             raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] in metres", "target.box") from exc
         if box.shape != (2, 3) or not np.all(np.isfinite(box)) or np.any(box[0] >= box[1]):
-            raise InputError("give [[xmin, ymin, zmin], [xmax, ymax, zmax]] with min < max, metres", "target.box")
+            raise InputError(
+                "give [[xmin, ymin, zmin], [xmax, ymax, zmax]] with min < max, metres", "target.box"
+            )
         ok &= np.all((scene.points >= box[0]) & (scene.points <= box[1]), axis=1)
     if target_mask is not None:
         mask = np.asarray(target_mask)
@@ -97,7 +99,12 @@ def local_frames(
 
 
 def generate(
-    scene: SceneCloud, k: int, seed: int = 0, target_box=None, target_mask=None, radius: float = FRAME_RADIUS,
+    scene: SceneCloud,
+    k: int,
+    seed: int = 0,
+    target_box=None,
+    target_mask=None,
+    radius: float = FRAME_RADIUS,
     timings: dict | None = None,
 ) -> Candidates:
     """k candidates in all: k/2 seeded sample points, each with its frame and the frame

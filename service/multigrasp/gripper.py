@@ -210,7 +210,10 @@ class GripperSpec:
 
         def inner_x(f: Finger, q1: float) -> float:  # the pad face's distance from x = 0
             u, _, _ = self.finger_axes(f, mode)
-            return float(self.fingertip(f, mode, self.free_close(q1))[0] * np.sign(u[0])) - self.link_thickness / 2
+            return (
+                float(self.fingertip(f, mode, self.free_close(q1))[0] * np.sign(u[0]))
+                - self.link_thickness / 2
+            )
 
         if inner_x(self.fingers[0], hi) > 0:
             return hi
@@ -238,7 +241,9 @@ class GripperSpec:
 
     def closing_sweep(self, mode: str, steps: int = 64) -> np.ndarray:
         """(steps, 3) joint angles of a free close from open to the mode's stroke limit."""
-        return np.array([self.free_close(q) for q in np.linspace(self.open_joints[0], self.stroke_limit(mode), steps)])
+        return np.array(
+            [self.free_close(q) for q in np.linspace(self.open_joints[0], self.stroke_limit(mode), steps)]
+        )
 
     # ---- geometry in the palm frame ----------------------------------------------------
     def _palm_box(self) -> Boxes:
@@ -375,13 +380,17 @@ def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:
     if len(set(spec.type_names)) != spec.n_types or spec.n_types == 0:
         raise GripperSpecError(f"gripper spec {path}: grasp type names must be unique and non-empty")
     if not len(spec.open_joints) == len(spec.link_lengths) == len(spec.joint_limits):
-        raise GripperSpecError(f"gripper spec {path}: open_joints, joint_limits and link_lengths differ in length")
+        raise GripperSpecError(
+            f"gripper spec {path}: open_joints, joint_limits and link_lengths differ in length"
+        )
     lo, hi = spec.joint_limits[:, 0], spec.joint_limits[:, 1]
     if np.any(spec.open_joints < lo - 1e-9) or np.any(spec.open_joints > hi + 1e-9):
         raise GripperSpecError(f"gripper spec {path}: open_joints lie outside joint_limits")
     for mode, angle in modes.items():
         if not spec.scissor_limits[0] <= angle <= spec.scissor_limits[1]:
-            raise GripperSpecError(f"gripper spec {path}: mode {mode!r} scissor {angle} outside [scissor] limits")
+            raise GripperSpecError(
+                f"gripper spec {path}: mode {mode!r} scissor {angle} outside [scissor] limits"
+            )
     return spec
 
 

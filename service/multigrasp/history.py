@@ -71,7 +71,9 @@ class History:
     def validated(self, n_types: int) -> History:
         m = len(self.points)
         if self.points.shape != (m, 3) or self.rotations.shape != (m, 3, 3) or self.types.shape != (m,):
-            raise InputError("failures need m×3 points, m×3×3 rotations and m type indices", "history.failures")
+            raise InputError(
+                "failures need m×3 points, m×3×3 rotations and m type indices", "history.failures"
+            )
         if m and (self.types.min() < 0 or self.types.max() >= n_types):
             raise InputError(f"type indices must be in [0, {n_types})", "history.failures")
         if not (math.isfinite(self.radius) and self.radius >= 0):
@@ -108,7 +110,9 @@ def from_failures(
     points, rotations, types = [], [], []
     for i, (pose, name) in enumerate(failures):
         if name not in names:
-            raise InputError(f"unknown grasp type {name!r}; choose from {', '.join(names)}", f"{field}[{i}].type")
+            raise InputError(
+                f"unknown grasp type {name!r}; choose from {', '.join(names)}", f"{field}[{i}].type"
+            )
         t = names.index(name)
         m = _grasp_pose(pose, f"{field}[{i}].pose")
         rot = m[:3, :3]
@@ -116,8 +120,12 @@ def from_failures(
         rotations.append(rot)
         types.append(t)
     return History(
-        np.array(points, float).reshape(-1, 3), np.array(rotations, float).reshape(-1, 3, 3),
-        np.array(types, np.int64), float(radius), float(angle_deg), float(factor),
+        np.array(points, float).reshape(-1, 3),
+        np.array(rotations, float).reshape(-1, 3, 3),
+        np.array(types, np.int64),
+        float(radius),
+        float(angle_deg),
+        float(factor),
     ).validated(len(names))
 
 
@@ -143,7 +151,11 @@ def matches(positions: np.ndarray, rotations: np.ndarray, n_types: int, history:
 
 
 def apply(
-    scores: np.ndarray, positions: np.ndarray, rotations: np.ndarray, history: History, feasible: np.ndarray | None = None
+    scores: np.ndarray,
+    positions: np.ndarray,
+    rotations: np.ndarray,
+    history: History,
+    feasible: np.ndarray | None = None,
 ) -> tuple[np.ndarray, int]:
     """Scores (k×n) × ``factor``^(matching failures); and how many pairs were lowered
     (counting only ``feasible`` ones when given: the pairs ranking can return)."""
@@ -155,5 +167,13 @@ def apply(
     return out, int(hit.sum())
 
 
-__all__ = ["DEFAULT_ANGLE_DEG", "DEFAULT_FACTOR", "DEFAULT_RADIUS", "MAX_FAILURES", "History", "apply",
-           "from_failures", "matches"]
+__all__ = [
+    "DEFAULT_ANGLE_DEG",
+    "DEFAULT_FACTOR",
+    "DEFAULT_RADIUS",
+    "MAX_FAILURES",
+    "History",
+    "apply",
+    "from_failures",
+    "matches",
+]

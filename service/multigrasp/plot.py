@@ -35,20 +35,31 @@ def _items(grasps_or_candidates, mask, max_grippers):
     else:
         for g in list(grasps_or_candidates)[:max_grippers]:
             p = g.probability
-            rows.append((g.position, g.rotation, g.type_index, None if p is None or np.isnan(p) else f"{p:.2f}"))
+            rows.append(
+                (g.position, g.rotation, g.type_index, None if p is None or np.isnan(p) else f"{p:.2f}")
+            )
     return rows
 
 
 class _Pose:
     def __init__(self, position, rotation, type_index, probability):
-        self.position, self.rotation, self.type_index, self.probability = position, rotation, type_index, probability
+        self.position, self.rotation, self.type_index, self.probability = (
+            position,
+            rotation,
+            type_index,
+            probability,
+        )
 
 
-def plot_poses(points, positions, rotations, types, spec: GripperSpec, path, probabilities=None, **kw) -> Path:
+def plot_poses(
+    points, positions, rotations, types, spec: GripperSpec, path, probabilities=None, **kw
+) -> Path:
     """Array form: grippers at ``positions`` (m×3) / ``rotations`` (m×3×3) of ``types`` (m)."""
     probs = np.full(len(positions), np.nan) if probabilities is None else np.asarray(probabilities, float)
-    items = [_Pose(np.asarray(c, float), np.asarray(r, float), int(t), p)
-             for c, r, t, p in zip(positions, rotations, types, probs)]
+    items = [
+        _Pose(np.asarray(c, float), np.asarray(r, float), int(t), p)
+        for c, r, t, p in zip(positions, rotations, types, probs)
+    ]
     return plot_grasps(points, items, spec, path, **kw)
 
 
@@ -89,8 +100,17 @@ def _plot(
         if len(points):
             sel = points[::shown]
             depth = sel[:, 3 - a - b]  # shade by the coordinate the view looks along
-            ax.scatter(sel[:, a], sel[:, b], s=1.0, c=depth, cmap="Greys", alpha=0.8, linewidths=0,
-                       vmin=depth.min() - 0.5 * np.ptp(depth), vmax=depth.max())
+            ax.scatter(
+                sel[:, a],
+                sel[:, b],
+                s=1.0,
+                c=depth,
+                cmap="Greys",
+                alpha=0.8,
+                linewidths=0,
+                vmin=depth.min() - 0.5 * np.ptp(depth),
+                vmax=depth.max(),
+            )
         for pos, rot, t, label in rows:
             colour = _COLOURS[t % len(_COLOURS)]
             used_types.add(t)
@@ -99,11 +119,21 @@ def _plot(
             for j, box in enumerate(corners):
                 palm = j == 0  # box 0 is the palm: faint, so the fingers around the object stand out
                 for e0, e1 in _EDGES:
-                    ax.plot(box[[e0, e1], a], box[[e0, e1], b], color=colour, lw=0.7 if palm else 1.1,
-                            alpha=0.3 if palm else 0.85, ls="--" if palm else "-")
+                    ax.plot(
+                        box[[e0, e1], a],
+                        box[[e0, e1], b],
+                        color=colour,
+                        lw=0.7 if palm else 1.1,
+                        alpha=0.3 if palm else 0.85,
+                        ls="--" if palm else "-",
+                    )
             tip = pos - 0.06 * rot[:, 2]
-            ax.annotate("", xy=(pos[a], pos[b]), xytext=(tip[a], tip[b]),
-                        arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.2})
+            ax.annotate(
+                "",
+                xy=(pos[a], pos[b]),
+                xytext=(tip[a], tip[b]),
+                arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.2},
+            )
             ax.plot(pos[a], pos[b], "o", ms=3, color=colour)
             if label:
                 ax.text(pos[a], pos[b], f" {label}", fontsize=7, color=colour)
@@ -112,12 +142,16 @@ def _plot(
         ax.set_ylabel("xyz"[b] + " (m)")
         ax.set_aspect("equal", adjustable="datalim")
         ax.grid(alpha=0.3)
-    handles = [Line2D([0], [0], color=_COLOURS[t % len(_COLOURS)], lw=2, label=spec.type_names[t])
-               for t in sorted(used_types)]
+    handles = [
+        Line2D([0], [0], color=_COLOURS[t % len(_COLOURS)], lw=2, label=spec.type_names[t])
+        for t in sorted(used_types)
+    ]
     if handles:
         fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
-    fig.suptitle(f"{title}  —  {len(points)} points, {len(rows)} grippers drawn "
-                 "(open fingers solid, palm dashed, arrow = approach)")
+    fig.suptitle(
+        f"{title}  —  {len(points)} points, {len(rows)} grippers drawn "
+        "(open fingers solid, palm dashed, arrow = approach)"
+    )
     fig.tight_layout(rect=(0, 0.05, 1, 0.95))
     path = Path(path)
     fig.savefig(path)

@@ -55,12 +55,14 @@ def layout_dict(msg: Any) -> dict[str, Any]:
     """The JSON-able layout of a PointCloud2 message, dict or object (the SDK sends this)."""
     fields = []
     for f in _get(msg, "fields") or []:
-        fields.append({
-            "name": _get(f, "name"),
-            "offset": _get(f, "offset"),
-            "datatype": _get(f, "datatype"),
-            "count": _get(f, "count", 1),
-        })
+        fields.append(
+            {
+                "name": _get(f, "name"),
+                "offset": _get(f, "offset"),
+                "datatype": _get(f, "datatype"),
+                "count": _get(f, "count", 1),
+            }
+        )
     out = {k: _get(msg, k) for k in ("height", "width", "point_step", "row_step", "is_bigendian")}
     out["fields"] = fields
     return {k: (bool(v) if k == "is_bigendian" else v) for k, v in out.items() if v is not None}
@@ -86,7 +88,11 @@ def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype
         datatype = _get(f, "datatype")
         if isinstance(datatype, str):
             datatype = BY_NAME.get(datatype.upper(), datatype)
-        if isinstance(datatype, bool) or not isinstance(datatype, (int, np.integer)) or int(datatype) not in DATATYPES:
+        if (
+            isinstance(datatype, bool)
+            or not isinstance(datatype, (int, np.integer))
+            or int(datatype) not in DATATYPES
+        ):
             raise InputError(
                 f"unknown datatype {datatype!r}; PointField codes are 1–8 (7 = FLOAT32, 8 = FLOAT64)",
                 f"{fname}.datatype",
@@ -102,7 +108,8 @@ def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype
         size = int(kind[1])
         if offset + size > point_step:
             raise InputError(
-                f"{name} at offset {offset} ({size} bytes) does not fit in point_step {point_step}", f"{fname}.offset"
+                f"{name} at offset {offset} ({size} bytes) does not fit in point_step {point_step}",
+                f"{fname}.offset",
             )
         found[name] = (offset, kind)
     missing = [a for a in "xyz" if a not in found]
@@ -116,18 +123,22 @@ def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype
     if any(b[0] < a[1] for a, b in itertools.pairwise(spans)):
         raise InputError("x, y, z overlap in the point's bytes; check the offsets", f"{field}.fields")
     end = ">" if bool(layout.get("is_bigendian", False)) else "<"
-    return np.dtype({
-        "names": ["x", "y", "z"],
-        "formats": [end + found[a][1] for a in "xyz"],
-        "offsets": [found[a][0] for a in "xyz"],
-        "itemsize": point_step,
-    })
+    return np.dtype(
+        {
+            "names": ["x", "y", "z"],
+            "formats": [end + found[a][1] for a in "xyz"],
+            "offsets": [found[a][0] for a in "xyz"],
+            "itemsize": point_step,
+        }
+    )
 
 
 def point_count(layout: Mapping[str, Any], field: str = "pointcloud2") -> int:
     """height × width, validated (for the size limit, before any decoding)."""
     if not isinstance(layout, Mapping):
-        raise InputError("must be an object {height, width, fields, point_step, row_step, is_bigendian}", field)
+        raise InputError(
+            "must be an object {height, width, fields, point_step, row_step, is_bigendian}", field
+        )
     h = _int(layout.get("height"), f"{field}.height", 1)
     w = _int(layout.get("width"), f"{field}.width", 1)
     return h * w
@@ -143,7 +154,8 @@ def read_pointcloud2(layout: Mapping[str, Any], data: bytes, field: str = "point
     row_step = step * w if row_step is None else _int(row_step, f"{field}.row_step", 1)
     if row_step < step * w:
         raise InputError(
-            f"row_step {row_step} is less than point_step × width = {step} × {w} = {step * w}", f"{field}.row_step"
+            f"row_step {row_step} is less than point_step × width = {step} × {w} = {step * w}",
+            f"{field}.row_step",
         )
     if not isinstance(data, (bytes, bytearray, memoryview)):
         raise InputError("data must be the message's bytes", f"{field}.data")

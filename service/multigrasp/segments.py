@@ -80,7 +80,8 @@ def segment(points: np.ndarray, options: SegmentOptions | None = None) -> np.nda
         raise SegmentsUnavailable(
             "object-aware candidates need open3d, which this server lacks: install open3d-cpu==0.20.0 (the [dev] "
             "extra) where the service runs, or send the request without `segments`",
-            "segments", code="not_installed",
+            "segments",
+            code="not_installed",
         ) from exc
     cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
     labels = cloud.cluster_dbscan(eps=float(opts.eps), min_points=int(opts.min_points), print_progress=False)
@@ -88,7 +89,11 @@ def segment(points: np.ndarray, options: SegmentOptions | None = None) -> np.nda
 
 
 def segments_held(
-    points: np.ndarray, labels: np.ndarray, candidates: Candidates, spec: GripperSpec, rows: np.ndarray | None = None
+    points: np.ndarray,
+    labels: np.ndarray,
+    candidates: Candidates,
+    spec: GripperSpec,
+    rows: np.ndarray | None = None,
 ) -> np.ndarray:
     """(k×n int) how many segments have at least one point in each (candidate, type)'s
     closing volume; only candidates ``rows`` are examined (others stay 0). Segments out of
@@ -114,11 +119,23 @@ def segments_held(
 
 
 def multi_object(
-    points: np.ndarray, labels: np.ndarray, candidates: Candidates, spec: GripperSpec, rows: np.ndarray | None = None
+    points: np.ndarray,
+    labels: np.ndarray,
+    candidates: Candidates,
+    spec: GripperSpec,
+    rows: np.ndarray | None = None,
 ) -> np.ndarray:
     """(k×n bool) the pairs whose closing volume holds points of more than one segment."""
     return segments_held(points, labels, candidates, spec, rows) > 1
 
 
-__all__ = ["DEFAULT_EPS", "DEFAULT_MIN_POINTS", "MAX_EPS", "SegmentOptions", "SegmentsUnavailable", "multi_object", "segment",
-           "segments_held"]
+__all__ = [
+    "DEFAULT_EPS",
+    "DEFAULT_MIN_POINTS",
+    "MAX_EPS",
+    "SegmentOptions",
+    "SegmentsUnavailable",
+    "multi_object",
+    "segment",
+    "segments_held",
+]

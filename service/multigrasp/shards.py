@@ -51,10 +51,17 @@ POINT_QUANTUM = 2.0**-12  # m: the grid of the compact point encoding (module do
 INT16_MAX = np.iinfo(np.int16).max
 
 REQUIRED = {
-    "point_offsets": (np.int64, 1), "point_view": (np.uint8, 1),
-    "camera_poses": (np.float32, 4), "object_id": (None, 1), "object_scale": (np.float32, 1),
-    "object_mass": (np.float32, 1), "cand_positions": (np.float32, 2), "cand_rotations": (np.float32, 3),
-    "cand_sample": (np.int32, 1), "labels": (np.int8, 2), "meta": (None, 0),
+    "point_offsets": (np.int64, 1),
+    "point_view": (np.uint8, 1),
+    "camera_poses": (np.float32, 4),
+    "object_id": (None, 1),
+    "object_scale": (np.float32, 1),
+    "object_mass": (np.float32, 1),
+    "cand_positions": (np.float32, 2),
+    "cand_rotations": (np.float32, 3),
+    "cand_sample": (np.int32, 1),
+    "labels": (np.int8, 2),
+    "meta": (None, 0),
 }
 POINT_LAYOUTS = {  # one of these holds the points: compact (written since 2026-12-17) or float16
     "compact": {"points_q": (np.int16, 2), "point_origin": (np.int32, 2), "point_quantum": (np.float64, 0)},
@@ -144,7 +151,11 @@ def pack(samples: list, meta: dict, n_types: int, max_points: int, rng: np.rando
         labels.append(s.labels)
         coll.append(s.collided if s.collided is not None else np.zeros(s.labels.shape, bool))
     cat = lambda xs, shape, dt: np.concatenate(xs).astype(dt) if xs else np.zeros(shape, dt)
-    points, point_offsets, point_view = cat(pts, (0, 3), np.float16), np.array(offsets, np.int64), cat(views, (0,), np.uint8)
+    points, point_offsets, point_view = (
+        cat(pts, (0, 3), np.float16),
+        np.array(offsets, np.int64),
+        cat(views, (0,), np.uint8),
+    )
     arrays = {
         **(encode_points(points, point_offsets, point_view) or {"points": points, "point_view": point_view}),
         "point_offsets": point_offsets,
@@ -178,23 +189,39 @@ def load_shard(path: str | Path) -> dict[str, np.ndarray]:
     except FileNotFoundError as exc:
         raise ShardError(f"shard {path} does not exist", field="shard") from exc
     except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
-        raise ShardError(f"shard {path} is corrupt or truncated ({exc}); delete it and rerun datagen to regenerate",
-                         field="shard") from exc
+        raise ShardError(
+            f"shard {path} is corrupt or truncated ({exc}); delete it and rerun datagen to regenerate",
+            field="shard",
+        ) from exc
     want = {**REQUIRED, **POINT_LAYOUTS["compact" if "points_q" in data else "float16"]}
     missing = [k for k in want if k not in data]
     if missing:
         raise ShardError(f"shard {path} lacks {', '.join(missing)}", field="shard")
     for key, (dtype, ndim) in want.items():
         if dtype is not None and (data[key].dtype != dtype or data[key].ndim != ndim):
-            raise ShardError(f"shard {path}: {key} is {data[key].dtype}×{data[key].ndim}D, expected "
-                             f"{np.dtype(dtype)}×{ndim}D", field="shard")
+            raise ShardError(
+                f"shard {path}: {key} is {data[key].dtype}×{data[key].ndim}D, expected "
+                f"{np.dtype(dtype)}×{ndim}D",
+                field="shard",
+            )
     s, k = len(data["object_id"]), len(data["labels"])
     off = data["point_offsets"]
     n_points = data["points_q"].shape[1] if "points_q" in data else len(data["points"])
-    shapes_ok = ("points_q" not in data or (len(data["points_q"]) == 3 and data["point_origin"].shape == (s, 3)))
-    ok = (shapes_ok and len(off) == s + 1 and off[0] == 0 and off[-1] == n_points and len(data["point_view"]) == n_points
-          and len(data["camera_poses"]) == s and len(data["cand_positions"]) == k and len(data["cand_rotations"]) == k
-          and len(data["cand_sample"]) == k and (k == 0 or (data["cand_sample"].min() >= 0 and data["cand_sample"].max() < s)))
+    shapes_ok = "points_q" not in data or (
+        len(data["points_q"]) == 3 and data["point_origin"].shape == (s, 3)
+    )
+    ok = (
+        shapes_ok
+        and len(off) == s + 1
+        and off[0] == 0
+        and off[-1] == n_points
+        and len(data["point_view"]) == n_points
+        and len(data["camera_poses"]) == s
+        and len(data["cand_positions"]) == k
+        and len(data["cand_rotations"]) == k
+        and len(data["cand_sample"]) == k
+        and (k == 0 or (data["cand_sample"].min() >= 0 and data["cand_sample"].max() < s))
+    )
     if not ok:
         raise ShardError(f"shard {path}: array lengths are inconsistent", field="shard")
     try:
@@ -219,11 +246,16 @@ def compact_shard(path: str | Path) -> bool:
     buf = io.BytesIO()
     np.savez_compressed(buf, **enc, **arrays)
     after = dict(np.load(io.BytesIO(buf.getvalue()), allow_pickle=False))
-    pairs = lambda pts, views: _sorted_rows(np.column_stack([np.round(pts / POINT_QUANTUM), views]), before["point_offsets"])
-    if not np.array_equal(pairs(before["points"].astype(np.float64), before["point_view"]),
-                          pairs(shard_points(after).astype(np.float64), after["point_view"])):
-        raise ShardError(f"shard {path}: the compact encoding does not reproduce its points; left as it was",
-                         field="shard")
+    pairs = lambda pts, views: _sorted_rows(
+        np.column_stack([np.round(pts / POINT_QUANTUM), views]), before["point_offsets"]
+    )
+    if not np.array_equal(
+        pairs(before["points"].astype(np.float64), before["point_view"]),
+        pairs(shard_points(after).astype(np.float64), after["point_view"]),
+    ):
+        raise ShardError(
+            f"shard {path}: the compact encoding does not reproduce its points; left as it was", field="shard"
+        )
     write_atomic(Path(path), buf.getvalue())
     return True
 
@@ -266,6 +298,19 @@ def list_shards(out_dir: Path) -> dict[int, Path]:
     return dict(sorted(out.items()))
 
 
-__all__ = ["OFF_SUPPORT_M", "POINT_QUANTUM", "SUPPORT_PLANE", "ShardError", "compact_shard", "encode_points",
-           "list_shards", "load_shard", "off_support_samples", "pack", "shard_index", "shard_name", "shard_points",
-           "write_atomic"]
+__all__ = [
+    "OFF_SUPPORT_M",
+    "POINT_QUANTUM",
+    "SUPPORT_PLANE",
+    "ShardError",
+    "compact_shard",
+    "encode_points",
+    "list_shards",
+    "load_shard",
+    "off_support_samples",
+    "pack",
+    "shard_index",
+    "shard_name",
+    "shard_points",
+    "write_atomic",
+]

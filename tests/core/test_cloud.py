@@ -45,8 +45,12 @@ def test_two_cameras_merge_into_one_consistent_cloud():
     a, b = scene.points[scene.camera_index == 0], scene.points[scene.camera_index == 1]
     d, _ = cKDTree(b).query(a)
     normal = (a - SPHERE.center) / SPHERE.radius
-    facing = [np.einsum("ij,ij->i", normal, (np.asarray(e) - a) / np.linalg.norm(np.asarray(e) - a, axis=1,
-                                                                                   keepdims=True)) for e in EYES]
+    facing = [
+        np.einsum(
+            "ij,ij->i", normal, (np.asarray(e) - a) / np.linalg.norm(np.asarray(e) - a, axis=1, keepdims=True)
+        )
+        for e in EYES
+    ]
     overlap = (facing[0] > 0.3) & (facing[1] > 0.3)  # the part both cameras face
     assert overlap.sum() > 100 and np.percentile(d[overlap], 95) < 0.004
     # the camera index survives voxelisation and points at a camera that can see the point
@@ -79,7 +83,7 @@ def test_workspace_crop_and_voxel_grid():
     # at most one point per 5 mm voxel: centroids are at least ~0 apart and well spread
     d, _ = cKDTree(scene.points).query(scene.points, k=2)
     assert np.median(d[:, 1]) > 0.003
-    pts, = voxel_downsample(np.array([[0.0, 0, 0], [0.001, 0, 0], [0.01, 0, 0]]), 0.005)
+    (pts,) = voxel_downsample(np.array([[0.0, 0, 0], [0.001, 0, 0], [0.01, 0, 0]]), 0.005)
     assert len(pts) == 2 and np.allclose(pts[0], [0.0005, 0, 0])
 
 
@@ -95,8 +99,9 @@ def test_assembly_matches_the_oracles():
     for i, (c, p) in enumerate(zip(clouds, poses)):
         valid = valid_rows(c)
         c, m = (c, masks[i]) if valid is None else (c[valid], masks[i][valid])
-        pts, keep, inside, _ = oracles.transform_filter(c, p[:3, :3], p[:3, 3], ws[0], ws[1], True, plane,
-                                                        TABLE_THRESHOLD_M, True)
+        pts, keep, inside, _ = oracles.transform_filter(
+            c, p[:3, :3], p[:3, 3], ws[0], ws[1], True, plane, TABLE_THRESHOLD_M, True
+        )
         parts.append(pts)
         cams.append(np.full(len(pts), i, np.int16))
         kept.append(m[keep])
@@ -184,7 +189,11 @@ GOOD = np.random.default_rng(0).uniform(-0.1, 0.1, (50, 3))
         ([np.zeros((0, 3))], [np.eye(4)], "clouds[0].points"),
         ([GOOD[:, :2]], [np.eye(4)], "clouds[0].points"),
         ([np.array([["a", "b", "c"]])], [np.eye(4)], "clouds[0].points"),
-        ([np.full((5, 3), np.nan)], [np.eye(4)], "clouds[0].points"),  # no valid point (some invalid ones are dropped)
+        (
+            [np.full((5, 3), np.nan)],
+            [np.eye(4)],
+            "clouds[0].points",
+        ),  # no valid point (some invalid ones are dropped)
         ([GOOD, np.array([[0, np.inf, 0], [0.0, 0.0, 0.0]])], [np.eye(4), np.eye(4)], "clouds[1].points"),
         ([GOOD * 1000], [np.eye(4)], "clouds[0].points"),  # millimetres
         ([GOOD, GOOD], [np.eye(4)], "camera_poses"),
@@ -208,8 +217,12 @@ def test_millimetre_cloud_says_how_to_fix_it():
 
 
 def test_bad_table_workspace_and_voxel():
-    for kw, field in [({"table": "floor"}, "table"), ({"table": (0, 0, 0, 1)}, "table"),
-                      ({"workspace": ((0, 0, 0), (-1, 1, 1))}, "workspace"), ({"voxel_size": -1}, "voxel_size")]:
+    for kw, field in [
+        ({"table": "floor"}, "table"),
+        ({"table": (0, 0, 0, 1)}, "table"),
+        ({"workspace": ((0, 0, 0), (-1, 1, 1))}, "workspace"),
+        ({"voxel_size": -1}, "voxel_size"),
+    ]:
         with pytest.raises(InputError) as err:
             assemble([GOOD], [np.eye(4)], **kw)
         assert err.value.field == field
@@ -223,8 +236,13 @@ def test_scene_files_round_trip(tmp_path):
     write_pcd(tmp_path / "b.pcd", pts, binary=True)
     write_pcd(tmp_path / "c.pcd", pts[:500], binary=False)
     np.save(tmp_path / "d.npy", pts)
-    np.savez(tmp_path / "e.npz", points_0=clouds[0], points_1=clouds[1], camera_pose_0=poses[0],
-             camera_pose_1=poses[1])
+    np.savez(
+        tmp_path / "e.npz",
+        points_0=clouds[0],
+        points_1=clouds[1],
+        camera_pose_0=poses[0],
+        camera_pose_1=poses[1],
+    )
     np.savez(tmp_path / "f.npz", points=clouds[0], camera_poses=poses[0][None])
     for name in ("a.ply", "b.pcd", "d.npy"):
         got, got_poses = load_scene(tmp_path / name)
@@ -235,8 +253,10 @@ def test_scene_files_round_trip(tmp_path):
     assert len(got) == 2 and np.allclose(got_poses[1], poses[1]) and np.allclose(got[1], clouds[1])
     got, got_poses = load_scene(tmp_path / "f.npz")
     assert len(got) == 1 and np.allclose(got_poses[0], poses[0])
-    ascii_ply = b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n" \
-                b"property float z\nproperty uchar red\nend_header\n0 0 0 255\n1 2 3 0\n"
+    ascii_ply = (
+        b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+        b"property float z\nproperty uchar red\nend_header\n0 0 0 255\n1 2 3 0\n"
+    )
     assert np.allclose(read_ply_bytes(ascii_ply), [[0, 0, 0], [1, 2, 3]])
 
 
@@ -255,15 +275,32 @@ def test_organised_clouds_lose_their_invalid_pixels():
     ("reader", "data"),
     [
         (read_ply_bytes, b"not a ply"),
-        (read_ply_bytes, b"ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
-                         b"property float y\nproperty float z\nend_header\n" + b"\0" * 20),  # truncated
-        (read_ply_bytes, (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                          b"property float z\nend_header\n0 0 0\n1 1 1\n")),  # truncated ascii
-        (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n"),  # no y, z
+        (
+            read_ply_bytes,
+            b"ply\nformat binary_little_endian 1.0\nelement vertex 10\nproperty float x\n"
+            b"property float y\nproperty float z\nend_header\n" + b"\0" * 20,
+        ),  # truncated
+        (
+            read_ply_bytes,
+            (
+                b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                b"property float z\nend_header\n0 0 0\n1 1 1\n"
+            ),
+        ),  # truncated ascii
+        (
+            read_ply_bytes,
+            b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n",
+        ),  # no y, z
         (read_ply_bytes, b"ply\nformat ascii 1.0\nelement vertex 1\n"),  # no end_header
-        (read_pcd_bytes, b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 5\nHEIGHT 1\n"
-                         b"POINTS 5\nDATA binary\n" + b"\0" * 12),
-        (read_pcd_bytes, b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n"),
+        (
+            read_pcd_bytes,
+            b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 5\nHEIGHT 1\n"
+            b"POINTS 5\nDATA binary\n" + b"\0" * 12,
+        ),
+        (
+            read_pcd_bytes,
+            b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 1\nDATA binary_compressed\n",
+        ),
         (read_pcd_bytes, b"FIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 1\nDATA ascii\n0 0\n"),
         (read_npy_bytes, b"\x93NUMPY garbage"),
         (read_npz_bytes, b"PK\x03\x04 truncated zip"),

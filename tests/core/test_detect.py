@@ -32,10 +32,21 @@ def test_propose_runs_every_stage_and_reports_it():
     prop = propose(CLOUDS, POSES, DetectOptions(num_candidates=80, table=TABLE_PLANE), SPEC)
     assert prop.candidates.positions.shape == (80, 3) and prop.mask.shape == (80, SPEC.n_types)
     assert prop.crops.shape == (len(prop.crop_index), 1024, 3) and prop.crops.dtype == np.float32
-    assert np.all(prop.mask[prop.crop_index].any(axis=1)) and not prop.mask[
-        np.setdiff1d(np.arange(80), prop.crop_index)].any()
-    for key in ("points_in", "after_workspace", "after_table", "after_voxel", "generated", "after_collision",
-                "after_point_count", "after_scene", "rounds"):
+    assert (
+        np.all(prop.mask[prop.crop_index].any(axis=1))
+        and not prop.mask[np.setdiff1d(np.arange(80), prop.crop_index)].any()
+    )
+    for key in (
+        "points_in",
+        "after_workspace",
+        "after_table",
+        "after_voxel",
+        "generated",
+        "after_collision",
+        "after_point_count",
+        "after_scene",
+        "rounds",
+    ):
         assert key in prop.counts
     for key in ("assembly_ms", "gen_ms", "filters_ms", "tf_ms", "proposal_ms"):
         assert prop.timings[key] >= 0
@@ -70,9 +81,15 @@ def test_grasp_type_subset_min_probability_and_same_seed():
     assert res.grasps and {g.type_name for g in res.grasps} == {"pincher"}
     again = detect(CLOUDS, POSES, opts, SPEC, centred_scorer)
     assert [(g.candidate_index, g.type_index, g.probability) for g in res.grasps] == [
-        (g.candidate_index, g.type_index, g.probability) for g in again.grasps]
-    picky = detect(CLOUDS, POSES, DetectOptions(num_candidates=100, table=TABLE_PLANE, min_probability=0.5),
-                   SPEC, centred_scorer)
+        (g.candidate_index, g.type_index, g.probability) for g in again.grasps
+    ]
+    picky = detect(
+        CLOUDS,
+        POSES,
+        DetectOptions(num_candidates=100, table=TABLE_PLANE, min_probability=0.5),
+        SPEC,
+        centred_scorer,
+    )
     assert all(g.probability >= 0.5 for g in picky.grasps)
 
 
@@ -82,8 +99,9 @@ def test_nothing_feasible_gives_an_empty_result_whose_counts_say_why():
     assert res.grasps == []
     assert res.counts["after_point_count"] == 0  # nothing between the fingers
     assert res.rounds == 3 and res.num_candidates == 80  # two retries, doubling k
-    empty = detect(CLOUDS, POSES, DetectOptions(workspace=((5, 5, 5), (6, 6, 6)), table=None), SPEC,
-                   centred_scorer)
+    empty = detect(
+        CLOUDS, POSES, DetectOptions(workspace=((5, 5, 5), (6, 6, 6)), table=None), SPEC, centred_scorer
+    )
     assert empty.grasps == [] and empty.counts["after_workspace"] == 0
 
 
@@ -94,7 +112,9 @@ def test_target_mask_and_box_select_one_object():
     for c, p in zip(clouds, poses):
         world = c @ p[:3, :3].T + p[:3, 3]
         masks.append(np.linalg.norm(world - sphere.center, axis=1) < sphere.radius + 0.002)
-    prop = propose(clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_mask=masks), SPEC)
+    prop = propose(
+        clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_mask=masks), SPEC
+    )
     assert np.all(np.linalg.norm(prop.candidates.positions - sphere.center, axis=1) < sphere.radius + 0.005)
     box = ((0.15, -0.1, 0.0), (0.3, 0.1, 0.1))
     prop = propose(clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_box=box), SPEC)
@@ -103,9 +123,15 @@ def test_target_mask_and_box_select_one_object():
 
 @pytest.mark.parametrize(
     ("options", "field"),
-    [({"grasp_types": ["claw"]}, "grasp_types"), ({"top_k": 0}, "top_k"), ({"num_candidates": 1}, "num_candidates"),
-     ({"min_probability": 2.0}, "min_probability"), ({"obstacles": [{"type": "cone"}]}, "obstacles[0]"),
-     ({"n_points": 0}, "n_points"), ({"max_retries": -1}, "max_retries")],
+    [
+        ({"grasp_types": ["claw"]}, "grasp_types"),
+        ({"top_k": 0}, "top_k"),
+        ({"num_candidates": 1}, "num_candidates"),
+        ({"min_probability": 2.0}, "min_probability"),
+        ({"obstacles": [{"type": "cone"}]}, "obstacles[0]"),
+        ({"n_points": 0}, "n_points"),
+        ({"max_retries": -1}, "max_retries"),
+    ],
 )
 def test_bad_options_are_input_errors(options, field):
     with pytest.raises(InputError) as err:
@@ -115,14 +141,22 @@ def test_bad_options_are_input_errors(options, field):
 
 def test_a_scorer_with_the_wrong_shape_is_caught():
     with pytest.raises(ValueError, match="scorer returned shape"):
-        detect(CLOUDS, POSES, DetectOptions(num_candidates=40, table=TABLE_PLANE), SPEC, lambda c: np.zeros((1, 2)))
+        detect(
+            CLOUDS,
+            POSES,
+            DetectOptions(num_candidates=40, table=TABLE_PLANE),
+            SPEC,
+            lambda c: np.zeros((1, 2)),
+        )
 
 
 def test_propose_command_writes_candidates_and_a_plot(tmp_path, capsys):
     scene = tmp_path / "scene.npz"
     np.savez(scene, points_0=CLOUDS[0], points_1=CLOUDS[1], camera_pose_0=POSES[0], camera_pose_1=POSES[1])
     out, png = tmp_path / "c.json", tmp_path / "c.png"
-    rc = cli.main(["propose", str(scene), "--k", "60", "--out", str(out), "--plot", str(png), "--table", "0,0,1,0"])
+    rc = cli.main(
+        ["propose", str(scene), "--k", "60", "--out", str(out), "--plot", str(png), "--table", "0,0,1,0"]
+    )
     assert rc == 0 and png.stat().st_size > 20000
     doc = json.loads(out.read_text())
     assert len(doc["candidates"]) == 60 and doc["gripper"]["types"] == SPEC.type_names
@@ -145,22 +179,34 @@ def test_propose_command_respects_declared_obstacles(tmp_path):
     (tmp_path / "obst.json").write_text(json.dumps(slab))
     base = ["propose", str(scene), "--k", "60", "--table", "0,0,1,0"]
     assert cli.main([*base, "--out", str(tmp_path / "a.json")]) == 0
-    assert cli.main([*base, "--out", str(tmp_path / "b.json"), "--obstacles", str(tmp_path / "obst.json")]) == 0
+    assert (
+        cli.main([*base, "--out", str(tmp_path / "b.json"), "--obstacles", str(tmp_path / "obst.json")]) == 0
+    )
     free = json.loads((tmp_path / "a.json").read_text())["counts"]["after_scene"]
     shelf = json.loads((tmp_path / "b.json").read_text())
     assert shelf["counts"]["after_scene"] < free
-    assert any("scene_collision" in why for r in shelf["candidates"] for why in r["infeasible_because"].values())
+    assert any(
+        "scene_collision" in why for r in shelf["candidates"] for why in r["infeasible_because"].values()
+    )
 
 
 def test_plots_of_ranked_grasps_in_both_call_forms(tmp_path):
     from multigrasp.plot import plot_grasps
 
-    res = detect(CLOUDS, POSES, DetectOptions(num_candidates=60, table=TABLE_PLANE, top_k=4), SPEC, centred_scorer)
+    res = detect(
+        CLOUDS, POSES, DetectOptions(num_candidates=60, table=TABLE_PLANE, top_k=4), SPEC, centred_scorer
+    )
     pts = res.proposal.scene.points
     a = plot_grasps(pts, res.grasps, SPEC, tmp_path / "a.png", title="top grasps")
     g = res.grasps
-    b = plot_grasps(pts, np.array([x.position for x in g]), np.array([x.rotation for x in g]),
-                    np.array([x.type_index for x in g]), SPEC, tmp_path / "b.png",
-                    probabilities=np.array([x.probability for x in g]))
+    b = plot_grasps(
+        pts,
+        np.array([x.position for x in g]),
+        np.array([x.rotation for x in g]),
+        np.array([x.type_index for x in g]),
+        SPEC,
+        tmp_path / "b.png",
+        probabilities=np.array([x.probability for x in g]),
+    )
     for png in (a, b):
         assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20000

@@ -34,11 +34,19 @@ def _both(points, cands, n, seed=0):
 
 
 def test_known_points_map_to_known_gripper_coordinates_and_the_crop_is_exact():
-    local = np.array([
-        [0.0, 0.0, 0.0], [0.05, -0.03, 0.1], [-0.0895, 0.0755, -0.0845], [0.0895, -0.0755, 0.1545],  # inside
-        [0.0905, 0.0, 0.0], [0.0, -0.0765, 0.0], [0.0, 0.0, -0.0855], [0.0, 0.0, 0.1555],  # just outside
-        [0.5, 0.5, 0.5],
-    ])
+    local = np.array(
+        [
+            [0.0, 0.0, 0.0],
+            [0.05, -0.03, 0.1],
+            [-0.0895, 0.0755, -0.0845],
+            [0.0895, -0.0755, 0.1545],  # inside
+            [0.0905, 0.0, 0.0],
+            [0.0, -0.0765, 0.0],
+            [0.0, 0.0, -0.0855],
+            [0.0, 0.0, 0.1555],  # just outside
+            [0.5, 0.5, 0.5],
+        ]
+    )
     world = C + local @ R.T  # p = c + R q
     crops, valid = _both(world, _one(), n=4)
     assert valid.tolist() == [True] and crops.dtype == np.float32 and crops.shape == (1, 4, 3)
@@ -86,8 +94,11 @@ def test_crop_resample_matches_its_oracle_on_random_inputs():
     rng = np.random.default_rng(7)
     points = rng.uniform(-0.25, 0.25, (6000, 3))
     k = 60
-    cands = Candidates(rng.uniform(-0.45, 0.45, (k, 3)), Rotation.random(k, random_state=7).as_matrix(),
-                       np.zeros(k, np.int64))
+    cands = Candidates(
+        rng.uniform(-0.45, 0.45, (k, 3)),
+        Rotation.random(k, random_state=7).as_matrix(),
+        np.zeros(k, np.int64),
+    )
     crops, valid = _both(points, cands, n=128, seed=5)
     local = np.einsum("knj,kji->kni", points[None] - cands.positions[:, None], cands.rotations)
     inside = np.all((local > CROP_BOX[0]) & (local < CROP_BOX[1]), axis=2).sum(axis=1)

@@ -29,7 +29,9 @@ INTO_WALL = np.array([[0.0, 0, 1], [0, -1, 0], [1, 0, 0]])  # approach +x, closi
 
 def _cands(positions, rotation):
     positions = np.atleast_2d(np.asarray(positions, float))
-    return Candidates(positions, np.repeat(rotation[None], len(positions), 0), np.zeros(len(positions), np.int64))
+    return Candidates(
+        positions, np.repeat(rotation[None], len(positions), 0), np.zeros(len(positions), np.int64)
+    )
 
 
 def _max_reach(i):
@@ -95,7 +97,12 @@ def test_analytic_scene_check_agrees_with_pybullet():
     cands = Candidates(pos, rot, np.zeros(k, np.int64))
     obstacles = [
         {"type": "box", "center": [0.12, 0.0, 0.1], "half_extents": [0.01, 0.25, 0.1]},
-        {"type": "box", "center": [-0.1, 0.1, 0.05], "half_extents": [0.03, 0.02, 0.05], "quaternion": [0, 0, 0.38, 0.92]},
+        {
+            "type": "box",
+            "center": [-0.1, 0.1, 0.05],
+            "half_extents": [0.03, 0.02, 0.05],
+            "quaternion": [0, 0, 0.38, 0.92],
+        },
     ]
     ref = scene_collision(cands, SPEC, TABLE_PLANE, obstacles, method="pybullet", approach_step=0.005)
     fast = scene_collision(cands, SPEC, TABLE_PLANE, obstacles, method="analytic")
@@ -145,8 +152,11 @@ def test_gripper_bits_match_the_oracle_on_random_inputs(seed):
     box = box_points((0.0, 0.0, 0.03), (0.02, 0.03, 0.03), spacing=0.004) + rng.normal(0, 0.001, (1, 3))
     points = np.concatenate([box, rng.uniform(-0.4, 0.4, (200, 3))])
     k = 80
-    cands = Candidates(rng.uniform(-0.25, 0.25, (k, 3)), Rotation.random(k, random_state=seed).as_matrix(),
-                       np.zeros(k, np.int64))
+    cands = Candidates(
+        rng.uniform(-0.25, 0.25, (k, 3)),
+        Rotation.random(k, random_state=seed).as_matrix(),
+        np.zeros(k, np.int64),
+    )
     collides, between = oracles.cloud_filters(points, cands, SPEC)
     assert np.array_equal(cloud_collision(points, cands, SPEC), collides)
     got = points_between_fingers(points, cands, SPEC)
@@ -161,16 +171,25 @@ def test_feasibility_counts_are_a_funnel():
     feas = feasibility(scene, generate(scene, 40, seed=0), SPEC)
     c = feas.counts
     assert c["generated"] == 40 * N and feas.mask.shape == (40, N)
-    assert c["generated"] >= c["after_collision"] >= c["after_point_count"] >= c["after_approach"] >= c["after_scene"]
+    assert (
+        c["generated"]
+        >= c["after_collision"]
+        >= c["after_point_count"]
+        >= c["after_approach"]
+        >= c["after_scene"]
+    )
     assert c["after_scene"] == feas.mask.sum()
 
 
 @pytest.mark.parametrize(
     "obstacles",
-    [[{"type": "cone"}], [{"type": "box", "center": [0, 0], "half_extents": [1, 1, 1]}],
-     [{"type": "box", "center": [0, 0, 0], "half_extents": [1, -1, 1]}],
-     [{"type": "box", "center": [0, 0, 0], "half_extents": [1, 1, 1], "quaternion": [0, 0, 0, 0]}],
-     [{"type": "mesh", "vertices": [[0, 0, 0]], "faces": [[0, 1, 2]]}]],
+    [
+        [{"type": "cone"}],
+        [{"type": "box", "center": [0, 0], "half_extents": [1, 1, 1]}],
+        [{"type": "box", "center": [0, 0, 0], "half_extents": [1, -1, 1]}],
+        [{"type": "box", "center": [0, 0, 0], "half_extents": [1, 1, 1], "quaternion": [0, 0, 0, 0]}],
+        [{"type": "mesh", "vertices": [[0, 0, 0]], "faces": [[0, 1, 2]]}],
+    ],
 )
 def test_bad_obstacles_are_input_errors(obstacles):
     with pytest.raises(InputError) as err:

@@ -63,8 +63,9 @@ def test_sphere_and_box_corner_frames_are_orthonormal_and_proper():
 
 
 def test_same_seed_same_candidates_and_target_restrictions():
-    clouds, poses = views([Sphere((0.0, 0.0, 0.05), 0.05), Box((0.15, 0.0, 0.03), (0.03, 0.03, 0.03))],
-                          eyes=[(0.4, -0.4, 0.5)])
+    clouds, poses = views(
+        [Sphere((0.0, 0.0, 0.05), 0.05), Box((0.15, 0.0, 0.03), (0.03, 0.03, 0.03))], eyes=[(0.4, -0.4, 0.5)]
+    )
     scene = assemble(clouds, poses, table=(0, 0, 1, 0))
     a, b = generate(scene, 80, seed=7), generate(scene, 80, seed=7)
     assert np.array_equal(a.positions, b.positions) and np.array_equal(a.rotations, b.rotations)

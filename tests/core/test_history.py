@@ -58,7 +58,9 @@ def test_a_failure_lowers_same_type_candidates_near_it_and_nothing_else():
     lowered = np.array([x for _, _, x in CANDIDATES])
     scores = np.random.default_rng(0).uniform(0.2, 0.9, (len(pos), SPEC.n_types))
     h = _history(_failure())
-    np.testing.assert_allclose(h.points[0], C0, atol=1e-12)  # the candidate point, recovered from the palm pose
+    np.testing.assert_allclose(
+        h.points[0], C0, atol=1e-12
+    )  # the candidate point, recovered from the palm pose
     out, n = apply(scores, pos, rot, h)
     expected = scores.copy()
     expected[lowered, PINCHER] *= DEFAULT_FACTOR
@@ -99,15 +101,22 @@ def test_radius_and_angle_are_the_limits():
     assert matches(C0[None], tilted[None], SPEC.n_types, _history(_failure(), angle_deg=35))[0, PINCHER] == 1
 
 
-@pytest.mark.parametrize(("failures", "kw", "field"), [
-    ([(np.eye(4), "fist")], {}, "history.failures[0].type"),
-    ([(np.eye(4), "pincher"), (np.eye(3), "pincher")], {}, "history.failures[1].pose"),
-    ([(np.diag([1.0, 1, -1, 1]), "pincher")], {}, "history.failures[0].pose"),  # a reflection, not a rotation
-    ([(np.eye(4), "pincher")] * (MAX_FAILURES + 1), {}, "history.failures"),
-    ([(np.eye(4), "pincher")], {"factor": 1.5}, "history.factor"),
-    ([(np.eye(4), "pincher")], {"angle_deg": 200.0}, "history.angle_deg"),
-    ([(np.eye(4), "pincher")], {"radius": -0.01}, "history.radius"),
-])
+@pytest.mark.parametrize(
+    ("failures", "kw", "field"),
+    [
+        ([(np.eye(4), "fist")], {}, "history.failures[0].type"),
+        ([(np.eye(4), "pincher"), (np.eye(3), "pincher")], {}, "history.failures[1].pose"),
+        (
+            [(np.diag([1.0, 1, -1, 1]), "pincher")],
+            {},
+            "history.failures[0].pose",
+        ),  # a reflection, not a rotation
+        ([(np.eye(4), "pincher")] * (MAX_FAILURES + 1), {}, "history.failures"),
+        ([(np.eye(4), "pincher")], {"factor": 1.5}, "history.factor"),
+        ([(np.eye(4), "pincher")], {"angle_deg": 200.0}, "history.angle_deg"),
+        ([(np.eye(4), "pincher")], {"radius": -0.01}, "history.radius"),
+    ],
+)
 def test_malformed_failures_name_the_field(failures, kw, field):
     with pytest.raises(InputError) as e:
         _history(*failures, **kw)
@@ -160,13 +169,21 @@ def test_over_http_a_failure_lowers_same_type_grasps_near_it_and_leaves_the_rest
     assert "history_failures" not in before["counts"]
     # the failed pair itself: half its probability; the same candidate's other types: unchanged
     a = _by_pair(after["grasps"])
-    assert a[(top["candidate_index"], top["type"])]["probability"] == pytest.approx(top["probability"] / 2, rel=1e-5)
-    same_spot = [g for g in before["grasps"] if g["candidate_index"] == top["candidate_index"] and g is not top]
+    assert a[(top["candidate_index"], top["type"])]["probability"] == pytest.approx(
+        top["probability"] / 2, rel=1e-5
+    )
+    same_spot = [
+        g for g in before["grasps"] if g["candidate_index"] == top["candidate_index"] and g is not top
+    ]
     for g in same_spot:
-        assert a[(g["candidate_index"], g["type"])]["probability"] == pytest.approx(g["probability"], rel=1e-5)
+        assert a[(g["candidate_index"], g["type"])]["probability"] == pytest.approx(
+            g["probability"], rel=1e-5
+        )
     # the 4×4 form of the pose is the same failure
     as_matrix = [{"pose": top["pose"]["matrix"], "type": top["type"]}]
-    again = httpx.post(f"{server.url}/grasps", json={**body, "history": {"failures": as_matrix}}, timeout=120).json()
+    again = httpx.post(
+        f"{server.url}/grasps", json={**body, "history": {"failures": as_matrix}}, timeout=120
+    ).json()
     assert again["counts"]["history_downweighted"] == n
 
 
@@ -177,8 +194,14 @@ def test_the_sdk_sends_an_earlier_results_grasp_as_a_failure_sync_and_async(serv
         first = client.detect(scene["clouds"], scene["poses"], **ASK)
         failed = first.grasps[:2]
         second = client.detect(scene["clouds"], scene["poses"], failed_grasps=failed, **ASK)
-        dropped = client.detect(scene["clouds"], scene["poses"], failed_grasps=failed, history_factor=0.0,
-                                history_radius=0.005, **{**ASK, "min_probability": 1e-9})
+        dropped = client.detect(
+            scene["clouds"],
+            scene["poses"],
+            failed_grasps=failed,
+            history_factor=0.0,
+            history_radius=0.005,
+            **{**ASK, "min_probability": 1e-9},
+        )
 
     async def via_async():
         async with AsyncGraspClient(server.url, timeout=120) as client:
@@ -196,21 +219,39 @@ def test_the_sdk_sends_an_earlier_results_grasp_as_a_failure_sync_and_async(serv
     assert dropped.counts["history_downweighted"] >= 2
 
 
-@pytest.mark.parametrize(("history", "field"), [
-    ({"failures": [{"pose": [[1, 0, 0]], "type": "pincher"}]}, "history.failures[0].pose"),
-    ({"failures": [{"pose": {"position": [0, 0, 0], "quaternion": [0, 0, 0, 0]}, "type": "pincher"}]},
-     "history.failures[0].pose.quaternion"),
-    ({"failures": [{"pose": np.diag([1.0, 1, -1, 1]).tolist(), "type": "pincher"}]}, "history.failures[0].pose"),
-    ({"failures": [{"pose": np.eye(4).tolist(), "type": "pincher"},
-                   {"pose": np.eye(4).tolist(), "type": "fist"}]}, "history.failures[1].type"),
-    ({"failures": [{"pose": np.eye(4).tolist()}]}, "history.failures[0].type"),
-    ({"failures": [{"pose": np.eye(4).tolist(), "type": "pincher"}] * (MAX_FAILURES + 1)}, "history.failures"),
-    ({"failures": [], "factor": 1.5}, "history.factor"),
-    ({"failures": [], "factor": -0.1}, "history.factor"),
-    ({"failures": [], "angle_deg": 181}, "history.angle_deg"),
-    ({"failures": [], "radius": -1}, "history.radius"),
-    ({"failures": [], "radious": 0.01}, "history.radious"),
-])
+@pytest.mark.parametrize(
+    ("history", "field"),
+    [
+        ({"failures": [{"pose": [[1, 0, 0]], "type": "pincher"}]}, "history.failures[0].pose"),
+        (
+            {"failures": [{"pose": {"position": [0, 0, 0], "quaternion": [0, 0, 0, 0]}, "type": "pincher"}]},
+            "history.failures[0].pose.quaternion",
+        ),
+        (
+            {"failures": [{"pose": np.diag([1.0, 1, -1, 1]).tolist(), "type": "pincher"}]},
+            "history.failures[0].pose",
+        ),
+        (
+            {
+                "failures": [
+                    {"pose": np.eye(4).tolist(), "type": "pincher"},
+                    {"pose": np.eye(4).tolist(), "type": "fist"},
+                ]
+            },
+            "history.failures[1].type",
+        ),
+        ({"failures": [{"pose": np.eye(4).tolist()}]}, "history.failures[0].type"),
+        (
+            {"failures": [{"pose": np.eye(4).tolist(), "type": "pincher"}] * (MAX_FAILURES + 1)},
+            "history.failures",
+        ),
+        ({"failures": [], "factor": 1.5}, "history.factor"),
+        ({"failures": [], "factor": -0.1}, "history.factor"),
+        ({"failures": [], "angle_deg": 181}, "history.angle_deg"),
+        ({"failures": [], "radius": -1}, "history.radius"),
+        ({"failures": [], "radious": 0.01}, "history.radious"),
+    ],
+)
 def test_malformed_history_gets_a_422_naming_the_field(server, scene, history, field):
     r = httpx.post(f"{server.url}/grasps", json=json_request(scene, history=history), timeout=60)
     assert r.status_code == 422, r.text
@@ -232,10 +273,25 @@ def test_cli_detect_sends_failed_grasps_from_a_file_and_segments(server, scene, 
     from multigrasp.cli import main
 
     scene_file = tmp_path / "scene.npz"
-    np.savez(scene_file, **{f"points_{i}": c for i, c in enumerate(scene["clouds"])},
-             **{f"camera_pose_{i}": p for i, p in enumerate(scene["poses"])})
+    np.savez(
+        scene_file,
+        **{f"points_{i}": c for i, c in enumerate(scene["clouds"])},
+        **{f"camera_pose_{i}": p for i, p in enumerate(scene["poses"])},
+    )
     first, second = tmp_path / "first.json", tmp_path / "second.json"
-    common = [str(scene_file), "--url", server.url, "--k", "200", "--top-k", "50", "--seed", "5", "--timeout", "120"]
+    common = [
+        str(scene_file),
+        "--url",
+        server.url,
+        "--k",
+        "200",
+        "--top-k",
+        "50",
+        "--seed",
+        "5",
+        "--timeout",
+        "120",
+    ]
     assert main(["detect", *common, "--out", str(first)]) == 0
     before = json.loads(first.read_text())
     failed = tmp_path / "failed.json"

@@ -20,8 +20,9 @@ from multigrasp.pointcloud2 import read_pointcloud2
 ROS_TYPES = {7: "f", 8: "d", 2: "B", 4: "H", 6: "I", 5: "i"}
 
 
-def ros_pointcloud2(points: np.ndarray, *, height: int = 1, big_endian: bool = False, xyz: int = 7,
-                    row_pad: int = 0) -> tuple[dict, bytes]:
+def ros_pointcloud2(
+    points: np.ndarray, *, height: int = 1, big_endian: bool = False, xyz: int = 7, row_pad: int = 0
+) -> tuple[dict, bytes]:
     """(layout, data) of a PointCloud2 as a driver writes it, point by point with struct:
     x, y, z (FLOAT32 or FLOAT64), 4 padding bytes, rgb (FLOAT32), intensity (UINT16), 2 padding."""
     end = ">" if big_endian else "<"
@@ -39,10 +40,17 @@ def ros_pointcloud2(points: np.ndarray, *, height: int = 1, big_endian: bool = F
     width = len(points) // height
     rows = []
     for r in range(height):
-        row = b"".join(struct.pack(fmt, *map(float, p), 1.5, 7) for p in points[r * width:(r + 1) * width])
+        row = b"".join(struct.pack(fmt, *map(float, p), 1.5, 7) for p in points[r * width : (r + 1) * width])
         rows.append(row + b"\xee" * row_pad)
-    layout = {"height": height, "width": width, "fields": fields, "is_bigendian": big_endian,
-              "point_step": step, "row_step": step * width + row_pad, "is_dense": False}
+    layout = {
+        "height": height,
+        "width": width,
+        "fields": fields,
+        "is_bigendian": big_endian,
+        "point_step": step,
+        "row_step": step * width + row_pad,
+        "is_dense": False,
+    }
     return layout, b"".join(rows)
 
 
@@ -64,11 +72,20 @@ def test_pointcloud2_fields_in_any_order_and_offset():
     """rgb first, then z, x, y at odd offsets: the offsets decide, not the order."""
     fmt = "<f3xfff"  # rgb, 3 pad bytes, z, x, y
     data = b"".join(struct.pack(fmt, 0.5, z, x, y) for x, y, z in CLOUD[:4].tolist())
-    fields = [{"name": "rgb", "offset": 0, "datatype": 7, "count": 1},
-              {"name": "z", "offset": 7, "datatype": 7, "count": 1},
-              {"name": "x", "offset": 11, "datatype": 7, "count": 1},
-              {"name": "y", "offset": 15, "datatype": 7, "count": 1}]
-    layout = {"height": 1, "width": 4, "fields": fields, "point_step": 19, "row_step": 76, "is_bigendian": False}
+    fields = [
+        {"name": "rgb", "offset": 0, "datatype": 7, "count": 1},
+        {"name": "z", "offset": 7, "datatype": 7, "count": 1},
+        {"name": "x", "offset": 11, "datatype": 7, "count": 1},
+        {"name": "y", "offset": 15, "datatype": 7, "count": 1},
+    ]
+    layout = {
+        "height": 1,
+        "width": 4,
+        "fields": fields,
+        "point_step": 19,
+        "row_step": 76,
+        "is_bigendian": False,
+    }
     np.testing.assert_array_equal(read_pointcloud2(layout, data), CLOUD[:4].astype(np.float64))
 
 
@@ -76,13 +93,32 @@ def test_pointcloud2_fields_in_any_order_and_offset():
     ("change", "field", "words"),
     [
         (lambda lay, d: (lay, d[:-1]), "pointcloud2.data", "row_step × height"),
-        (lambda lay, d: ({**lay, "width": lay["width"] + 1, "row_step": None}, d), "pointcloud2.data", "bytes"),
-        (lambda lay, d: ({**lay, "fields": [f for f in lay["fields"] if f["name"] != "z"]}, d),
-         "pointcloud2.fields", "no z"),
-        (lambda lay, d: ({**lay, "fields": [{**f, "datatype": 5} if f["name"] == "x" else f for f in lay["fields"]]},
-                         d), "pointcloud2.fields[0].datatype", "FLOAT32"),
-        (lambda lay, d: ({**lay, "fields": [{**f, "datatype": 42} if f["name"] == "y" else f for f in lay["fields"]]},
-                         d), "pointcloud2.fields[1].datatype", "1–8"),
+        (
+            lambda lay, d: ({**lay, "width": lay["width"] + 1, "row_step": None}, d),
+            "pointcloud2.data",
+            "bytes",
+        ),
+        (
+            lambda lay, d: ({**lay, "fields": [f for f in lay["fields"] if f["name"] != "z"]}, d),
+            "pointcloud2.fields",
+            "no z",
+        ),
+        (
+            lambda lay, d: (
+                {**lay, "fields": [{**f, "datatype": 5} if f["name"] == "x" else f for f in lay["fields"]]},
+                d,
+            ),
+            "pointcloud2.fields[0].datatype",
+            "FLOAT32",
+        ),
+        (
+            lambda lay, d: (
+                {**lay, "fields": [{**f, "datatype": 42} if f["name"] == "y" else f for f in lay["fields"]]},
+                d,
+            ),
+            "pointcloud2.fields[1].datatype",
+            "1–8",
+        ),
         (lambda lay, d: ({**lay, "row_step": 4}, d), "pointcloud2.row_step", "point_step × width"),
         (lambda lay, d: ({**lay, "point_step": 8}, d), "pointcloud2.fields[2].offset", "point_step"),
         (lambda lay, d: ({**lay, "height": 0}, d), "pointcloud2.height", "≥ 1"),
@@ -107,8 +143,12 @@ def test_backprojection_matches_the_simulators_camera():
     try:
         add_plane(p)
         half = [0.04, 0.03, 0.04]
-        p.createMultiBody(0, p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
-                          p.createVisualShape(p.GEOM_BOX, halfExtents=half), basePosition=[0.0, 0.0, 0.04])
+        p.createMultiBody(
+            0,
+            p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
+            p.createVisualShape(p.GEOM_BOX, halfExtents=half),
+            basePosition=[0.0, 0.0, 0.04],
+        )
         K = camera.Intrinsics(width=160, height=120)
         pose = camera.look_at(np.array([0.4, -0.3, 0.45]), np.zeros(3))
         z, _ = camera.render_depth(p, pose, K)
@@ -165,8 +205,9 @@ def test_bad_intrinsics_name_the_field(intr, field, words):
 
 def test_image_size_must_match_the_intrinsics():
     with pytest.raises(InputError) as err:
-        depth_mod.backproject(np.ones((480, 640), np.uint16), {"fx": 1, "fy": 1, "cx": 0, "cy": 0,
-                                                              "width": 1280, "height": 720})
+        depth_mod.backproject(
+            np.ones((480, 640), np.uint16), {"fx": 1, "fy": 1, "cx": 0, "cy": 0, "width": 1280, "height": 720}
+        )
     assert err.value.field == "intrinsics" and "640×480" in err.value.message
 
 

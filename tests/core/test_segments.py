@@ -86,8 +86,12 @@ def test_the_option_filters_in_the_pipeline_and_reports_counts(two_boxes):
     clouds, poses, _ = two_boxes
     base = DetectOptions(table=TABLE_PLANE, num_candidates=200, seed=1)
     off = propose(clouds, poses, base, SPEC)
-    on = propose(clouds, poses, DetectOptions(table=TABLE_PLANE, num_candidates=200, seed=1,
-                                              segments=SegmentOptions()), SPEC)
+    on = propose(
+        clouds,
+        poses,
+        DetectOptions(table=TABLE_PLANE, num_candidates=200, seed=1, segments=SegmentOptions()),
+        SPEC,
+    )
     assert "after_segments" not in off.counts and "segments_ms" not in off.timings
     assert on.counts["segments"] == 2
     assert on.counts["after_scene"] == off.counts["after_scene"]  # same candidates, same paper filters
@@ -148,13 +152,16 @@ def test_over_http_segments_on_returns_no_grasp_that_holds_both_boxes(server, tw
     assert after < before and len(before - after) == off["counts"]["after_types"] - c["after_types"]
 
 
-@pytest.mark.parametrize(("segments", "field"), [
-    ({"eps": 0}, "segments.eps"),
-    ({"eps": 0.5}, "segments.eps"),
-    ({"min_points": 0}, "segments.min_points"),
-    ({"eps": 0.01, "minpoints": 5}, "segments.minpoints"),
-    ("yes please", "segments"),
-])
+@pytest.mark.parametrize(
+    ("segments", "field"),
+    [
+        ({"eps": 0}, "segments.eps"),
+        ({"eps": 0.5}, "segments.eps"),
+        ({"min_points": 0}, "segments.min_points"),
+        ({"eps": 0.01, "minpoints": 5}, "segments.minpoints"),
+        ("yes please", "segments"),
+    ],
+)
 def test_bad_segments_options_get_a_422_naming_the_field(server, scene, segments, field):
     r = httpx.post(f"{server.url}/grasps", json=json_request(scene, segments=segments), timeout=60)
     assert r.status_code == 422, r.text

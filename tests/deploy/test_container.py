@@ -108,7 +108,11 @@ def compose_config(path: Path) -> subprocess.CompletedProcess:
     binary = Path(compose.__file__).parent / "docker-compose"
     return subprocess.run(
         [str(binary), "-f", str(path), "config", "--format", "json"],
-        capture_output=True, text=True, timeout=60, check=False, cwd=path.parent,
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=False,
+        cwd=path.parent,
     )
 
 

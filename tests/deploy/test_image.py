@@ -51,8 +51,13 @@ REPORT: dict = {}
 
 
 def buildah(*args: str, timeout: float = 300, check: bool = True) -> subprocess.CompletedProcess:
-    r = subprocess.run(["buildah", "--storage-driver", "vfs", *args], capture_output=True, text=True,
-                       timeout=timeout, check=False)
+    r = subprocess.run(
+        ["buildah", "--storage-driver", "vfs", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
     if check and r.returncode != 0:
         pytest.fail(f"buildah {' '.join(args[:2])} failed ({r.returncode}): {r.stderr[-2000:]}")
     return r
@@ -69,7 +74,9 @@ def image():
     """The image built from the working tree; removed afterwards. ``MULTIGRASP_IMAGE=TAG``
     tests an image already built (by ``make image``) instead, and keeps it."""
     if shutil.which("buildah") is None:
-        pytest.fail("buildah is not installed: apt-get install -y buildah debootstrap (no Docker daemon runs here)")
+        pytest.fail(
+            "buildah is not installed: apt-get install -y buildah debootstrap (no Docker daemon runs here)"
+        )
     given = os.environ.get("MULTIGRASP_IMAGE")
     if given:
         REPORT["image_size"] = json.loads(buildah("images", "--json", given).stdout)[0]["size"]
@@ -78,18 +85,30 @@ def image():
         return
     free_gb = shutil.disk_usage(ROOT).free / 1e9
     if free_gb < MIN_FREE_GB:
-        pytest.fail(f"only {free_gb:.1f} GB free on {ROOT}; the vfs build needs ~{MIN_FREE_GB} GB "
-                    "(`make image-clean` drops old images and containers)")
+        pytest.fail(
+            f"only {free_gb:.1f} GB free on {ROOT}; the vfs build needs ~{MIN_FREE_GB} GB "
+            "(`make image-clean` drops old images and containers)"
+        )
     t0 = time.monotonic()
     try:
-        r = subprocess.run(["bash", str(ROOT / "scripts" / "build-image.sh"), TAG], cwd=ROOT,
-                           env={**os.environ, "ENGINE": "buildah"}, capture_output=True, text=True,
-                           timeout=BUILD_TIMEOUT_S, check=False)
+        r = subprocess.run(
+            ["bash", str(ROOT / "scripts" / "build-image.sh"), TAG],
+            cwd=ROOT,
+            env={**os.environ, "ENGINE": "buildah"},
+            capture_output=True,
+            text=True,
+            timeout=BUILD_TIMEOUT_S,
+            check=False,
+        )
     except subprocess.TimeoutExpired as exc:
-        pytest.fail(f"the image build took over {BUILD_TIMEOUT_S} s; last output:\n{(exc.stderr or b'')[-3000:]}")
+        pytest.fail(
+            f"the image build took over {BUILD_TIMEOUT_S} s; last output:\n{(exc.stderr or b'')[-3000:]}"
+        )
     if r.returncode != 0:
         steps = [line for line in r.stderr.splitlines() if line.startswith("build-image:")]
-        pytest.fail(f"the image build failed ({r.returncode}): {steps[-1] if steps else ''}\n{r.stderr[-4000:]}")
+        pytest.fail(
+            f"the image build failed ({r.returncode}): {steps[-1] if steps else ''}\n{r.stderr[-4000:]}"
+        )
     REPORT["build_s"] = round(time.monotonic() - t0, 1)
     info = json.loads(buildah("images", "--json", TAG).stdout)[0]
     REPORT["image_size"] = info["size"]
@@ -113,20 +132,47 @@ class Container:
     def run(self, *argv: str, timeout: float = 120) -> subprocess.CompletedProcess:
         """A command inside this container, as the image's USER, with the image's and our env."""
         envs = [a for k, v in self.env.items() for a in ("--env", f"{k}={v}")]
-        return buildah("run", "--isolation", "chroot", "--network", "host", *envs, self.name, "--", *argv, timeout=timeout, check=False)
+        return buildah(
+            "run",
+            "--isolation",
+            "chroot",
+            "--network",
+            "host",
+            *envs,
+            self.name,
+            "--",
+            *argv,
+            timeout=timeout,
+            check=False,
+        )
 
     def start(self) -> float:
         """Start the ENTRYPOINT; returns seconds until /readyz answered 200."""
         envs = [a for k, v in self.env.items() for a in ("--env", f"{k}={v}")]
-        cmd = ["buildah", "--storage-driver", "vfs", "run", "--isolation", "chroot", "--network", "host", *envs, self.name, "--",
-               *self.config["Entrypoint"], *(self.config.get("Cmd") or [])]
+        cmd = [
+            "buildah",
+            "--storage-driver",
+            "vfs",
+            "run",
+            "--isolation",
+            "chroot",
+            "--network",
+            "host",
+            *envs,
+            self.name,
+            "--",
+            *self.config["Entrypoint"],
+            *(self.config.get("Cmd") or []),
+        ]
         t0 = time.monotonic()
         with open(self.log_path, "wb") as log:
             self.proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
         deadline = t0 + 300
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
-                pytest.fail(f"the container exited with {self.proc.returncode}:\n{self.log_path.read_text()[-3000:]}")
+                pytest.fail(
+                    f"the container exited with {self.proc.returncode}:\n{self.log_path.read_text()[-3000:]}"
+                )
             try:
                 if httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200:
                     return time.monotonic() - t0
@@ -190,8 +236,12 @@ def detect_example(url: str):
 
     scene = np.load(EXAMPLE)
     with GraspClient(url, timeout=300) as client:
-        return client.detect([scene["points_0"], scene["points_1"]], [scene["camera_pose_0"], scene["camera_pose_1"]],
-                             top_k=5, seed=0)
+        return client.detect(
+            [scene["points_0"], scene["points_1"]],
+            [scene["camera_pose_0"], scene["camera_pose_1"]],
+            top_k=5,
+            seed=0,
+        )
 
 
 def test_image_holds_the_base_install_only(container):
@@ -207,8 +257,12 @@ def test_image_holds_the_base_install_only(container):
     found = json.loads(r.stdout.strip().splitlines()[-1])
     assert found["present"] == [] and found["tools"] == [], found
     assert found["cuda"] is None and found["torch"].startswith("2.13.0"), found
-    r = container.run("sh", "-c", "du -sm /opt/venv/lib/python3.11/site-packages/* | sort -rn | head -12; "
-                                  "du -sm /usr /opt /app 2>/dev/null")
+    r = container.run(
+        "sh",
+        "-c",
+        "du -sm /opt/venv/lib/python3.11/site-packages/* | sort -rn | head -12; "
+        "du -sm /usr /opt /app 2>/dev/null",
+    )
     REPORT["largest"] = r.stdout.split("\n")
     print("\nlargest in the image (MB):\n" + r.stdout)
 
@@ -223,8 +277,9 @@ def test_container_serves_the_example_as_the_host_does(container, tmp_path):
     assert len(inside) == len(outside) > 0
     assert [g.type for g in inside] == [g.type for g in outside]
     np.testing.assert_allclose([g.probability for g in inside], [g.probability for g in outside], atol=1e-4)
-    np.testing.assert_allclose(np.stack([g.matrix for g in inside]), np.stack([g.matrix for g in outside]),
-                               atol=1e-5)
+    np.testing.assert_allclose(
+        np.stack([g.matrix for g in inside]), np.stack([g.matrix for g in outside]), atol=1e-5
+    )
 
 
 def test_container_runs_as_uid_10001(container):
@@ -260,8 +315,10 @@ def test_sigterm_drains_in_flight_requests_and_logs_the_exit(image, tmp_path):
         t = threading.Thread(target=lambda: results.append(detect_example(c.url)), daemon=True)
         t.start()
         deadline = time.monotonic() + 60
-        while not any(conn.status == psutil.CONN_ESTABLISHED and conn.laddr and conn.laddr.port == c.port
-                      for conn in server.net_connections(kind="tcp")):
+        while not any(
+            conn.status == psutil.CONN_ESTABLISHED and conn.laddr and conn.laddr.port == c.port
+            for conn in server.net_connections(kind="tcp")
+        ):
             assert time.monotonic() < deadline, "the request never reached the container"
             time.sleep(0.01)
         server.send_signal(signal.SIGTERM)  # what `docker stop` sends the container's process
@@ -269,8 +326,12 @@ def test_sigterm_drains_in_flight_requests_and_logs_the_exit(image, tmp_path):
         assert results and len(results[0]) > 0  # the in-flight request completed
         rc = c.proc.wait(120)
         messages = [e.get("msg", "") for e in c.logs()]
-        for said in ("Shutting down", "Waiting for application shutdown", "Application shutdown complete",
-                     "Finished server process"):
+        for said in (
+            "Shutting down",
+            "Waiting for application shutdown",
+            "Application shutdown complete",
+            "Finished server process",
+        ):
             assert any(said in m for m in messages), (said, messages[-10:])
         # After its graceful shutdown uvicorn re-raises the SIGTERM it caught, so the process
         # ends "terminated" (Docker reports 143); buildah run reports that as its status 1.

@@ -19,7 +19,15 @@ from helpers.server import SERVER_ENV
 
 # modules only the extras install (open3d: dev, for a test fixture), and our sim / train packages. (Not tqdm: torch.hub imports
 # it whenever it is installed, and the image test shows serving runs without it.)
-EXTRA_ONLY = ("pybullet", "pybullet_data", "matplotlib", "ray", "open3d", "multigrasp.sim", "multigrasp.train")
+EXTRA_ONLY = (
+    "pybullet",
+    "pybullet_data",
+    "matplotlib",
+    "ray",
+    "open3d",
+    "multigrasp.sim",
+    "multigrasp.train",
+)
 
 SERVE_AND_DETECT = r"""
 import json, os, sys, threading, time
@@ -57,9 +65,20 @@ def _loaded(names: list[str]) -> list[str]:
 
 
 def test_the_service_answers_without_importing_extras():
-    env = {**SERVER_ENV, "MULTIGRASP_MODEL_PATH": str(ROOT / "models" / "default.pt"), "PATH": "/usr/bin:/bin"}
-    r = subprocess.run([sys.executable, "-c", SERVE_AND_DETECT], cwd=ROOT, env=env, capture_output=True, text=True,
-                       timeout=600, check=False)
+    env = {
+        **SERVER_ENV,
+        "MULTIGRASP_MODEL_PATH": str(ROOT / "models" / "default.pt"),
+        "PATH": "/usr/bin:/bin",
+    }
+    r = subprocess.run(
+        [sys.executable, "-c", SERVE_AND_DETECT],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
     assert r.returncode == 0, r.stderr[-3000:]
     out = json.loads(r.stdout.strip().splitlines()[-1])
     assert out["grasps"] > 0
@@ -69,10 +88,18 @@ def test_the_service_answers_without_importing_extras():
 
 def test_the_serve_command_imports_nothing_from_the_extras():
     """What ``multigrasp serve`` imports before uvicorn starts (``python -X importtime``)."""
-    r = subprocess.run([sys.executable, "-X", "importtime", "-c", "import multigrasp.cli, multigrasp.commands.serve"],
-                       cwd=ROOT, capture_output=True, text=True, timeout=120, check=False)
+    r = subprocess.run(
+        [sys.executable, "-X", "importtime", "-c", "import multigrasp.cli, multigrasp.commands.serve"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
     assert r.returncode == 0, r.stderr
-    imported = [line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines() if line.startswith("import time:")]
+    imported = [
+        line.rsplit("|", 1)[-1].strip() for line in r.stderr.splitlines() if line.startswith("import time:")
+    ]
     assert "multigrasp.commands.serve" in imported
     assert _loaded(imported) == []
 

@@ -22,7 +22,9 @@ SMALL = {"width": 200, "height": 150, "fx": 164.0}  # a 640×480 / 525 px camera
 def view(objects, eye, target=(0.0, 0.0, 0.0), table=True, noise=0.0, seed=0, size=SMALL):
     """(cloud in the camera frame, camera→world pose) of one ray-cast depth view."""
     pose = look_at(eye, target)
-    return render(objects, pose, size["width"], size["height"], size["fx"], noise=noise, seed=seed, table=table), pose
+    return render(
+        objects, pose, size["width"], size["height"], size["fx"], noise=noise, seed=seed, table=table
+    ), pose
 
 
 def views(objects, eyes, target=(0.0, 0.0, 0.0), table=True, noise=0.0, size=SMALL):

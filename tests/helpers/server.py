@@ -61,8 +61,14 @@ def start_server(
     the port first) is refused too — it must be our process that listens there."""
     for attempt in range(5):
         port = free_port()
-        server = Server(model, log_dir / f"server-{port}.log", extra_env={**SERVER_ENV, **(env or {})},
-                        argv=argv, cwd=ROOT, port=port)
+        server = Server(
+            model,
+            log_dir / f"server-{port}.log",
+            extra_env={**SERVER_ENV, **(env or {})},
+            argv=argv,
+            cwd=ROOT,
+            port=port,
+        )
         if not wait:
             return server
         try:
@@ -88,8 +94,10 @@ def listens_on(pid: int, port: int) -> bool:
         return False
     for p in procs:
         try:
-            if any(c.status == psutil.CONN_LISTEN and c.laddr and c.laddr.port == port
-                   for c in p.net_connections(kind="tcp")):
+            if any(
+                c.status == psutil.CONN_LISTEN and c.laddr and c.laddr.port == port
+                for c in p.net_connections(kind="tcp")
+            ):
                 return True
         except psutil.Error:
             continue
@@ -102,11 +110,15 @@ class AdmissionHold:
     admission bound is full *for certain*, whatever the machine's load — the way to test
     shedding without racing threads. ``release()`` sends the rest; each then gets its answer."""
 
-    def __init__(self, url: str, body: bytes, content_type: str, n: int, headers: dict[str, str] | None = None):
+    def __init__(
+        self, url: str, body: bytes, content_type: str, n: int, headers: dict[str, str] | None = None
+    ):
         host, port = url.removeprefix("http://").split(":")
         extra = "".join(f"{k}: {v}\r\n" for k, v in (headers or {}).items())
-        self.head = (f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {content_type}\r\n"
-                     f"Content-Length: {len(body)}\r\nConnection: close\r\n{extra}\r\n").encode()
+        self.head = (
+            f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {content_type}\r\n"
+            f"Content-Length: {len(body)}\r\nConnection: close\r\n{extra}\r\n"
+        ).encode()
         self.body, self.addr, self.n, self.socks = body, (host, int(port)), n, []
 
     def __enter__(self) -> Self:
@@ -127,8 +139,12 @@ class AdmissionHold:
         deadline = time.monotonic() + timeout
         while True:
             text = httpx.get(f"{url}/metrics", headers=headers or {}, timeout=60).text
-            flying = sum(s.value for f in text_string_to_metric_families(text) for s in f.samples
-                         if s.name == "multigrasp_http_requests_in_flight")
+            flying = sum(
+                s.value
+                for f in text_string_to_metric_families(text)
+                for s in f.samples
+                if s.name == "multigrasp_http_requests_in_flight"
+            )
             if flying - 1 >= self.n:  # minus the scrape itself
                 return
             assert time.monotonic() < deadline, f"only {flying - 1:g} of {self.n} held requests in flight"

@@ -22,7 +22,9 @@ def test_concurrent_requests_are_merged_and_split_back(scorer):
     crops = [probe_crops(scorer.n_points, k, seed=s) for s, k in enumerate((5, 12, 3, 9))]
     alone = [scorer(c) for c in crops]
     batches: list[tuple[int, int]] = []
-    batcher = MicroBatcher(scorer, max_candidates=64, wait_ms=200, on_batch=lambda n, r: batches.append((n, r)))
+    batcher = MicroBatcher(
+        scorer, max_candidates=64, wait_ms=200, on_batch=lambda n, r: batches.append((n, r))
+    )
     batcher.start()
     out: dict[int, np.ndarray] = {}
     barrier = threading.Barrier(len(crops))

@@ -191,7 +191,10 @@ def test_a_failed_model_call_retries_its_batch_mates_alone(faulty, scene):
     for attempt in range(3):  # sharing a call depends on timing; a few tries make it certain
         results: dict[str, httpx.Response] = {}
         rids = [f"fault-model-b{attempt}", f"ok-b{attempt}-1", f"ok-b{attempt}-2", f"ok-b{attempt}-3"]
-        threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True) for rid in rids]
+        threads = [
+            threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True)
+            for rid in rids
+        ]
         for t in threads:
             t.start()
         for t in threads:
@@ -210,11 +213,19 @@ def test_time_budget_answers_instead_of_abandoning(faulty, scene):
     kwargs = scene_kwargs(scene)
     results: dict[str, httpx.Response] = {}
     slow = [f"fault-slow-{i}" for i in range(4)]  # CONCURRENCY=4 on this server
-    threads = [threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True) for rid in slow]
+    threads = [
+        threading.Thread(target=_store, args=(results, faulty.url, kwargs, rid), daemon=True) for rid in slow
+    ]
     for t in threads:
         t.start()
     deadline = time.monotonic() + 300
-    while sum(e.get("msg") == "fault-slow: holding a slot" and e.get("request_id") in slow for e in faulty.logs()) < 4:
+    while (
+        sum(
+            e.get("msg") == "fault-slow: holding a slot" and e.get("request_id") in slow
+            for e in faulty.logs()
+        )
+        < 4
+    ):
         assert time.monotonic() < deadline, "the four slow requests never all held a slot"
         time.sleep(0.05)  # until the four hold the slots (a fixed sleep raced on a loaded machine)
     waiting = threading.Thread(target=_store, args=(results, faulty.url, kwargs, "queued-1"), daemon=True)
@@ -357,7 +368,9 @@ def test_killed_worker_is_replaced_and_clients_see_no_error(two_workers, scene):
     deadline = time.monotonic() + 300
     while not any(e.get("pid") == replacement and e.get("msg") == "request" for e in srv.logs()):
         for _ in range(10):
-            assert httpx.get(f"{srv.url}/readyz", timeout=60, headers={"Connection": "close"}).status_code == 200
+            assert (
+                httpx.get(f"{srv.url}/readyz", timeout=60, headers={"Connection": "close"}).status_code == 200
+            )
         assert time.monotonic() < deadline, "no new connection reached the replacement worker"
     assert any(f"[{victim}]" in e.get("msg", "") for e in srv.logs())  # the supervisor noticed
     print(
@@ -399,5 +412,9 @@ def test_sigterm_lets_in_flight_requests_finish(two_workers, scene):
 def _in_flight(srv) -> float:
     """``multigrasp_http_requests_in_flight`` over the workers (the scrape counts itself)."""
     text = httpx.get(f"{srv.url}/metrics", timeout=60).text
-    return sum(s.value for f in text_string_to_metric_families(text) for s in f.samples
-               if s.name == "multigrasp_http_requests_in_flight")
+    return sum(
+        s.value
+        for f in text_string_to_metric_families(text)
+        for s in f.samples
+        if s.name == "multigrasp_http_requests_in_flight"
+    )

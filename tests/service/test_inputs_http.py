@@ -42,12 +42,19 @@ def rendered() -> dict:
     try:
         add_plane(p)
         half = [0.04, 0.03, 0.04]
-        p.createMultiBody(0, p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
-                          p.createVisualShape(p.GEOM_BOX, halfExtents=half), basePosition=[0.03, -0.02, 0.04])
+        p.createMultiBody(
+            0,
+            p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
+            p.createVisualShape(p.GEOM_BOX, halfExtents=half),
+            basePosition=[0.03, -0.02, 0.04],
+        )
         cyl = {"radius": 0.03, "height": 0.12}
-        p.createMultiBody(0, p.createCollisionShape(p.GEOM_CYLINDER, **cyl),
-                          p.createVisualShape(p.GEOM_CYLINDER, radius=0.03, length=0.12),
-                          basePosition=[-0.09, 0.06, 0.06])
+        p.createMultiBody(
+            0,
+            p.createCollisionShape(p.GEOM_CYLINDER, **cyl),
+            p.createVisualShape(p.GEOM_CYLINDER, radius=0.03, length=0.12),
+            basePosition=[-0.09, 0.06, 0.06],
+        )
         K = camera.Intrinsics(width=W, height=H)
         pose = camera.look_at(np.array([0.42, -0.32, 0.48]), np.array([0.0, 0.0, 0.03]))
         z, _ = camera.render_depth(p, pose, K)
@@ -77,8 +84,12 @@ def npy(arr: np.ndarray) -> bytes:
 
 def multipart(entry: dict, part: str, filename: str, data: bytes, **options) -> dict:
     request = json.dumps({"clouds": [entry], **options})
-    return {"files": [("request", ("request.json", request, "application/json")),
-                      (part, (filename, data, "application/octet-stream"))]}
+    return {
+        "files": [
+            ("request", ("request.json", request, "application/json")),
+            (part, (filename, data, "application/octet-stream")),
+        ]
+    }
 
 
 def key(body: dict) -> list[tuple]:
@@ -117,25 +128,56 @@ def test_the_same_scene_in_every_encoding_gives_the_same_grasps(server, rendered
         msg = {**layout, "data": data}  # what a ROS message holds (a dict here: no ROS needed)
         results["sdk-pointcloud2-dict"] = client.detect_pointcloud2(msg, pose, **OPTS).raw
         results["sdk-pointcloud2-pieces"] = client.detect(
-            [PointCloud2(layout["fields"], data, layout["point_step"], W, H, layout["row_step"])], [pose], **OPTS
+            [PointCloud2(layout["fields"], data, layout["point_step"], W, H, layout["row_step"])],
+            [pose],
+            **OPTS,
         ).raw
     with GraspClient(server.url, encoding="json") as client:
         results["sdk-json-depth"] = client.detect_depth(rendered["png"], intr, pose, **OPTS).raw
     entry = {"camera_pose": pose_json}
     raw = {
-        "json-depth-png": {"json": {"clouds": [{**entry, "depth": {"data": b64(rendered["png"])},
-                                                "intrinsics": intr}], **OPTS}},
-        "multipart-depth-part": multipart({**entry, "intrinsics": intr}, "depth", "d.png", rendered["png"], **OPTS),
-        "json-pointcloud2": {"json": {"clouds": [{**entry, "pointcloud2": {**layout, "data": b64(data)}}], **OPTS}},
+        "json-depth-png": {
+            "json": {
+                "clouds": [{**entry, "depth": {"data": b64(rendered["png"])}, "intrinsics": intr}],
+                **OPTS,
+            }
+        },
+        "multipart-depth-part": multipart(
+            {**entry, "intrinsics": intr}, "depth", "d.png", rendered["png"], **OPTS
+        ),
+        "json-pointcloud2": {
+            "json": {"clouds": [{**entry, "pointcloud2": {**layout, "data": b64(data)}}], **OPTS}
+        },
         "multipart-organised-npy": multipart(entry, "cloud", "c.npy", npy(cloud.reshape(H, W, 3)), **OPTS),
-        "json-lists-valid-only": {"json": {"clouds": [{**entry, "points": cloud[np.isfinite(cloud[:, 2])]
-                                                       .astype(np.float64).tolist()}], **OPTS}},
-        "json-base64-with-nan": {"json": {"clouds": [{**entry, "points": {
-            "data": b64(cloud.astype("<f4").tobytes()), "shape": list(cloud.shape), "dtype": "float32"}}], **OPTS}},
+        "json-lists-valid-only": {
+            "json": {
+                "clouds": [{**entry, "points": cloud[np.isfinite(cloud[:, 2])].astype(np.float64).tolist()}],
+                **OPTS,
+            }
+        },
+        "json-base64-with-nan": {
+            "json": {
+                "clouds": [
+                    {
+                        **entry,
+                        "points": {
+                            "data": b64(cloud.astype("<f4").tobytes()),
+                            "shape": list(cloud.shape),
+                            "dtype": "float32",
+                        },
+                    }
+                ],
+                **OPTS,
+            }
+        },
     }
-    be_layout, be_data = ros_pointcloud2(cloud.astype(np.float64), height=H, big_endian=True, xyz=8, row_pad=8)
+    be_layout, be_data = ros_pointcloud2(
+        cloud.astype(np.float64), height=H, big_endian=True, xyz=8, row_pad=8
+    )
     raw["msgpack-pointcloud2-be-f64-padded-rows"] = {
-        "content": msgpack.packb({"clouds": [{**entry, "pointcloud2": {**be_layout, "data": be_data}}], **OPTS}),
+        "content": msgpack.packb(
+            {"clouds": [{**entry, "pointcloud2": {**be_layout, "data": be_data}}], **OPTS}
+        ),
         "headers": {"Content-Type": "application/msgpack"},
     }
     write_pcd(tmp_path / "c.pcd", cloud)
@@ -155,8 +197,14 @@ def test_the_same_scene_in_every_encoding_gives_the_same_grasps(server, rendered
         same_counts(body["counts"], base.counts)
         assert body["checks"] == base.raw["checks"], name
     # every encoding that carries the holes counts the same invalid points
-    for name in ("sdk-flat-npy-with-nan", "sdk-pointcloud2-dict", "multipart-organised-npy", "json-base64-with-nan",
-                 "multipart-pcd-with-nan", "msgpack-pointcloud2-be-f64-padded-rows"):
+    for name in (
+        "sdk-flat-npy-with-nan",
+        "sdk-pointcloud2-dict",
+        "multipart-organised-npy",
+        "json-base64-with-nan",
+        "multipart-pcd-with-nan",
+        "msgpack-pointcloud2-be-f64-padded-rows",
+    ):
         assert results[name]["counts"]["invalid_points"] == base.counts["invalid_points"], name
     assert results["json-lists-valid-only"]["counts"]["invalid_points"] == 0
 
@@ -176,7 +224,9 @@ def test_depth_intrinsics_as_camera_info_K(server, rendered):
     assert key(a.raw) == key(b.raw) == key(c.raw) and len(a) > 0
     assert e.counts["points_in"] == d.counts["points_in"] and len(e) > 0
     np.testing.assert_allclose(e.checks["table_plane"], d.checks["table_plane"], atol=1e-4)
-    np.testing.assert_allclose(d.checks["table_plane"], [0, 0, 1, 0], atol=6e-3)  # the sim's floor, z = 0 (noisy)
+    np.testing.assert_allclose(
+        d.checks["table_plane"], [0, 0, 1, 0], atol=6e-3
+    )  # the sim's floor, z = 0 (noisy)
 
 
 # ------------------------------------------------------------------------------ no table
@@ -192,20 +242,46 @@ def test_no_table_is_expressible_everywhere(server, scene, tmp_path):
             bodies[f"sdk-{value}"] = client.detect(scene["clouds"], scene["poses"], table=value, **OPTS).raw
         default = client.detect(scene["clouds"], scene["poses"], table=None, **OPTS)  # None = server default
     path = tmp_path / "scene.npz"
-    np.savez(path, points_0=scene["clouds"][0], camera_pose_0=scene["poses"][0],
-             points_1=scene["clouds"][1], camera_pose_1=scene["poses"][1])
+    np.savez(
+        path,
+        points_0=scene["clouds"][0],
+        camera_pose_0=scene["poses"][0],
+        points_1=scene["clouds"][1],
+        camera_pose_1=scene["poses"][1],
+    )
     out = tmp_path / "g.json"
     r = subprocess.run(
-        [sys.executable, "-m", "multigrasp.cli", "detect", str(path), "--url", server.url, "--out", str(out),
-         "--table", "none", "--k", "60", "--seed", "3"],
-        capture_output=True, text=True, timeout=300, cwd=ROOT, check=False,
+        [
+            sys.executable,
+            "-m",
+            "multigrasp.cli",
+            "detect",
+            str(path),
+            "--url",
+            server.url,
+            "--out",
+            str(out),
+            "--table",
+            "none",
+            "--k",
+            "60",
+            "--seed",
+            "3",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+        check=False,
     )
     assert r.returncode == 0, r.stdout + r.stderr
     bodies["cli-none"] = json.loads(out.read_text())
     for name, body in bodies.items():
         c = body["counts"]
         assert c["after_table"] == c["after_workspace"] == c["points_in"], name
-        assert body["checks"] == {"table": "none", "table_plane": None, "approach_from_below": "skipped"}, name
+        assert body["checks"] == {"table": "none", "table_plane": None, "approach_from_below": "skipped"}, (
+            name
+        )
     assert default.counts["after_table"] < default.counts["after_workspace"] / 2  # auto found the table
     assert default.checks["table"] == "found" and default.checks["approach_from_below"] == "applied"
 
@@ -266,15 +342,33 @@ def test_invalid_points_one_rule_in_every_encoding(server, rendered):
     entry = {"camera_pose": rendered["pose"].tolist()}
     layout, data = ros_pointcloud2(cloud, height=H)
     sends = {
-        "b64": {"json": {"clouds": [{**entry, "points": {"data": b64(cloud.astype("<f4").tobytes()),
-                                                         "shape": [len(cloud), 3]}}], **OPTS}},
-        "msgpack": {"content": msgpack.packb({"clouds": [{**entry, "points": {
-            "data": cloud.astype("<f4").tobytes(), "shape": [len(cloud), 3]}}], **OPTS}),
-            "headers": {"Content-Type": "application/msgpack"}},
+        "b64": {
+            "json": {
+                "clouds": [
+                    {
+                        **entry,
+                        "points": {"data": b64(cloud.astype("<f4").tobytes()), "shape": [len(cloud), 3]},
+                    }
+                ],
+                **OPTS,
+            }
+        },
+        "msgpack": {
+            "content": msgpack.packb(
+                {
+                    "clouds": [
+                        {**entry, "points": {"data": cloud.astype("<f4").tobytes(), "shape": [len(cloud), 3]}}
+                    ],
+                    **OPTS,
+                }
+            ),
+            "headers": {"Content-Type": "application/msgpack"},
+        },
         "npy": multipart(entry, "cloud", "c.npy", npy(cloud), **OPTS),
         "pointcloud2": multipart({**entry, "pointcloud2": layout}, "pointcloud2", "c.bin", data, **OPTS),
-        "depth": multipart({**entry, "intrinsics": rendered["intr"]}, "depth", "d.npy",
-                           npy(mm.reshape(H, W)), **OPTS),
+        "depth": multipart(
+            {**entry, "intrinsics": rendered["intr"]}, "depth", "d.npy", npy(mm.reshape(H, W)), **OPTS
+        ),
     }
     for name, kw in sends.items():
         r = post(server, **kw)
@@ -298,18 +392,30 @@ def test_no_valid_point_is_422_in_every_encoding(server, rendered, tmp_path):
     write_ply(tmp_path / "n.ply", nan)
     sends = {
         "json-zeros": ({"json": {"clouds": [{**entry, "points": zeros.tolist()}]}}, "clouds[0].points"),
-        "b64-nan": ({"json": {"clouds": [{**entry, "points": {"data": b64(nan.tobytes()), "shape": [50, 3]}}]}},
-                    "clouds[0].points"),
-        "msgpack-nan": ({"content": msgpack.packb({"clouds": [{**entry, "points": {
-            "data": nan.tobytes(), "shape": [50, 3]}}]}), "headers": {"Content-Type": "application/msgpack"}},
-            "clouds[0].points"),
+        "b64-nan": (
+            {"json": {"clouds": [{**entry, "points": {"data": b64(nan.tobytes()), "shape": [50, 3]}}]}},
+            "clouds[0].points",
+        ),
+        "msgpack-nan": (
+            {
+                "content": msgpack.packb(
+                    {"clouds": [{**entry, "points": {"data": nan.tobytes(), "shape": [50, 3]}}]}
+                ),
+                "headers": {"Content-Type": "application/msgpack"},
+            },
+            "clouds[0].points",
+        ),
         "npy": (multipart(entry, "cloud", "c.npy", npy(nan)), "clouds[0].points"),
         "pcd": (multipart(entry, "cloud", "c.pcd", (tmp_path / "n.pcd").read_bytes()), "clouds[0].points"),
         "ply": (multipart(entry, "cloud", "c.ply", (tmp_path / "n.ply").read_bytes()), "clouds[0].points"),
-        "pointcloud2": ({"json": {"clouds": [{**entry, "pointcloud2": {**layout, "data": b64(data)}}]}},
-                        "clouds[0].pointcloud2"),
-        "depth-png-zeros": (multipart({**entry, "intrinsics": rendered["intr"]}, "depth", "d.png", buf.getvalue()),
-                            "clouds[0].depth"),
+        "pointcloud2": (
+            {"json": {"clouds": [{**entry, "pointcloud2": {**layout, "data": b64(data)}}]}},
+            "clouds[0].pointcloud2",
+        ),
+        "depth-png-zeros": (
+            multipart({**entry, "intrinsics": rendered["intr"]}, "depth", "d.png", buf.getvalue()),
+            "clouds[0].depth",
+        ),
     }
     for name, (kw, field) in sends.items():
         r = post(server, **kw)
@@ -343,40 +449,106 @@ def _bad_cases(rendered) -> list[tuple]:
         return {"json": {"clouds": [{**entry, **cloud}]}}
 
     return [
-        ("depth-size-vs-intrinsics", js({"depth": {"data": b64(png)}, "intrinsics": {**intr, "width": 640}}),
-         422, "clouds[0].intrinsics"),
-        ("depth-negative-fx", js({"depth": {"data": b64(png)}, "intrinsics": {**intr, "fx": -300.0}}),
-         422, "clouds[0].intrinsics.fx"),
-        ("depth-zero-fy-K", js({"depth": {"data": b64(png)}, "intrinsics": {"K": [300, 0, 1, 0, 0, 1, 0, 0, 1]}}),
-         422, "clouds[0].intrinsics.K[4]"),
+        (
+            "depth-size-vs-intrinsics",
+            js({"depth": {"data": b64(png)}, "intrinsics": {**intr, "width": 640}}),
+            422,
+            "clouds[0].intrinsics",
+        ),
+        (
+            "depth-negative-fx",
+            js({"depth": {"data": b64(png)}, "intrinsics": {**intr, "fx": -300.0}}),
+            422,
+            "clouds[0].intrinsics.fx",
+        ),
+        (
+            "depth-zero-fy-K",
+            js({"depth": {"data": b64(png)}, "intrinsics": {"K": [300, 0, 1, 0, 0, 1, 0, 0, 1]}}),
+            422,
+            "clouds[0].intrinsics.K[4]",
+        ),
         ("depth-without-intrinsics", js({"depth": {"data": b64(png)}}), 422, "clouds[0].intrinsics"),
-        ("intrinsics-with-points", js({"points": [[0, 0, 1]], "intrinsics": intr}), 422, "clouds[0].intrinsics"),
-        ("depth-and-points", js({"points": [[0, 0, 1]], "depth": {"data": b64(png)}, "intrinsics": intr}),
-         422, "clouds[0]"),
-        ("depth-8-bit-png", js({"depth": {"data": b64(eight.getvalue())}, "intrinsics": intr}),
-         422, "clouds[0].depth"),
-        ("depth-garbage", js({"depth": {"data": b64(b"\x89PNG\r\n\x1a\nnot really")}, "intrinsics": intr}),
-         400, "clouds[0].depth"),
+        (
+            "intrinsics-with-points",
+            js({"points": [[0, 0, 1]], "intrinsics": intr}),
+            422,
+            "clouds[0].intrinsics",
+        ),
+        (
+            "depth-and-points",
+            js({"points": [[0, 0, 1]], "depth": {"data": b64(png)}, "intrinsics": intr}),
+            422,
+            "clouds[0]",
+        ),
+        (
+            "depth-8-bit-png",
+            js({"depth": {"data": b64(eight.getvalue())}, "intrinsics": intr}),
+            422,
+            "clouds[0].depth",
+        ),
+        (
+            "depth-garbage",
+            js({"depth": {"data": b64(b"\x89PNG\r\n\x1a\nnot really")}, "intrinsics": intr}),
+            400,
+            "clouds[0].depth",
+        ),
         ("depth-bad-base64", js({"depth": {"data": "***"}, "intrinsics": intr}), 400, "clouds[0].depth.data"),
-        ("depth-multipart-garbage", multipart({**entry, "intrinsics": intr}, "depth", "d.png", b"GIF89a..."),
-         400, "depth[0]"),
-        ("depth-over-the-point-limit", multipart({**entry, "intrinsics": {"fx": 500, "fy": 500, "cx": 300,
-                                                                           "cy": 300}}, "depth", "d.png",
-                                                 big.getvalue()), 413, "depth[0]"),
-        ("depth-scale-zero", js({"depth": {"data": b64(png)}, "intrinsics": intr, "depth_scale": 0}),
-         422, "clouds[0].depth_scale"),
+        (
+            "depth-multipart-garbage",
+            multipart({**entry, "intrinsics": intr}, "depth", "d.png", b"GIF89a..."),
+            400,
+            "depth[0]",
+        ),
+        (
+            "depth-over-the-point-limit",
+            multipart(
+                {**entry, "intrinsics": {"fx": 500, "fy": 500, "cx": 300, "cy": 300}},
+                "depth",
+                "d.png",
+                big.getvalue(),
+            ),
+            413,
+            "depth[0]",
+        ),
+        (
+            "depth-scale-zero",
+            js({"depth": {"data": b64(png)}, "intrinsics": intr, "depth_scale": 0}),
+            422,
+            "clouds[0].depth_scale",
+        ),
         ("depth-part-without-intrinsics", multipart(entry, "depth", "d.png", png), 422, "depth[0]"),
         ("png-as-cloud-file", multipart(entry, "cloud", "d.png", png), 422, "cloud[0]"),
-        ("pc2-data-length", js({"pointcloud2": {**layout, "data": b64(data[:-10])}}),
-         422, "clouds[0].pointcloud2.data"),
-        ("pc2-multipart-data-length", multipart({**entry, "pointcloud2": layout}, "pointcloud2", "c.bin",
-                                                data + b"\0"), 422, "clouds[0].pointcloud2.data"),
-        ("pc2-missing-z", js({"pointcloud2": {**no_z, "data": b64(data)}}), 422, "clouds[0].pointcloud2.fields"),
-        ("pc2-integer-x", js({"pointcloud2": {**int_x, "data": b64(data)}}),
-         422, "clouds[0].pointcloud2.fields[0].datatype"),
+        (
+            "pc2-data-length",
+            js({"pointcloud2": {**layout, "data": b64(data[:-10])}}),
+            422,
+            "clouds[0].pointcloud2.data",
+        ),
+        (
+            "pc2-multipart-data-length",
+            multipart({**entry, "pointcloud2": layout}, "pointcloud2", "c.bin", data + b"\0"),
+            422,
+            "clouds[0].pointcloud2.data",
+        ),
+        (
+            "pc2-missing-z",
+            js({"pointcloud2": {**no_z, "data": b64(data)}}),
+            422,
+            "clouds[0].pointcloud2.fields",
+        ),
+        (
+            "pc2-integer-x",
+            js({"pointcloud2": {**int_x, "data": b64(data)}}),
+            422,
+            "clouds[0].pointcloud2.fields[0].datatype",
+        ),
         ("pc2-no-data", js({"pointcloud2": layout}), 422, "clouds[0].pointcloud2.data"),
-        ("pc2-over-the-point-limit", js({"pointcloud2": {**layout, "height": 1000, "width": 1000,
-                                                         "data": b64(data)}}), 413, "clouds[0].pointcloud2"),
+        (
+            "pc2-over-the-point-limit",
+            js({"pointcloud2": {**layout, "height": 1000, "width": 1000, "data": b64(data)}}),
+            413,
+            "clouds[0].pointcloud2",
+        ),
     ]
 
 
@@ -390,8 +562,16 @@ def test_bad_depth_and_pointcloud2_get_4xx_naming_the_field(server, rendered):
 
 
 def json_request_ok(rendered) -> dict:
-    return {"clouds": [{"depth": {"data": b64(rendered["png"])}, "intrinsics": rendered["intr"],
-                        "camera_pose": rendered["pose"].tolist()}], **OPTS}
+    return {
+        "clouds": [
+            {
+                "depth": {"data": b64(rendered["png"])},
+                "intrinsics": rendered["intr"],
+                "camera_pose": rendered["pose"].tolist(),
+            }
+        ],
+        **OPTS,
+    }
 
 
 def test_sdk_raises_invalid_request_for_a_bad_depth_image(server, rendered):
@@ -407,11 +587,37 @@ def test_cli_detect_takes_a_depth_png_with_intrinsics(server, rendered, tmp_path
     i = rendered["intr"]
     out = tmp_path / "g.json"
     r = subprocess.run(
-        [sys.executable, "-m", "multigrasp.cli", "detect", str(png), "--url", server.url, "--out", str(out),
-         "--intrinsics", str(i["fx"]), str(i["fy"]), str(i["cx"]), str(i["cy"]),
-         "--camera-pose", *map(str, rendered["pose"].reshape(-1)), "--k", "60", "--top-k", "10", "--seed", "3",
-         "--plot", str(tmp_path / "g.png")],
-        capture_output=True, text=True, timeout=300, cwd=ROOT, check=False,
+        [
+            sys.executable,
+            "-m",
+            "multigrasp.cli",
+            "detect",
+            str(png),
+            "--url",
+            server.url,
+            "--out",
+            str(out),
+            "--intrinsics",
+            str(i["fx"]),
+            str(i["fy"]),
+            str(i["cx"]),
+            str(i["cy"]),
+            "--camera-pose",
+            *map(str, rendered["pose"].reshape(-1)),
+            "--k",
+            "60",
+            "--top-k",
+            "10",
+            "--seed",
+            "3",
+            "--plot",
+            str(tmp_path / "g.png"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=ROOT,
+        check=False,
     )
     assert r.returncode == 0, r.stdout + r.stderr
     body = json.loads(out.read_text())
@@ -420,20 +626,47 @@ def test_cli_detect_takes_a_depth_png_with_intrinsics(server, rendered, tmp_path
     assert key(body) == key(want.raw) and body["grasps"]
     assert (tmp_path / "g.png").stat().st_size > 10_000
     # intrinsics in a JSON file (CameraInfo K), and the 9 numbers on the command line
-    (tmp_path / "info.json").write_text(json.dumps({"K": [i["fx"], 0, i["cx"], 0, i["fy"], i["cy"], 0, 0, 1]}))
-    for intr_args in (["--intrinsics", str(tmp_path / "info.json")],
-                      ["--intrinsics", str(i["fx"]), "0", str(i["cx"]), "0", str(i["fy"]), str(i["cy"]), "0", "0",
-                       "1"]):
+    (tmp_path / "info.json").write_text(
+        json.dumps({"K": [i["fx"], 0, i["cx"], 0, i["fy"], i["cy"], 0, 0, 1]})
+    )
+    for intr_args in (
+        ["--intrinsics", str(tmp_path / "info.json")],
+        ["--intrinsics", str(i["fx"]), "0", str(i["cx"]), "0", str(i["fy"]), str(i["cy"]), "0", "0", "1"],
+    ):
         r = subprocess.run(
-            [sys.executable, "-m", "multigrasp.cli", "detect", str(png), "--url", server.url, "--out", str(out),
-             *intr_args, "--camera-pose", *map(str, rendered["pose"].reshape(-1)), "--k", "60", "--seed", "3"],
-            capture_output=True, text=True, timeout=300, cwd=ROOT, check=False,
+            [
+                sys.executable,
+                "-m",
+                "multigrasp.cli",
+                "detect",
+                str(png),
+                "--url",
+                server.url,
+                "--out",
+                str(out),
+                *intr_args,
+                "--camera-pose",
+                *map(str, rendered["pose"].reshape(-1)),
+                "--k",
+                "60",
+                "--seed",
+                "3",
+            ],
+            capture_output=True,
+            text=True,
+            timeout=300,
+            cwd=ROOT,
+            check=False,
         )
         assert r.returncode == 0, r.stdout + r.stderr
         assert key(json.loads(out.read_text())) == key(want.raw)
     bad = subprocess.run(
         [sys.executable, "-m", "multigrasp.cli", "detect", str(png), "--url", server.url],
-        capture_output=True, text=True, timeout=120, cwd=ROOT, check=False,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=ROOT,
+        check=False,
     )
     assert bad.returncode == 2 and "--intrinsics" in bad.stderr
 

@@ -203,15 +203,24 @@ def test_a_full_bound_sheds_at_once_without_reading_the_body(loaded_server):
     scene = np.load(ROOT / "service" / "multigrasp" / "examples" / "scene.npz")  # a 3.6 MB upload
     from multigrasp_client.client import encode_request
 
-    req = httpx.Request("POST", f"{srv.url}/grasps", **encode_request(
-        [scene["points_0"], scene["points_1"]], [scene["camera_pose_0"], scene["camera_pose_1"]], OPTIONS))
+    req = httpx.Request(
+        "POST",
+        f"{srv.url}/grasps",
+        **encode_request(
+            [scene["points_0"], scene["points_1"]], [scene["camera_pose_0"], scene["camera_pose_1"]], OPTIONS
+        ),
+    )
     body, ctype = req.read(), req.headers["content-type"]
     shed_n = 20
 
     def rejected() -> float:
         text = httpx.get(f"{srv.url}/metrics", timeout=60).text
-        return sum(s.value for f in text_string_to_metric_families(text) for s in f.samples
-                   if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload")
+        return sum(
+            s.value
+            for f in text_string_to_metric_families(text)
+            for s in f.samples
+            if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload"
+        )
 
     with AdmissionHold(srv.url, body, ctype, CONCURRENCY + MAX_QUEUE) as hold:
         hold.wait_admitted(srv.url)

@@ -131,7 +131,14 @@ def test_grasps_ranked_by_probability_and_well_formed(baseline):
         pre = np.array(g["pregrasp"]["matrix"])
         np.testing.assert_allclose(pre[:3, 3], c - (d + SPEC.pregrasp_distance) * z, atol=1e-6)
     assert baseline["model"]["name"] and baseline["model"]["version"]
-    for stage in ("points_in", "after_preprocess", "generated", "after_collision", "after_point_count", "scored"):
+    for stage in (
+        "points_in",
+        "after_preprocess",
+        "generated",
+        "after_collision",
+        "after_point_count",
+        "scored",
+    ):
         assert stage in baseline["counts"]
     for stage in ("preprocess", "gen", "filters", "encode", "score", "total"):
         assert baseline["timings_ms"][stage] >= 0
@@ -200,7 +207,9 @@ def test_unsupported_content_type_is_415(server):
 
 
 def test_malformed_bodies_are_400(server, scene):
-    r = httpx.post(f"{server.url}/grasps", content=b'{"clouds": [', headers={"Content-Type": "application/json"})
+    r = httpx.post(
+        f"{server.url}/grasps", content=b'{"clouds": [', headers={"Content-Type": "application/json"}
+    )
     assert r.status_code == 400 and error_of(r)["code"] == "decode_error"
     bad_b64 = {"clouds": [{"points": {"data": "***", "shape": [1, 3]}, "camera_pose": np.eye(4).tolist()}]}
     r = post_json(server, bad_b64)
@@ -231,7 +240,9 @@ def test_invalid_fields_are_422_naming_the_field(server, scene):
 
 def test_over_limits_are_413(server, scene):
     big = np.zeros((360_000, 3), np.float32)  # over MULTIGRASP_MAX_POINTS=350000 of the test server
-    r = httpx.post(f"{server.url}/grasps", timeout=60, **multipart({"clouds": [big], "poses": [np.eye(4)]}, {}))
+    r = httpx.post(
+        f"{server.url}/grasps", timeout=60, **multipart({"clouds": [big], "poses": [np.eye(4)]}, {})
+    )
     assert r.status_code == 413 and error_of(r)["field"] == "clouds"
     r = httpx.post(
         f"{server.url}/grasps",
@@ -269,7 +280,9 @@ def test_health_ready_model_docs(server):
     assert httpx.get(f"{server.url}/docs").status_code == 200
     schema = httpx.get(f"{server.url}/openapi.json").json()
     op = schema["paths"]["/grasps"]["post"]
-    assert {"application/json", "multipart/form-data", "application/msgpack"} <= set(op["requestBody"]["content"])
+    assert {"application/json", "multipart/form-data", "application/msgpack"} <= set(
+        op["requestBody"]["content"]
+    )
     assert {"200", "400", "413", "415", "422", "503"} <= set(op["responses"])
     assert "GraspRequest" in schema["components"]["schemas"]
     assert "ErrorResponse" in schema["components"]["schemas"]
@@ -335,14 +348,18 @@ def test_api_key_required_and_compared(guarded, scene):
     assert post_json(guarded, body, headers={"Authorization": "Bearer " + GUARD_KEY}).status_code == 200
     # defaults: /metrics needs the key, /healthz and /readyz do not
     assert httpx.get(f"{guarded.url}/metrics").status_code == 401
-    assert httpx.get(f"{guarded.url}/metrics", headers={"Authorization": "Bearer " + GUARD_KEY}).status_code == 200
+    assert (
+        httpx.get(f"{guarded.url}/metrics", headers={"Authorization": "Bearer " + GUARD_KEY}).status_code
+        == 200
+    )
     assert httpx.get(f"{guarded.url}/healthz").status_code == 200
     assert httpx.get(f"{guarded.url}/model").status_code == 401
 
 
 def test_cors_off_by_default(server):
     r = httpx.options(
-        f"{server.url}/grasps", headers={"Origin": "http://evil.example", "Access-Control-Request-Method": "POST"}
+        f"{server.url}/grasps",
+        headers={"Origin": "http://evil.example", "Access-Control-Request-Method": "POST"},
     )
     assert "access-control-allow-origin" not in r.headers
 

@@ -29,13 +29,23 @@ KEY = "ui-test-key-" + "u" * 20
 WRONG_KEY = "not-the-key-" + "w" * 20
 RECENT = 6
 RECENT_POINTS = 8000
-CHROMIUM = next((p for p in ("/usr/lib/chromium/chromium", shutil.which("chromium") or "") if p and os.path.exists(p)),
-                None)
+CHROMIUM = next(
+    (p for p in ("/usr/lib/chromium/chromium", shutil.which("chromium") or "") if p and os.path.exists(p)),
+    None,
+)
 CHROMEDRIVER = shutil.which("chromedriver")
 FLAGS = [
-    "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-    "--disable-background-networking", "--disable-component-update", "--disable-sync",
-    "--enable-unsafe-swiftshader", "--window-size=1440,900", "--hide-scrollbars",
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--enable-unsafe-swiftshader",
+    "--window-size=1440,900",
+    "--hide-scrollbars",
 ]
 
 
@@ -49,13 +59,17 @@ def ui_server(request, tmp_path_factory):
     shipped = ROOT / "models" / "default.pt"
     model = shipped if os.environ.get("MULTIGRASP_UI_SCREENSHOT") else request.getfixturevalue("model_path")
     d = tmp_path_factory.mktemp("ui")
-    srv = start_server(model, d, env={
-        "MULTIGRASP_API_KEY": KEY,
-        "MULTIGRASP_OUTCOMES": "true",
-        "MULTIGRASP_DATA_DIR": str(d / "data"),
-        "MULTIGRASP_UI_RECENT": str(RECENT),
-        "MULTIGRASP_UI_RECENT_POINTS": str(RECENT_POINTS),
-    })
+    srv = start_server(
+        model,
+        d,
+        env={
+            "MULTIGRASP_API_KEY": KEY,
+            "MULTIGRASP_OUTCOMES": "true",
+            "MULTIGRASP_DATA_DIR": str(d / "data"),
+            "MULTIGRASP_UI_RECENT": str(RECENT),
+            "MULTIGRASP_UI_RECENT_POINTS": str(RECENT_POINTS),
+        },
+    )
     yield srv
     srv.stop()
 
@@ -63,7 +77,9 @@ def ui_server(request, tmp_path_factory):
 @pytest.fixture(scope="module")
 def browser(tmp_path_factory):
     if CHROMIUM is None or CHROMEDRIVER is None:
-        pytest.fail("chromium and chromium-driver are missing: run scripts/install-system-deps.sh (make system)")
+        pytest.fail(
+            "chromium and chromium-driver are missing: run scripts/install-system-deps.sh (make system)"
+        )
     from selenium import webdriver
     from selenium.webdriver.chrome.options import Options
     from selenium.webdriver.chrome.service import Service
@@ -97,8 +113,9 @@ def wait(driver, predicate, timeout: float = 30.0, what: str = "condition"):
     from selenium.common.exceptions import StaleElementReferenceException
     from selenium.webdriver.support.ui import WebDriverWait
 
-    return WebDriverWait(driver, timeout, poll_frequency=0.1, ignored_exceptions=(StaleElementReferenceException,)
-                         ).until(lambda d: predicate(d), f"waiting for {what}")
+    return WebDriverWait(
+        driver, timeout, poll_frequency=0.1, ignored_exceptions=(StaleElementReferenceException,)
+    ).until(lambda d: predicate(d), f"waiting for {what}")
 
 
 def click(driver, selector: str) -> None:
@@ -120,8 +137,11 @@ def open_page(driver, srv, key: str | None = KEY) -> None:
     if key is not None:
         by_id(driver, "key-input").send_keys(key)
         by_id(driver, "key-submit").click()
-        wait(driver, lambda d: d.find_element("tag name", "body").get_attribute("data-ready") == "true",
-             what="the page to connect")
+        wait(
+            driver,
+            lambda d: d.find_element("tag name", "body").get_attribute("data-ready") == "true",
+            what="the page to connect",
+        )
 
 
 def show_example(driver, top_k: int = 10) -> str:
@@ -136,6 +156,7 @@ def show_example(driver, top_k: int = 10) -> str:
 
 def wait_for_new_request(driver, before: str, what: str, timeout: float = 90.0) -> str:
     """Wait until the view shows a request other than ``before``; its id."""
+
     def shown(d) -> str | None:
         view = by_id(d, "view")
         rid = view.get_attribute("data-request-id") or ""
@@ -219,11 +240,18 @@ def test_a_request_made_through_the_sdk_appears_in_the_recent_list(ui_server, br
         result = client.detect(scene["clouds"], scene["poses"], top_k=5)
     selector = f'#recent li[data-request-id="{result.request_id}"]'
     wait(browser, lambda d: css(d, selector), timeout=10, what="the SDK's request in the recent list")
-    wait(browser, lambda d: css(d, "#recent li")[0].get_attribute("data-request-id") == result.request_id,
-         timeout=5, what="the SDK's request first in the list (newest first)")
+    wait(
+        browser,
+        lambda d: css(d, "#recent li")[0].get_attribute("data-request-id") == result.request_id,
+        timeout=5,
+        what="the SDK's request first in the list (newest first)",
+    )
     click(browser, selector)
-    wait(browser, lambda d: by_id(d, "view").get_attribute("data-request-id") == result.request_id,
-         what="the SDK's request in the 3D view")
+    wait(
+        browser,
+        lambda d: by_id(d, "view").get_attribute("data-request-id") == result.request_id,
+        what="the SDK's request in the 3D view",
+    )
     assert int(by_id(browser, "view").get_attribute("data-grippers")) == len(result.grasps)
 
 
@@ -242,7 +270,9 @@ def _depth_png(path: Path) -> tuple[int, int]:
 def test_dropped_ply_and_depth_png_files_are_detected(ui_server, browser, scene, tmp_path):
     ply = tmp_path / "view0.ply"
     pts = scene["clouds"][0]
-    header = f"ply\nformat ascii 1.0\nelement vertex {len(pts)}\n" + "".join(f"property float {a}\n" for a in "xyz")
+    header = f"ply\nformat ascii 1.0\nelement vertex {len(pts)}\n" + "".join(
+        f"property float {a}\n" for a in "xyz"
+    )
     np.savetxt(ply, pts, fmt="%.6f", header=header + "end_header", comments="")
     png = tmp_path / "depth.png"
     h, w = _depth_png(png)
@@ -262,7 +292,9 @@ def test_dropped_ply_and_depth_png_files_are_detected(ui_server, browser, scene,
         assert not by_id(browser, "banner").is_displayed(), by_id(browser, "banner").text
         entry = httpx.get(f"{ui_server.url}/requests/recent/{rid}", headers=auth()).json()
         assert entry["options"]["clouds"] == 1
-        assert entry["counts"]["points_in"] == (len(pts) if path.suffix == ".ply" else h * w - 2 * w)  # valid pixels
+        assert entry["counts"]["points_in"] == (
+            len(pts) if path.suffix == ".ply" else h * w - 2 * w
+        )  # valid pixels
         assert int(by_id(browser, "view").get_attribute("data-grippers")) == len(entry["grasps"])
     assert severe(browser) == []
 
@@ -275,7 +307,9 @@ def test_a_wrong_api_key_shows_a_clear_message(ui_server, browser):
     by_id(browser, "key-submit").click()
     wait(browser, lambda d: "refused" in by_id(d, "banner").text, what="the refusal")
     assert by_id(browser, "banner").get_attribute("data-kind") == "error"
-    assert "API key" in by_id(browser, "banner").text and "MULTIGRASP_API_KEY" in by_id(browser, "banner").text
+    assert (
+        "API key" in by_id(browser, "banner").text and "MULTIGRASP_API_KEY" in by_id(browser, "banner").text
+    )
     assert by_id(browser, "key-input").is_displayed()
     assert by_id(browser, "example").get_attribute("disabled") is not None
     # only the refused request itself is in the console: no script error, nothing broken
@@ -283,8 +317,11 @@ def test_a_wrong_api_key_shows_a_clear_message(ui_server, browser):
     assert errors and all("401" in e["message"] for e in errors), errors
     by_id(browser, "key-input").send_keys(KEY)  # and the right key still works on the same page
     by_id(browser, "key-submit").click()
-    wait(browser, lambda d: d.find_element("tag name", "body").get_attribute("data-ready") == "true",
-         what="the page to connect with the right key")
+    wait(
+        browser,
+        lambda d: d.find_element("tag name", "body").get_attribute("data-ready") == "true",
+        what="the page to connect with the right key",
+    )
     assert not by_id(browser, "banner").is_displayed()
 
 
@@ -297,16 +334,25 @@ def test_clicking_held_stores_an_outcome_readable_through_the_api(ui_server, bro
     click(browser, f'#grasps tbody tr[data-grasp-id="{grasp["id"]}"]')
     wait(browser, lambda d: by_id(d, "outcome-buttons").is_displayed(), what="the outcome buttons")
     click(browser, '#outcome-buttons button[data-outcome="held"]')
-    wait(browser, lambda d: by_id(d, "outcome-status").get_attribute("data-result") == "recorded",
-         what="the outcome to be recorded")
+    wait(
+        browser,
+        lambda d: by_id(d, "outcome-status").get_attribute("data-result") == "recorded",
+        what="the outcome to be recorded",
+    )
     served = httpx.get(f"{ui_server.url}/grasps/{entry['outcome_id']}/outcomes", headers=auth()).json()
     by_id_ = {g["grasp_id"]: g for g in served["grasps"]}
     assert by_id_[grasp["id"]]["type"] == grasp["type"]
-    assert by_id_[grasp["id"]]["outcome"]["success"] is True and by_id_[grasp["id"]]["outcome"]["cause"] is None
+    assert (
+        by_id_[grasp["id"]]["outcome"]["success"] is True and by_id_[grasp["id"]]["outcome"]["cause"] is None
+    )
     assert all(g["outcome"] is None for i, g in by_id_.items() if i != grasp["id"])  # only the clicked one
     # the success-rate panel shows it (from GET /outcomes/summary)
-    wait(browser, lambda d: any(grasp["type"] in r.text and "1/1" in r.text for r in css(d, "#rates tbody tr")),
-         timeout=10, what="the success rate of the type")
+    wait(
+        browser,
+        lambda d: any(grasp["type"] in r.text and "1/1" in r.text for r in css(d, "#rates tbody tr")),
+        timeout=10,
+        what="the success rate of the type",
+    )
     assert severe(browser) == []
 
 
@@ -348,11 +394,16 @@ def test_stats_reports_the_numbers_of_metrics(ui_server, scene):
         if s.name == "multigrasp_queue_depth":
             assert stats["queue_depth"] == s.value
         if s.name == "multigrasp_model_info" and s.value == 1:
-            assert stats["model"]["name"] == s.labels["name"] and stats["model"]["version"] == s.labels["version"]
+            assert (
+                stats["model"]["name"] == s.labels["name"]
+                and stats["model"]["version"] == s.labels["version"]
+            )
         if s.name == "multigrasp_http_request_duration_seconds_count" and s.labels["route"] == "/grasps":
             assert 0 < stats["grasps"]["latency_ms"]["count"] <= s.value  # over the window (or all of it)
     assert classes["4xx"] >= 1 and classes["2xx"] >= 1
-    assert {k: v for k, v in stats["grasps"]["by_class"].items() if v} == {k: v for k, v in classes.items() if v}
+    assert {k: v for k, v in stats["grasps"]["by_class"].items() if v} == {
+        k: v for k, v in classes.items() if v
+    }
     lat = stats["grasps"]["latency_ms"]
     assert 0 < lat["p50"] <= lat["p95"]
     assert stats["outcomes_enabled"] is True
@@ -366,7 +417,9 @@ def test_histogram_quantile_matches_promql():
     assert histogram_quantile(0.5, buckets) == pytest.approx(0.1)
     assert histogram_quantile(0.75, buckets) == pytest.approx(0.15)
     assert histogram_quantile(0.5, {0.1: 0.0, float("inf"): 0.0}) is None
-    assert histogram_quantile(0.99, {0.1: 1.0, float("inf"): 3.0}) == pytest.approx(0.1)  # +Inf: highest bound
+    assert histogram_quantile(0.99, {0.1: 1.0, float("inf"): 3.0}) == pytest.approx(
+        0.1
+    )  # +Inf: highest bound
     # against numpy on samples: the estimate lies in the bucket that holds the true quantile
     rng = np.random.default_rng(1)
     samples = rng.lognormal(-2.0, 0.6, 5000)
@@ -385,7 +438,11 @@ def test_recent_requests_are_bounded_and_newest_first(ui_server, scene):
     ids = []
     with GraspClient(ui_server.url, api_key=KEY) as client:
         for seed in range(RECENT + 1):
-            ids.append(client.detect(scene["clouds"], scene["poses"], top_k=2, num_candidates=60, seed=seed).request_id)
+            ids.append(
+                client.detect(
+                    scene["clouds"], scene["poses"], top_k=2, num_candidates=60, seed=seed
+                ).request_id
+            )
     assert httpx.get(f"{ui_server.url}/requests/recent").status_code == 401
     body = httpx.get(f"{ui_server.url}/requests/recent", headers=auth()).json()
     assert body["capacity"] == RECENT and body["max_points"] == RECENT_POINTS
@@ -402,8 +459,9 @@ def test_recent_requests_are_bounded_and_newest_first(ui_server, scene):
 
 
 def test_the_page_can_be_turned_off(model_path, tmp_path):
-    srv = start_server(model_path, tmp_path, env={"MULTIGRASP_UI": "false", "MULTIGRASP_WARMUP": "false"},
-                       wait=False)
+    srv = start_server(
+        model_path, tmp_path, env={"MULTIGRASP_UI": "false", "MULTIGRASP_WARMUP": "false"}, wait=False
+    )
     try:
         deadline = time.monotonic() + 60
         while True:

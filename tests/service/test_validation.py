@@ -413,8 +413,13 @@ CASES = [
         None,
     ),
     ("b64-unknown-key", lambda s: as_b64(s, {**b64(_pts()), "order": "F"}), 422, "clouds[0].points", None),
-    ("b64-nan", lambda s: as_b64(s, b64(_with_nan(_pts(), slice(None)))), 422, "clouds[0].points",
-     "no_valid_points"),
+    (
+        "b64-nan",
+        lambda s: as_b64(s, b64(_with_nan(_pts(), slice(None)))),
+        422,
+        "clouds[0].points",
+        "no_valid_points",
+    ),
     (
         "b64-inf-float64",
         lambda s: as_b64(s, b64(np.full((5, 3), np.inf), dtype="float64")),

@@ -36,8 +36,15 @@ def test_three_identical_failures_in_a_row_stop_the_trial():
     assert proto.stop_reason(remaining_objects=5) == REPEATED_FAILURE
 
 
-@pytest.mark.parametrize("third", [(4, "basic_power", "not_lifted"), (5, "pincher", "not_lifted"),
-                                   (4, "pincher", "dropped_in_transit"), (4, "pincher", "success")])
+@pytest.mark.parametrize(
+    "third",
+    [
+        (4, "basic_power", "not_lifted"),
+        (5, "pincher", "not_lifted"),
+        (4, "pincher", "dropped_in_transit"),
+        (4, "pincher", "success"),
+    ],
+)
 def test_a_different_object_type_or_cause_breaks_the_streak(third):
     proto = TrialProtocol()
     proto.record_attempt(4, "pincher", "not_lifted")
@@ -108,8 +115,9 @@ def test_same_seed_gives_the_same_scene_and_another_seed_another():
     assert [o.object_id for o in a.objects] == [o.object_id for o in b.objects]
     np.testing.assert_allclose(a.positions, b.positions, atol=1e-9)
     np.testing.assert_allclose(a.quaternions, b.quaternions, atol=1e-9)
-    assert [o.object_id for o in a.objects] != [o.object_id for o in c.objects] or \
-        not np.allclose(a.positions, c.positions, atol=1e-3)
+    assert [o.object_id for o in a.objects] != [o.object_id for o in c.objects] or not np.allclose(
+        a.positions, c.positions, atol=1e-3
+    )
     test = set(load_split()["test"])
     assert all(o.object_id in test for o in a.objects + c.objects)  # never a training object
     assert sorted(o.role for o in a.objects) == ["large", "pile", "pile"]
@@ -167,7 +175,10 @@ def test_reachability_rejects_approaches_from_below_and_through_objects():
         t = SPEC.type_index("pincher")
         up = TOP_DOWN @ np.diag([1.0, -1.0, -1.0])  # approach +z: from under the table
         c = np.array([0.0, 0.0, 0.0])
-        assert world.reachable(SPEC.palm_pose(c, up, t), SPEC.pregrasp_pose(c, up, t), t) == (False, "from_below")
+        assert world.reachable(SPEC.palm_pose(c, up, t), SPEC.pregrasp_pose(c, up, t), t) == (
+            False,
+            "from_below",
+        )
         # palm pose inside the cube
         c = np.array([0.0, 0.0, 0.04 - SPEC.palm_offsets[t]])
         ok, why = world.reachable(SPEC.palm_pose(c, TOP_DOWN, t), SPEC.pregrasp_pose(c, TOP_DOWN, t), t)
@@ -203,8 +214,12 @@ def test_a_smoke_trial_through_the_live_service_writes_a_consistent_report(serve
     from multigrasp.cli import main
 
     out = tmp_path / "clear"
-    assert main(["clear-table", "--url", server.url, "--smoke", "--seed", "3", "--out", str(out),
-                 "--no-progress"]) == 0
+    assert (
+        main(
+            ["clear-table", "--url", server.url, "--smoke", "--seed", "3", "--out", str(out), "--no-progress"]
+        )
+        == 0
+    )
     printed = capsys.readouterr().out
     assert "| 5type | 1 |" in printed and "0.808" in printed  # our row next to the paper's
 
@@ -239,8 +254,12 @@ def test_a_smoke_trial_through_the_live_service_writes_a_consistent_report(serve
 
     # a second run with the same settings resumes: nothing is re-run, the same report comes back
     stamp = (out / "trials" / "5type-trial00.json").stat().st_mtime_ns
-    assert main(["clear-table", "--url", server.url, "--smoke", "--seed", "3", "--out", str(out),
-                 "--no-progress"]) == 0
+    assert (
+        main(
+            ["clear-table", "--url", server.url, "--smoke", "--seed", "3", "--out", str(out), "--no-progress"]
+        )
+        == 0
+    )
     again = json.loads((out / "report.json").read_text())["summary"]["5type"]
     assert again["attempts"] == s["attempts"] and again["removed"] == s["removed"]
     assert (out / "trials" / "5type-trial00.json").stat().st_mtime_ns == stamp
@@ -262,8 +281,11 @@ def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_and_model(t
     cfg = ClearConfig(urls={"5type": "http://127.0.0.1:1"}, out=str(tmp_path), systems=["5type"], trials=2)
     (tmp_path / "trials").mkdir()
     (tmp_path / "trials" / "5type-trial00.json").write_text(
-        json.dumps({"fingerprint": cfg.fingerprint(), "model_id": "A"}))
-    (tmp_path / "trials" / "5type-trial01.json").write_text(json.dumps({"fingerprint": "other", "model_id": "A"}))
+        json.dumps({"fingerprint": cfg.fingerprint(), "model_id": "A"})
+    )
+    (tmp_path / "trials" / "5type-trial01.json").write_text(
+        json.dumps({"fingerprint": "other", "model_id": "A"})
+    )
     assert list(load_done(cfg, {"5type": "A"})) == [("5type", 0)]
     assert load_done(cfg, {"5type": "B"}) == {}  # another model: everything runs again
     more_objects = ClearConfig(urls=cfg.urls, out=str(tmp_path), systems=["5type"], trials=2, n_pile=5)
@@ -279,8 +301,16 @@ def test_history_and_segments_systems_run_a_short_trial_through_the_live_service
     from multigrasp.sim.clearing.runner import ClearConfig, run_seeds
 
     systems = ["5type+history", "5type+segments"]
-    cfg = ClearConfig(urls=dict.fromkeys(systems, server.url), out=str(tmp_path / "extras"), systems=systems,
-                      trials=1, seed=3, n_large=1, n_pile=2, max_attempts=5)
+    cfg = ClearConfig(
+        urls=dict.fromkeys(systems, server.url),
+        out=str(tmp_path / "extras"),
+        systems=systems,
+        trials=1,
+        seed=3,
+        n_large=1,
+        n_pile=2,
+        max_attempts=5,
+    )
     results = run_seeds(cfg)
     by = {r["system"]: r for r in results}
     assert set(by) == set(systems)
@@ -324,7 +354,9 @@ def test_wilson_interval_matches_the_textbook_values():
     assert (lo, hi) == (pytest.approx(0.4902, abs=1e-4), pytest.approx(0.9433, abs=1e-4))
     assert wilson(0, 13)[0] == 0.0 and wilson(13, 13)[1] == pytest.approx(1.0)
     assert wilson(0, 0) is None
-    assert wilson(66, 130)[1] - wilson(66, 130)[0] < wilson(33, 65)[1] - wilson(33, 65)[0]  # more data, narrower
+    assert (
+        wilson(66, 130)[1] - wilson(66, 130)[0] < wilson(33, 65)[1] - wilson(33, 65)[0]
+    )  # more data, narrower
 
 
 def test_bootstrap_over_trials_is_seeded_and_brackets_the_mean():
@@ -343,7 +375,12 @@ def test_the_report_says_whether_5type_beats_each_system_beyond_the_intervals():
     def row(removed, placed):
         return {"removal_rate": removed / placed, "removal_ci": wilson(removed, placed)}
 
-    summary = {"5type": row(100, 130), "2type": row(60, 130), "1type": row(112, 130), "5type+history": row(129, 130)}
+    summary = {
+        "5type": row(100, 130),
+        "2type": row(60, 130),
+        "1type": row(112, 130),
+        "5type+history": row(129, 130),
+    }
     verdicts = {c["system"]: c["verdict"] for c in removal_comparison(summary)}
     assert verdicts == {"2type": "beats", "1type": "overlap", "5type+history": "below"}
     text = comparison_markdown(summary)
@@ -365,14 +402,17 @@ def test_the_trial_pool_retries_a_dead_worker_and_stops_at_an_error():
     logs: list[str] = []
     dies = TaskPool(os._exit, workers=1, on_result=lambda k, r: None, max_retries=1, log=logs.append)
     assert dies.run([17]) == [17]
-    assert logs == ["task 17: its worker process died (exit code 17); retrying (1/1)",
-                    "task 17: giving up after 1 retries (its worker process died (exit code 17))"], logs
+    assert logs == [
+        "task 17: its worker process died (exit code 17); retrying (1/1)",
+        "task 17: giving up after 1 retries (its worker process died (exit code 17))",
+    ], logs
     got: dict = {}
     halves = TaskPool(operator.truediv, (2,), workers=2, on_result=got.__setitem__, retry_errors=False)
     assert halves.run([4, 6, 8]) == [] and got == {4: 2.0, 6: 3.0, 8: 4.0}
     got.clear()
-    by_zero = TaskPool(operator.truediv, (0,), workers=1, on_result=got.__setitem__, retry_errors=False,
-                       log=logs.append)
+    by_zero = TaskPool(
+        operator.truediv, (0,), workers=1, on_result=got.__setitem__, retry_errors=False, log=logs.append
+    )
     with pytest.raises(ZeroDivisionError):
         by_zero.run([1])
     assert got == {}

@@ -39,8 +39,10 @@ def test_fast_trials_agree_with_converged_trials():
     fast, slow = np.array(fast), np.array(slow)
     assert len(fast) >= 200
     agreement = float((fast == slow).mean())
-    print(f"agreement {agreement:.4f} on {len(fast)} attempts; fast/converged steps {fast_steps / slow_steps:.3f}; "
-          f"positive rate converged {(slow == 1).mean():.3f}")
+    print(
+        f"agreement {agreement:.4f} on {len(fast)} attempts; fast/converged steps {fast_steps / slow_steps:.3f}; "
+        f"positive rate converged {(slow == 1).mean():.3f}"
+    )
     assert agreement >= 0.97, (agreement, fast, slow)
     assert 0.1 < (slow == 1).mean() < 0.9  # a set that tests something: both outcomes occur
     # the shortcuts cut the expensive, contact-rich ends of the close and the hold (0.55 of

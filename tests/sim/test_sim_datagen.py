@@ -28,8 +28,20 @@ from multigrasp.sim.card import dataset_card
 from multigrasp.sim.datagen import CRASH_ENV, HOLD_ENV, DatagenConfig, make_shard, run
 
 TINY = {"seed": 3, "shards": 3, "candidates_per_shard": 2, "max_samples_per_shard": 4, "k": 40, "max_kept": 2}
-ARRAYS = ("points", "point_offsets", "point_view", "camera_poses", "object_id", "object_scale", "object_mass",
-          "cand_positions", "cand_rotations", "cand_sample", "labels", "cand_collided")
+ARRAYS = (
+    "points",
+    "point_offsets",
+    "point_view",
+    "camera_poses",
+    "object_id",
+    "object_scale",
+    "object_mass",
+    "cand_positions",
+    "cand_rotations",
+    "cand_sample",
+    "labels",
+    "cand_collided",
+)
 
 
 def _same(a: dict, b: dict) -> bool:
@@ -55,7 +67,9 @@ def test_shards_have_the_documented_format(reference):
         # a collided type is never labelled held
         assert not np.any(d["cand_collided"] & (d["labels"] == 1))
         rot = d["cand_rotations"].astype(float)
-        np.testing.assert_allclose(rot @ rot.transpose(0, 2, 1), np.broadcast_to(np.eye(3), rot.shape), atol=1e-5)
+        np.testing.assert_allclose(
+            rot @ rot.transpose(0, 2, 1), np.broadcast_to(np.eye(3), rot.shape), atol=1e-5
+        )
 
 
 def test_labelling_is_deterministic_for_a_seed(reference, tmp_path):
@@ -68,10 +82,29 @@ def test_labelling_is_deterministic_for_a_seed(reference, tmp_path):
 
 def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(reference, tmp_path):
     out = tmp_path / "shards"
-    cmd = [sys.executable, "-m", "multigrasp.cli", "datagen", "--out", str(out), "--workers", "1", "--quiet",
-           "--seed", "3", "--shards", "3", "--candidates-per-shard", "2", "--max-samples-per-shard", "4"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "multigrasp.cli",
+        "datagen",
+        "--out",
+        str(out),
+        "--workers",
+        "1",
+        "--quiet",
+        "--seed",
+        "3",
+        "--shards",
+        "3",
+        "--candidates-per-shard",
+        "2",
+        "--max-samples-per-shard",
+        "4",
+    ]
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    proc = subprocess.Popen(
+        cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
     try:
         deadline = time.time() + 900
         while not list_shards(out) and time.time() < deadline:
@@ -93,8 +126,12 @@ def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(refer
         assert final[i].stat().st_mtime_ns == mtime  # finished shards are not redone
     # resuming gives exactly what an uninterrupted run gives
     ref_dir = tmp_path / "uninterrupted"
-    run(DatagenConfig(out=str(ref_dir), seed=3, shards=3, candidates_per_shard=2, max_samples_per_shard=4),
-        workers=0, progress=False, log=lambda m: None)
+    run(
+        DatagenConfig(out=str(ref_dir), seed=3, shards=3, candidates_per_shard=2, max_samples_per_shard=4),
+        workers=0,
+        progress=False,
+        log=lambda m: None,
+    )
     for i, path in list_shards(ref_dir).items():
         assert _same(load_shard(path), load_shard(final[i]))
 
@@ -114,8 +151,9 @@ def test_a_crashed_worker_loses_only_its_shard_and_it_is_retried(reference, tmp_
         assert _same(load_shard(path), reference[i])
 
 
-def test_a_crash_while_the_other_worker_is_mid_shard_charges_only_the_crashed_shard(reference, tmp_path,
-                                                                                    monkeypatch):
+def test_a_crash_while_the_other_worker_is_mid_shard_charges_only_the_crashed_shard(
+    reference, tmp_path, monkeypatch
+):
     """Two workers: shard 1's worker dies while shard 0's is mid-shard (held there by
     HOLD_ENV until its pool is gone, whatever the load). Shard 1 is charged a retry, shard
     0 and the not-yet-started ones go back uncharged, a fresh pool makes them all."""
@@ -124,8 +162,9 @@ def test_a_crash_while_the_other_worker_is_mid_shard_charges_only_the_crashed_sh
     monkeypatch.setenv(HOLD_ENV, f"0:{marker}")
     logs: list[str] = []
     out = tmp_path / "shards"
-    totals = run(DatagenConfig(out=str(out), **{**TINY, "max_retries": 1}), workers=2, progress=False,
-                 log=logs.append)
+    totals = run(
+        DatagenConfig(out=str(out), **{**TINY, "max_retries": 1}), workers=2, progress=False, log=logs.append
+    )
     assert marker.exists()
     assert totals["failed_shards"] == [], logs
     assert "shard 1: its worker process died (exit code 17); retrying (1/1)" in logs, logs
@@ -207,9 +246,25 @@ def test_corrupt_shard_is_a_clear_error_naming_the_file(tmp_path):
         load_shard(bad)
     with pytest.raises(ShardError, match=str(bad)):
         dataset_card(tmp_path)
-    proc = subprocess.run([sys.executable, "-m", "multigrasp.cli", "datagen", "--card", "--out", str(tmp_path),
-                           "--card-json", str(tmp_path / "c.json"), "--card-readme", str(tmp_path / "c.md")],
-                          capture_output=True, text=True, timeout=120, check=False)
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "multigrasp.cli",
+            "datagen",
+            "--card",
+            "--out",
+            str(tmp_path),
+            "--card-json",
+            str(tmp_path / "c.json"),
+            "--card-readme",
+            str(tmp_path / "c.md"),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+    )
     assert proc.returncode == 2 and str(bad) in proc.stderr
 
 
@@ -247,7 +302,9 @@ def test_points_are_stored_compactly_and_older_float16_shards_read_and_convert_u
     new.write_bytes(old.read_bytes())
     size = new.stat().st_size
     assert compact_shard(new) and not compact_shard(new)  # the second call finds it compact
-    assert _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size  # 0.59 on the data/shards of 2026-12-17
+    assert (
+        _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size
+    )  # 0.59 on the data/shards of 2026-12-17
     new_crops = load_dataset(new, 64, cache_dir=tmp_path / "cache", progress=False)
     assert np.array_equal(new_crops.labels, old_crops.labels) and len(new_crops) == len(old_crops) > 0
 
@@ -277,7 +334,12 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
     shutil.copy(list_shards(Path(reference[0]["meta_dict"]["out"]))[0], out / shard_name(0))
     for change in ({"seed": 4}, {"k": 30}, {"sim": {"close_static_rad": 0.02}}):
         with pytest.raises(InputError, match=shard_name(0)):
-            run(DatagenConfig(out=str(out), **{**TINY, **change}), workers=0, progress=False, log=lambda m: None)
+            run(
+                DatagenConfig(out=str(out), **{**TINY, **change}),
+                workers=0,
+                progress=False,
+                log=lambda m: None,
+            )
 
 
 def test_committed_shards_stay_resumable_with_the_default_trial():
@@ -295,18 +357,27 @@ def test_committed_shards_stay_resumable_with_the_default_trial():
     assert set(LATE_OPTIONS) <= set(meta["sim"])
     config = {k: v for k, v in meta["config"].items() if k not in ("sim",)}
     n = max(shards) + 1
-    assert pending(DatagenConfig(out=str(data), shards=n, **config), log=lambda m: None) == \
-        [i for i in range(n) if i not in shards]
+    assert pending(DatagenConfig(out=str(data), shards=n, **config), log=lambda m: None) == [
+        i for i in range(n) if i not in shards
+    ]
     with pytest.raises(InputError, match=f"{shard_name(min(shards))}.*--trial"):
-        pending(DatagenConfig(out=str(data), shards=n, sim=trial_overrides("fast-150"), **config), log=lambda m: None)
+        pending(
+            DatagenConfig(out=str(data), shards=n, sim=trial_overrides("fast-150"), **config),
+            log=lambda m: None,
+        )
 
 
 def test_ray_runs_the_same_shard_tasks(reference, tmp_path):
     ray = pytest.importorskip("ray")
     out = tmp_path / "ray"
     try:
-        totals = run(DatagenConfig(out=str(out), **{**TINY, "shards": 2}), workers=1, ray_address="local",
-                     progress=False, log=lambda m: None)
+        totals = run(
+            DatagenConfig(out=str(out), **{**TINY, "shards": 2}),
+            workers=1,
+            ray_address="local",
+            progress=False,
+            log=lambda m: None,
+        )
     finally:
         ray.shutdown()
     assert totals["shards"] == 2 and totals["failed_shards"] == []
@@ -320,12 +391,34 @@ def test_sigterm_stops_datagen_at_once_and_keeps_whole_shards(tmp_path):
     import psutil
 
     out = tmp_path / "shards"
-    cmd = [sys.executable, "-m", "multigrasp.cli", "datagen", "--out", str(out), "--workers", "1", "--quiet",
-           "--seed", "3", "--shards", "50", "--candidates-per-shard", "2", "--max-samples-per-shard", "4"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "multigrasp.cli",
+        "datagen",
+        "--out",
+        str(out),
+        "--workers",
+        "1",
+        "--quiet",
+        "--seed",
+        "3",
+        "--shards",
+        "50",
+        "--candidates-per-shard",
+        "2",
+        "--max-samples-per-shard",
+        "4",
+    ]
     err_path = tmp_path / "stderr.txt"
     with open(err_path, "wb") as err:
-        proc = subprocess.Popen(cmd, env={**os.environ, "OMP_NUM_THREADS": "1"}, stdout=subprocess.DEVNULL,
-                                stderr=err, start_new_session=True)
+        proc = subprocess.Popen(
+            cmd,
+            env={**os.environ, "OMP_NUM_THREADS": "1"},
+            stdout=subprocess.DEVNULL,
+            stderr=err,
+            start_new_session=True,
+        )
     try:
         deadline = time.time() + 900
         while not list_shards(out) and time.time() < deadline:

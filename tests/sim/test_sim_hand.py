@@ -121,8 +121,10 @@ def test_pincher_lifts_a_thin_part_with_its_fingertips_only():
         c = np.array([0.0, 0.0, 0.05])
         result = world.attempt(c, TOP_DOWN, SPEC.type_index("pincher"))
         assert result.label == HELD, result
-        stages = {world.hand.stage_of_link.get(cp[3], -1)
-                  for cp in world.p.getContactPoints(bodyA=world.hand.body, bodyB=world.obj)}
+        stages = {
+            world.hand.stage_of_link.get(cp[3], -1)
+            for cp in world.p.getContactPoints(bodyA=world.hand.body, bodyB=world.obj)
+        }
         assert stages == {2}
     finally:
         world.close()
@@ -145,7 +147,9 @@ def test_simulated_links_match_the_filters_boxes_in_every_mode():
             world.p.performCollisionDetection()
             boxes = SPEC.finger_boxes(mode)
             links = [-1] + [j for js in h.joints for j in js]
-            corners = [SPEC.collision_boxes(0).shifted(SPEC.palm_offsets[0]).corners()[0]] + list(boxes.corners())
+            corners = [SPEC.collision_boxes(0).shifted(SPEC.palm_offsets[0]).corners()[0]] + list(
+                boxes.corners()
+            )
             for link, box in zip(links, corners):
                 world_c = box @ pose[:3, :3].T + pose[:3, 3]
                 lo, hi = (np.array(v) for v in world.p.getAABB(h.body, link))

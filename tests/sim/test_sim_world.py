@@ -33,8 +33,11 @@ def test_objects_rest_on_the_plane_after_attempts_on_earlier_objects(world):
         assert 0.0 < z < 0.2
         # an attempt ends with the support removed: the pairs stay disabled for this id
         top = world.p.getAABB(body)[1][2]
-        result = world.attempt(np.array([*world.p.getBasePositionAndOrientation(body)[0][:2], top]),
-                               np.diag([1.0, -1.0, -1.0]), 3)  # basic precision from above
+        result = world.attempt(
+            np.array([*world.p.getBasePositionAndOrientation(body)[0][:2], top]),
+            np.diag([1.0, -1.0, -1.0]),
+            3,
+        )  # basic precision from above
         assert not result.reason.startswith("sim_failure"), result
     assert len(set(ids)) < len(ids)  # PyBullet did reuse an id: the case that used to fail
 

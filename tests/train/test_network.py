@@ -56,7 +56,9 @@ def box_scene(n: int, n_points: int, seed: int) -> tuple[np.ndarray, np.ndarray]
         y = np.cross(z, x)
         rot = np.stack([x, y, z], axis=1)
         c = np.eye(3)[a] * half[a]
-        got, valid = encode.crop(pts, Candidates(c[None], rot[None], np.zeros(1, np.int64)), n_points=n_points, seed=i)
+        got, valid = encode.crop(
+            pts, Candidates(c[None], rot[None], np.zeros(1, np.int64)), n_points=n_points, seed=i
+        )
         if not valid[0]:
             continue
         width, depth = 2 * half[b], 2 * half[a]
@@ -232,7 +234,16 @@ def test_save_load_round_trip(tmp_path):
     assert np.abs(a.score(crops) - ref).max() < 0.01
     assert path16.stat().st_size < 0.7 * (tmp_path / "fp32.pt").stat().st_size
     card = a.card
-    for key in ("config", "type_names", "gripper_hash", "n_points", "crop_box", "dataset_hash", "metrics", "version"):
+    for key in (
+        "config",
+        "type_names",
+        "gripper_hash",
+        "n_points",
+        "crop_box",
+        "dataset_hash",
+        "metrics",
+        "version",
+    ):
         assert key in card
     assert card["n_points"] == 256 and card["type_names"] == spec.type_names
 
@@ -298,7 +309,9 @@ def test_bf16_autocast_stays_within_0_02_of_fp32(tmp_path):
         assert not auto.bf16 and auto.bf16_speedup is None
     else:  # bf16 only where it is both close to fp32 and faster on the probe
         close = auto.bf16_error is not None and auto.bf16_error <= 0.02
-        assert auto.bf16 == (close and auto.bf16_speedup is not None and auto.bf16_speedup >= BF16_MIN_SPEEDUP)
+        assert auto.bf16 == (
+            close and auto.bf16_speedup is not None and auto.bf16_speedup >= BF16_MIN_SPEEDUP
+        )
 
 
 def test_bf16_batches_come_in_few_shapes_and_padding_changes_no_score(tmp_path):
@@ -331,7 +344,9 @@ def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
     model, crops = _trained_compact()
     plain = load_model(_save(tmp_path, model, spec, "plain.pt"), spec, bf16=False)
     averaged = load_model(
-        _save(tmp_path, model, spec, "avg.pt", extra={"inference": {"mirror_average": True}}), spec, bf16=False
+        _save(tmp_path, model, spec, "avg.pt", extra={"inference": {"mirror_average": True}}),
+        spec,
+        bf16=False,
     )
     mirrored = crops * np.array([1, -1, 1], np.float32)
     assert averaged.mirror_average and not plain.mirror_average
@@ -339,7 +354,9 @@ def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
     expected = 0.5 * (plain.score(crops) + plain.score(mirrored))
     assert np.allclose(averaged.score(crops), expected, atol=1e-6)
     assert np.allclose(averaged.score(mirrored), averaged.score(crops), atol=1e-6)
-    assert not np.allclose(plain.score(mirrored), plain.score(crops), atol=1e-3)  # the plain net is not symmetric
+    assert not np.allclose(
+        plain.score(mirrored), plain.score(crops), atol=1e-3
+    )  # the plain net is not symmetric
     averaged.chunk = 5  # chunking does not change the answer
     assert np.allclose(averaged.score(crops), expected, atol=1e-6)
     chunk = plain.chunk

@@ -108,7 +108,11 @@ def test_dataset_crops_cache_and_splits(shard, tmp_path):
     assert len(list(tmp_path.glob("crops-*.npz"))) == 1
     obj = make_split(ds, "object", seed=0)
     test_objs = set(ds.object_id[obj.test])
-    assert test_objs and not test_objs & set(ds.object_id[obj.train]) and not test_objs & set(ds.object_id[obj.val])
+    assert (
+        test_objs
+        and not test_objs & set(ds.object_id[obj.train])
+        and not test_objs & set(ds.object_id[obj.val])
+    )
     rnd = make_split(ds, "random", seed=0)
     assert len(rnd.test) == round(0.15 * len(ds))
     assert not set(rnd.test) & set(rnd.train) and not set(rnd.val) & set(rnd.train)
@@ -119,8 +123,19 @@ def test_dataset_crops_cache_and_splits(shard, tmp_path):
 
 def test_train_learns_writes_card_and_resumes(box_shard, tmp_path):
     out = tmp_path / "m.pt"
-    opts = TrainOptions(config="compact", split="random", seed=0, data=str(box_shard), out=str(out), epochs=6, batch_size=16,
-                        patience=100, cache_dir=str(tmp_path / "cache"), progress=False, threads=1)
+    opts = TrainOptions(
+        config="compact",
+        split="random",
+        seed=0,
+        data=str(box_shard),
+        out=str(out),
+        epochs=6,
+        batch_size=16,
+        patience=100,
+        cache_dir=str(tmp_path / "cache"),
+        progress=False,
+        threads=1,
+    )
     card = train(opts)
     m = card["metrics"]["random"]
     # learned from geometry: clearly better than predicting each type's majority class
@@ -145,8 +160,18 @@ def test_train_learns_writes_card_and_resumes(box_shard, tmp_path):
 
 def test_two_type_training(shard, tmp_path):
     out = tmp_path / "2type.pt"
-    card = train(TrainOptions(split="object", data=str(shard), out=str(out), epochs=1, types=["basic_power", "basic_precision"],
-                              cache_dir=str(tmp_path / "c"), progress=False, threads=1))
+    card = train(
+        TrainOptions(
+            split="object",
+            data=str(shard),
+            out=str(out),
+            epochs=1,
+            types=["basic_power", "basic_precision"],
+            cache_dir=str(tmp_path / "c"),
+            progress=False,
+            threads=1,
+        )
+    )
     assert card["type_names"] == ["basic_power", "basic_precision"] and card["n_types"] == 2
     assert set(card["metrics"]["object"]["types"]) == {"basic_power", "basic_precision"}
 
@@ -159,17 +184,37 @@ def test_warm_start_carries_a_models_weights_over(shard, tmp_path):
 
     src = train_quick(shard, tmp_path / "src.pt", seed=0, steps=20)
     out = tmp_path / "warm.pt"
-    card = train(TrainOptions(split="object", data=str(shard), out=str(out), epochs=0, warm_start=str(src),
-                              cache_dir=str(tmp_path / "c"), progress=False, threads=1))
+    card = train(
+        TrainOptions(
+            split="object",
+            data=str(shard),
+            out=str(out),
+            epochs=0,
+            warm_start=str(src),
+            cache_dir=str(tmp_path / "c"),
+            progress=False,
+            threads=1,
+        )
+    )
     assert card["warm_start"]["file"] == "src.pt" and card["warm_start"]["member"] == 0
     a, b = read_model_file(src)[0].state_dict(), read_model_file(out)[0].state_dict()
     for k, v in a.items():
         if v.is_floating_point() and "running" not in k:  # batch-norm statistics are recomputed
             assert torch.equal(v, b[k]), k
     with pytest.raises(InputError, match="warm-start"):
-        train(TrainOptions(split="object", data=str(shard), out=str(tmp_path / "x.pt"), epochs=0,
-                           warm_start=str(src), types=["pincher"], cache_dir=str(tmp_path / "c"),
-                           progress=False, threads=1))
+        train(
+            TrainOptions(
+                split="object",
+                data=str(shard),
+                out=str(tmp_path / "x.pt"),
+                epochs=0,
+                warm_start=str(src),
+                types=["pincher"],
+                cache_dir=str(tmp_path / "c"),
+                progress=False,
+                threads=1,
+            )
+        )
 
 
 def test_quick_model_is_trained_not_random(shard, tmp_path):
@@ -182,27 +227,63 @@ def test_quick_model_is_trained_not_random(shard, tmp_path):
 def test_cli_train_and_evaluate(shard, tmp_path):
     out = tmp_path / "cli.pt"
     env_py = [sys.executable, "-m", "multigrasp.cli"]
-    subprocess.run(env_py + ["train", "--data", str(shard), "--out", str(out), "--epochs", "1", "--split", "object",
-                             "--threads", "1", "--mirror", "0.25", "--balance"],
-                   check=True, capture_output=True, text=True, timeout=300)
+    subprocess.run(
+        env_py
+        + [
+            "train",
+            "--data",
+            str(shard),
+            "--out",
+            str(out),
+            "--epochs",
+            "1",
+            "--split",
+            "object",
+            "--threads",
+            "1",
+            "--mirror",
+            "0.25",
+            "--balance",
+        ],
+        check=True,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     recipe = load_model(out).card["training"]  # the recipe options reach the trainer and the card
     assert recipe["mirror"] == 0.25 and recipe["class_weights"] is not None
-    res = subprocess.run(env_py + ["evaluate", str(out), "--data", str(shard), "--split", "object",
-                                   "--out", str(tmp_path / "table")], check=True, capture_output=True, text=True,
-                         timeout=300)
+    res = subprocess.run(
+        env_py
+        + ["evaluate", str(out), "--data", str(shard), "--split", "object", "--out", str(tmp_path / "table")],
+        check=True,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert "avg acc" in res.stdout and "majority class" in res.stdout
     data = json.loads((tmp_path / "table.json").read_text())
     assert data[str(out)]["split"]["kind"] == "object"
-    refused = subprocess.run(env_py + ["evaluate", str(out), "--data", str(shard), "--split", "random"],
-                             check=False, capture_output=True, text=True, timeout=300)
+    refused = subprocess.run(
+        env_py + ["evaluate", str(out), "--data", str(shard), "--split", "random"],
+        check=False,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert refused.returncode == 2 and "trained on the 'object' split" in refused.stderr
 
 
 def test_combined_vs_separate_table(shard, tmp_path, capsys):
     from multigrasp.cli import main as cli
 
-    common = {"split": "object", "data": str(shard), "epochs": 1, "cache_dir": str(tmp_path / "c"),
-              "progress": False, "threads": 1}
+    common = {
+        "split": "object",
+        "data": str(shard),
+        "epochs": 1,
+        "cache_dir": str(tmp_path / "c"),
+        "progress": False,
+        "threads": 1,
+    }
     comb = tmp_path / "combined.pt"
     sep = tmp_path / "separate.pt"
     train(TrainOptions(out=str(comb), **common))
@@ -247,11 +328,19 @@ def test_objects_that_fell_through_the_support_plane_are_dropped(box_shard, tmp_
     from multigrasp.sim.label import TABLE_PLANE
 
     assert tuple(SUPPORT_PLANE) == tuple(TABLE_PLANE)
-    rest = load_dataset(_shifted_shard(box_shard, tmp_path / "rest.npz", 0.3, {}), 64, cache_dir=tmp_path / "c",
-                        progress=False)
+    rest = load_dataset(
+        _shifted_shard(box_shard, tmp_path / "rest.npz", 0.3, {}),
+        64,
+        cache_dir=tmp_path / "c",
+        progress=False,
+    )
     sunk = {1: -9.4, 5: -9.4, 9: -0.7}
-    fell = load_dataset(_shifted_shard(box_shard, tmp_path / "fell.npz", 0.3, sunk), 64, cache_dir=tmp_path / "c",
-                        progress=False)
+    fell = load_dataset(
+        _shifted_shard(box_shard, tmp_path / "fell.npz", 0.3, sunk),
+        64,
+        cache_dir=tmp_path / "c",
+        progress=False,
+    )
     with np.load(box_shard) as z:
         per_sample = np.bincount(z["cand_sample"], minlength=len(z["object_id"]))
     lost = int(sum(per_sample[s] for s in sunk))
@@ -260,8 +349,12 @@ def test_objects_that_fell_through_the_support_plane_are_dropped(box_shard, tmp_
     kept = ~np.isin(rest.sample, list(sunk))
     assert np.array_equal(fell.crops, rest.crops[kept]) and np.array_equal(fell.labels, rest.labels[kept])
     # a hand-made shard without a support plane (no "sim" in its meta) is not filtered
-    free = load_dataset(_shifted_shard(box_shard, tmp_path / "free.npz", 0.0, sunk, sim_meta=False), 64,
-                        cache_dir=tmp_path / "c", progress=False)
+    free = load_dataset(
+        _shifted_shard(box_shard, tmp_path / "free.npz", 0.0, sunk, sim_meta=False),
+        64,
+        cache_dir=tmp_path / "c",
+        progress=False,
+    )
     assert len(free) == len(rest) and free.excluded == {"off_support": 0}
 
 
@@ -277,7 +370,9 @@ def test_hand_is_mirror_symmetric_in_y():
     for t in range(spec.n_types):
         for boxes in (spec.collision_boxes(t), spec.swept_boxes(t)):
             mirrored = [c * flip for c in boxes.corners()]
-            assert corner_sets(boxes) == sorted(tuple(np.round(np.sort(c, axis=0).ravel(), 6)) for c in mirrored)
+            assert corner_sets(boxes) == sorted(
+                tuple(np.round(np.sort(c, axis=0).ravel(), 6)) for c in mirrored
+            )
             assert not np.allclose(boxes.corners() * np.array([-1.0, 1.0, 1.0]), boxes.corners())  # x is not
 
 
@@ -315,8 +410,14 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
     tested on the members' split; members trained unlike are refused with exit 2."""
     from multigrasp.cli import main as cli
 
-    common = {"split": "object", "data": str(shard), "epochs": 1, "cache_dir": str(tmp_path / "c"),
-              "progress": False, "threads": 1}
+    common = {
+        "split": "object",
+        "data": str(shard),
+        "epochs": 1,
+        "cache_dir": str(tmp_path / "c"),
+        "progress": False,
+        "threads": 1,
+    }
     paths = [tmp_path / f"s{s}.pt" for s in (0, 1)]
     for s, p in enumerate(paths):
         train(TrainOptions(out=str(p), seed=s, **common))
@@ -329,13 +430,30 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
     assert ens.card["params"] == sum(m.card["params"] for m in members)
     assert ens.mirror_average and ens.card["split"] == members[0].card["split"]
     crops = load_dataset(shard, 256, cache_dir=tmp_path / "c", progress=False).crops[:40].astype(np.float32)
-    np.testing.assert_allclose(ens.score(crops), np.mean([m.score(crops) for m in members], axis=0), atol=1e-5)
+    np.testing.assert_allclose(
+        ens.score(crops), np.mean([m.score(crops) for m in members], axis=0), atol=1e-5
+    )
     assert {"avg_acc", "avg_auc", "types"} <= ens.card["metrics"]["object"].keys()
     assert [e["seed"] for e in ens.card["ensemble_of"]] == [0, 1]
     assert json.loads(out.with_suffix(".json").read_text())["arch"] == "ensemble"
     other = tmp_path / "2type.pt"
     train(TrainOptions(out=str(other), types=["basic_power", "basic_precision"], **common))
-    res = subprocess.run([sys.executable, "-m", "multigrasp.cli", "ensemble", str(paths[0]), str(other), "--out",
-                          str(tmp_path / "bad.pt"), "--data", str(shard)], capture_output=True, text=True, timeout=300,
-                         check=False)
+    res = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "multigrasp.cli",
+            "ensemble",
+            str(paths[0]),
+            str(other),
+            "--out",
+            str(tmp_path / "bad.pt"),
+            "--data",
+            str(shard),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
     assert res.returncode == 2 and "type_names" in res.stderr and not (tmp_path / "bad.pt").exists()

@@ -44,13 +44,21 @@ def _pairs(values: list[str] | None, systems: list[str], what: str) -> dict[str,
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--url", action="append", help="service URL for every system, or SYSTEM=URL (repeat)")
-    parser.add_argument("--model", action="append",
-                        help="start a local service: model file for every system, or SYSTEM=PATH (repeat)")
-    parser.add_argument("--systems", default="5type,2type,1type",
-                        help="comma-separated: 5type,2type,1type and, beyond the paper, 5type+history,5type+segments")
+    parser.add_argument(
+        "--model",
+        action="append",
+        help="start a local service: model file for every system, or SYSTEM=PATH (repeat)",
+    )
+    parser.add_argument(
+        "--systems",
+        default="5type,2type,1type",
+        help="comma-separated: 5type,2type,1type and, beyond the paper, 5type+history,5type+segments",
+    )
     parser.add_argument("--trials", type=int, default=10, help="trials per seed and system")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--seeds", help="comma-separated seeds, each with --trials trials, pooled (OUT/seed{S})")
+    parser.add_argument(
+        "--seeds", help="comma-separated seeds, each with --trials trials, pooled (OUT/seed{S})"
+    )
     parser.add_argument("--out", default="runs/clear/default")
     parser.add_argument("--workers", type=int, default=1, help="trials in parallel processes")
     parser.add_argument("--large", type=int, default=3, help="large upright objects per scene")
@@ -58,11 +66,17 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--candidates", type=int, default=400, help="k of the first generation round")
     parser.add_argument("--max-attempts", type=int, default=60, help="safety cap per trial (reported if hit)")
     parser.add_argument("--api-key", help="bearer key of the service(s)")
-    parser.add_argument("--report-outcomes", action="store_true",
-                        help="report every executed grasp's outcome to the service (--url of a service started "
-                             "with MULTIGRASP_OUTCOMES=true)")
-    parser.add_argument("--smoke", action="store_true",
-                        help="1 trial, 1 large + 2 pile objects, first system only, at most 15 attempts: checks the whole path")
+    parser.add_argument(
+        "--report-outcomes",
+        action="store_true",
+        help="report every executed grasp's outcome to the service (--url of a service started "
+        "with MULTIGRASP_OUTCOMES=true)",
+    )
+    parser.add_argument(
+        "--smoke",
+        action="store_true",
+        help="1 trial, 1 large + 2 pile objects, first system only, at most 15 attempts: checks the whole path",
+    )
     parser.add_argument("--no-progress", action="store_true")
 
 
@@ -75,7 +89,10 @@ def main(args: argparse.Namespace) -> int:
     try:
         seeds = [int(v) for v in args.seeds.split(",") if v.strip()] if args.seeds else [args.seed]
     except ValueError:
-        print(f"multigrasp clear-table: --seeds takes comma-separated integers, got {args.seeds!r}", file=sys.stderr)
+        print(
+            f"multigrasp clear-table: --seeds takes comma-separated integers, got {args.seeds!r}",
+            file=sys.stderr,
+        )
         return 2
     if args.smoke:
         systems, args.trials, args.large, args.pile = systems[:1], 1, 1, 2
@@ -89,10 +106,20 @@ def main(args: argparse.Namespace) -> int:
         if not Path(path).is_file():
             print(f"multigrasp clear-table: model file {path} does not exist", file=sys.stderr)
             return 2
-    cfg = ClearConfig(urls=urls, out=args.out, systems=systems, trials=args.trials, seed=seeds[0],
-                      n_large=args.large, n_pile=args.pile, k=args.candidates, max_attempts=args.max_attempts,
-                      workers=args.workers, api_key=args.api_key,
-                      report_outcomes=args.report_outcomes)
+    cfg = ClearConfig(
+        urls=urls,
+        out=args.out,
+        systems=systems,
+        trials=args.trials,
+        seed=seeds[0],
+        n_large=args.large,
+        n_pile=args.pile,
+        k=args.candidates,
+        max_attempts=args.max_attempts,
+        workers=args.workers,
+        api_key=args.api_key,
+        report_outcomes=args.report_outcomes,
+    )
     try:
         if models:
             with serving(models, Path(args.out) / "logs") as served:
@@ -103,9 +130,16 @@ def main(args: argparse.Namespace) -> int:
     except InputError as exc:
         print(f"multigrasp clear-table: {exc}", file=sys.stderr)
         return 2
-    meta = {"trials": cfg.trials * len(seeds), "seed": cfg.seed, "seeds": seeds, "n_large": cfg.n_large,
-            "n_pile": cfg.n_pile,
-            "systems": systems, "k": cfg.k, "fingerprint": cfg.fingerprint()}
+    meta = {
+        "trials": cfg.trials * len(seeds),
+        "seed": cfg.seed,
+        "seeds": seeds,
+        "n_large": cfg.n_large,
+        "n_pile": cfg.n_pile,
+        "systems": systems,
+        "k": cfg.k,
+        "fingerprint": cfg.fingerprint(),
+    }
     summary = report.write(args.out, results, meta)
     report.print_summary(summary)
     print(f"\nreport: {Path(args.out) / 'report.md'}")

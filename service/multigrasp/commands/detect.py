@@ -30,7 +30,8 @@ import numpy as np
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "scene", type=Path,
+        "scene",
+        type=Path,
         help="scene file: .npz (points_i + camera_pose_i), .ply, .pcd or .npy; or a depth image .png / .npy "
         "with --intrinsics",
     )
@@ -57,13 +58,16 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "the 9 numbers of CameraInfo K, or a JSON file ({fx, fy, cx, cy, width, height} or {K})",
     )
     parser.add_argument(
-        "--depth-scale", type=float, help="metres per depth unit (default 0.001 for 16-bit images, 1 for float)"
+        "--depth-scale",
+        type=float,
+        help="metres per depth unit (default 0.001 for 16-bit images, 1 for float)",
     )
     parser.add_argument("--k", type=int, default=None, help="num_candidates (server default 400)")
     parser.add_argument("--top-k", type=int, default=10)
     parser.add_argument("--types", nargs="+", help="grasp types to consider (default all)")
     parser.add_argument(
-        "--table", default="auto",
+        "--table",
+        default="auto",
         help="'auto' (RANSAC, kept only if it looks like a table), 'none' (no table: keep every point), "
         "or a,b,c,d of a·x+b·y+c·z+d=0",
     )
@@ -73,11 +77,18 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--target", type=float, nargs=6, metavar=("XMIN", "YMIN", "ZMIN", "XMAX", "YMAX", "ZMAX")
     )
-    parser.add_argument("--segments", action="store_true",
-                        help="object-aware candidates: reject grasps whose closing volume holds two objects")
-    parser.add_argument("--failed", type=Path, metavar="FILE",
-                        help="JSON of recent failed grasps: a list of {pose, type} (as in a response's grasps), "
-                        "{\"failures\": [...]}, or a response whose grasps all failed")
+    parser.add_argument(
+        "--segments",
+        action="store_true",
+        help="object-aware candidates: reject grasps whose closing volume holds two objects",
+    )
+    parser.add_argument(
+        "--failed",
+        type=Path,
+        metavar="FILE",
+        help="JSON of recent failed grasps: a list of {pose, type} (as in a response's grasps), "
+        '{"failures": [...]}, or a response whose grasps all failed',
+    )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--timeout", type=float, default=60.0)
 
@@ -116,9 +127,13 @@ def read_failures(path: Path) -> list[dict]:
         raise InputError(f"cannot read {path} as JSON ({exc})", "--failed") from None
     if isinstance(data, dict):
         data = data.get("failures", data.get("grasps"))
-    if not isinstance(data, list) or not all(isinstance(f, dict) and {"pose", "type"} <= set(f) for f in data):
-        raise InputError(f"{path}: give a JSON list of {{pose, type}} (or {{\"failures\": [...]}}, or a response)",
-                         "--failed")
+    if not isinstance(data, list) or not all(
+        isinstance(f, dict) and {"pose", "type"} <= set(f) for f in data
+    ):
+        raise InputError(
+            f'{path}: give a JSON list of {{pose, type}} (or {{"failures": [...]}}, or a response)',
+            "--failed",
+        )
     return [{"pose": f["pose"], "type": f["type"]} for f in data]
 
 
@@ -130,8 +145,9 @@ def _is_number(text: str) -> bool:
     return True
 
 
-def read_depth_scene(path: Path, intrinsics: list[str] | None, depth_scale: float | None,
-                     camera_pose: list[float] | None):
+def read_depth_scene(
+    path: Path, intrinsics: list[str] | None, depth_scale: float | None, camera_pose: list[float] | None
+):
     """A depth image file → ([DepthImage], poses or None): sent as the file's own bytes, the
     intrinsics checked here (by the core's parser) so a typo fails before the upload."""
     from multigrasp_client import DepthImage
@@ -140,8 +156,9 @@ def read_depth_scene(path: Path, intrinsics: list[str] | None, depth_scale: floa
     from multigrasp.errors import InputError
 
     if intrinsics is None:
-        raise InputError(f"{path} is a depth image: give --intrinsics (fx fy cx cy, or CameraInfo K)",
-                         "--intrinsics")
+        raise InputError(
+            f"{path} is a depth image: give --intrinsics (fx fy cx cy, or CameraInfo K)", "--intrinsics"
+        )
     try:
         data = path.read_bytes()
     except OSError as exc:
@@ -256,8 +273,10 @@ def _plot(clouds: list, poses: list[np.ndarray] | None, result, path: Path) -> N
     from multigrasp.gripper import load_gripper
     from multigrasp.plot import plot_grasps
 
-    clouds = [backproject(c.file()[1], c.intrinsics, c.depth_scale) if isinstance(c, DepthImage) else c
-              for c in clouds]
+    clouds = [
+        backproject(c.file()[1], c.intrinsics, c.depth_scale) if isinstance(c, DepthImage) else c
+        for c in clouds
+    ]
     clouds = [c[np.isfinite(c).all(axis=1)] for c in clouds]
     poses = poses or [np.eye(4)] * len(clouds)
     world = np.concatenate([c @ p[:3, :3].T + p[:3, 3] for c, p in zip(clouds, poses)])

@@ -14,8 +14,11 @@ from pathlib import Path
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("models", nargs="+", help="model files (.pt)")
-    parser.add_argument("--split", choices=["random", "object"],
-                        help="the split to report; a model trained on another split is refused")
+    parser.add_argument(
+        "--split",
+        choices=["random", "object"],
+        help="the split to report; a model trained on another split is refused",
+    )
     parser.add_argument("--data", default="data/shards", help="shard folder the models were trained on")
     parser.add_argument("--out", help="write OUT.md and OUT.json (default: beside the first model)")
 
@@ -39,14 +42,25 @@ def main(args: argparse.Namespace) -> int:
         if not res["same_data_as_training"]:
             label += " [data changed since training]"
         rows.append((label, res))
-        results[path] = {"card": {k: card.get(k) for k in ("config", "arch", "params", "type_names",
-                                                               "trained_epochs", "dataset_hash")}, **res}
+        results[path] = {
+            "card": {
+                k: card.get(k)
+                for k in ("config", "arch", "params", "type_names", "trained_epochs", "dataset_hash")
+            },
+            **res,
+        }
     types = rows[0][1]["types"].keys()
     split = rows[0][1]["split"]
-    md = (f"Test split: {split['kind']} (seed {split['seed']}, {split['n_test']} candidates; {split['source']})\n\n"
-          + markdown_table(rows, list(types)))
+    md = (
+        f"Test split: {split['kind']} (seed {split['seed']}, {split['n_test']} candidates; {split['source']})\n\n"
+        + markdown_table(rows, list(types))
+    )
     print(md)
-    out = Path(args.out) if args.out else Path(args.models[0]).with_name(Path(args.models[0]).stem + f"-eval-{split['kind']}")
+    out = (
+        Path(args.out)
+        if args.out
+        else Path(args.models[0]).with_name(Path(args.models[0]).stem + f"-eval-{split['kind']}")
+    )
     out.with_suffix(".md").write_text(md + "\n")
     write_json(out.with_suffix(".json"), results)
     print(f"\nwrote {out.with_suffix('.md')} and {out.with_suffix('.json')}")

@@ -196,8 +196,10 @@ def _export(args: argparse.Namespace) -> int:
         f"train with: multigrasp train --init models/default.pt --data {args.out}"
     )
     if meta["replaced"]:
-        print(f"replaced the folder's earlier export ({', '.join(meta['replaced'])}): an export is a snapshot "
-              "of the store; export to another folder to keep both")
+        print(
+            f"replaced the folder's earlier export ({', '.join(meta['replaced'])}): an export is a snapshot "
+            "of the store; export to another folder to keep both"
+        )
     if meta["skipped"]:
         print(f"skipped: {meta['skipped']}")
     return 0

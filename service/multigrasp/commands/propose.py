@@ -13,9 +13,15 @@ from pathlib import Path
 
 
 def configure(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("scene", type=Path, help="scene file: .npz (points_0.., camera_pose_0..), .ply, .pcd, .npy")
     parser.add_argument(
-        "--camera-pose", action="append", type=float, nargs="+", metavar="V",
+        "scene", type=Path, help="scene file: .npz (points_0.., camera_pose_0..), .ply, .pcd, .npy"
+    )
+    parser.add_argument(
+        "--camera-pose",
+        action="append",
+        type=float,
+        nargs="+",
+        metavar="V",
         help="camera→world pose of a cloud: 7 numbers x y z qx qy qz qw or 16 (4×4 row-major); "
         "repeat once per cloud; overrides poses in the file",
     )
@@ -23,16 +29,27 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=Path("candidates.json"), help="output JSON")
     parser.add_argument("--plot", type=Path, help="also draw the feasible candidates to this PNG")
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--table", default="auto", help="'auto' (RANSAC), 'none', or a,b,c,d of a·x+b·y+c·z+d=0")
+    parser.add_argument(
+        "--table", default="auto", help="'auto' (RANSAC), 'none', or a,b,c,d of a·x+b·y+c·z+d=0"
+    )
     parser.add_argument("--workspace", type=float, nargs=6, metavar=("X0", "Y0", "Z0", "X1", "Y1", "Z1"))
-    parser.add_argument("--target", type=float, nargs=6, metavar=("X0", "Y0", "Z0", "X1", "Y1", "Z1"),
-                        help="sample candidates only inside this box")
+    parser.add_argument(
+        "--target",
+        type=float,
+        nargs=6,
+        metavar=("X0", "Y0", "Z0", "X1", "Y1", "Z1"),
+        help="sample candidates only inside this box",
+    )
     parser.add_argument("--types", nargs="+", help="grasp types allowed (default: all)")
     parser.add_argument("--voxel", type=float, default=0.003, help="voxel size in metres")
     parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
-    parser.add_argument("--obstacles", type=Path, metavar="JSON",
-                        help="static obstacles the hand must miss: a JSON list of {type: box, center, half_extents, "
-                        "quaternion} / {type: mesh, vertices, faces}")
+    parser.add_argument(
+        "--obstacles",
+        type=Path,
+        metavar="JSON",
+        help="static obstacles the hand must miss: a JSON list of {type: box, center, half_extents, "
+        "quaternion} / {type: mesh, vertices, faces}",
+    )
 
 
 def _table(text: str):
@@ -60,8 +77,10 @@ def _poses(values, n_clouds, file_poses):
     if not values:
         return file_poses
     if len(values) != n_clouds:
-        raise InputError(f"{len(values)} --camera-pose for {n_clouds} clouds in the file; give one per cloud",
-                         "--camera-pose")
+        raise InputError(
+            f"{len(values)} --camera-pose for {n_clouds} clouds in the file; give one per cloud",
+            "--camera-pose",
+        )
     out = []
     for i, v in enumerate(values):
         if len(v) == 16:
@@ -69,7 +88,9 @@ def _poses(values, n_clouds, file_poses):
         elif len(v) == 7:
             out.append(as_pose(np.asarray(v), f"--camera-pose[{i}]"))
         else:
-            raise InputError("takes 7 numbers (x y z qx qy qz qw) or 16 (4×4 row-major)", f"--camera-pose[{i}]")
+            raise InputError(
+                "takes 7 numbers (x y z qx qy qz qw) or 16 (4×4 row-major)", f"--camera-pose[{i}]"
+            )
     return out
 
 
@@ -93,10 +114,15 @@ def main(args: argparse.Namespace) -> int:
             except (OSError, ValueError) as exc:
                 raise InputError(f"cannot read obstacles JSON ({exc})", "--obstacles") from None
         options = DetectOptions(
-            num_candidates=args.k, seed=args.seed, table=_table(args.table), voxel_size=args.voxel,
+            num_candidates=args.k,
+            seed=args.seed,
+            table=_table(args.table),
+            voxel_size=args.voxel,
             workspace=None if args.workspace is None else np.reshape(args.workspace, (2, 3)),
             target_box=None if args.target is None else np.reshape(args.target, (2, 3)),
-            grasp_types=args.types, max_retries=0, obstacles=obstacles,
+            grasp_types=args.types,
+            max_retries=0,
+            obstacles=obstacles,
         )
         from multigrasp.detect import warm_up
 
@@ -126,17 +152,19 @@ def main(args: argparse.Namespace) -> int:
             if not prop.mask[i, t] and not why:
                 why.append("type_not_requested")
             reasons[name] = why
-        rows.append({
-            "index": i,
-            "position": cands.positions[i].tolist(),
-            "rotation": r.tolist(),
-            "quaternion": Rotation.from_matrix(r).as_quat().tolist(),
-            "approach": r[:, 2].tolist(),
-            "closing": r[:, 0].tolist(),
-            "feasible": {n: bool(prop.mask[i, t]) for t, n in enumerate(names)},
-            "points_between_fingers": {n: int(feas.points_between[i, t]) for t, n in enumerate(names)},
-            "infeasible_because": {n: w for n, w in reasons.items() if w},
-        })
+        rows.append(
+            {
+                "index": i,
+                "position": cands.positions[i].tolist(),
+                "rotation": r.tolist(),
+                "quaternion": Rotation.from_matrix(r).as_quat().tolist(),
+                "approach": r[:, 2].tolist(),
+                "closing": r[:, 0].tolist(),
+                "feasible": {n: bool(prop.mask[i, t]) for t, n in enumerate(names)},
+                "points_between_fingers": {n: int(feas.points_between[i, t]) for t, n in enumerate(names)},
+                "infeasible_because": {n: w for n, w in reasons.items() if w},
+            }
+        )
     doc = {
         "scene": str(args.scene),
         "gripper": {"name": spec.name, "hash": spec.hash, "types": names},
@@ -147,14 +175,22 @@ def main(args: argparse.Namespace) -> int:
     }
     args.out.write_text(json.dumps(doc, indent=1))
     c = prop.counts
-    print(f"{c['points_in']} points -> {c['after_voxel']} after workspace/table/voxel; "
-          f"{c.get('candidates', 0)} candidates, {c.get('feasible_candidates', 0)} with a feasible type; "
-          f"{c.get('after_scene', 0)} feasible (candidate, type) pairs of {c.get('generated', 0)} "
-          f"in {prop.timings['proposal_ms']:.0f} ms (+ {startup_s:.1f} s start-up) -> {args.out}")
+    print(
+        f"{c['points_in']} points -> {c['after_voxel']} after workspace/table/voxel; "
+        f"{c.get('candidates', 0)} candidates, {c.get('feasible_candidates', 0)} with a feasible type; "
+        f"{c.get('after_scene', 0)} feasible (candidate, type) pairs of {c.get('generated', 0)} "
+        f"in {prop.timings['proposal_ms']:.0f} ms (+ {startup_s:.1f} s start-up) -> {args.out}"
+    )
     if args.plot is not None:
         from multigrasp.plot import plot_grasps
 
-        plot_grasps(prop.scene.points, cands, spec, args.plot, title=f"{args.scene.name}: feasible candidates",
-                    mask=prop.mask)
+        plot_grasps(
+            prop.scene.points,
+            cands,
+            spec,
+            args.plot,
+            title=f"{args.scene.name}: feasible candidates",
+            mask=prop.mask,
+        )
         print(f"plot -> {args.plot}")
     return 0

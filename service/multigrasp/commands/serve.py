@@ -39,7 +39,9 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--model", help="model file (default models/default.pt; MULTIGRASP_MODEL_PATH)")
     parser.add_argument("--workers", type=int, help="worker processes (default 1; MULTIGRASP_WORKERS)")
     parser.add_argument("--log-level", choices=["debug", "info", "warning", "error"])
-    parser.epilog = "Every other setting is an environment variable MULTIGRASP_*; see the README's settings table."
+    parser.epilog = (
+        "Every other setting is an environment variable MULTIGRASP_*; see the README's settings table."
+    )
 
 
 def _multiprocess_metrics_dir() -> str:
@@ -99,6 +101,10 @@ def main(args: argparse.Namespace) -> int:
             server_header=False,
         )
     finally:
-        if metrics_dir and metrics_dir.startswith(tempfile.gettempdir()) and "multigrasp-metrics-" in metrics_dir:
+        if (
+            metrics_dir
+            and metrics_dir.startswith(tempfile.gettempdir())
+            and "multigrasp-metrics-" in metrics_dir
+        ):
             shutil.rmtree(metrics_dir, ignore_errors=True)
     return 0

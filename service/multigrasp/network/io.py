@@ -136,7 +136,9 @@ def check_card(path: str | Path, card: dict, spec: Any = None, n_points: int | N
             f"crop with n_points={card['n_points']} or load a model for {n_points} points",
         )
     if [list(b) for b in CROP_BOX] != [list(b) for b in card["crop_box"]]:
-        raise ModelFileError(path, f"model was trained on crop box {card['crop_box']}, this code uses {CROP_BOX}")
+        raise ModelFileError(
+            path, f"model was trained on crop box {card['crop_box']}, this code uses {CROP_BOX}"
+        )
 
 
 def load_model(

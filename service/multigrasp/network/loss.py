@@ -37,7 +37,9 @@ def summed_cross_entropy(
     ce = ce.view_as(target) * valid
     if class_weights is not None:
         w = class_weights.to(ce.device, ce.dtype)  # n×2
-        ce = ce * torch.gather(w.unsqueeze(0).expand(len(target), -1, -1), 2, target.unsqueeze(-1)).squeeze(-1)
+        ce = ce * torch.gather(w.unsqueeze(0).expand(len(target), -1, -1), 2, target.unsqueeze(-1)).squeeze(
+            -1
+        )
     count = valid.sum(0).clamp(min=1)
     return (ce.sum(0) / count).sum()
 

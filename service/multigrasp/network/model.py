@@ -232,7 +232,9 @@ def resolve_config(config: str | NetConfig | dict) -> NetConfig:
     return CONFIGS[config]
 
 
-def build_model(config: str | NetConfig | dict, n_types: int, arch: str = "combined", members: int = 1) -> nn.Module:
+def build_model(
+    config: str | NetConfig | dict, n_types: int, arch: str = "combined", members: int = 1
+) -> nn.Module:
     """A fresh network for ``n_types`` grasp types: ``arch="combined"`` (one net, n×2 logits,
     the paper's method), ``"separate"`` (n single-type nets, the baseline) or ``"ensemble"``
     (``members`` combined nets averaged; made from trained files by ``train.ensemble``)."""

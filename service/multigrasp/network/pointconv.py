@@ -62,8 +62,11 @@ def _over_batch(kernel, batched: list, *args) -> None:
             _POOL = ThreadPoolExecutor(max_workers=parts, thread_name_prefix="pointconv")
         pool = _POOL
     cuts = [bsz * i // parts for i in range(parts + 1)]
-    futures = [pool.submit(kernel, *(a[lo:hi] for a in batched), *args)
-               for lo, hi in itertools.pairwise(cuts) if hi > lo]
+    futures = [
+        pool.submit(kernel, *(a[lo:hi] for a in batched), *args)
+        for lo, hi in itertools.pairwise(cuts)
+        if hi > lo
+    ]
     for f in futures:
         f.result()
 
@@ -78,8 +81,10 @@ def _gather_sub_relu(per_point: torch.Tensor, nbr: torch.Tensor, shift: torch.Te
     """relu(per_point[nbr] − shift) (B×M×K×C) in one compiled pass (``_kernels``)."""
     bsz, m, k = nbr.shape
     out = torch.empty(bsz, m, k, per_point.shape[-1], dtype=per_point.dtype)
-    _over_batch(_k.gather_sub_relu, [per_point.contiguous().numpy(), nbr.contiguous().numpy(),
-                                     shift.contiguous().numpy(), out.numpy()])
+    _over_batch(
+        _k.gather_sub_relu,
+        [per_point.contiguous().numpy(), nbr.contiguous().numpy(), shift.contiguous().numpy(), out.numpy()],
+    )
     return out
 
 
@@ -197,7 +202,9 @@ def serial_windows(length: int, stride: int, k: int, device=None) -> tuple[torch
     m = max(1, length // stride)
     pad_left = k // 2 - stride // 2
     centres = (torch.arange(m, device=device) * stride + stride // 2).clamp_(max=length - 1)
-    windows = (torch.arange(m, device=device)[:, None] * stride - pad_left + torch.arange(k, device=device)[None])
+    windows = (
+        torch.arange(m, device=device)[:, None] * stride - pad_left + torch.arange(k, device=device)[None]
+    )
     return centres, windows.clamp_(0, length - 1), pad_left
 
 
@@ -261,8 +268,12 @@ class PointConv(nn.Module):
         bsz, n, _ = xyz.shape
         k = min(self.k, n)
         # the torch ops for autograd, other devices and dtypes, and m ≥ n
-        compiled = (xyz.device.type == "cpu" and xyz.dtype == torch.float32
-                    and self.npoint < n and not xyz.requires_grad)
+        compiled = (
+            xyz.device.type == "cpu"
+            and xyz.dtype == torch.float32
+            and self.npoint < n
+            and not xyz.requires_grad
+        )
         if not compiled:
             return self._group_knn_torch(xyz, k)
         centres = torch.empty(bsz, self.npoint, dtype=torch.long)
@@ -351,7 +362,9 @@ class PointConv(nn.Module):
             and all(l._fused is not None for l in (*self.mlp, self.weightnet, self.density_in, self.out))
         )
 
-    def _forward_fused(self, xyz: torch.Tensor, feats: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor]:
+    def _forward_fused(
+        self, xyz: torch.Tensor, feats: torch.Tensor | None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
         """Inference path, identical arithmetic to :meth:`forward`'s training graph: the first
         per-neighbour linear layer and the WeightNet's linear commute with grouping
         (``W·[p_j − c, f_j] = W·[p_j, f_j] − W_xyz·c``), so both run as one matmul per
@@ -398,7 +411,9 @@ class PointConv(nn.Module):
         y = self.out(self._weighted_sum(x, w))
         return new_xyz, y
 
-    def _fused_tables(self, dtype, device, same_feats: bool) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, int]:
+    def _fused_tables(
+        self, dtype, device, same_feats: bool
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, int]:
         """(per-point matrix, centre matrix, bias, h): [first MLP layer | WeightNet] as one
         (3+C)×(h+W) matrix acting on [p_j, f_j] (WeightNet rows beyond xyz are zero), the
         3×(h+W) matrix of the centre's term −W_xyz·c, and the joint bias. When the point

@@ -129,7 +129,9 @@ class MicroBatcher:
                 raise RuntimeError(f"scorer returned {probs.shape[0]} rows for {len(crops)} crops")
         except BaseException as exc:  # hand the failure to the waiting requests, keep serving
             if len(jobs) > 1:  # whose crops broke it? score each alone: only that request fails
-                log.warning("model call failed; scoring the batch's requests one by one", extra={"error": repr(exc)})
+                log.warning(
+                    "model call failed; scoring the batch's requests one by one", extra={"error": repr(exc)}
+                )
                 for job in jobs:
                     self._score_jobs([job])
                 return

@@ -151,24 +151,34 @@ def cloud_kind(entry: Any, i: int, inline: bool = True) -> str:
     Inline (JSON/msgpack) the data says it; in multipart (data in the file part) ``intrinsics``
     mark a depth image and a ``pointcloud2`` layout a PointCloud2."""
     if not isinstance(entry, dict):
-        raise InputError("each cloud must be an object {points | depth | pointcloud2, camera_pose}", f"clouds[{i}]")
+        raise InputError(
+            "each cloud must be an object {points | depth | pointcloud2, camera_pose}", f"clouds[{i}]"
+        )
     pc2 = entry.get("pointcloud2")
     if pc2 is not None and not isinstance(pc2, dict):
-        raise InputError("must be an object {height, width, fields, point_step, row_step, is_bigendian[, data]}",
-                         f"clouds[{i}].pointcloud2")
+        raise InputError(
+            "must be an object {height, width, fields, point_step, row_step, is_bigendian[, data]}",
+            f"clouds[{i}].pointcloud2",
+        )
     if inline:
         given = [k for k in ("points", "depth") if entry.get(k) is not None]
         if isinstance(pc2, dict) and pc2.get("data") is not None:
             given.append("pointcloud2")
         elif entry.get("pointcloud2") is not None:
-            raise InputError("the PointCloud2 needs its `data` (base64 of msg.data; raw bytes in msgpack)",
-                             f"clouds[{i}].pointcloud2.data")
+            raise InputError(
+                "the PointCloud2 needs its `data` (base64 of msg.data; raw bytes in msgpack)",
+                f"clouds[{i}].pointcloud2.data",
+            )
         if len(given) > 1:
-            raise InputError(f"give one of points, depth or pointcloud2, not {' and '.join(given)}", f"clouds[{i}]")
+            raise InputError(
+                f"give one of points, depth or pointcloud2, not {' and '.join(given)}", f"clouds[{i}]"
+            )
         if not given:
             raise InputError(
                 "missing points (nested lists or {data, shape, dtype}); or send a `depth` image with `intrinsics`, "
-                "or a `pointcloud2`", f"clouds[{i}].points")
+                "or a `pointcloud2`",
+                f"clouds[{i}].points",
+            )
         kind = given[0]
     elif entry.get("pointcloud2") is not None:
         kind = "pointcloud2"
@@ -184,7 +194,9 @@ def cloud_kind(entry: Any, i: int, inline: bool = True) -> str:
     if kind != "depth":
         for key in ("intrinsics", "depth_scale"):
             if entry.get(key) is not None:
-                raise InputError(f"{key} belongs to a depth image; this cloud is {kind}", f"clouds[{i}].{key}")
+                raise InputError(
+                    f"{key} belongs to a depth image; this cloud is {kind}", f"clouds[{i}].{key}"
+                )
     return kind
 
 
@@ -211,7 +223,7 @@ def _blob(value: Any, field: str, what: str, wrapped: bool = True) -> bytes:
     base64 string itself; raw bytes where msgpack carries them."""
     if wrapped:
         if not isinstance(value, dict) or set(value) - {"data"} or "data" not in value:
-            raise InputError(f"must be {{\"data\": base64 of {what}}}", field)
+            raise InputError(f'must be {{"data": base64 of {what}}}', field)
         value, field = value["data"], f"{field}.data"
     if isinstance(value, (bytes, bytearray)):
         return bytes(value)
@@ -231,10 +243,16 @@ def depth_points(raw: bytes, entry: dict[str, Any], i: int, field: str, max_poin
 
     intr = depth.parse_intrinsics(entry.get("intrinsics"), f"clouds[{i}].intrinsics")
     scale = entry.get("depth_scale")
-    if scale is not None and (isinstance(scale, bool) or not isinstance(scale, (int, float)) or not scale > 0
-                              or not np.isfinite(scale)):
-        raise InputError("must be a positive number: metres per depth unit (0.001 for millimetres)",
-                         f"clouds[{i}].depth_scale")
+    if scale is not None and (
+        isinstance(scale, bool)
+        or not isinstance(scale, (int, float))
+        or not scale > 0
+        or not np.isfinite(scale)
+    ):
+        raise InputError(
+            "must be a positive number: metres per depth unit (0.001 for millimetres)",
+            f"clouds[{i}].depth_scale",
+        )
     try:
         image = depth.read_depth_bytes(raw, field, max_pixels=max_points)
         depth.check_size(image.shape, intr, f"clouds[{i}].intrinsics")
@@ -275,7 +293,9 @@ def points_from_value(value: Any, field: str) -> np.ndarray:
     try:
         arr = np.asarray(value, dtype=np.float64)
     except (ValueError, TypeError):
-        raise InputError("points must be a list of [x, y, z] numbers (rows of length 3)", field=field) from None
+        raise InputError(
+            "points must be a list of [x, y, z] numbers (rows of length 3)", field=field
+        ) from None
     if arr.ndim == 1 and arr.size == 0:
         arr = arr.reshape(0, 3)
     return check_points(arr, field)
@@ -299,7 +319,9 @@ def _encoded_array(value: dict[str, Any], field: str) -> np.ndarray:
         try:
             raw = base64.b64decode(data, validate=True)
         except (binascii.Error, ValueError):
-            raise DecodeError("data is not valid base64 (standard alphabet, padded)", field=f"{field}.data") from None
+            raise DecodeError(
+                "data is not valid base64 (standard alphabet, padded)", field=f"{field}.data"
+            ) from None
     elif isinstance(data, (bytes, bytearray)):
         raw = bytes(data)
     else:
@@ -366,21 +388,29 @@ def _multipart(
             raise InputError(f"the data comes from the i-th file part: omit {inline} here", field=where)
         for other in ("points", "depth"):
             if other != kind and entry.get(other) is not None:
-                raise InputError(f"this cloud is {kind} (from its file part): omit {other}", f"clouds[{i}].{other}")
+                raise InputError(
+                    f"this cloud is {kind} (from its file part): omit {other}", f"clouds[{i}].{other}"
+                )
         field = f"{part.name}[{i}]"
         if part.name != "cloud" and part.name != kind:
-            hint = {"depth": "clouds[i].intrinsics", "pointcloud2": "clouds[i].pointcloud2 (the layout)",
-                    "points": "neither intrinsics nor a pointcloud2 layout"}
+            hint = {
+                "depth": "clouds[i].intrinsics",
+                "pointcloud2": "clouds[i].pointcloud2 (the layout)",
+                "points": "neither intrinsics nor a pointcloud2 layout",
+            }
             raise InputError(
                 f"a `{part.name}` part for a {kind} entry: a {part.name} file needs {hint[part.name]} "
-                f"in request.clouds[{i}]", field=field)
+                f"in request.clouds[{i}]",
+                field=field,
+            )
         if kind == "depth":
             arrays.append(depth_points(part.data, entry, i, field, max_points))
         elif kind == "pointcloud2":
             arrays.append(pointcloud2_points(entry["pointcloud2"], part.data, i, max_points))
         else:
-            arrays.append(read_cloud_bytes(part.data, part.filename or "", part.content_type, field,
-                                           keep_invalid=True))
+            arrays.append(
+                read_cloud_bytes(part.data, part.filename or "", part.content_type, field, keep_invalid=True)
+            )
     return payload, arrays
 
 
@@ -528,7 +558,12 @@ def _npy_fast_path(data: bytes, keep_invalid: bool = False) -> np.ndarray | None
         arr = np.load(io.BytesIO(data), allow_pickle=False)
     except Exception:  # noqa: BLE001 — the slow path reports it properly
         return None
-    if not isinstance(arr, np.ndarray) or arr.dtype.kind != "f" or arr.shape[-1:] != (3,) or arr.ndim not in (2, 3):
+    if (
+        not isinstance(arr, np.ndarray)
+        or arr.dtype.kind != "f"
+        or arr.shape[-1:] != (3,)
+        or arr.ndim not in (2, 3)
+    ):
         return None
     flat = arr.reshape(-1, 3)
     if len(flat) == 0 or not (keep_invalid or np.isfinite(flat).all()):

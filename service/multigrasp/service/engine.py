@@ -28,6 +28,7 @@ from multigrasp.service.settings import Settings
 
 log = logging.getLogger("multigrasp.service.engine")
 
+
 def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
     """m×4×4 poses → JSON dicts. One ``Rotation.from_matrix`` over the whole stack: per-matrix
     calls cost ≈ 0.16 ms each (20 per response at top_k 10), the stacked call as much as one,
@@ -150,15 +151,28 @@ class Engine:
             return
         png = io.BytesIO()
         Image.fromarray(np.full((side, side), 600, np.uint16)).save(png, format="PNG")
-        layout = {"height": side, "width": side, "point_step": 12, "row_step": 12 * side,
-                  "fields": [{"name": a, "offset": 4 * j, "datatype": 7, "count": 1} for j, a in enumerate("xyz")]}
+        layout = {
+            "height": side,
+            "width": side,
+            "point_step": 12,
+            "row_step": 12 * side,
+            "fields": [{"name": a, "offset": 4 * j, "datatype": 7, "count": 1} for j, a in enumerate("xyz")],
+        }
         entries = [
-            {"depth": {"data": base64.b64encode(png.getvalue()).decode()},
-             "intrinsics": {"fx": 50.0, "fy": 50.0, "cx": side / 2, "cy": side / 2}},
-            {"pointcloud2": {**layout, "data": base64.b64encode(np.ones((side * side, 3), "<f4").tobytes()).decode()}},
+            {
+                "depth": {"data": base64.b64encode(png.getvalue()).decode()},
+                "intrinsics": {"fx": 50.0, "fy": 50.0, "cx": side / 2, "cy": side / 2},
+            },
+            {
+                "pointcloud2": {
+                    **layout,
+                    "data": base64.b64encode(np.ones((side * side, 3), "<f4").tobytes()).decode(),
+                }
+            },
         ]
-        payload, _ = decode_request("application/json", json.dumps({"clouds": entries}).encode(),
-                                    self.settings.max_points)
+        payload, _ = decode_request(
+            "application/json", json.dumps({"clouds": entries}).encode(), self.settings.max_points
+        )
         GraspRequest.model_validate(payload)
 
     def card_json(self) -> dict[str, Any]:
@@ -203,8 +217,14 @@ class Engine:
             )
         # the gripper's types are the core's to check (DetectOptions.validated); the model's are ours
         types = request.grasp_types
-        if types is not None and set(types) <= set(self.spec.type_names) and not set(types) & set(self.scorer.type_names):
-            raise InputError(f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types")
+        if (
+            types is not None
+            and set(types) <= set(self.spec.type_names)
+            and not set(types) & set(self.scorer.type_names)
+        ):
+            raise InputError(
+                f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types"
+            )
         posed = [c.camera_pose is not None for c in request.clouds]
         if any(posed) and not all(posed):
             i = posed.index(False)
@@ -264,9 +284,17 @@ class Engine:
         h = request.history
         if h is None or not h.failures:
             return None
-        failures = [(f.pose.model_dump() if isinstance(f.pose, PoseIn) else f.pose, f.type) for f in h.failures]
-        return from_failures(failures, self.spec.type_names, self.spec.palm_offsets, radius=h.radius,
-                             angle_deg=h.angle_deg, factor=h.factor)
+        failures = [
+            (f.pose.model_dump() if isinstance(f.pose, PoseIn) else f.pose, f.type) for f in h.failures
+        ]
+        return from_failures(
+            failures,
+            self.spec.type_names,
+            self.spec.palm_offsets,
+            radius=h.radius,
+            angle_deg=h.angle_deg,
+            factor=h.factor,
+        )
 
     def detect(
         self,
@@ -280,8 +308,11 @@ class Engine:
 
         self._check(request, arrays)
         poses = [
-            np.eye(4) if c.camera_pose is None  # camera frame only: documented identity
-            else c.camera_pose.model_dump() if hasattr(c.camera_pose, "model_dump") else c.camera_pose
+            np.eye(4)
+            if c.camera_pose is None  # camera frame only: documented identity
+            else c.camera_pose.model_dump()
+            if hasattr(c.camera_pose, "model_dump")
+            else c.camera_pose
             for c in request.clouds
         ]
         options = self._options(request, arrays)
@@ -366,11 +397,13 @@ def scene_report(scene: Any, request: GraspRequest) -> tuple[list[dict[str, str]
     (which table was used, and so whether approaches from below it were refused)."""
     warnings = [dict(w) for w in getattr(scene, "warnings", [])]
     if all(c.camera_pose is None for c in request.clouds):
-        warnings.append({
-            "code": "camera_frame",
-            "message": "no camera pose given: the identity is assumed, so points and grasps are in the camera "
-            "frame (x right, y down, z forward); send camera_pose for grasps in the robot's frame",
-        })
+        warnings.append(
+            {
+                "code": "camera_frame",
+                "message": "no camera pose given: the identity is assumed, so points and grasps are in the camera "
+                "frame (x right, y down, z forward); send camera_pose for grasps in the robot's frame",
+            }
+        )
     plane = scene.table_plane
     if request.table is None or request.table == "none":
         table = "none"

@@ -100,14 +100,23 @@ class Shedder:
     metrics as before. Not ready, wrong key and everything else go on to the app, which
     answers them as always."""
 
-    def __init__(self, app: Callable, state: Any, authorised: Callable[[Any], bool],
-                 request_id: Callable[[Any], str], path: str = "/grasps", log_every_s: float = 10.0):
+    def __init__(
+        self,
+        app: Callable,
+        state: Any,
+        authorised: Callable[[Any], bool],
+        request_id: Callable[[Any], str],
+        path: str = "/grasps",
+        log_every_s: float = 10.0,
+    ):
         self.app, self.state, self.authorised, self.request_id = app, state, authorised, request_id
         self.path, self.log_every_s = path, log_every_s
         s = state.settings
         self.limit = s.concurrency + s.max_queue
         self.retry_after = str(s.retry_after_s).encode()
-        self.message = f" requests in progress or queued (limit {self.limit}); retry after {s.retry_after_s} s".encode()
+        self.message = (
+            f" requests in progress or queued (limit {self.limit}); retry after {s.retry_after_s} s".encode()
+        )
         self.rejected = state.metrics.rejected.labels("overload")
         self.counted = state.metrics.requests.labels(path, "POST", "503")
         self.cors = bool(s.cors_origins)  # a browser's request needs the CORS layer's headers: not shed here
@@ -115,22 +124,47 @@ class Shedder:
 
     async def __call__(self, scope: dict, receive: Callable, send: Callable) -> None:
         state = self.state
-        if (scope["type"] != "http" or state.admitted < self.limit or scope["path"] != self.path
-                or scope["method"] != "POST" or not state.ready.is_set() or not self.authorised(scope)
-                or (self.cors and any(k == b"origin" for k, _ in scope["headers"]))):
+        if (
+            scope["type"] != "http"
+            or state.admitted < self.limit
+            or scope["path"] != self.path
+            or scope["method"] != "POST"
+            or not state.ready.is_set()
+            or not self.authorised(scope)
+            or (self.cors and any(k == b"origin" for k, _ in scope["headers"]))
+        ):
             return await self.app(scope, receive, send)
         self.rejected.inc()
         self.counted.inc()
-        body = (b'{"error":{"code":"overloaded","message":"' + str(state.admitted).encode()
-                + self.message + b'","field":null}}')
-        await send({"type": "http.response.start", "status": 503, "headers": [
-            (b"content-type", b"application/json"), (b"content-length", str(len(body)).encode()),
-            (b"retry-after", self.retry_after), (b"connection", b"close"),
-            (b"x-request-id", self.request_id(scope).encode())]})
+        body = (
+            b'{"error":{"code":"overloaded","message":"'
+            + str(state.admitted).encode()
+            + self.message
+            + b'","field":null}}'
+        )
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 503,
+                "headers": [
+                    (b"content-type", b"application/json"),
+                    (b"content-length", str(len(body)).encode()),
+                    (b"retry-after", self.retry_after),
+                    (b"connection", b"close"),
+                    (b"x-request-id", self.request_id(scope).encode()),
+                ],
+            }
+        )
         await send({"type": "http.response.body", "body": body})
         self.shed_since_log += 1
         now = time.monotonic()
         if now - self.last_log >= self.log_every_s:
-            log.warning("overloaded: shedding", extra={"shed": self.shed_since_log, "limit": self.limit,
-                                                       "retry_after_s": state.settings.retry_after_s})
+            log.warning(
+                "overloaded: shedding",
+                extra={
+                    "shed": self.shed_since_log,
+                    "limit": self.limit,
+                    "retry_after_s": state.settings.retry_after_s,
+                },
+            )
             self.shed_since_log, self.last_log = 0, now

@@ -64,7 +64,10 @@ class Metrics:
         self.registry = registry or CollectorRegistry(auto_describe=True)
         r = self.registry
         self.requests = Counter(
-            f"{PREFIX}_http_requests_total", "HTTP requests answered", ["route", "method", "status"], registry=r
+            f"{PREFIX}_http_requests_total",
+            "HTTP requests answered",
+            ["route", "method", "status"],
+            registry=r,
         )
         self.latency = Histogram(
             f"{PREFIX}_http_request_duration_seconds",
@@ -74,7 +77,10 @@ class Metrics:
             registry=r,
         )
         self.in_flight = Gauge(
-            f"{PREFIX}_http_requests_in_flight", "requests in progress", registry=r, multiprocess_mode="livesum"
+            f"{PREFIX}_http_requests_in_flight",
+            "requests in progress",
+            registry=r,
+            multiprocess_mode="livesum",
         )
         self.queue_depth = Gauge(
             f"{PREFIX}_queue_depth",
@@ -105,12 +111,17 @@ class Metrics:
         self.rounds = Histogram(
             f"{PREFIX}_detection_rounds", "detection rounds per request", buckets=(1, 2, 3, 4, 6), registry=r
         )
-        self.grasps = Counter(f"{PREFIX}_grasps_returned_total", "grasps returned, by type", ["type"], registry=r)
+        self.grasps = Counter(
+            f"{PREFIX}_grasps_returned_total", "grasps returned, by type", ["type"], registry=r
+        )
         self.batch_size = Histogram(
             f"{PREFIX}_batch_size_candidates", "candidates per model call", buckets=BATCH_BUCKETS, registry=r
         )
         self.batch_requests = Histogram(
-            f"{PREFIX}_batch_requests", "requests merged into one model call", buckets=(1, 2, 3, 4, 6, 8, 16), registry=r
+            f"{PREFIX}_batch_requests",
+            "requests merged into one model call",
+            buckets=(1, 2, 3, 4, 6, 8, 16),
+            registry=r,
         )
         self.model_info = Gauge(
             f"{PREFIX}_model_info",
@@ -120,7 +131,10 @@ class Metrics:
             multiprocess_mode="livemax",
         )
         self.model_ready = Gauge(
-            f"{PREFIX}_model_ready", "1 once the model is loaded and warmed up", registry=r, multiprocess_mode="livemin"
+            f"{PREFIX}_model_ready",
+            "1 once the model is loaded and warmed up",
+            registry=r,
+            multiprocess_mode="livemin",
         )
 
     def observe_detection(
@@ -137,7 +151,14 @@ class Metrics:
         for key in ("points_in", "after_preprocess"):
             if key in counts:
                 self.points.labels(key).observe(counts[key])
-        for key in ("generated", "after_collision", "after_point_count", "after_scene", "after_types", "scored"):
+        for key in (
+            "generated",
+            "after_collision",
+            "after_point_count",
+            "after_scene",
+            "after_types",
+            "scored",
+        ):
             if key in counts:
                 self.candidates.labels(key).observe(counts[key])
         self.rounds.observe(rounds)

@@ -18,7 +18,9 @@ from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Vec4 = Annotated[list[float], Field(min_length=4, max_length=4)]
 Row4 = Annotated[list[float], Field(min_length=4, max_length=4)]
-Matrix4 = Annotated[list[Row4], Field(min_length=4, max_length=4, description="4×4 row-major homogeneous matrix")]
+Matrix4 = Annotated[
+    list[Row4], Field(min_length=4, max_length=4, description="4×4 row-major homogeneous matrix")
+]
 
 
 class _Strict(BaseModel):
@@ -36,7 +38,9 @@ class PoseIn(_Strict):
     def _normalisable(cls, value: list[float]) -> list[float]:
         # components near 1e200 overflow the norm to inf, and q / |q| to zeros: a 500 deep in scipy
         if not sum(v * v for v in value) < 1e300:
-            raise ValueError("quaternion components too large (or not finite); give a unit quaternion x, y, z, w")
+            raise ValueError(
+                "quaternion components too large (or not finite); give a unit quaternion x, y, z, w"
+            )
         return value
 
 
@@ -213,7 +217,9 @@ class FailedGraspIn(_Strict):
     """A grasp that was executed and failed: its ``pose`` and ``type`` as this service returned
     them (the palm pose at grasp time), in the world frame of the camera poses."""
 
-    pose: PoseIn | Matrix4 = Field(description="palm pose at grasp time: position+quaternion xyzw, or a 4×4 matrix")
+    pose: PoseIn | Matrix4 = Field(
+        description="palm pose at grasp time: position+quaternion xyzw, or a 4×4 matrix"
+    )
     type: str = Field(description="grasp type name, e.g. pincher")
 
 
@@ -226,9 +232,13 @@ class HistoryIn(_Strict):
     failures: Annotated[list[FailedGraspIn], Field(max_length=100)] = Field(
         default_factory=list, description="most recent last; at most 100"
     )
-    radius: float = Field(0.02, ge=0.0, le=1.0, description="m, between candidate points (GEN's frame radius)")
+    radius: float = Field(
+        0.02, ge=0.0, le=1.0, description="m, between candidate points (GEN's frame radius)"
+    )
     angle_deg: float = Field(20.0, ge=0.0, le=180.0, description="degrees, between hand frames")
-    factor: float = Field(0.5, ge=0.0, le=1.0, description="per matching failure; 0 drops repeats, 1 ignores them")
+    factor: float = Field(
+        0.5, ge=0.0, le=1.0, description="per matching failure; 0 drops repeats, 1 ignores them"
+    )
 
 
 class SegmentsIn(_Strict):
@@ -238,7 +248,10 @@ class SegmentsIn(_Strict):
 
     enabled: bool = True
     eps: float = Field(
-        0.01, gt=0.0, le=0.03, description="DBSCAN neighbourhood radius, m (≈ 3 voxels; the cost grows as eps²)"
+        0.01,
+        gt=0.0,
+        le=0.03,
+        description="DBSCAN neighbourhood radius, m (≈ 3 voxels; the cost grows as eps²)",
     )
     min_points: int = Field(10, ge=1, le=1000, description="DBSCAN points within eps for a core point")
 
@@ -262,7 +275,9 @@ class GraspRequest(_Strict):
     top_k: int = Field(10, ge=1, le=10000, description="return at most this many grasps")
     min_probability: float = Field(0.0, ge=0.0, le=1.0)
     max_retries: int = Field(
-        2, ge=0, le=2,
+        2,
+        ge=0,
+        le=2,
         description=(
             "more rounds, doubling k, when nothing is feasible (the paper's protocol: at most 2; each "
             "round doubles the work, so more is refused rather than risking a request that outlives its caller)"
@@ -325,9 +340,7 @@ class ModelRef(BaseModel):
 class WarningOut(BaseModel):
     """Something the service assumed or could not do; the grasps are still valid."""
 
-    code: str = Field(
-        description="machine-readable: table_not_found, many_invalid_points, camera_frame"
-    )
+    code: str = Field(description="machine-readable: table_not_found, many_invalid_points, camera_frame")
     message: str = Field(description="what happened and what to send instead")
 
 

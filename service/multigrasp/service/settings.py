@@ -33,7 +33,9 @@ class Settings(BaseSettings):
     # --- model and compute -----------------------------------------------------------------
     model_path: Path = Field(DEFAULT_MODEL, description="model file loaded at start-up")
     gripper: str = Field("robotiq_3f", description="gripper spec name or path to a .toml")
-    device: Literal["cpu"] = Field("cpu", description="torch device for scoring (the Scorer runs on the CPU only)")
+    device: Literal["cpu"] = Field(
+        "cpu", description="torch device for scoring (the Scorer runs on the CPU only)"
+    )
     torch_threads: int = Field(0, ge=0, le=256, description="torch intra-op threads (0 = torch default)")
     mirror_average: bool | None = Field(
         None,
@@ -45,8 +47,12 @@ class Settings(BaseSettings):
     # --- HTTP ------------------------------------------------------------------------------
     host: str = Field("127.0.0.1", description="bind address (the container sets 0.0.0.0)")
     port: int = Field(8000, ge=1, le=65535)
-    workers: int = Field(1, ge=1, le=64, description="worker processes (uvicorn supervisor restarts dead ones)")
-    graceful_timeout_s: float = Field(30.0, ge=0, le=600, description="on SIGTERM, wait this long for in-flight requests")
+    workers: int = Field(
+        1, ge=1, le=64, description="worker processes (uvicorn supervisor restarts dead ones)"
+    )
+    graceful_timeout_s: float = Field(
+        30.0, ge=0, le=600, description="on SIGTERM, wait this long for in-flight requests"
+    )
     log_level: Literal["debug", "info", "warning", "error"] = "info"
     log_json: bool = Field(True, description="structured JSON logs (one object per line)")
 
@@ -59,7 +65,10 @@ class Settings(BaseSettings):
     max_queue: int = Field(8, ge=0, description="requests waiting beyond `concurrency`; more get 503")
     retry_after_s: int = Field(1, ge=1, description="Retry-After seconds sent with a 503")
     request_timeout_s: float = Field(
-        30.0, gt=0, le=3600, description="time budget of one POST /grasps (body, queue, detection); 408/503/504 after it"
+        30.0,
+        gt=0,
+        le=3600,
+        description="time budget of one POST /grasps (body, queue, detection); 408/503/504 after it",
     )
     batch_max_candidates: int = Field(2048, ge=1, description="largest micro-batch handed to the model")
     batch_wait_ms: float = Field(2.0, ge=0, le=1000, description="how long the scorer waits to fill a batch")

@@ -30,8 +30,9 @@ class Trial:
     free: np.ndarray  # K×n bool: type collision-free before execution (the ones simulated)
 
 
-def fixed_trials(spec: GripperSpec, seed: int, n_candidates: int, max_per_sample: int = 3,
-                 pool: list[str] | None = None) -> list[Trial]:
+def fixed_trials(
+    spec: GripperSpec, seed: int, n_candidates: int, max_per_sample: int = 3, pool: list[str] | None = None
+) -> list[Trial]:
     """Seeded objects, resting poses and kept candidates (same pipeline as datagen)."""
     from multigrasp.cloud import assemble
     from multigrasp.gen import generate
@@ -57,15 +58,26 @@ def fixed_trials(spec: GripperSpec, seed: int, n_candidates: int, max_per_sample
             cands = generate(scene, 60, seed=int(rng.integers(1 << 31)))
             keep, free = [], []
             for i in rng.permutation(len(cands)):
-                hit = [world.pregrasp_collision(cands.positions[i], cands.rotations[i], t) for t in range(spec.n_types)]
+                hit = [
+                    world.pregrasp_collision(cands.positions[i], cands.rotations[i], t)
+                    for t in range(spec.n_types)
+                ]
                 if not all(hit):
                     keep.append(i)
                     free.append(~np.array(hit))
                     if len(keep) >= max_per_sample:
                         break
             if keep:
-                trials.append(Trial(inst, np.array(pos), np.array(quat), cands.positions[keep], cands.rotations[keep],
-                                    np.array(free)))
+                trials.append(
+                    Trial(
+                        inst,
+                        np.array(pos),
+                        np.array(quat),
+                        cands.positions[keep],
+                        cands.rotations[keep],
+                        np.array(free),
+                    )
+                )
                 total += len(keep)
     finally:
         world.close()
@@ -91,7 +103,11 @@ def label_trials(spec: GripperSpec, trials: list[Trial], params: SimParams) -> t
     finally:
         world.close()
     n = max(1, len(labels))
-    return np.array(labels, np.int8), {"attempts": len(labels), "cpu_s_per_attempt": seconds / n, "steps_per_attempt": steps / n}
+    return np.array(labels, np.int8), {
+        "attempts": len(labels),
+        "cpu_s_per_attempt": seconds / n,
+        "steps_per_attempt": steps / n,
+    }
 
 
 __all__ = ["Trial", "fixed_trials", "label_trials"]

@@ -102,9 +102,7 @@ def render_depth(p, pose: np.ndarray, K: Intrinsics = Intrinsics()) -> tuple[np.
     egl = enable_egl(p)
     view, proj = _gl_matrices(p, pose, K)
     renderer = p.ER_BULLET_HARDWARE_OPENGL if egl else p.ER_TINY_RENDERER
-    _, _, _, depth_buf, seg = p.getCameraImage(
-        K.width, K.height, view, proj, renderer=renderer
-    )
+    _, _, _, depth_buf, seg = p.getCameraImage(K.width, K.height, view, proj, renderer=renderer)
     d = np.asarray(depth_buf, dtype=np.float64).reshape(K.height, K.width)
     z = K.far * K.near / (K.far - (K.far - K.near) * d)
     z[d >= 1.0 - 1e-7] = 0.0
@@ -141,7 +139,9 @@ def add_noise(depth: np.ndarray, rng: np.random.Generator, noise: Noise = Noise(
     return z
 
 
-def depth_to_points(depth: np.ndarray, pose: np.ndarray, K: Intrinsics = Intrinsics(), mask=None) -> np.ndarray:
+def depth_to_points(
+    depth: np.ndarray, pose: np.ndarray, K: Intrinsics = Intrinsics(), mask=None
+) -> np.ndarray:
     """World points (M×3) of the valid pixels (optionally only where ``mask``)."""
     valid = depth > 0
     if mask is not None:
@@ -152,8 +152,13 @@ def depth_to_points(depth: np.ndarray, pose: np.ndarray, K: Intrinsics = Intrins
     return cam @ pose[:3, :3].T + pose[:3, 3]
 
 
-def view_pair(target: np.ndarray, rng: np.random.Generator, distance=(0.45, 0.75), elevation_deg=(30.0, 65.0),
-              separation_deg: float = 54.0) -> list[np.ndarray]:
+def view_pair(
+    target: np.ndarray,
+    rng: np.random.Generator,
+    distance=(0.45, 0.75),
+    elevation_deg=(30.0, 65.0),
+    separation_deg: float = 54.0,
+) -> list[np.ndarray]:
     """Two camera poses looking at ``target`` from the same elevation and distance, their
     azimuths ``separation_deg`` apart — the paper's (BigBIRD turntable) 54° view pair."""
     dist = rng.uniform(*distance)
@@ -166,4 +171,14 @@ def view_pair(target: np.ndarray, rng: np.random.Generator, distance=(0.45, 0.75
     return poses
 
 
-__all__ = ["Intrinsics", "Noise", "add_noise", "depth_to_points", "enable_egl", "forget_client", "look_at", "render_depth", "view_pair"]
+__all__ = [
+    "Intrinsics",
+    "Noise",
+    "add_noise",
+    "depth_to_points",
+    "enable_egl",
+    "forget_client",
+    "look_at",
+    "render_depth",
+    "view_pair",
+]

@@ -34,7 +34,9 @@ def dataset_card(shard_dir: str | Path) -> dict:
     extents: dict[str, float] = {}
     for path in paths:
         d = load_shard(path)
-        ext = np.array([extents.setdefault(str(o), float(get_model(str(o)).extent.max())) for o in d["object_id"]])
+        ext = np.array(
+            [extents.setdefault(str(o), float(get_model(str(o)).extent.max())) for o in d["object_id"]]
+        )
         sizes.append((ext * d["object_scale"])[d["cand_sample"]])
         off = off_support_samples(d["points"], d["point_offsets"])
         off_samples += int(off.sum())
@@ -59,16 +61,24 @@ def dataset_card(shard_dir: str | Path) -> dict:
     test = set(split["test"])
     objs = set(oids)
     valid = L >= 0
-    pos = {n: float(((L[:, i] == 1) & valid[:, i]).sum() / max(1, valid[:, i].sum())) for i, n in enumerate(names)}
+    pos = {
+        n: float(((L[:, i] == 1) & valid[:, i]).sum() / max(1, valid[:, i].sum()))
+        for i, n in enumerate(names)
+    }
     simulated = ~C
-    pos_sim = {n: float(((L[:, i] == 1) & simulated[:, i]).sum() / max(1, simulated[:, i].sum())) for i, n in enumerate(names)}
+    pos_sim = {
+        n: float(((L[:, i] == 1) & simulated[:, i]).sum() / max(1, simulated[:, i].sum()))
+        for i, n in enumerate(names)
+    }
     rows_ok = valid.all(1)
     disagree = float((L[rows_ok].min(1) != L[rows_ok].max(1)).mean()) if rows_ok.any() else 0.0
     strict = rows_ok & ~C.any(1)
 
     def rates(rows: np.ndarray) -> dict[str, float | None]:
         ok = valid & rows[:, None]
-        return {n: (float((L[ok[:, i], i] == 1).mean()) if ok[:, i].any() else None) for i, n in enumerate(names)}
+        return {
+            n: (float((L[ok[:, i], i] == 1).mean()) if ok[:, i].any() else None) for i, n in enumerate(names)
+        }
 
     by_size = {}
     for cls, (lo, hi) in SIZE_CLASSES.items():
@@ -96,7 +106,9 @@ def dataset_card(shard_dir: str | Path) -> dict:
         "by_object_size": by_size,
         "type_disagreement": disagree,
         "strict_candidates": int(strict.sum()),
-        "type_disagreement_strict": float((L[strict].min(1) != L[strict].max(1)).mean()) if strict.any() else None,
+        "type_disagreement_strict": float((L[strict].min(1) != L[strict].max(1)).mean())
+        if strict.any()
+        else None,
         "paper_positive_rate": dict(zip(names, [0.79, 0.43, 0.81, 0.73, 0.58])) if len(names) == 5 else None,
         "gripper_hash": metas[0]["gripper_hash"],
         "seed": metas[0]["seed"],
@@ -131,7 +143,9 @@ def _readme(card: dict, shard_dir) -> str:
         for n in card["positive_rate"]
     )
     size_rows = "\n".join(
-        f"| {cls} | {v['candidates']} | " + " | ".join(pct(v["positive_rate"][n]) for n in card["positive_rate"]) + " |"
+        f"| {cls} | {v['candidates']} | "
+        + " | ".join(pct(v["positive_rate"][n]) for n in card["positive_rate"])
+        + " |"
         for cls, v in card.get("by_object_size", {}).items()
     )
     size_head = " | ".join(card["positive_rate"])
@@ -142,16 +156,16 @@ from the shards in `{shard_dir}` — do not edit it by hand.
 
 | figure | value |
 |---|---|
-| shards | {card['shards']} |
-| samples (object pose + view pair, with ≥ 1 kept candidate) | {card['samples']} |
-| candidates (usable: object resting on the support) | {card['candidates']} |
-| left out: samples / candidates whose object had fallen through the plane (see below) | {card['off_support_samples']} / {card['off_support_candidates']} |
-| simulated grasp attempts (all / on usable candidates) | {card['attempts']} / {card['usable_attempts']} |
-| simulator failures (label −1) | {card['simulator_failures']} |
-| training objects / test objects | {card['train_objects']} / {card['test_objects']} |
-| candidates on training / test objects | {card['train_candidates']} / {card['test_candidates']} |
-| type disagreement (candidates whose n labels are not all equal) | {card['type_disagreement']:.1%} |
-| candidates passing the paper's strict rule (no type collides) | {card['strict_candidates']} |
+| shards | {card["shards"]} |
+| samples (object pose + view pair, with ≥ 1 kept candidate) | {card["samples"]} |
+| candidates (usable: object resting on the support) | {card["candidates"]} |
+| left out: samples / candidates whose object had fallen through the plane (see below) | {card["off_support_samples"]} / {card["off_support_candidates"]} |
+| simulated grasp attempts (all / on usable candidates) | {card["attempts"]} / {card["usable_attempts"]} |
+| simulator failures (label −1) | {card["simulator_failures"]} |
+| training objects / test objects | {card["train_objects"]} / {card["test_objects"]} |
+| candidates on training / test objects | {card["train_candidates"]} / {card["test_candidates"]} |
+| type disagreement (candidates whose n labels are not all equal) | {card["type_disagreement"]:.1%} |
+| candidates passing the paper's strict rule (no type collides) | {card["strict_candidates"]} |
 
 | type | positive rate (all usable candidates) | over the paper's subset (no type collides) | among simulated attempts | collided before execution (labelled 0) | paper (its subset) |
 |---|---|---|---|---|---|
@@ -175,12 +189,12 @@ removed (3 mm voxels); `multigrasp.gen.generate` proposes 100 candidates; up to 
 where at least one type's open hand is collision-free on its approach (the others are
 labelled 0 and flagged in `cand_collided`); each collision-free type is executed in PyBullet
 (under-actuated close, support plane removed, hold): 1 held, 0 dropped, −1 simulator failure.
-Physics: dt {card['sim']['dt']:.5f} s, {card['sim']['solver_iterations']} solver iterations{_trial_note(card)}.
+Physics: dt {card["sim"]["dt"]:.5f} s, {card["sim"]["solver_iterations"]} solver iterations{_trial_note(card)}.
 Object split: `service/multigrasp/sim/object_split.json` (fixed, by object id).
 
-{_defect_note(card)}Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card['seed']},
-gripper spec hash {card['gripper_hash']}, code {', '.join(card['code_versions'])}.
-Shards take {card['shard_bytes'] / 1e6:.1f} MB. Reproduce/extend (resumes; shard i is a pure function
+{_defect_note(card)}Shard format: ARCHITECTURE.md "Dataset shards" (+ `cand_collided`). Seed {card["seed"]},
+gripper spec hash {card["gripper_hash"]}, code {", ".join(card["code_versions"])}.
+Shards take {card["shard_bytes"] / 1e6:.1f} MB. Reproduce/extend (resumes; shard i is a pure function
 of the seed, the settings and i, whichever worker makes it; on another CPU ~1 % of the labels,
 marginal grasps, can come out differently — `multigrasp.sim.datagen`'s docstring):
 
@@ -201,15 +215,15 @@ def _previous_note(card: dict) -> str:
         return " / ".join(f"{d[n]:.1%}" if d.get(n) is not None else "–" for n in names)
 
     return f"""
-Against the dataset it replaced ({prev['what']}; gripper spec hash `{prev['gripper_hash']}`,
-{prev['shards']} shards, {prev['candidates']} candidates, {prev['attempts']} attempts):
+Against the dataset it replaced ({prev["what"]}; gripper spec hash `{prev["gripper_hash"]}`,
+{prev["shards"]} shards, {prev["candidates"]} candidates, {prev["attempts"]} attempts):
 
 | figure | before | now |
 |---|---|---|
-| pincher positive rate on small objects (≤ 6 cm) | {prev['small_object_pincher']['positive_rate']:.1%} ({prev['small_object_pincher']['candidates']} candidates) | {"–" if now is None else f"{now:.1%}"} ({small_now.get('candidates', 0)} candidates) |
-| positive rates, all usable candidates ({", ".join(names)}) | {rates(prev['positive_rate'])} | {rates(card['positive_rate'])} |
-| positive rates over the paper's subset | {rates(prev['positive_rate_strict'])} | {rates(card.get('positive_rate_strict', {}))} |
-| candidates at which every type collides (`bench/hand_reach.py`) | {prev['every_type_collides']['v1']:.1%} | {prev['every_type_collides']['v2']:.1%} |
+| pincher positive rate on small objects (≤ 6 cm) | {prev["small_object_pincher"]["positive_rate"]:.1%} ({prev["small_object_pincher"]["candidates"]} candidates) | {"–" if now is None else f"{now:.1%}"} ({small_now.get("candidates", 0)} candidates) |
+| positive rates, all usable candidates ({", ".join(names)}) | {rates(prev["positive_rate"])} | {rates(card["positive_rate"])} |
+| positive rates over the paper's subset | {rates(prev["positive_rate_strict"])} | {rates(card.get("positive_rate_strict", {}))} |
+| candidates at which every type collides (`bench/hand_reach.py`) | {prev["every_type_collides"]["v1"]:.1%} | {prev["every_type_collides"]["v2"]:.1%} |
 """
 
 
@@ -222,9 +236,12 @@ def _strength_note(card: dict) -> str:
     res = json.loads(path.read_text())
     if res.get("gripper_hash") != card["gripper_hash"]:
         return ""
-    rows = "\n".join(f"| {t} | {v['heaviest_held_kg']} | {v['first_dropped_kg'] or 'none dropped'} |" for t, v in res["types"].items())
+    rows = "\n".join(
+        f"| {t} | {v['heaviest_held_kg']} | {v['first_dropped_kg'] or 'none dropped'} |"
+        for t, v in res["types"].items()
+    )
     return f"""
-Heaviest test cylinder held ({res['setup']}; `bench/hand_strength.py`, whatever the simulator says):
+Heaviest test cylinder held ({res["setup"]}; `bench/hand_strength.py`, whatever the simulator says):
 
 | type | heaviest held (kg) | lightest dropped (kg) |
 |---|---|---|
@@ -238,9 +255,11 @@ def _trial_note(card: dict) -> str:
     names = [name for name, make in TRIALS.items() if make().as_dict() == card.get("sim")]
     note = f", trial `{names[0]}` (`multigrasp.sim.world.TRIALS`)" if names else ""
     if card.get("sim", {}).get("solver_iterations", 0) < 300:
-        note += (". **These labels are not converged:** measured on fixed trial sets, this trial agrees "
-                 "with the 300-iteration converged one on only ~90 % of attempts "
-                 "(bench/results/sim_convergence.json); a dataset made with the default trial supersedes this one")
+        note += (
+            ". **These labels are not converged:** measured on fixed trial sets, this trial agrees "
+            "with the 300-iteration converged one on only ~90 % of attempts "
+            "(bench/results/sim_convergence.json); a dataset made with the default trial supersedes this one"
+        )
     return note
 
 
@@ -250,7 +269,7 @@ def _defect_note(card: dict) -> str:
     return f"""**Known defect in the older shards.** Until 2026-12-14 every other object fell through the
 support plane while settling (PyBullet reused a removed body's id together with the plane
 collision pairs the previous attempt had disabled) and was rendered and "grasped" in free fall
-~9 m below the table. {card['shards_with_off_support_samples']} shards hold such samples; they are
+~9 m below the table. {card["shards_with_off_support_samples"]} shards hold such samples; they are
 counted above but left out of every other figure, and training drops them
 (`multigrasp.train.dataset.off_support_samples`: cloud median below the plane). Shards made
 since hold none. Regenerating those shards (delete them and rerun the command below) would give clean ones.
@@ -266,8 +285,13 @@ def _command(card: dict, shard_dir) -> str:
     trial = [name for name, make in TRIALS.items() if make().as_dict() == card.get("sim")]
     if trial and trial[0] != "fast":
         flags.append(f"--trial {trial[0]}")
-    for key, default in (("candidates_per_shard", 64), ("max_samples_per_shard", 60), ("max_points", 3000),
-                         ("objects", "all"), ("gripper", "robotiq_3f")):
+    for key, default in (
+        ("candidates_per_shard", 64),
+        ("max_samples_per_shard", 60),
+        ("max_points", 3000),
+        ("objects", "all"),
+        ("gripper", "robotiq_3f"),
+    ):
         if key in c and c[key] != default:
             flags.append(f"--{key.replace('_', '-')} {c[key]}")
     return f"multigrasp datagen --out {shard_dir} --workers N --shards M {' '.join(flags)}"

@@ -75,8 +75,14 @@ def code_version() -> str:
     for name in CODE_FILES:
         h.update((here / name).read_bytes())
     try:
-        commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=here, capture_output=True,
-                                text=True, timeout=5, check=False).stdout.strip()
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=here,
+            capture_output=True,
+            text=True,
+            timeout=5,
+            check=False,
+        ).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         commit = ""
     return f"{multigrasp.__version__}+sim{h.hexdigest()[:10]}" + (f".git{commit}" if commit else "")
@@ -158,17 +164,38 @@ def _fill_shard(index: int, cfg: DatagenConfig, version: str, world) -> tuple[in
             n_cand += len(sample.labels)
             n_attempts += int((~sample.collided).sum())
     meta = {
-        "gripper": world.spec.name, "gripper_hash": world.spec.hash, "type_names": world.spec.type_names,
-        "sim": world.params.as_dict(), "label": settings.as_dict(), "seed": cfg.seed, "shard": index,
-        "objects": cfg.objects, "max_points": cfg.max_points, "code_version": version,
-        "config": cfg.identity(), "out": cfg.out,
-        "samples_tried": n_samples, "attempts": n_attempts, "seconds": time.perf_counter() - t0, "timings": times,
+        "gripper": world.spec.name,
+        "gripper_hash": world.spec.hash,
+        "type_names": world.spec.type_names,
+        "sim": world.params.as_dict(),
+        "label": settings.as_dict(),
+        "seed": cfg.seed,
+        "shard": index,
+        "objects": cfg.objects,
+        "max_points": cfg.max_points,
+        "code_version": version,
+        "config": cfg.identity(),
+        "out": cfg.out,
+        "samples_tried": n_samples,
+        "attempts": n_attempts,
+        "seconds": time.perf_counter() - t0,
+        "timings": times,
         "candidate_rule": "kept if >=1 type is collision-free before execution; collided types labelled 0 "
-                          "without simulation (cand_collided)",
+        "without simulation (cand_collided)",
     }
     data = pack(samples, meta, world.spec.n_types, cfg.max_points, rng)
-    return index, data, {"candidates": n_cand, "attempts": n_attempts, "samples": len(samples),
-                         "samples_tried": n_samples, "seconds": meta["seconds"], "timings": times}
+    return (
+        index,
+        data,
+        {
+            "candidates": n_cand,
+            "attempts": n_attempts,
+            "samples": len(samples),
+            "samples_tried": n_samples,
+            "seconds": meta["seconds"],
+            "timings": times,
+        },
+    )
 
 
 CRASH_ENV = "MULTIGRASP_DATAGEN_CRASH_ONCE"  # "INDEX:MARKER[:after=J|PATH]": fault injection (_crash_hook)
@@ -252,19 +279,26 @@ def pending(cfg: DatagenConfig, log=print) -> list[int]:
             log(f"warning: {exc}; regenerating it")
             path.rename(path.with_suffix(".npz.corrupt"))
             continue
-        if (meta.get("gripper_hash") != spec_hash or not _same_config(meta.get("config"), cfg)
-                or meta.get("sim") != sim_params(cfg).as_dict()):
-            raise InputError(f"shard {path} was made with other settings ({meta.get('config')}, trial "
-                             f"{meta.get('sim')}, gripper {meta.get('gripper_hash')}) than this run "
-                             f"({cfg.identity()}, trial {sim_params(cfg).as_dict()}, gripper {spec_hash}): "
-                             "resume with the same settings (--trial: fast for data/shards, fast-150 for the older dataset of "
-                             "data/fast-150) or use another --out directory", field="out")
+        if (
+            meta.get("gripper_hash") != spec_hash
+            or not _same_config(meta.get("config"), cfg)
+            or meta.get("sim") != sim_params(cfg).as_dict()
+        ):
+            raise InputError(
+                f"shard {path} was made with other settings ({meta.get('config')}, trial "
+                f"{meta.get('sim')}, gripper {meta.get('gripper_hash')}) than this run "
+                f"({cfg.identity()}, trial {sim_params(cfg).as_dict()}, gripper {spec_hash}): "
+                "resume with the same settings (--trial: fast for data/shards, fast-150 for the older dataset of "
+                "data/fast-150) or use another --out directory",
+                field="out",
+            )
         have.add(i)
     return [i for i in range(cfg.shards) if i not in have]
 
 
-def run(cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, progress: bool = True,
-        log=print) -> dict:
+def run(
+    cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, progress: bool = True, log=print
+) -> dict:
     """Make every missing shard of ``cfg``; returns totals for this run."""
     cfg.validate()
     todo = pending(cfg, log)
@@ -275,8 +309,15 @@ def run(cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, pr
         return totals
     from tqdm import tqdm
 
-    bar = tqdm(total=len(todo), desc="datagen", unit="shard", disable=not progress, file=sys.stderr,
-               dynamic_ncols=True, mininterval=1.0)
+    bar = tqdm(
+        total=len(todo),
+        desc="datagen",
+        unit="shard",
+        disable=not progress,
+        file=sys.stderr,
+        dynamic_ncols=True,
+        mininterval=1.0,
+    )
     t0 = time.perf_counter()
 
     def done(index: int, data: bytes, stats: dict) -> None:
@@ -285,7 +326,9 @@ def run(cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, pr
         totals["candidates"] += stats["candidates"]
         totals["attempts"] += stats["attempts"]
         el = time.perf_counter() - t0
-        bar.set_postfix(cand=totals["candidates"], att=totals["attempts"], att_s=f"{totals['attempts'] / el:.2f}")
+        bar.set_postfix(
+            cand=totals["candidates"], att=totals["attempts"], att_s=f"{totals['attempts'] / el:.2f}"
+        )
         bar.update(1)
 
     try:
@@ -296,8 +339,16 @@ def run(cfg: DatagenConfig, workers: int = 1, ray_address: str | None = None, pr
                 done(*make_shard(i, cfg, version))
         else:
             # a worker that crashes loses only the shard it was making, which is made again
-            pool = TaskPool(_task, (cfg, version), workers=workers, on_result=lambda _, res: done(*res),
-                            max_retries=cfg.max_retries, noun="shard", log=log, prefix="multigrasp-datagen-")
+            pool = TaskPool(
+                _task,
+                (cfg, version),
+                workers=workers,
+                on_result=lambda _, res: done(*res),
+                max_retries=cfg.max_retries,
+                noun="shard",
+                log=log,
+                prefix="multigrasp-datagen-",
+            )
             totals["failed_shards"] += pool.run(todo)
     finally:
         bar.close()
@@ -311,8 +362,12 @@ def _run_ray(cfg, todo, version, address, workers, done, totals, log) -> None:
     except ImportError as exc:
         raise InputError("--ray needs the cluster extra: pip install '.[cluster]'", field="ray") from exc
     if not ray.is_initialized():
-        ray.init(address=None if address == "local" else address, include_dashboard=False,
-                 log_to_driver=False, **({"num_cpus": max(1, workers)} if address == "local" else {}))
+        ray.init(
+            address=None if address == "local" else address,
+            include_dashboard=False,
+            log_to_driver=False,
+            **({"num_cpus": max(1, workers)} if address == "local" else {}),
+        )
     # max_retries: Ray reruns a task whose worker process died (the shard it was making).
     remote = ray.remote(num_cpus=1, max_retries=cfg.max_retries, retry_exceptions=True)(_task)
     in_flight = {}

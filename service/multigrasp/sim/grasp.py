@@ -112,8 +112,9 @@ class GraspWorld:
                     return True
         return False
 
-    def pregrasp_collision(self, position: np.ndarray, rotation: np.ndarray, type_index: int,
-                           path_samples: int = 4) -> bool:
+    def pregrasp_collision(
+        self, position: np.ndarray, rotation: np.ndarray, type_index: int, path_samples: int = 4
+    ) -> bool:
         """Does the open hand of this type collide with the object or the plane anywhere on
         the straight approach from the pre-grasp to the palm pose? (no physics steps)"""
         mode = self.spec.grasp_types[type_index].mode
@@ -269,7 +270,10 @@ class GraspWorld:
                 if len(q_hist) > 6:
                     q_hist.pop(0)
                     speed = np.linalg.norm(p.getBaseVelocity(self.obj)[0])
-                    quiet = np.abs(q_hist[-1] - q_hist[0]).max() < prm.close_static_rad and speed < prm.still_speed
+                    quiet = (
+                        np.abs(q_hist[-1] - q_hist[0]).max() < prm.close_static_rad
+                        and speed < prm.still_speed
+                    )
                     static_checks = static_checks + 1 if quiet else 0
                     if static_checks >= 3:
                         break

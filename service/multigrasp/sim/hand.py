@@ -41,16 +41,16 @@ LINK_MASS = (0.02, 0.08, 0.05, 0.04)
 
 def _required(spec: GripperSpec, key: str) -> float:
     if key not in spec.actuation:
-        raise GripperSpecError(f"gripper spec {spec.source}: [actuation] lacks {key!r} (needed by the simulator)")
+        raise GripperSpecError(
+            f"gripper spec {spec.source}: [actuation] lacks {key!r} (needed by the simulator)"
+        )
     return spec.actuation[key]
 
 
 def _box(half: np.ndarray, xyz: np.ndarray) -> str:
     size = " ".join(f"{2 * h:.6f}" for h in half)
     org = " ".join(f"{v:.6f}" for v in xyz)
-    return (
-        f'<origin xyz="{org}" rpy="0 0 0"/><geometry><box size="{size}"/></geometry>'
-    )
+    return f'<origin xyz="{org}" rpy="0 0 0"/><geometry><box size="{size}"/></geometry>'
 
 
 def _inertial(mass: float, half: np.ndarray) -> str:
@@ -68,12 +68,14 @@ def hand_urdf(spec: GripperSpec) -> str:
     mu = _required(spec, "friction")
     half_palm = spec.palm_size / 2
     parts = [f'<?xml version="1.0"?>\n<robot name="{spec.name}">']
-    contact = f'<contact><lateral_friction value="{mu}"/><spinning_friction value="0.003"/>' \
-              f'<rolling_friction value="0.0001"/><restitution value="0"/></contact>'
+    contact = (
+        f'<contact><lateral_friction value="{mu}"/><spinning_friction value="0.003"/>'
+        f'<rolling_friction value="0.0001"/><restitution value="0"/></contact>'
+    )
     parts.append(
         f'<link name="palm">{contact}{_inertial(PALM_MASS, half_palm)}'
-        f'<collision>{_box(half_palm, np.array([0, 0, -half_palm[2]]))}</collision>'
-        f'<visual>{_box(half_palm, np.array([0, 0, -half_palm[2]]))}</visual></link>'
+        f"<collision>{_box(half_palm, np.array([0, 0, -half_palm[2]]))}</collision>"
+        f"<visual>{_box(half_palm, np.array([0, 0, -half_palm[2]]))}</visual></link>"
     )
     th, w = spec.link_thickness / 2, spec.link_width / 2
     for finger in spec.fingers:
@@ -97,8 +99,8 @@ def hand_urdf(spec: GripperSpec) -> str:
             half = np.array([th, w, length / 2])
             parts.append(
                 f'<link name="{link}">{contact}{_inertial(LINK_MASS[k + 1], half)}'
-                f'<collision>{_box(half, np.array([0, 0, length / 2]))}</collision>'
-                f'<visual>{_box(half, np.array([0, 0, length / 2]))}</visual></link>'
+                f"<collision>{_box(half, np.array([0, 0, length / 2]))}</collision>"
+                f"<visual>{_box(half, np.array([0, 0, length / 2]))}</visual></link>"
             )
             lo, hi = spec.joint_limits[k]
             parts.append(
@@ -154,7 +156,9 @@ class Hand:
         hand = cls(p, spec, body, scissor, joints, finger_of_link, stage_of_link, palm_pose=pose.copy())
         all_j = list(range(p.getNumJoints(body)))
         p.setJointMotorControlArray(body, all_j, p.VELOCITY_CONTROL, forces=[0.0] * len(all_j))
-        hand.constraint = p.createConstraint(body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], pos, [0, 0, 0, 1], quat)
+        hand.constraint = p.createConstraint(
+            body, -1, -1, -1, p.JOINT_FIXED, [0, 0, 0], [0, 0, 0], pos, [0, 0, 0, 1], quat
+        )
         p.changeConstraint(hand.constraint, pos, quat, maxForce=1000)
         hand.open("basic")
         return hand
@@ -186,7 +190,9 @@ class Hand:
     # ---- fingers ------------------------------------------------------------------------
     def scissor_angles(self, mode: str) -> list[float]:
         if mode not in self.spec.modes:
-            raise GripperSpecError(f"unknown mode {mode!r}; the spec {self.spec.source} has {list(self.spec.modes)}")
+            raise GripperSpecError(
+                f"unknown mode {mode!r}; the spec {self.spec.source} has {list(self.spec.modes)}"
+            )
         return [self.spec.modes[mode] * f.scissor_sign for f in self.spec.fingers]
 
     def open(self, mode: str) -> None:
@@ -200,14 +206,20 @@ class Hand:
         self.hold_scissor()
         for f in range(len(self.joints)):
             p.setJointMotorControlArray(
-                b, self.joints[f], p.POSITION_CONTROL,
-                targetPositions=[float(q) for q in self.spec.open_joints], forces=[5.0] * len(self.joints[f]),
+                b,
+                self.joints[f],
+                p.POSITION_CONTROL,
+                targetPositions=[float(q) for q in self.spec.open_joints],
+                forces=[5.0] * len(self.joints[f]),
             )
 
     def hold_scissor(self) -> None:
         self.p.setJointMotorControlArray(
-            self.body, self.scissor, self.p.POSITION_CONTROL,
-            targetPositions=self.scissor_angles(self.mode), forces=[50.0] * len(self.scissor),
+            self.body,
+            self.scissor,
+            self.p.POSITION_CONTROL,
+            targetPositions=self.scissor_angles(self.mode),
+            forces=[50.0] * len(self.scissor),
         )
 
     def link_poses(self) -> dict[int, np.ndarray]:
@@ -248,7 +260,13 @@ class UnderactuatedClose:
     def __init__(self, hand: Hand, torque_scale: float = 1.0):
         self.hand = hand
         spec = hand.spec
-        base = np.array([_required(spec, "proximal_torque"), _required(spec, "middle_torque"), _required(spec, "distal_torque")])
+        base = np.array(
+            [
+                _required(spec, "proximal_torque"),
+                _required(spec, "middle_torque"),
+                _required(spec, "distal_torque"),
+            ]
+        )
         factor = torque_scale
         self.stroke = spec.stroke_limit(hand.mode)
         self.stroke_limited = self.stroke < spec.joint_limits[0][1] - 1e-9
@@ -276,11 +294,13 @@ class UnderactuatedClose:
             return
         self._last[joint] = cmd
         if mode == pybullet.VELOCITY_CONTROL:
-            pybullet.setJointMotorControl2(self.hand.body, joint, mode, targetVelocity=target, force=force,
-                                           physicsClientId=self._cid)
+            pybullet.setJointMotorControl2(
+                self.hand.body, joint, mode, targetVelocity=target, force=force, physicsClientId=self._cid
+            )
         else:
-            pybullet.setJointMotorControl2(self.hand.body, joint, mode, targetPosition=target, force=force,
-                                           physicsClientId=self._cid)
+            pybullet.setJointMotorControl2(
+                self.hand.body, joint, mode, targetPosition=target, force=force, physicsClientId=self._cid
+            )
 
     def step(self, touching: dict[int, set[int]]) -> bool:
         """Apply motor commands for one physics step. ``touching[f]`` = stages of finger f's
@@ -290,7 +310,7 @@ class UnderactuatedClose:
         states = pybullet.getJointStates(h.body, self._all, physicsClientId=self._cid)
         moving = False
         for f, js in enumerate(h.joints):
-            q = np.array([s[0] for s in states[3 * f: 3 * f + 3]])
+            q = np.array([s[0] for s in states[3 * f : 3 * f + 3]])
             hist = self.history[f]
             hist.append(q)
             if len(hist) > self.STALL_STEPS:
@@ -327,7 +347,11 @@ class UnderactuatedClose:
                     self._send(js[2], vel, self.speed, torq[2])
                 else:
                     self._send(js[2], pos, float(-(q[0] + q[1])), torq[2])
-            active = [0] + ([1] if st >= 1 and not self.tip_locked[f] else []) + ([2] if st >= 2 and not self.tip_locked[f] else [])
+            active = (
+                [0]
+                + ([1] if st >= 1 and not self.tip_locked[f] else [])
+                + ([2] if st >= 2 and not self.tip_locked[f] else [])
+            )
             if not all(self.stalled[f, a] for a in active):
                 moving = True
         self.settled_steps = 0 if moving else self.settled_steps + 1

@@ -51,8 +51,13 @@ class LabelSettings:
     noise: camera.Noise = field(default_factory=camera.Noise)
 
     def as_dict(self) -> dict:
-        return {"k": self.k, "max_kept": self.max_kept, "voxel_size": self.voxel_size,
-                "intrinsics": vars(self.intrinsics), "noise": vars(self.noise)}
+        return {
+            "k": self.k,
+            "max_kept": self.max_kept,
+            "voxel_size": self.voxel_size,
+            "intrinsics": vars(self.intrinsics),
+            "noise": vars(self.noise),
+        }
 
 
 @dataclass
@@ -81,8 +86,9 @@ def choose_object(rng: np.random.Generator, pool: list[str], named_fraction: flo
     return str(blobs[rng.integers(len(blobs))])
 
 
-def place_object(world: GraspWorld, inst: ObjectInstance, rng: np.random.Generator,
-                 upright_fraction: float = 0.5) -> int:
+def place_object(
+    world: GraspWorld, inst: ObjectInstance, rng: np.random.Generator, upright_fraction: float = 0.5
+) -> int:
     """Drop ``inst`` onto the plane near the origin and let it settle; its velocities are
     zeroed so the snapshot is at rest. Half the time it starts upright (longest axis
     vertical, random yaw) — it may still topple — otherwise in a uniformly random
@@ -90,14 +96,22 @@ def place_object(world: GraspWorld, inst: ObjectInstance, rng: np.random.Generat
     p = world.p
     if rng.random() < upright_fraction:
         axis = int(np.argmax(inst.model.extent))
-        to_z = {0: Rotation.from_euler("y", 90, degrees=True), 1: Rotation.from_euler("x", 90, degrees=True),
-                2: Rotation.identity()}[axis]
+        to_z = {
+            0: Rotation.from_euler("y", 90, degrees=True),
+            1: Rotation.from_euler("x", 90, degrees=True),
+            2: Rotation.identity(),
+        }[axis]
         quat = (Rotation.from_euler("z", rng.uniform(0, 2 * np.pi)) * to_z).as_quat()
     else:
         quat = Rotation.random(random_state=rng).as_quat()
     xy = rng.uniform(-0.02, 0.02, 2)
-    body = spawn(p, inst, (xy[0], xy[1], float(np.linalg.norm(inst.extent)) / 2 + 0.005), quat,
-                 color=list(rng.uniform(0.2, 0.9, 3)) + [1.0])
+    body = spawn(
+        p,
+        inst,
+        (xy[0], xy[1], float(np.linalg.norm(inst.extent)) / 2 + 0.005),
+        quat,
+        color=list(rng.uniform(0.2, 0.9, 3)) + [1.0],
+    )
     world.set_object(body)
     from multigrasp.sim.world import settle
 
@@ -118,8 +132,9 @@ def render_views(world: GraspWorld, target: np.ndarray, rng: np.random.Generator
     return clouds, poses
 
 
-def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
-                 settings: LabelSettings | None = None) -> Sample:
+def label_sample(
+    world: GraspWorld, object_id: str, rng: np.random.Generator, settings: LabelSettings | None = None
+) -> Sample:
     """One labelled sample of ``object_id`` (see the module docstring)."""
     settings = settings or LabelSettings()
     spec: GripperSpec = world.spec
@@ -134,8 +149,18 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
     t2 = time.process_time()
     t["render"] = t2 - t1
     n = spec.n_types
-    empty = Sample(object_id, inst.scale, inst.mass, np.zeros((0, 3)), np.zeros(0, np.uint8), np.array(poses),
-                   np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros((0, n), np.int8), t)
+    empty = Sample(
+        object_id,
+        inst.scale,
+        inst.mass,
+        np.zeros((0, 3)),
+        np.zeros(0, np.uint8),
+        np.array(poses),
+        np.zeros((0, 3)),
+        np.zeros((0, 3, 3)),
+        np.zeros((0, n), np.int8),
+        t,
+    )
     if not world.resting_on_plane() or sum(len(c) for c in clouds) == 0:
         return empty  # an object that is not at rest on the support has no label to give
     scene = assemble(clouds, poses, table=TABLE_PLANE, voxel_size=settings.voxel_size)
@@ -168,10 +193,18 @@ def label_sample(world: GraspWorld, object_id: str, rng: np.random.Generator,
                 labels[row, ti] = SIM_FAILURE
     t["physics"] = time.process_time() - t4
     return Sample(
-        object_id, inst.scale, inst.mass, scene.points, scene.camera_index.astype(np.uint8), np.array(poses),
+        object_id,
+        inst.scale,
+        inst.mass,
+        scene.points,
+        scene.camera_index.astype(np.uint8),
+        np.array(poses),
         cands.positions[keep] if len(keep) else np.zeros((0, 3)),
         cands.rotations[keep] if len(keep) else np.zeros((0, 3, 3)),
-        labels, t, generated=len(cands), collided=collided,
+        labels,
+        t,
+        generated=len(cands),
+        collided=collided,
     )
 
 

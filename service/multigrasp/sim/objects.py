@@ -125,8 +125,10 @@ def _obj_parts(path: Path) -> list[np.ndarray]:
 @lru_cache(maxsize=2048)
 def get_model(object_id: str) -> ObjectModel:
     """The catalogue entry for ``object_id``; :class:`UnknownObjectError` if there is none."""
-    if object_id in BROKEN or object_id not in NAMED and not (
-        object_id.startswith("random_") and object_id[7:].isdigit() and len(object_id) == 10
+    if (
+        object_id in BROKEN
+        or object_id not in NAMED
+        and not (object_id.startswith("random_") and object_id[7:].isdigit() and len(object_id) == 10)
     ):
         raise UnknownObjectError(
             f"unknown object id {object_id!r}; ids are random_000..random_999 or one of "
@@ -156,8 +158,9 @@ def get_model(object_id: str) -> ObjectModel:
         r = float(NAMED[object_id][1])
         return ObjectModel(object_id, kind, "sphere", np.full(3, 2 * r), np.zeros(3), 4 / 3 * np.pi * r**3)
     r, length = NAMED[object_id][1]
-    return ObjectModel(object_id, kind, "cylinder", np.array([2 * r, 2 * r, length]), np.zeros(3),
-                       np.pi * r * r * length)
+    return ObjectModel(
+        object_id, kind, "cylinder", np.array([2 * r, 2 * r, length]), np.zeros(3), np.pi * r * r * length
+    )
 
 
 @dataclass(frozen=True)
@@ -177,7 +180,9 @@ class ObjectInstance:
         return self.model.extent * self.scale
 
 
-def sample_instance(object_id: str, rng: np.random.Generator, size_class: str | None = None) -> ObjectInstance:
+def sample_instance(
+    object_id: str, rng: np.random.Generator, size_class: str | None = None
+) -> ObjectInstance:
     """Pick a size class (weighted), a max extent in it, and a density; mass = volume × density."""
     model = get_model(object_id)
     if size_class is None:
@@ -202,8 +207,12 @@ def spawn(p, inst: ObjectInstance, position=(0, 0, 0.2), orientation=(0, 0, 0, 1
     if m.kind == "mesh":
         path = str(DATA / m.source)
         frame = list(map(float, -m.center * s))
-        col = p.createCollisionShape(p.GEOM_MESH, fileName=path, meshScale=[s] * 3, collisionFramePosition=frame)
-        vis = p.createVisualShape(p.GEOM_MESH, fileName=path, meshScale=[s] * 3, visualFramePosition=frame, rgbaColor=rgba)
+        col = p.createCollisionShape(
+            p.GEOM_MESH, fileName=path, meshScale=[s] * 3, collisionFramePosition=frame
+        )
+        vis = p.createVisualShape(
+            p.GEOM_MESH, fileName=path, meshScale=[s] * 3, visualFramePosition=frame, rgbaColor=rgba
+        )
     elif m.kind == "box":
         half = list(map(float, m.extent * s / 2))
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half)
@@ -216,11 +225,19 @@ def spawn(p, inst: ObjectInstance, position=(0, 0, 0.2), orientation=(0, 0, 0, 1
         r, length = float(m.extent[0] * s / 2), float(m.extent[2] * s)
         col = p.createCollisionShape(p.GEOM_CYLINDER, radius=r, height=length)
         vis = p.createVisualShape(p.GEOM_CYLINDER, radius=r, length=length, rgbaColor=rgba)
-    body = p.createMultiBody(inst.mass, col, vis, basePosition=list(position), baseOrientation=list(orientation))
+    body = p.createMultiBody(
+        inst.mass, col, vis, basePosition=list(position), baseOrientation=list(orientation)
+    )
     from multigrasp.sim.world import OBJECT_FRICTION
 
-    p.changeDynamics(body, -1, lateralFriction=OBJECT_FRICTION, spinningFriction=0.003,
-                     rollingFriction=1e-4, restitution=0.0)
+    p.changeDynamics(
+        body,
+        -1,
+        lateralFriction=OBJECT_FRICTION,
+        spinningFriction=0.003,
+        rollingFriction=1e-4,
+        restitution=0.0,
+    )
     return body
 
 
@@ -251,11 +268,15 @@ def load_split() -> dict[str, list[str]]:
         data = json.loads(SPLIT_FILE.read_text())
         train, test = list(data["train"]), list(data["test"])
     except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise InputError(f"object split file {SPLIT_FILE} is missing or malformed: {exc}", field="object_split") from exc
+        raise InputError(
+            f"object split file {SPLIT_FILE} is missing or malformed: {exc}", field="object_split"
+        ) from exc
     known = set(catalogue_ids())
     bad = [i for i in train + test if i not in known]
     if bad or set(train) & set(test):
-        raise InputError(f"object split file {SPLIT_FILE}: unknown or duplicated ids {bad[:5]}", field="object_split")
+        raise InputError(
+            f"object split file {SPLIT_FILE}: unknown or duplicated ids {bad[:5]}", field="object_split"
+        )
     return {"train": train, "test": test}
 
 

@@ -59,10 +59,21 @@ class TaskPool:
     terminates the workers at once: what they were making is lost, nothing else.
     """
 
-    def __init__(self, fn: Callable, args: tuple = (), *, workers: int, on_result: Callable[[Any, Any], None],
-                 max_retries: int = 3, noun: str = "task", label: Callable[[Any], str] | None = None,
-                 retry_errors: bool = True, log: Callable[[str], Any] = print, in_flight: int = 2,
-                 prefix: str = "multigrasp-pool-") -> None:
+    def __init__(
+        self,
+        fn: Callable,
+        args: tuple = (),
+        *,
+        workers: int,
+        on_result: Callable[[Any, Any], None],
+        max_retries: int = 3,
+        noun: str = "task",
+        label: Callable[[Any], str] | None = None,
+        retry_errors: bool = True,
+        log: Callable[[str], Any] = print,
+        in_flight: int = 2,
+        prefix: str = "multigrasp-pool-",
+    ) -> None:
         if workers < 1:
             raise ValueError(f"TaskPool needs at least one worker, got {workers}")
         self.fn, self.args, self.workers, self.on_result = fn, tuple(args), workers, on_result
@@ -104,7 +115,9 @@ class TaskPool:
             while futures or (self.queue and self.error is None):
                 while self.queue and self.error is None and len(futures) < self.in_flight * self.workers:
                     fut = pool.submit(_tracked, self.queue[0], self.fn, track, self.args)
-                    futures[fut] = self.queue.pop(0)  # popped only once submitted: a failed submit loses nothing
+                    futures[fut] = self.queue.pop(
+                        0
+                    )  # popped only once submitted: a failed submit loses nothing
                     procs.update(getattr(pool, "_processes", None) or {})
                 finished, _ = wait(futures, return_when=FIRST_COMPLETED)
                 for fut in finished:
@@ -161,8 +174,11 @@ class TaskPool:
                 started[key] = int((Path(track) / track_name(key)).read_text())
             except (OSError, ValueError):
                 continue
-        died = {key: f"exit code {code[pid]}" for key, pid in started.items()
-                if code.get(pid) is not None and code[pid] != -signal.SIGTERM}
+        died = {
+            key: f"exit code {code[pid]}"
+            for key, pid in started.items()
+            if code.get(pid) is not None and code[pid] != -signal.SIGTERM
+        }
         if died:
             return died
         why = f"a worker died; which one cannot be told, so every {self.noun} that had started is charged"

@@ -25,8 +25,9 @@ EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "scene.npz"
 SCENE_OBJECTS = ["cube", "sphere", "toy_cylinder", "toy_prism"]  # test-split named objects
 
 
-def render_table_scene(seed: int = 0, n_objects: int = 8, max_points_per_view: int = 150_000,
-                       crop_radius: float = 0.45) -> dict[str, np.ndarray]:
+def render_table_scene(
+    seed: int = 0, n_objects: int = 8, max_points_per_view: int = 150_000, crop_radius: float = 0.45
+) -> dict[str, np.ndarray]:
     """Clouds (camera frame, float32) and camera→world poses of a cluttered table scene."""
     rng = np.random.default_rng(seed)
     p = connect(SimParams(), render=True)

@@ -54,15 +54,30 @@ class SimParams:
     @classmethod
     def converged(cls, solver_iterations: int = 300) -> SimParams:
         """The slow reference: stepped approach and finger travel, full-length close, 1 s hold."""
-        return cls(solver_iterations=solver_iterations, approach=True, close_max_s=1.5, close_until_settled=False,
-                   close_settle_s=0.4, close_static_rad=None, hold_s=1.0, early_exit=False, held_after_s=None,
-                   skip_free_space=False)
+        return cls(
+            solver_iterations=solver_iterations,
+            approach=True,
+            close_max_s=1.5,
+            close_until_settled=False,
+            close_settle_s=0.4,
+            close_static_rad=None,
+            hold_s=1.0,
+            early_exit=False,
+            held_after_s=None,
+            skip_free_space=False,
+        )
 
     @classmethod
     def fast(cls) -> SimParams:
         """The production trial (datagen's default)."""
-        return cls(solver_iterations=300, approach=True, skip_free_space=False, close_settle_s=0.2,
-                   close_static_rad=0.01, held_after_s=0.2)
+        return cls(
+            solver_iterations=300,
+            approach=True,
+            skip_free_space=False,
+            close_settle_s=0.2,
+            close_static_rad=0.01,
+            held_after_s=0.2,
+        )
 
     @classmethod
     def fast_150(cls) -> SimParams:

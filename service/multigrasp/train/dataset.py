@@ -53,19 +53,35 @@ class CropDataset:
         """The same candidates with only the named grasp types' labels (2Type, 1Type)."""
         missing = [t for t in names if t not in self.type_names]
         if missing:
-            raise InputError(f"unknown grasp types {missing}; the shards have {self.type_names}", field="types")
+            raise InputError(
+                f"unknown grasp types {missing}; the shards have {self.type_names}", field="types"
+            )
         cols = [self.type_names.index(t) for t in names]
         labels = self.labels[:, cols]
         keep = (labels >= 0).any(1)
         return CropDataset(
-            self.crops[keep], labels[keep], self.object_id[keep], self.sample[keep], list(names),
-            self.gripper_hash, self.hash, self.shards, dict(self.excluded),
+            self.crops[keep],
+            labels[keep],
+            self.object_id[keep],
+            self.sample[keep],
+            list(names),
+            self.gripper_hash,
+            self.hash,
+            self.shards,
+            dict(self.excluded),
         )
 
     def subset(self, idx: np.ndarray) -> CropDataset:
         return CropDataset(
-            self.crops[idx], self.labels[idx], self.object_id[idx], self.sample[idx], self.type_names,
-            self.gripper_hash, self.hash, self.shards, dict(self.excluded),
+            self.crops[idx],
+            self.labels[idx],
+            self.object_id[idx],
+            self.sample[idx],
+            self.type_names,
+            self.gripper_hash,
+            self.hash,
+            self.shards,
+            dict(self.excluded),
         )
 
 
@@ -117,7 +133,12 @@ def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
         sel = np.nonzero(cs == s)[0]
         cloud = pts[offs[s] : offs[s + 1]]
         # seed per cloud, so a candidate's crop does not depend on which shards are loaded
-        got, ok = encode.crop(cloud, Candidates(pos[sel], rot[sel], np.full(len(sel), -1, np.int64)), n_points=n_points, seed=int(s))
+        got, ok = encode.crop(
+            cloud,
+            Candidates(pos[sel], rot[sel], np.full(len(sel), -1, np.int64)),
+            n_points=n_points,
+            seed=int(s),
+        )
         crops[sel] = got.astype(np.float16)
         valid[sel] = ok
     plane = meta.get("support_plane", SUPPORT_PLANE if "sim" in meta else None)
@@ -159,8 +180,14 @@ def load_dataset(
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as z:
             return CropDataset(
-                z["crops"], z["labels"], z["object_id"].astype(str), z["sample"],
-                json.loads(str(z["type_names"])), str(z["gripper_hash"]), dhash, [p.name for p in paths],
+                z["crops"],
+                z["labels"],
+                z["object_id"].astype(str),
+                z["sample"],
+                json.loads(str(z["type_names"])),
+                str(z["gripper_hash"]),
+                dhash,
+                [p.name for p in paths],
                 json.loads(str(z["excluded"])),
             )
     parts, base, types, ghash = [], 0, None, None
@@ -172,7 +199,9 @@ def load_dataset(
         if types is None:
             types, ghash = t, g
         elif t != types or g != ghash:
-            raise InputError(f"shard {p} was made for another gripper or type list than {paths[0]}", field="data")
+            raise InputError(
+                f"shard {p} was made for another gripper or type list than {paths[0]}", field="data"
+            )
         parts.append(part)
     ds = CropDataset(
         np.concatenate([q["crops"] for q in parts]),
@@ -187,8 +216,14 @@ def load_dataset(
     )
     with atomic.atomic_open(cache) as fh:  # concurrent trainings may build it side by side
         np.savez(
-            fh, crops=ds.crops, labels=ds.labels, object_id=ds.object_id, sample=ds.sample,
-            type_names=json.dumps(ds.type_names), gripper_hash=ds.gripper_hash, excluded=json.dumps(ds.excluded),
+            fh,
+            crops=ds.crops,
+            labels=ds.labels,
+            object_id=ds.object_id,
+            sample=ds.sample,
+            type_names=json.dumps(ds.type_names),
+            gripper_hash=ds.gripper_hash,
+            excluded=json.dumps(ds.excluded),
         )
     return ds
 

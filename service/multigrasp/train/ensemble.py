@@ -18,7 +18,16 @@ from ..errors import InputError
 from ..network import build_model, read_model_file, save_model
 from .evaluate import evaluate_model_file, write_json
 
-MUST_AGREE = ("config", "type_names", "gripper_name", "gripper_hash", "n_points", "crop_box", "dataset_hash", "shards")
+MUST_AGREE = (
+    "config",
+    "type_names",
+    "gripper_name",
+    "gripper_hash",
+    "n_points",
+    "crop_box",
+    "dataset_hash",
+    "shards",
+)
 
 
 def merge(paths: list[str | Path], out: str | Path, data: str | Path, cache_dir=None) -> dict:
@@ -32,18 +41,28 @@ def merge(paths: list[str | Path], out: str | Path, data: str | Path, cache_dir=
     first = members[0][1]
     for path, (_, card) in zip(paths, members, strict=True):
         if card["arch"] != "combined":
-            raise InputError(f"{path}: only COMBINED models can be ensembled, this one is {card['arch']}", field="models")
+            raise InputError(
+                f"{path}: only COMBINED models can be ensembled, this one is {card['arch']}", field="models"
+            )
         for key in MUST_AGREE:
             if card.get(key) != first.get(key):
-                raise InputError(f"{path} differs from {paths[0]} in {key!r}: members must be trained alike", field="models")
+                raise InputError(
+                    f"{path} differs from {paths[0]} in {key!r}: members must be trained alike",
+                    field="models",
+                )
         if card["split"]["kind"] != first["split"]["kind"]:
-            raise InputError(f"{path}: trained on the {card['split']['kind']} split, {paths[0]} on "
-                             f"{first['split']['kind']}", field="models")
+            raise InputError(
+                f"{path}: trained on the {card['split']['kind']} split, {paths[0]} on "
+                f"{first['split']['kind']}",
+                field="models",
+            )
     kind = first["split"]["kind"]
     if kind == "random" and len({c["split"]["seed"] for _, c in members}) > 1:
-        raise InputError("random-split members with different seeds: each one's test set holds the others' "
-                         "training data; ensemble object-split models, or random-split models of one split seed",
-                         field="models")
+        raise InputError(
+            "random-split members with different seeds: each one's test set holds the others' "
+            "training data; ensemble object-split models, or random-split models of one split seed",
+            field="models",
+        )
     model = build_model(first["config"], first["n_types"], "ensemble", members=len(members))
     for net, (member, _) in zip(model.nets, members, strict=True):
         net.load_state_dict(member.state_dict())
@@ -56,14 +75,23 @@ def merge(paths: list[str | Path], out: str | Path, data: str | Path, cache_dir=
         "excluded": first.get("excluded", {}),
         "training": first.get("training", {}),
         "ensemble_of": [
-            {"file": Path(p).name, "seed": c["training"]["seed"] if "training" in c else None,
-             "trained_epochs": c.get("trained_epochs"), "metrics": {k: {m: v[m] for m in ("avg_acc", "avg_auc")}
-                                                                     for k, v in c.get("metrics", {}).items()}}
+            {
+                "file": Path(p).name,
+                "seed": c["training"]["seed"] if "training" in c else None,
+                "trained_epochs": c.get("trained_epochs"),
+                "metrics": {
+                    k: {m: v[m] for m in ("avg_acc", "avg_auc")} for k, v in c.get("metrics", {}).items()
+                },
+            }
             for p, (_, c) in zip(paths, members, strict=True)
         ],
     }
-    common = {"type_names": first["type_names"], "gripper_name": first["gripper_name"],
-              "gripper_hash": first["gripper_hash"], "dataset_hash": first["dataset_hash"]}
+    common = {
+        "type_names": first["type_names"],
+        "gripper_name": first["gripper_name"],
+        "gripper_hash": first["gripper_hash"],
+        "dataset_hash": first["dataset_hash"],
+    }
     out = Path(out)
     save_model(out, model, **common, extra=extra)
     # the members' test split, rebuilt from the card just written (its shards, split and seed)

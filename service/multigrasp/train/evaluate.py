@@ -56,7 +56,9 @@ def metrics_table(probs: np.ndarray, labels: np.ndarray, type_names: list[str]) 
     """Per-type metrics and their means (``avg_acc``, ``avg_precision``, ``avg_f1``,
     ``avg_auc``, ``majority_acc``) for probabilities and labels (m×n)."""
     if probs.shape != labels.shape or probs.shape[1] != len(type_names):
-        raise InputError(f"probs {probs.shape} and labels {labels.shape} disagree with {len(type_names)} types")
+        raise InputError(
+            f"probs {probs.shape} and labels {labels.shape} disagree with {len(type_names)} types"
+        )
     per = {t: type_metrics(probs[:, i], labels[:, i]) for i, t in enumerate(type_names)}
 
     def mean(key: str) -> float:
@@ -118,13 +120,19 @@ def write_json(path: str | Path, data: dict) -> None:
 
 def evaluate_scorer(scorer, crops: np.ndarray, labels: np.ndarray, type_names: list[str]) -> dict:
     """Score cached crops (float16, the model's input size) with a Scorer and tabulate."""
-    probs = np.concatenate(
-        [scorer.score(crops[s : s + 512].astype(np.float32)) for s in range(0, len(crops), 512)]
-    ) if len(crops) else np.zeros((0, len(type_names)), np.float32)
+    probs = (
+        np.concatenate(
+            [scorer.score(crops[s : s + 512].astype(np.float32)) for s in range(0, len(crops), 512)]
+        )
+        if len(crops)
+        else np.zeros((0, len(type_names)), np.float32)
+    )
     return metrics_table(probs, labels, type_names)
 
 
-def evaluate_model_file(model_path: str | Path, data: str | Path, split: str | None = None, cache_dir=None) -> dict:
+def evaluate_model_file(
+    model_path: str | Path, data: str | Path, split: str | None = None, cache_dir=None
+) -> dict:
     """Metrics of a model file on the test set of the split it was trained with, rebuilt
     from its card (same data, same seed). Refuses another split than the model's (its test
     set would overlap the model's training data) and warns when the data changed."""

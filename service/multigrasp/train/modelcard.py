@@ -34,33 +34,47 @@ def model_section(path: Path) -> tuple[str, dict]:
     lines = [
         f"### `{path.name}` — {', '.join(card['type_names'])}",
         "",
-        (f"- architecture: `{card['config']['name']}` {card['arch'].upper()}, {card['params']:,} parameters, "
-        f"input {card['n_points']} points, crop box {card['crop_box']}"),
-        (f"- file: {size_kb:.0f} KiB, weights stored {card['weight_dtype']}; format v{card['format_version']}, "
-        f"multigrasp {card['version']}, created {card.get('created')}"),
-        (f"- gripper `{card['gripper_name']}` (spec hash `{card['gripper_hash']}`); training data hash "
-        f"`{card['dataset_hash']}`"),
-        (f"- training: {card.get('trained_epochs')} epochs (best epoch {card.get('best_epoch')}, stopped by "
-        f"{card.get('stop_reason')}), {card.get('steps')} Adam steps, lr {tr.get('lr')}, batch {tr.get('batch_size')}, "
-        f"jitter {tr.get('jitter_m')} m, seed {tr.get('seed')}, device {tr.get('device')}")
-        if card["arch"] != "ensemble" else
-        (f"- training (each member, `multigrasp train`, then `multigrasp ensemble`): up to "
-         f"{card.get('trained_epochs')} epochs with early stop, lr {tr.get('lr')}, batch {tr.get('batch_size')}, "
-         f"jitter {tr.get('jitter_m')} m, mirror {tr.get('mirror')}, device {tr.get('device')}"),
+        (
+            f"- architecture: `{card['config']['name']}` {card['arch'].upper()}, {card['params']:,} parameters, "
+            f"input {card['n_points']} points, crop box {card['crop_box']}"
+        ),
+        (
+            f"- file: {size_kb:.0f} KiB, weights stored {card['weight_dtype']}; format v{card['format_version']}, "
+            f"multigrasp {card['version']}, created {card.get('created')}"
+        ),
+        (
+            f"- gripper `{card['gripper_name']}` (spec hash `{card['gripper_hash']}`); training data hash "
+            f"`{card['dataset_hash']}`"
+        ),
+        (
+            f"- training: {card.get('trained_epochs')} epochs (best epoch {card.get('best_epoch')}, stopped by "
+            f"{card.get('stop_reason')}), {card.get('steps')} Adam steps, lr {tr.get('lr')}, batch {tr.get('batch_size')}, "
+            f"jitter {tr.get('jitter_m')} m, seed {tr.get('seed')}, device {tr.get('device')}"
+        )
+        if card["arch"] != "ensemble"
+        else (
+            f"- training (each member, `multigrasp train`, then `multigrasp ensemble`): up to "
+            f"{card.get('trained_epochs')} epochs with early stop, lr {tr.get('lr')}, batch {tr.get('batch_size')}, "
+            f"jitter {tr.get('jitter_m')} m, mirror {tr.get('mirror')}, device {tr.get('device')}"
+        ),
     ]
     if card["arch"] == "ensemble":
         members = card.get("ensemble_of", [])
         lines.append(
             f"- ensemble of {card.get('members')} COMBINED networks (probabilities averaged), trained alike with seeds "
-            + ", ".join(str(m.get("seed")) for m in members) + "; each member alone on its test split: "
+            + ", ".join(str(m.get("seed")) for m in members)
+            + "; each member alone on its test split: "
             + "; ".join(
                 f"seed {m.get('seed')}: avg acc {_f(v.get('avg_acc'))}, avg AUC {_f(v.get('avg_auc'))} ({kind})"
-                for m in members for kind, v in m.get("metrics", {}).items()
+                for m in members
+                for kind, v in m.get("metrics", {}).items()
             )
         )
     if card.get("inference", {}).get("mirror_average"):
-        lines.append("- inference: each crop scored as it is and y-mirrored, probabilities averaged "
-                     "(the hand is symmetric about its x–z plane); the members' own figures above include it")
+        lines.append(
+            "- inference: each crop scored as it is and y-mirrored, probabilities averaged "
+            "(the hand is symmetric about its x–z plane); the members' own figures above include it"
+        )
     split = card.get("split") or {}
     if split:
         lines.append(
@@ -70,7 +84,13 @@ def model_section(path: Path) -> tuple[str, dict]:
             + ")"
         )
     for kind, m in card.get("metrics", {}).items():
-        lines += ["", f"Test metrics, {kind} split:", "", markdown_table([(path.stem, m)], list(m["types"])), ""]
+        lines += [
+            "",
+            f"Test metrics, {kind} split:",
+            "",
+            markdown_table([(path.stem, m)], list(m["types"])),
+            "",
+        ]
         minority = {t: round(min(v["pos_rate"], 1 - v["pos_rate"]) * v["n"]) for t, v in m["types"].items()}
         measured = {t: v["auc"] for t, v in m["types"].items() if minority[t] >= MIN_CLASS}
         unmeasured = [t for t in m["types"] if t not in measured]
@@ -82,8 +102,11 @@ def model_section(path: Path) -> tuple[str, dict]:
             f"({_f(m['avg_acc'])}); every type's AUC ≥ {GOAL_AUC} — {'met' if ok_auc else 'NOT met'} "
             f"(min {_f(min((a for a in aucs if a is not None), default=float('nan')))} over the types with "
             f"≥ {MIN_CLASS} test labels of each class"
-            + (f"; not measurable here: {', '.join(f'{t} ({minority[t]} of its rarer class)' for t in unmeasured)}"
-               if unmeasured else "")
+            + (
+                f"; not measurable here: {', '.join(f'{t} ({minority[t]} of its rarer class)' for t in unmeasured)}"
+                if unmeasured
+                else ""
+            )
             + ")."
         )
     return "\n".join(lines), card
@@ -109,11 +132,13 @@ def render(models: list[Path], notes: str = "", bench: Path | None = None) -> st
         parts += [
             "## Score-stage speed (`bench/score.py`)",
             "",
-            (f"Machine: {b['machine']['cpu']}, {b['machine']['threads']} threads, AMX {b['machine']['amx']}; "
-            f"fp32 matmul peak measured in the same run {b['peak_fp32_gflops']:.0f} GFLOP/s "
-            f"(after: {b['peak_fp32_gflops_after']:.0f}; one thread {b.get('peak_fp32_gflops_1thread', 0):.0f}), "
-            f"bf16 {b['peak_bf16_gflops']:.1f} GFLOP/s; load average {b['machine'].get('load_avg', ['?'])[0]} "
-            "(other jobs shared the 2 cores: CPU ms is the load-robust figure)."),
+            (
+                f"Machine: {b['machine']['cpu']}, {b['machine']['threads']} threads, AMX {b['machine']['amx']}; "
+                f"fp32 matmul peak measured in the same run {b['peak_fp32_gflops']:.0f} GFLOP/s "
+                f"(after: {b['peak_fp32_gflops_after']:.0f}; one thread {b.get('peak_fp32_gflops_1thread', 0):.0f}), "
+                f"bf16 {b['peak_bf16_gflops']:.1f} GFLOP/s; load average {b['machine'].get('load_avg', ['?'])[0]} "
+                "(other jobs shared the 2 cores: CPU ms is the load-robust figure)."
+            ),
             "",
             "| config | dtype | params | input pts | crops | median wall ms | CPU ms | GFLOP | GFLOP/CPU-s | of 1-core peak |",
             "|---|---|---|---|---|---|---|---|---|---|",

@@ -37,7 +37,9 @@ def train_quick(
     spec = load_gripper()
     out_path = Path(out_path)
     n_points = resolve_config(config).n_points
-    ds = load_dataset(shard_path, n_points, cache_dir=cache_dir or out_path.parent / ".crop-cache", progress=False)
+    ds = load_dataset(
+        shard_path, n_points, cache_dir=cache_dir or out_path.parent / ".crop-cache", progress=False
+    )
     ds = ds.select_types(types or ds.type_names)
     model = build_model(config, len(ds.type_names))
     weights = class_weights_from_labels(torch.from_numpy(ds.labels))
@@ -54,7 +56,12 @@ def train_quick(
         loss.backward()
         optim.step()
     recalibrate_batch_norm(model, ds.crops[rng.permutation(len(ds))[:1024]], torch.device("cpu"))
-    common = {"type_names": ds.type_names, "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}
+    common = {
+        "type_names": ds.type_names,
+        "gripper_name": spec.name,
+        "gripper_hash": spec.hash,
+        "dataset_hash": ds.hash,
+    }
     extra = {"quick": True, "trained_steps": steps, "trained_epochs": 0, "split": None}
     save_model(out_path, model, **common, extra=extra)
     from ..network import load_model

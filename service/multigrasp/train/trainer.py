@@ -150,7 +150,11 @@ def _validate(model, ds: CropDataset, idx: np.ndarray, weights, device) -> tuple
     p, labels = np.concatenate(probs), ds.labels[idx]
     aucs = [roc_auc(p[labels[:, t] >= 0, t], labels[labels[:, t] >= 0, t]) for t in range(labels.shape[1])]
     aucs = [a for a in aucs if not np.isnan(a)]
-    return float(np.sum(losses) / len(idx)), correct / max(count, 1), float(np.mean(aucs)) if aucs else float("nan")
+    return (
+        float(np.sum(losses) / len(idx)),
+        correct / max(count, 1),
+        float(np.mean(aucs)) if aucs else float("nan"),
+    )
 
 
 def _selection_score(kind: str, acc: float, auc: float) -> float:
@@ -167,8 +171,9 @@ def _checkpoint_path(out: Path) -> Path:
     return out.with_name(out.name + ".ckpt")
 
 
-def warm_start_weights(model: torch.nn.Module, path: str | Path, config: str, types: list[str], arch: str,
-                       seed: int) -> dict:
+def warm_start_weights(
+    model: torch.nn.Module, path: str | Path, config: str, types: list[str], arch: str, seed: int
+) -> dict:
     """Load a trained model file's weights into ``model`` (freshly built for this run) and
     return what the card records about it.
 
@@ -201,9 +206,17 @@ def warm_start_weights(model: torch.nn.Module, path: str | Path, config: str, ty
     try:
         model.load_state_dict(src.state_dict())
     except RuntimeError as exc:  # same config name, other sizes (--n-points, --dropout …)
-        raise InputError(f"--warm-start {path}: its network does not fit this run's ({exc})", field="warm_start") from None
-    return {"file": path.name, "sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16], "member": member,
-            "gripper_hash": card["gripper_hash"], "dataset_hash": card["dataset_hash"], "created": card.get("created")}
+        raise InputError(
+            f"--warm-start {path}: its network does not fit this run's ({exc})", field="warm_start"
+        ) from None
+    return {
+        "file": path.name,
+        "sha256": hashlib.sha256(path.read_bytes()).hexdigest()[:16],
+        "member": member,
+        "gripper_hash": card["gripper_hash"],
+        "dataset_hash": card["dataset_hash"],
+        "created": card.get("created"),
+    }
 
 
 def train(opts: TrainOptions) -> dict:
@@ -216,13 +229,22 @@ def train(opts: TrainOptions) -> dict:
     ds, types, split = _training_data(opts, cfg, spec)
     model, warm = _build_model(opts, cfg, types, device)
     lr, optim, sched = _optimiser(opts, model)
-    weights = class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device) if opts.balance else None
+    weights = (
+        class_weights_from_labels(torch.from_numpy(ds.labels[split.train])).to(device)
+        if opts.balance
+        else None
+    )
     run = _Run(opts, ds, split, model, optim, sched, weights, device, _prepare_checkpoint(opts))
     _resume(run)
     stop_reason = _fit(run)
     model = _best_model_on_cpu(run)
     extra = _card_extra(run, model, cfg, lr, threads, warm, stop_reason)
-    common = {"type_names": list(types), "gripper_name": spec.name, "gripper_hash": spec.hash, "dataset_hash": ds.hash}
+    common = {
+        "type_names": list(types),
+        "gripper_name": spec.name,
+        "gripper_hash": spec.hash,
+        "dataset_hash": ds.hash,
+    }
     return _write_model(Path(opts.out), model, ds, split, common, extra)
 
 
@@ -239,9 +261,16 @@ class _Run:
     weights: torch.Tensor | None  # class weights (--balance) or None
     device: torch.device
     ckpt_path: Path
-    state: dict = field(default_factory=lambda: {
-        "epoch": 0, "best_val": -float("inf"), "best_epoch": 0, "bad": 0, "history": [], "steps": 0,
-    })
+    state: dict = field(
+        default_factory=lambda: {
+            "epoch": 0,
+            "best_val": -float("inf"),
+            "best_epoch": 0,
+            "bad": 0,
+            "history": [],
+            "steps": 0,
+        }
+    )
     best_state: dict | None = None  # the best epoch's weights so far
 
 
@@ -276,7 +305,11 @@ def _build_model(opts: TrainOptions, cfg, types: list[str], device) -> tuple[tor
     """(model on ``device``, warm-start record or None): built from the seeded torch RNG, so a seed fixes it."""
     torch.manual_seed(opts.seed)
     model = build_model(cfg, len(types), opts.arch)
-    warm = warm_start_weights(model, opts.warm_start, opts.config, types, opts.arch, opts.seed) if opts.warm_start else None
+    warm = (
+        warm_start_weights(model, opts.warm_start, opts.config, types, opts.arch, opts.seed)
+        if opts.warm_start
+        else None
+    )
     return model.to(device), warm
 
 
@@ -355,7 +388,9 @@ def _train_epoch(run: _Run, rng: np.random.Generator, gen: torch.Generator) -> f
         acc = (((logits.argmax(-1) == y) & ok).sum() / ok.sum().clamp(min=1)).item()
         run_loss, run_acc = 0.9 * run_loss + 0.1 * loss.item(), 0.9 * run_acc + 0.1 * acc
         if i % 5 == 0:
-            bar.set_postfix(loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}")
+            bar.set_postfix(
+                loss=f"{run_loss / (1 - 0.9 ** (i + 1)):.3f}", acc=f"{run_acc / (1 - 0.9 ** (i + 1)):.3f}"
+            )
         if opts.max_steps and state["steps"] >= opts.max_steps:
             break
     return run_loss
@@ -367,8 +402,15 @@ def _validate_epoch(run: _Run, run_loss: float) -> None:
     val_loss, val_acc, val_auc = _validate(run.model, run.ds, run.split.val, run.weights, run.device)
     score = _selection_score(opts.select, val_acc, val_auc)
     state["epoch"] += 1
-    state["history"].append({"epoch": state["epoch"], "train_loss": run_loss, "val_loss": val_loss,
-                             "val_acc": val_acc, "val_auc": val_auc})
+    state["history"].append(
+        {
+            "epoch": state["epoch"],
+            "train_loss": run_loss,
+            "val_loss": val_loss,
+            "val_acc": val_acc,
+            "val_auc": val_auc,
+        }
+    )
     # model selection on validation accuracy, not loss: on our small data the loss rises
     # (over-confidence) for epochs while accuracy still improves (measured: best loss
     # at epoch 2, best accuracy at epoch 7)
@@ -380,8 +422,10 @@ def _validate_epoch(run: _Run, run_loss: float) -> None:
     else:
         state["bad"] += 1
     if opts.progress:
-        tqdm.write(f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} AUC {val_auc:.3f} "
-                   f"(best epoch {state['best_epoch']})")
+        tqdm.write(
+            f"epoch {state['epoch']}: val loss {val_loss:.4f} acc {val_acc:.3f} AUC {val_auc:.3f} "
+            f"(best epoch {state['best_epoch']})"
+        )
 
 
 def _save_checkpoint(run: _Run) -> None:
@@ -389,9 +433,14 @@ def _save_checkpoint(run: _Run) -> None:
     with atomic.atomic_open(run.ckpt_path) as fh:
         torch.save(
             {
-                "model": run.model.state_dict(), "optim": run.optim.state_dict(), "sched": run.sched.state_dict(),
-                "state": run.state, "best_model": run.best_state, "torch_rng": torch.get_rng_state(),
-                "dataset_hash": run.ds.hash, "options": asdict(run.opts),
+                "model": run.model.state_dict(),
+                "optim": run.optim.state_dict(),
+                "sched": run.sched.state_dict(),
+                "state": run.state,
+                "best_model": run.best_state,
+                "torch_rng": torch.get_rng_state(),
+                "dataset_hash": run.ds.hash,
+                "options": asdict(run.opts),
             },
             fh,
         )
@@ -426,10 +475,19 @@ def _card_extra(run: _Run, model, cfg, lr: float, threads: int, warm: dict | Non
         "best_epoch": state["best_epoch"],
         "steps": state["steps"],
         "stop_reason": stop_reason,
-        "training": {"lr": lr, "batch_size": opts.batch_size, "jitter_m": opts.jitter, "seed": opts.seed,
-                     "mirror": opts.mirror, "select": opts.select, "weight_decay": opts.weight_decay, "dropout": cfg.dropout,
-                     "class_weights": weights.cpu().tolist() if weights is not None else None,
-                     "threads": threads, "device": str(run.device)},
+        "training": {
+            "lr": lr,
+            "batch_size": opts.batch_size,
+            "jitter_m": opts.jitter,
+            "seed": opts.seed,
+            "mirror": opts.mirror,
+            "select": opts.select,
+            "weight_decay": opts.weight_decay,
+            "dropout": cfg.dropout,
+            "class_weights": weights.cpu().tolist() if weights is not None else None,
+            "threads": threads,
+            "device": str(run.device),
+        },
         "excluded": ds.excluded,
         "inference": {"mirror_average": opts.mirror_average},
         "history": state["history"],
@@ -446,7 +504,6 @@ def _write_model(out: Path, model, ds: CropDataset, split: Split, common: dict, 
     card = save_model(out, model, **common, metrics={split.kind: metrics}, extra=extra)
     write_json(out.with_suffix(".json"), summary(card))
     return card
-
 
 
 def test_metrics(model_path: Path, ds: CropDataset, split: Split) -> dict:
@@ -479,7 +536,10 @@ def summary(card: dict) -> dict:
             "avg_f1": m["avg_f1"],
             "avg_auc": m["avg_auc"],
             "majority_acc": m["majority_acc"],
-            "types": {t: {"acc": v["acc"], "auc": v["auc"], "majority_acc": v["majority_acc"]} for t, v in m["types"].items()},
+            "types": {
+                t: {"acc": v["acc"], "auc": v["auc"], "majority_acc": v["majority_acc"]}
+                for t, v in m["types"].items()
+            },
             "test_objects": m.get("split", {}).get("test_objects", []),
         }
     return out

@@ -80,8 +80,15 @@ class RecentRequests:
     def __len__(self) -> int:
         return len(self._entries)
 
-    def record(self, engine: Any, request: Any, arrays: list[np.ndarray], result: Any, out: dict,
-               request_id: str | None) -> None:
+    def record(
+        self,
+        engine: Any,
+        request: Any,
+        arrays: list[np.ndarray],
+        result: Any,
+        out: dict,
+        request_id: str | None,
+    ) -> None:
         """The engine's ``on_served`` hook (request thread): keep this answer for display."""
         scene = result.proposal.scene
         pts = np.asarray(scene.points)

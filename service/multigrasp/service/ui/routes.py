@@ -79,18 +79,20 @@ def gripper_json(spec: Any) -> dict[str, Any]:
     types = []
     for t in spec.grasp_types:
         boxes = spec.collision_boxes(t.index)
-        types.append({
-            "index": t.index,
-            "name": t.name,
-            "mode": t.mode,
-            "grip": t.grip,
-            "palm_offset": float(t.palm_offset),
-            "collision_boxes": {
-                "centers": boxes.centers.tolist(),
-                "rotations": boxes.rotations.tolist(),
-                "half_extents": boxes.half_extents.tolist(),
-            },
-        })
+        types.append(
+            {
+                "index": t.index,
+                "name": t.name,
+                "mode": t.mode,
+                "grip": t.grip,
+                "palm_offset": float(t.palm_offset),
+                "collision_boxes": {
+                    "centers": boxes.centers.tolist(),
+                    "rotations": boxes.rotations.tolist(),
+                    "half_extents": boxes.half_extents.tolist(),
+                },
+            }
+        )
     return {
         "name": spec.name,
         "version": spec.version,
@@ -170,6 +172,11 @@ async def recent_one(request_id: str, _: ApiKey, buf: RecentDep) -> dict[str, An
     """One recent request with its cloud (downsampled, world frame, base64 float32)."""
     entry = buf.get(request_id)
     if entry is None:
-        return error_response(404, "not_found", f"request {request_id!r} is not among the last {buf.capacity} "
-                              "requests this worker answered (MULTIGRASP_UI_RECENT)", "request_id")
+        return error_response(
+            404,
+            "not_found",
+            f"request {request_id!r} is not among the last {buf.capacity} "
+            "requests this worker answered (MULTIGRASP_UI_RECENT)",
+            "request_id",
+        )
     return entry.detail()

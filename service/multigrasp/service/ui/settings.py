@@ -19,11 +19,18 @@ class UISettings(BaseSettings):
     model_config = SettingsConfigDict(env_prefix="MULTIGRASP_", extra="ignore", frozen=True)
 
     ui: bool = Field(True, description="serve the page at /ui and keep the recent-requests buffer")
-    ui_recent: int = Field(20, ge=1, le=1000, description="requests kept for GET /requests/recent (newest first)")
-    ui_recent_points: int = Field(
-        20_000, ge=100, le=500_000, description="points kept per recent request (the cloud downsampled for display)"
+    ui_recent: int = Field(
+        20, ge=1, le=1000, description="requests kept for GET /requests/recent (newest first)"
     )
-    ui_stats_window_s: float = Field(60.0, gt=0, le=3600, description="window of /stats rates and latency quantiles")
+    ui_recent_points: int = Field(
+        20_000,
+        ge=100,
+        le=500_000,
+        description="points kept per recent request (the cloud downsampled for display)",
+    )
+    ui_stats_window_s: float = Field(
+        60.0, gt=0, le=3600, description="window of /stats rates and latency quantiles"
+    )
 
 
 def load_ui_settings(**overrides: object) -> UISettings:

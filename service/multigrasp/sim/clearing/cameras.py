@@ -69,8 +69,13 @@ def robot_side(points_cam: np.ndarray, pose: np.ndarray, workspace: np.ndarray) 
     return above & inside
 
 
-def capture(p, rng: np.random.Generator, workspace: np.ndarray, intrinsics: camera.Intrinsics | None = None,
-            noise: camera.Noise | None = None) -> Capture:
+def capture(
+    p,
+    rng: np.random.Generator,
+    workspace: np.ndarray,
+    intrinsics: camera.Intrinsics | None = None,
+    noise: camera.Noise | None = None,
+) -> Capture:
     """Render both cameras with noise and apply :func:`robot_side`."""
     K = intrinsics or camera.Intrinsics()
     noise = noise or camera.Noise()
@@ -109,4 +114,13 @@ def project(points: np.ndarray, pose: np.ndarray, K: camera.Intrinsics | None = 
     return np.stack([K.fx * cam[:, 0] / z + K.cx, K.fy * cam[:, 1] / z + K.cy], axis=1)
 
 
-__all__ = ["TABLE_PLANE", "Capture", "camera_poses", "capture", "overview_pose", "project", "render_rgb", "robot_side"]
+__all__ = [
+    "TABLE_PLANE",
+    "Capture",
+    "camera_poses",
+    "capture",
+    "overview_pose",
+    "project",
+    "render_rgb",
+    "robot_side",
+]

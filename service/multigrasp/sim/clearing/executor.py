@@ -75,9 +75,15 @@ class ExecResult:
 class ClearingWorld:
     """A PyBullet client holding the plane, the hand (parked) and a scene's objects."""
 
-    def __init__(self, spec: GripperSpec, scene: ClearingScene, params: SimParams | None = None,
-                 exec_params: ExecParams | None = None, render: bool = True,
-                 workspace: np.ndarray = WORKSPACE):
+    def __init__(
+        self,
+        spec: GripperSpec,
+        scene: ClearingScene,
+        params: SimParams | None = None,
+        exec_params: ExecParams | None = None,
+        render: bool = True,
+        workspace: np.ndarray = WORKSPACE,
+    ):
         self.spec = spec
         # 150 iterations: what bench/results/clear_table* was made with (switch at its next rerun)
         self.params = params or SimParams.fast()
@@ -253,8 +259,16 @@ class ClearingWorld:
             nonlocal steps
             steps += self._after_attempt()
             put_back = self.restore_workspace()
-            return ExecResult(SUCCESS if cause == SUCCESS else "failure", cause, sorted(held), sorted(lifted),
-                              sorted(touched), steps, time.perf_counter() - t0, put_back)
+            return ExecResult(
+                SUCCESS if cause == SUCCESS else "failure",
+                cause,
+                sorted(held),
+                sorted(lifted),
+                sorted(touched),
+                steps,
+                time.perf_counter() - t0,
+                put_back,
+            )
 
         if self._broken(palm):
             return finish(SIM_FAILURE, [], [])
@@ -327,4 +341,14 @@ class ClearingWorld:
         return moved
 
 
-__all__ = ["BIN_POSITION", "DROPPED", "MISSED", "NOT_LIFTED", "SIM_FAILURE", "SUCCESS", "ClearingWorld", "ExecParams", "ExecResult"]
+__all__ = [
+    "BIN_POSITION",
+    "DROPPED",
+    "MISSED",
+    "NOT_LIFTED",
+    "SIM_FAILURE",
+    "SUCCESS",
+    "ClearingWorld",
+    "ExecParams",
+    "ExecResult",
+]

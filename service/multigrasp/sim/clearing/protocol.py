@@ -89,4 +89,12 @@ def choose_reachable(grasps: list, is_reachable, top_n: int = 25):
     return None, rejected
 
 
-__all__ = ["ATTEMPT_CAP", "CLEARED", "NO_REACHABLE", "REPEATED_FAILURE", "Rules", "TrialProtocol", "choose_reachable"]
+__all__ = [
+    "ATTEMPT_CAP",
+    "CLEARED",
+    "NO_REACHABLE",
+    "REPEATED_FAILURE",
+    "Rules",
+    "TrialProtocol",
+    "choose_reachable",
+]

@@ -27,14 +27,28 @@ from multigrasp.outcomes.stats import wilson
 
 # Paper Table II (real robot, 10 trials of 13 objects).
 PAPER = {
-    "5type": {"success_rate": 0.808, "attempts": 125, "removal_rate": 0.808,
-              "types_executed": {"wide_power": 3, "wide_precision": 33, "basic_power": 6, "basic_precision": 38,
-                                 "pincher": 45}},
+    "5type": {
+        "success_rate": 0.808,
+        "attempts": 125,
+        "removal_rate": 0.808,
+        "types_executed": {
+            "wide_power": 3,
+            "wide_precision": 33,
+            "basic_power": 6,
+            "basic_precision": 38,
+            "pincher": 45,
+        },
+    },
     "2type": {"success_rate": 0.692, "attempts": 120, "removal_rate": 0.654},
     "1type": {"success_rate": 0.825, "attempts": 114, "removal_rate": 0.723},
 }
-CAUSE_COLOURS = {"success": "#2ca02c", "missed": "#9467bd", "not_lifted": "#d62728",
-                 "dropped_in_transit": "#ff7f0e", "sim_failure": "#7f7f7f"}
+CAUSE_COLOURS = {
+    "success": "#2ca02c",
+    "missed": "#9467bd",
+    "not_lifted": "#d62728",
+    "dropped_in_transit": "#ff7f0e",
+    "sim_failure": "#7f7f7f",
+}
 BOOTSTRAP_SEED = 0
 BOOTSTRAP_RESAMPLES = 10_000
 
@@ -49,8 +63,14 @@ def bootstrap_mean_ci(values, level: float = 0.95, seed: int = BOOTSTRAP_SEED) -
         return [float(x[0]), float(x[0])]
     from scipy.stats import bootstrap
 
-    res = bootstrap((x,), np.mean, confidence_level=level, n_resamples=BOOTSTRAP_RESAMPLES, method="percentile",
-                    rng=np.random.default_rng(seed))
+    res = bootstrap(
+        (x,),
+        np.mean,
+        confidence_level=level,
+        n_resamples=BOOTSTRAP_RESAMPLES,
+        method="percentile",
+        rng=np.random.default_rng(seed),
+    )
     return [float(res.confidence_interval.low), float(res.confidence_interval.high)]
 
 
@@ -67,8 +87,15 @@ def removal_comparison(summary: dict[str, dict], reference: str = "5type") -> li
             continue
         olo, ohi = s["removal_ci"]
         verdict = "beats" if lo > ohi else "below" if hi < olo else "overlap"
-        out.append({"system": system, "verdict": verdict, "reference": reference,
-                    "reference_removal": ref["removal_rate"], "removal": s["removal_rate"]})
+        out.append(
+            {
+                "system": system,
+                "verdict": verdict,
+                "reference": reference,
+                "reference_removal": ref["removal_rate"],
+                "removal": s["removal_rate"],
+            }
+        )
     return out
 
 
@@ -84,8 +111,10 @@ def comparison_markdown(summary: dict[str, dict], reference: str = "5type") -> s
             text = f"is below {c['system']} beyond the 95 % intervals"
         else:
             text = f"does not beat {c['system']} beyond the 95 % intervals (they overlap: within noise)"
-        lines.append(f"- {reference} removal {r['removal_rate']:.3f} {ri} {text}: {c['system']} "
-                     f"{s['removal_rate']:.3f} {si}.")
+        lines.append(
+            f"- {reference} removal {r['removal_rate']:.3f} {ri} {text}: {c['system']} "
+            f"{s['removal_rate']:.3f} {si}."
+        )
     return "\n".join(lines) if lines else f"- no {reference} row, or no other system, to compare."
 
 
@@ -93,7 +122,13 @@ def _ci(ci: list[float] | None) -> str:
     return f"[{ci[0]:.2f}, {ci[1]:.2f}]" if ci else "[—]"
 
 
-SHORT = {"wide_power": "WPw", "wide_precision": "WPr", "basic_power": "BPw", "basic_precision": "BPr", "pincher": "Pin"}
+SHORT = {
+    "wide_power": "WPw",
+    "wide_precision": "WPr",
+    "basic_power": "BPw",
+    "basic_precision": "BPr",
+    "pincher": "Pin",
+}
 
 
 def summarise(results: list[dict]) -> dict[str, dict]:
@@ -124,10 +159,14 @@ def summarise(results: list[dict]) -> dict[str, dict]:
             "removed": removed,
             "initial_objects": initial,
             "types_executed": dict(sorted(Counter(a["type"] for a in log).items())),
-            "types_succeeded": dict(sorted(Counter(a["type"] for a in log if a["outcome"] == "success").items())),
+            "types_succeeded": dict(
+                sorted(Counter(a["type"] for a in log if a["outcome"] == "success").items())
+            ),
             "multi_object_picks": sum(a["multi_object"] for a in log),
             "multi_object_contacts": sum(len(a["touched"]) > 1 for a in log),
-            "failures_by_cause": dict(sorted(Counter(a["cause"] for a in log if a["outcome"] != "success").items())),
+            "failures_by_cause": dict(
+                sorted(Counter(a["cause"] for a in log if a["outcome"] != "success").items())
+            ),
             "stop_reasons": dict(sorted(Counter(r["stop_reason"] for r in rs).items())),
             "planning_failures": sum(r["planning_failures"] for r in rs),
             "put_backs": sum(r["put_backs"] for r in rs),
@@ -145,8 +184,10 @@ def summarise(results: list[dict]) -> dict[str, dict]:
 
 def table_markdown(summary: dict[str, dict]) -> str:
     lines = [
-        ("| system | trials | success rate [95 % CI] | attempts (per trial [95 % CI]) | removal rate [95 % CI] | "
-         "paper (success / attempts / removal, 10 trials) |"),
+        (
+            "| system | trials | success rate [95 % CI] | attempts (per trial [95 % CI]) | removal rate [95 % CI] | "
+            "paper (success / attempts / removal, 10 trials) |"
+        ),
         "|---|---|---|---|---|---|",
     ]
     for system, s in summary.items():
@@ -154,23 +195,35 @@ def table_markdown(summary: dict[str, dict]) -> str:
         ref = f"{p['success_rate']:.3f} / {p['attempts']} / {p['removal_rate']:.3f}" if p else "—"
         apt = s.get("attempts_per_trial_ci")
         per = f"{s['attempts_per_trial']:.1f} [{apt[0]:.1f}, {apt[1]:.1f}]" if apt else "—"
-        lines.append(f"| {system} | {s['trials']} | {s['success_rate']:.3f} ({s['successes']}/{s['attempts']}) "
-                     f"{_ci(s.get('success_ci'))} | {s['attempts']} ({per}) | {s['removal_rate']:.3f} "
-                     f"({s['removed']}/{s['initial_objects']}) {_ci(s.get('removal_ci'))} | {ref} |")
+        lines.append(
+            f"| {system} | {s['trials']} | {s['success_rate']:.3f} ({s['successes']}/{s['attempts']}) "
+            f"{_ci(s.get('success_ci'))} | {s['attempts']} ({per}) | {s['removal_rate']:.3f} "
+            f"({s['removed']}/{s['initial_objects']}) {_ci(s.get('removal_ci'))} | {ref} |"
+        )
     return "\n".join(lines)
 
 
 def details_markdown(summary: dict[str, dict]) -> str:
-    lines = [("| system | types executed (succeeded) | multi-object picks (grasps touching >1) | failures by cause | stops | "
-             "planning failures | put back | mean latency (ms) | model |"), "|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        (
+            "| system | types executed (succeeded) | multi-object picks (grasps touching >1) | failures by cause | stops | "
+            "planning failures | put back | mean latency (ms) | model |"
+        ),
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for system, s in summary.items():
-        types = ", ".join(f"{t} {n} ({s['types_succeeded'].get(t, 0)})" for t, n in s["types_executed"].items()) or "—"
+        types = (
+            ", ".join(f"{t} {n} ({s['types_succeeded'].get(t, 0)})" for t, n in s["types_executed"].items())
+            or "—"
+        )
         causes = ", ".join(f"{c} {n}" for c, n in s["failures_by_cause"].items()) or "—"
         stops = ", ".join(f"{c} {n}" for c, n in s["stop_reasons"].items())
         lat = f"{s['mean_service_latency_ms']:.0f}" if s["mean_service_latency_ms"] is not None else "—"
         model = f"{s['model']} ({'masked to ' + system if s['masked'] else 'own types'})"
-        lines.append(f"| {system} | {types} | {s['multi_object_picks']} ({s['multi_object_contacts']}) | {causes} | {stops} | "
-                     f"{s['planning_failures']} | {s['put_backs']} | {lat} | {model} |")
+        lines.append(
+            f"| {system} | {types} | {s['multi_object_picks']} ({s['multi_object_contacts']}) | {causes} | {stops} | "
+            f"{s['planning_failures']} | {s['put_backs']} | {lat} | {model} |"
+        )
     return "\n".join(lines)
 
 
@@ -180,28 +233,53 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(results)
-    write_text(out / "attempts.jsonl", "".join(json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n"
-                                               for r in results for a in r["attempt_log"]))
-    per_trial = [{k: v for k, v in r.items() if k not in ("attempt_log", "scene", "latency_ms", "server_ms")}
-                 for r in results]
-    write_text(out / "report.json", json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1))
+    write_text(
+        out / "attempts.jsonl",
+        "".join(
+            json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n" for r in results for a in r["attempt_log"]
+        ),
+    )
+    per_trial = [
+        {k: v for k, v in r.items() if k not in ("attempt_log", "scene", "latency_ms", "server_ms")}
+        for r in results
+    ]
+    write_text(
+        out / "report.json", json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1)
+    )
     md = [
-        "# Clearing benchmark (paper Table II protocol, simulated)", "",
-        (f"{meta.get('trials')} trial(s) per system, seed(s) {', '.join(map(str, meta.get('seeds') or [meta.get('seed')]))}, "
-        f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split."), "",
-        table_markdown(summary), "",
-        ("Intervals: Wilson 95 % for the rates (removal pooled over trials), a seeded bootstrap over trials "
-         "for attempts per trial. Does 5type's removal beat each other system beyond the intervals "
-         "(non-overlapping)?"), "", comparison_markdown(summary), "",
-        "## Failure analysis", "", details_markdown(summary), "",
-        "Paper, 5Type over its 10 trials: " + ", ".join(f"{t} {n}" for t, n in PAPER["5type"]["types_executed"].items())
-        + " grasps executed.", "",
-        ("Per-attempt log: `attempts.jsonl`; per-trial pictures: "
-         + ("`seed*/trials/*.png`" if len(meta.get("seeds") or []) > 1 else "`trials/*.png`")
-         + " (initial scene, executed grasps "
-        "coloured by outcome: green success, purple missed, red not lifted, orange dropped in transit, grey simulator failure; "
-         "each marker is where that grasp was aimed, on the objects as they lay at the time, which may have moved "
-         "since the picture)."),
+        "# Clearing benchmark (paper Table II protocol, simulated)",
+        "",
+        (
+            f"{meta.get('trials')} trial(s) per system, seed(s) {', '.join(map(str, meta.get('seeds') or [meta.get('seed')]))}, "
+            f"{meta.get('n_large')} large + {meta.get('n_pile')} pile objects from the test split."
+        ),
+        "",
+        table_markdown(summary),
+        "",
+        (
+            "Intervals: Wilson 95 % for the rates (removal pooled over trials), a seeded bootstrap over trials "
+            "for attempts per trial. Does 5type's removal beat each other system beyond the intervals "
+            "(non-overlapping)?"
+        ),
+        "",
+        comparison_markdown(summary),
+        "",
+        "## Failure analysis",
+        "",
+        details_markdown(summary),
+        "",
+        "Paper, 5Type over its 10 trials: "
+        + ", ".join(f"{t} {n}" for t, n in PAPER["5type"]["types_executed"].items())
+        + " grasps executed.",
+        "",
+        (
+            "Per-attempt log: `attempts.jsonl`; per-trial pictures: "
+            + ("`seed*/trials/*.png`" if len(meta.get("seeds") or []) > 1 else "`trials/*.png`")
+            + " (initial scene, executed grasps "
+            "coloured by outcome: green success, purple missed, red not lifted, orange dropped in transit, grey simulator failure; "
+            "each marker is where that grasp was aimed, on the objects as they lay at the time, which may have moved "
+            "since the picture)."
+        ),
     ]
     write_text(out / "report.md", "\n".join(md) + "\n")
     return summary
@@ -225,14 +303,25 @@ def trial_png(path: Path, rgb: np.ndarray, pose: np.ndarray, result: dict, spec)
         tail = c - 0.07 * np.asarray(a["approach"])
         (u, v), (ut, vt) = project(np.stack([c, tail]), pose)
         colour = CAUSE_COLOURS.get(a["cause"], "k")
-        ax.annotate("", xy=(u, v), xytext=(ut, vt), arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.6})
+        ax.annotate(
+            "", xy=(u, v), xytext=(ut, vt), arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.6}
+        )
         ax.plot(u, v, "o", ms=5, color=colour, mec="k", mew=0.5)
-        ax.text(u + 4, v - 4, f"{a['attempt']}:{SHORT.get(a['type'], a['type'])}", color=colour, fontsize=7,
-                bbox={"facecolor": "white", "alpha": 0.6, "lw": 0, "pad": 0.5})
+        ax.text(
+            u + 4,
+            v - 4,
+            f"{a['attempt']}:{SHORT.get(a['type'], a['type'])}",
+            color=colour,
+            fontsize=7,
+            bbox={"facecolor": "white", "alpha": 0.6, "lw": 0, "pad": 0.5},
+        )
     handles = [Line2D([0], [0], marker="o", color=c, lw=0, label=k) for k, c in CAUSE_COLOURS.items()]
     ax.legend(handles=handles, loc="lower right", fontsize=7, framealpha=0.8)
-    ax.set_title(f"{result['system']} trial {result['trial']}: removed {result['removed']}/{result['initial_objects']}, "
-                 f"{result['successes']}/{result['attempts']} grasps succeeded, stop: {result['stop_reason']}", fontsize=9)
+    ax.set_title(
+        f"{result['system']} trial {result['trial']}: removed {result['removed']}/{result['initial_objects']}, "
+        f"{result['successes']}/{result['attempts']} grasps succeeded, stop: {result['stop_reason']}",
+        fontsize=9,
+    )
     ax.axis("off")
     fig.tight_layout()
     path = Path(path)
@@ -250,5 +339,15 @@ def print_summary(summary: dict[str, dict], file=None) -> None:
     print(details_markdown(summary), file=file)
 
 
-__all__ = ["PAPER", "bootstrap_mean_ci", "comparison_markdown", "print_summary", "removal_comparison", "summarise",
-           "table_markdown", "trial_png", "wilson", "write"]
+__all__ = [
+    "PAPER",
+    "bootstrap_mean_ci",
+    "comparison_markdown",
+    "print_summary",
+    "removal_comparison",
+    "summarise",
+    "table_markdown",
+    "trial_png",
+    "wilson",
+    "write",
+]

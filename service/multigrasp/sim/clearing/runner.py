@@ -88,7 +88,9 @@ class ClearConfig:
             if s not in SYSTEMS:
                 raise InputError(f"unknown system {s!r}; choose from {', '.join(SYSTEMS)}", field="systems")
             if s not in self.urls:
-                raise InputError(f"no service URL for system {s!r}: pass --url URL or --url {s}=URL", field="url")
+                raise InputError(
+                    f"no service URL for system {s!r}: pass --url URL or --url {s}=URL", field="url"
+                )
         if self.trials < 1:
             raise InputError("--trials must be ≥ 1", field="trials")
         if self.n_large < 0 or self.n_pile < 0 or self.n_large + self.n_pile < 1:
@@ -96,8 +98,12 @@ class ClearConfig:
 
     def fingerprint(self) -> str:
         """What a trial's result depends on (not the URL, the worker count or the trial count)."""
-        keep = {k: v for k, v in asdict(self).items() if k not in ("urls", "out", "workers", "trials", "systems",
-                                                                    "timeout_s", "api_key", "report_outcomes")}
+        keep = {
+            k: v
+            for k, v in asdict(self).items()
+            if k
+            not in ("urls", "out", "workers", "trials", "systems", "timeout_s", "api_key", "report_outcomes")
+        }
         return hashlib.sha256(json.dumps(keep, sort_keys=True).encode()).hexdigest()[:12]
 
 
@@ -151,8 +157,12 @@ class Plan:
     result: object | None = None  # the service's response the grasp came from (for its outcome report)
 
     def log(self) -> dict:
-        return {"client_rounds": self.client_rounds, "service_rounds": self.service_rounds,
-                "rejected": dict(self.rejected), "service_counts": self.service_counts}
+        return {
+            "client_rounds": self.client_rounds,
+            "service_rounds": self.service_rounds,
+            "rejected": dict(self.rejected),
+            "service_counts": self.service_counts,
+        }
 
 
 class _Record:
@@ -260,12 +270,16 @@ class TrialRecord(_Record):
         self.failures_by_cause = dict(Counter(a.cause for a in log if a.outcome != "success"))
 
     def as_json(self) -> dict:
-        return {**super().as_json(), "attempt_log": [a.as_json() for a in self.attempt_log],
-                "planning_log": [p.as_json() for p in self.planning_log]}
+        return {
+            **super().as_json(),
+            "attempt_log": [a.as_json() for a in self.attempt_log],
+            "planning_log": [p.as_json() for p in self.planning_log],
+        }
 
 
-def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[int],
-               extra: dict | None = None) -> Plan:
+def plan_grasp(
+    client, world, cap, types: list[str] | None, rules, seeds: list[int], extra: dict | None = None
+) -> Plan:
     """Ask the service for grasps and take the best reachable one of its top ``rules.top_n``;
     if none is, ask again with twice the candidates (``rules.candidate_rounds``). When the
     service returns nothing it has already regenerated itself (``max_retries=2``), so the
@@ -283,9 +297,18 @@ def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[i
     for rnd, k in enumerate(rules.candidate_rounds()):
         t0 = time.perf_counter()
         try:
-            res = client.detect(cap.clouds, cap.poses, table=cameras.TABLE_PLANE, workspace=world.workspace,
-                                num_candidates=k, top_k=rules.top_n, grasp_types=types, max_retries=2, seed=seeds[rnd],
-                                **(extra or {}))
+            res = client.detect(
+                cap.clouds,
+                cap.poses,
+                table=cameras.TABLE_PLANE,
+                workspace=world.workspace,
+                num_candidates=k,
+                top_k=rules.top_n,
+                grasp_types=types,
+                max_retries=2,
+                seed=seeds[rnd],
+                **(extra or {}),
+            )
         except InvalidRequest as exc:  # e.g. too few points left: the scene's fault, not the run's
             plan.rejected[f"service_4xx:{exc.code}"] += 1
             return plan
@@ -294,8 +317,9 @@ def plan_grasp(client, world, cap, types: list[str] | None, rules, seeds: list[i
         plan.client_rounds = rnd + 1
         plan.service_rounds.append(res.rounds)
         plan.service_counts = res.counts
-        g, why = choose_reachable(res.grasps, lambda g: world.reachable(g.matrix, g.pregrasp_matrix, g.type_index),
-                                  rules.top_n)
+        g, why = choose_reachable(
+            res.grasps, lambda g: world.reachable(g.matrix, g.pregrasp_matrix, g.type_index), rules.top_n
+        )
         plan.rejected.update(why)
         if g is not None:
             plan.grasp, plan.result = g, res
@@ -341,21 +365,33 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             served = _types_served(card)
             wanted = types or list(spec.type_names)
             if not set(wanted) <= set(served):
-                raise InputError(f"system {system} needs a model scoring {wanted}; the service at "
-                                 f"{cfg.urls[system]} scores {served}", field="url")
+                raise InputError(
+                    f"system {system} needs a model scoring {wanted}; the service at "
+                    f"{cfg.urls[system]} scores {served}",
+                    field="url",
+                )
             masked = set(served) != set(wanted)
             while (reason := proto.stop_reason(len(world.remaining()))) is None:
                 cap = world.capture(np.random.default_rng([cfg.seed, trial, iteration, 3]))
                 sent = failed[-MAX_FAILURES:] if "history" in features else []
                 extra = {"failed_grasps": sent or None, "segments": True if "segments" in features else None}
-                plan = plan_grasp(client, world, cap, types, rules,
-                                  [_request_seed(cfg.seed, trial, iteration, r) for r in range(rules.rounds)], extra)
+                plan = plan_grasp(
+                    client,
+                    world,
+                    cap,
+                    types,
+                    rules,
+                    [_request_seed(cfg.seed, trial, iteration, r) for r in range(rules.rounds)],
+                    extra,
+                )
                 latencies += plan.latency_ms
                 server_ms += plan.server_ms
                 chosen = plan.grasp
                 if chosen is None:
                     proto.record_no_reachable()
-                    planning.append(PlanningRecord(iteration=iteration, **plan.log(), points_sent=cap.n_points))
+                    planning.append(
+                        PlanningRecord(iteration=iteration, **plan.log(), points_sent=cap.n_points)
+                    )
                     iteration += 1
                     continue
                 target = world.target_object(chosen.contact_point, cap)
@@ -366,38 +402,72 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
                     print(f"trial {trial} {system}: execution raised {exc!r}", file=sys.stderr)
                 put_backs += len(done.put_back)
                 proto.record_attempt(target, chosen.type, done.cause)
-                if done.outcome != "success" and done.cause != SIM_FAILURE:  # a simulator failure is no outcome
+                if (
+                    done.outcome != "success" and done.cause != SIM_FAILURE
+                ):  # a simulator failure is no outcome
                     failed.append(chosen)
                 if cfg.report_outcomes and done.cause != SIM_FAILURE:  # a simulator failure is no outcome
                     report_outcome(client, plan.result, chosen, done.outcome == "success", done.cause)
                 obj = scene.objects[target] if target is not None else None
-                attempts.append(AttemptRecord(
-                    system=system, trial=trial, attempt=len(attempts), iteration=iteration,
-                    object=target, object_id=obj.object_id if obj else None,
-                    object_role=obj.role if obj else None, object_size=obj.size_class if obj else None,
-                    type=chosen.type, type_index=chosen.type_index, probability=chosen.probability,
-                    rank=int(chosen.id), position=chosen.position.tolist(), quaternion=chosen.quaternion.tolist(),
-                    contact_point=chosen.contact_point.tolist(), approach=chosen.approach.tolist(),
-                    outcome=done.outcome, cause=done.cause, held=done.held,
-                    held_ids=[scene.objects[i].object_id for i in done.held],
-                    lifted=done.lifted, touched=done.touched, put_back=done.put_back,
-                    **{k: v for k, v in plan.log().items() if k != "service_counts"},
-                    failures_sent=len(sent), history_failures=plan.service_counts.get("history_failures"),
-                    history_downweighted=plan.service_counts.get("history_downweighted"),
-                    segments=plan.service_counts.get("segments"),
-                    sim_seconds=round(done.seconds, 3),
-                ))
+                attempts.append(
+                    AttemptRecord(
+                        system=system,
+                        trial=trial,
+                        attempt=len(attempts),
+                        iteration=iteration,
+                        object=target,
+                        object_id=obj.object_id if obj else None,
+                        object_role=obj.role if obj else None,
+                        object_size=obj.size_class if obj else None,
+                        type=chosen.type,
+                        type_index=chosen.type_index,
+                        probability=chosen.probability,
+                        rank=int(chosen.id),
+                        position=chosen.position.tolist(),
+                        quaternion=chosen.quaternion.tolist(),
+                        contact_point=chosen.contact_point.tolist(),
+                        approach=chosen.approach.tolist(),
+                        outcome=done.outcome,
+                        cause=done.cause,
+                        held=done.held,
+                        held_ids=[scene.objects[i].object_id for i in done.held],
+                        lifted=done.lifted,
+                        touched=done.touched,
+                        put_back=done.put_back,
+                        **{k: v for k, v in plan.log().items() if k != "service_counts"},
+                        failures_sent=len(sent),
+                        history_failures=plan.service_counts.get("history_failures"),
+                        history_downweighted=plan.service_counts.get("history_downweighted"),
+                        segments=plan.service_counts.get("segments"),
+                        sim_seconds=round(done.seconds, 3),
+                    )
+                )
                 iteration += 1
         result = TrialRecord(
-            system=system, trial=trial, seed=cfg.seed, scene_seed=scene.seed,
-            fingerprint=cfg.fingerprint(), model=card.get("name"), model_id=model_id(card),
-            model_types=served, masked=masked, initial_objects=len(scene),
-            removed=len(scene) - len(world.remaining()), stop_reason=reason, put_backs=put_backs,
-            latency_ms=latencies, server_ms=server_ms, scene=scene.to_json(), attempt_log=attempts,
-            planning_log=planning, seconds=time.perf_counter() - t_start,
+            system=system,
+            trial=trial,
+            seed=cfg.seed,
+            scene_seed=scene.seed,
+            fingerprint=cfg.fingerprint(),
+            model=card.get("name"),
+            model_id=model_id(card),
+            model_types=served,
+            masked=masked,
+            initial_objects=len(scene),
+            removed=len(scene) - len(world.remaining()),
+            stop_reason=reason,
+            put_backs=put_backs,
+            latency_ms=latencies,
+            server_ms=server_ms,
+            scene=scene.to_json(),
+            attempt_log=attempts,
+            planning_log=planning,
+            seconds=time.perf_counter() - t_start,
         ).as_json()
         (out / "trials").mkdir(parents=True, exist_ok=True)
-        report.trial_png(out / "trials" / f"{system}-trial{trial:02d}.png", rgb0, cameras.overview_pose(), result, spec)
+        report.trial_png(
+            out / "trials" / f"{system}-trial{trial:02d}.png", rgb0, cameras.overview_pose(), result, spec
+        )
         return result
     finally:
         world.close()
@@ -413,8 +483,9 @@ def report_outcome(client, result, grasp, success: bool, cause: str) -> None:
     from multigrasp_client import GraspServiceError
 
     try:
-        client.report_outcome(result, grasp, success=success,
-                              cause=None if success else OUTCOME_CAUSES.get(cause, "other"))
+        client.report_outcome(
+            result, grasp, success=success, cause=None if success else OUTCOME_CAUSES.get(cause, "other")
+        )
     except (GraspServiceError, ValueError) as exc:
         print(f"outcome report failed: {exc}", file=sys.stderr)
 
@@ -462,7 +533,9 @@ def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tu
     return done
 
 
-def run_seeds(cfg: ClearConfig, seeds: list[int] | None = None, progress: bool = True, log=print) -> list[dict]:
+def run_seeds(
+    cfg: ClearConfig, seeds: list[int] | None = None, progress: bool = True, log=print
+) -> list[dict]:
     """:func:`run` for each seed in ``seeds`` (default ``[cfg.seed]``), pooled. One seed runs in
     ``cfg.out`` itself; several each run in ``cfg.out/seed{S}`` (each resumable on its own)."""
     seeds = [cfg.seed] if not seeds else [int(s) for s in seeds]
@@ -487,8 +560,14 @@ def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     if done:
         log(f"resuming: {len(done)} trials already in {cfg.out}/trials, {len(todo)} to run")
     results = dict(done)
-    bar = tqdm(total=len(todo), desc="clear-table", unit="trial", disable=not progress, file=sys.stderr,
-               dynamic_ncols=True)
+    bar = tqdm(
+        total=len(todo),
+        desc="clear-table",
+        unit="trial",
+        disable=not progress,
+        file=sys.stderr,
+        dynamic_ncols=True,
+    )
 
     def finished(key: tuple[str, int], r: dict) -> None:
         results[key] = r
@@ -502,17 +581,37 @@ def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
         else:
             # a crashed worker's trial runs again; a trial that raises stops the run (after
             # the trials in flight), as it does in one process
-            pool = TaskPool(_task, (cfg,), workers=cfg.workers, on_result=finished, max_retries=MAX_RETRIES,
-                            noun="trial", label=lambda key: f"{key[0]} trial {key[1]}", retry_errors=False,
-                            log=log, prefix="multigrasp-clear-")
+            pool = TaskPool(
+                _task,
+                (cfg,),
+                workers=cfg.workers,
+                on_result=finished,
+                max_retries=MAX_RETRIES,
+                noun="trial",
+                label=lambda key: f"{key[0]} trial {key[1]}",
+                retry_errors=False,
+                log=log,
+                prefix="multigrasp-clear-",
+            )
             lost = pool.run(todo)
             if lost:
-                raise RuntimeError(f"{', '.join(f'{s} trial {t}' for s, t in lost)}: the worker process died "
-                                   f"{MAX_RETRIES + 1} times; the other trials are written, a rerun resumes")
+                raise RuntimeError(
+                    f"{', '.join(f'{s} trial {t}' for s, t in lost)}: the worker process died "
+                    f"{MAX_RETRIES + 1} times; the other trials are written, a rerun resumes"
+                )
     finally:
         bar.close()
     return [results[(s, t)] for s in cfg.systems for t in range(cfg.trials)]
 
 
-__all__ = ["FEATURES", "SYSTEMS", "ClearConfig", "base_system", "load_done", "run", "run_seeds", "run_trial",
-           "trial_seed"]
+__all__ = [
+    "FEATURES",
+    "SYSTEMS",
+    "ClearConfig",
+    "base_system",
+    "load_done",
+    "run",
+    "run_seeds",
+    "run_trial",
+    "trial_seed",
+]

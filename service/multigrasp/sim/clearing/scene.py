@@ -76,8 +76,13 @@ class ClearingScene:
     @classmethod
     def from_json(cls, data: dict) -> ClearingScene:
         objs = [SceneObject(**{**o, "color": tuple(o["color"])}) for o in data["objects"]]
-        return cls(int(data["seed"]), objs, np.array(data["positions"], float), np.array(data["quaternions"], float),
-                   dict(data.get("notes", {})))
+        return cls(
+            int(data["seed"]),
+            objs,
+            np.array(data["positions"], float),
+            np.array(data["quaternions"], float),
+            dict(data.get("notes", {})),
+        )
 
     def save(self, path: str | Path) -> Path:
         path = Path(path)
@@ -85,7 +90,9 @@ class ClearingScene:
         return path
 
 
-def choose_objects(rng: np.random.Generator, n_large: int, n_pile: int, pool: list[str] | None = None) -> list[SceneObject]:
+def choose_objects(
+    rng: np.random.Generator, n_large: int, n_pile: int, pool: list[str] | None = None
+) -> list[SceneObject]:
     """Distinct test-split objects: ``n_pile`` small/medium ones for the pile and ``n_large``
     large ones (sizes and masses from :func:`multigrasp.sim.objects.sample_instance`)."""
     split = load_split()
@@ -93,10 +100,15 @@ def choose_objects(rng: np.random.Generator, n_large: int, n_pile: int, pool: li
     test = set(split["test"])
     outside = [o for o in pool if o not in test]
     if outside:
-        raise InputError(f"objects {outside[:5]} are not in the test split; the clearing benchmark uses "
-                         "objects the networks never saw", field="objects")
+        raise InputError(
+            f"objects {outside[:5]} are not in the test split; the clearing benchmark uses "
+            "objects the networks never saw",
+            field="objects",
+        )
     if n_large + n_pile > len(pool) or n_large < 0 or n_pile < 0:
-        raise InputError(f"{n_large} large + {n_pile} pile objects asked from {len(pool)} test objects", field="objects")
+        raise InputError(
+            f"{n_large} large + {n_pile} pile objects asked from {len(pool)} test objects", field="objects"
+        )
     ids = [str(i) for i in rng.choice(pool, n_large + n_pile, replace=False)]
     out = []
     for k, oid in enumerate(ids):
@@ -116,10 +128,20 @@ def _make_box(p, center) -> tuple[int, int]:
     hand, so that moving it pushes the objects inside with real contact forces."""
     ix, iy, h = BOX_INNER
     t = BOX_WALL
-    halves = [(ix / 2 + t, iy / 2 + t, t / 2), (t / 2, iy / 2 + t, h / 2), (t / 2, iy / 2 + t, h / 2),
-              (ix / 2, t / 2, h / 2), (ix / 2, t / 2, h / 2)]
-    offsets = [(0, 0, -t / 2), (-(ix / 2 + t / 2), 0, h / 2), (ix / 2 + t / 2, 0, h / 2),
-               (0, -(iy / 2 + t / 2), h / 2), (0, iy / 2 + t / 2, h / 2)]
+    halves = [
+        (ix / 2 + t, iy / 2 + t, t / 2),
+        (t / 2, iy / 2 + t, h / 2),
+        (t / 2, iy / 2 + t, h / 2),
+        (ix / 2, t / 2, h / 2),
+        (ix / 2, t / 2, h / 2),
+    ]
+    offsets = [
+        (0, 0, -t / 2),
+        (-(ix / 2 + t / 2), 0, h / 2),
+        (ix / 2 + t / 2, 0, h / 2),
+        (0, -(iy / 2 + t / 2), h / 2),
+        (0, iy / 2 + t / 2, h / 2),
+    ]
     col = p.createCollisionShapeArray([p.GEOM_BOX] * 5, halfExtents=halves, collisionFramePositions=offsets)
     body = p.createMultiBody(3.0, col, -1, basePosition=list(center))
     p.changeDynamics(body, -1, lateralFriction=0.4, restitution=0.0)
@@ -144,7 +166,8 @@ def settle_all(p, bodies: list[int], max_s: float = 3.0, dt: float = 1 / 240, to
     for i in range(int(max_s / dt)):
         p.stepSimulation()
         if i % 10 == 9 and all(
-            np.linalg.norm(p.getBaseVelocity(b)[0]) < tol and np.linalg.norm(p.getBaseVelocity(b)[1]) < 10 * tol
+            np.linalg.norm(p.getBaseVelocity(b)[0]) < tol
+            and np.linalg.norm(p.getBaseVelocity(b)[1]) < 10 * tol
             for b in bodies
         ):
             return True
@@ -153,8 +176,11 @@ def settle_all(p, bodies: list[int], max_s: float = 3.0, dt: float = 1 / 240, to
 
 def _upright_quat(inst: ObjectInstance, yaw: float) -> np.ndarray:
     axis = int(np.argmax(inst.model.extent))
-    to_z = {0: Rotation.from_euler("y", 90, degrees=True), 1: Rotation.from_euler("x", 90, degrees=True),
-            2: Rotation.identity()}[axis]
+    to_z = {
+        0: Rotation.from_euler("y", 90, degrees=True),
+        1: Rotation.from_euler("x", 90, degrees=True),
+        2: Rotation.identity(),
+    }[axis]
     return (Rotation.from_euler("z", yaw) * to_z).as_quat()
 
 
@@ -164,8 +190,13 @@ def _is_upright(p, body: int, inst: ObjectInstance) -> bool:
     return abs(r[2, axis]) > np.cos(np.deg2rad(UPRIGHT_TOL_DEG))
 
 
-def make_scene(seed: int, n_large: int = 3, n_pile: int = 10, pool: list[str] | None = None,
-               params: SimParams | None = None) -> ClearingScene:
+def make_scene(
+    seed: int,
+    n_large: int = 3,
+    n_pile: int = 10,
+    pool: list[str] | None = None,
+    params: SimParams | None = None,
+) -> ClearingScene:
     """Make the paper's scene with seed ``seed`` (see the module docstring). Large objects
     that topple when placed are swapped for another test object (the paper places them so
     that they stay upright); the number of swaps is recorded in ``notes``."""
@@ -199,7 +230,9 @@ def make_scene(seed: int, n_large: int = 3, n_pile: int = 10, pool: list[str] | 
         n = int(1.2 / dt)
         for s in range(n):
             t = s * dt
-            off = 0.025 * np.array([np.sin(2 * np.pi * 3.0 * t + phase[0]), np.sin(2 * np.pi * 2.3 * t + phase[1]), 0])
+            off = 0.025 * np.array(
+                [np.sin(2 * np.pi * 3.0 * t + phase[0]), np.sin(2 * np.pi * 2.3 * t + phase[1]), 0]
+            )
             p.changeConstraint(cid, (np.array([0, 0, floor_z]) + off).tolist(), [0, 0, 0, 1], maxForce=2000)
             p.stepSimulation()
         # 3. dump it onto the table: lower, tip over about a random horizontal axis, lift away
@@ -227,7 +260,11 @@ def make_scene(seed: int, n_large: int = 3, n_pile: int = 10, pool: list[str] | 
                 new[2] += 0.03
             p.resetBasePositionAndOrientation(b, new.tolist(), quat)
         settle_all(p, bodies, 2.0, dt)
-        pile_xy = np.array([p.getBasePositionAndOrientation(b)[0][:2] for b in bodies]) if bodies else np.zeros((0, 2))
+        pile_xy = (
+            np.array([p.getBasePositionAndOrientation(b)[0][:2] for b in bodies])
+            if bodies
+            else np.zeros((0, 2))
+        )
         pile_r = float(np.max(np.linalg.norm(pile_xy, axis=1)) if len(pile_xy) else 0.0)
         # 5. large objects upright around the pile, evenly spaced with some jitter
         swaps = 0
@@ -268,8 +305,18 @@ def make_scene(seed: int, n_large: int = 3, n_pile: int = 10, pool: list[str] | 
 
 def spawn_scene(p, scene: ClearingScene) -> list[int]:
     """Create the scene's objects in client ``p`` at their settled poses; body ids in order."""
-    return [spawn(p, o.instance(), tuple(pos), tuple(q), color=o.color)
-            for o, pos, q in zip(scene.objects, scene.positions, scene.quaternions)]
+    return [
+        spawn(p, o.instance(), tuple(pos), tuple(q), color=o.color)
+        for o, pos, q in zip(scene.objects, scene.positions, scene.quaternions)
+    ]
 
 
-__all__ = ["WORKSPACE", "ClearingScene", "SceneObject", "choose_objects", "make_scene", "settle_all", "spawn_scene"]
+__all__ = [
+    "WORKSPACE",
+    "ClearingScene",
+    "SceneObject",
+    "choose_objects",
+    "make_scene",
+    "settle_all",
+    "spawn_scene",
+]

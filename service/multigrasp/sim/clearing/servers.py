@@ -28,18 +28,40 @@ class LocalServer:
     without its ``MULTIGRASP_*`` variables, so a caller's settings never leak in by accident.
     """
 
-    def __init__(self, model: str | Path | None, log_path: str | Path, threads: int = 1,
-                 extra_env: dict | None = None, argv: list[str] | None = None,
-                 cwd: str | Path | None = None, port: int | None = None):
+    def __init__(
+        self,
+        model: str | Path | None,
+        log_path: str | Path,
+        threads: int = 1,
+        extra_env: dict | None = None,
+        argv: list[str] | None = None,
+        cwd: str | Path | None = None,
+        port: int | None = None,
+    ):
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.log_path = Path(log_path)
         env = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")}
-        env.update({"OMP_NUM_THREADS": str(threads), "MKL_NUM_THREADS": str(threads),
-                    "MULTIGRASP_TORCH_THREADS": str(threads), "MULTIGRASP_LOG_LEVEL": "warning"})
+        env.update(
+            {
+                "OMP_NUM_THREADS": str(threads),
+                "MKL_NUM_THREADS": str(threads),
+                "MULTIGRASP_TORCH_THREADS": str(threads),
+                "MULTIGRASP_LOG_LEVEL": "warning",
+            }
+        )
         env.update(extra_env or {})
         if argv is None:
-            cmd = [sys.executable, "-m", "multigrasp.cli", "serve", "--host", "127.0.0.1", "--port", str(self.port)]
+            cmd = [
+                sys.executable,
+                "-m",
+                "multigrasp.cli",
+                "serve",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                str(self.port),
+            ]
             if model is not None:
                 cmd += ["--model", str(model)]
         else:
@@ -52,16 +74,20 @@ class LocalServer:
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
-                raise RuntimeError(f"multigrasp serve exited with {self.proc.returncode}:\n"
-                                   f"{self.log_path.read_text()[-3000:]}")
+                raise RuntimeError(
+                    f"multigrasp serve exited with {self.proc.returncode}:\n"
+                    f"{self.log_path.read_text()[-3000:]}"
+                )
             try:
                 if httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200:
                     return
             except httpx.HTTPError:
                 pass
             time.sleep(0.3)
-        raise RuntimeError(f"multigrasp serve not ready after {timeout:.0f} s; log {self.log_path}:\n"
-                           f"{self.log_path.read_text()[-3000:]}")
+        raise RuntimeError(
+            f"multigrasp serve not ready after {timeout:.0f} s; log {self.log_path}:\n"
+            f"{self.log_path.read_text()[-3000:]}"
+        )
 
     def stop(self) -> None:
         if self.proc.poll() is None:
