@@ -45,7 +45,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 from _machine import cpu_name  # bench/ is on sys.path when run as a script
 from multigrasp.sim.clearing import report
-from multigrasp.sim.clearing.runner import SYSTEMS, ClearConfig, base_system, run_seeds
+from multigrasp.sim.clearing.runner import SYSTEMS, ClearConfig, base_system, run_meta, run_seeds
 from multigrasp.sim.clearing.servers import serving
 
 RESULTS = Path(__file__).parent / "results" / "clear_table.json"
@@ -109,17 +109,7 @@ def main() -> int:
         results = run_seeds(cfg, seeds)
     wall = time.perf_counter() - t0
     n_trials = cfg.trials * len(seeds)
-    meta = {
-        "trials": n_trials,
-        "trials_per_seed": cfg.trials,
-        "seed": seeds[0],
-        "seeds": seeds,
-        "n_large": cfg.n_large,
-        "n_pile": cfg.n_pile,
-        "systems": systems,
-        "k": cfg.k,
-        "fingerprint": cfg.fingerprint(),
-    }
+    meta = run_meta(cfg, seeds) | {"trials_per_seed": cfg.trials}
     summary = report.write(args.out, results, meta)
     report.print_summary(summary)
     keys = (

@@ -188,7 +188,7 @@ def shed_cost(
     bodies (nothing is being computed), 40 wrk connections hammering — every answer a 503."""
     import socket
 
-    from prometheus_client.parser import text_string_to_metric_families
+    from multigrasp.testing.metrics import metric_sum
 
     host, port = url.removeprefix("http://").split(":")
     head = (
@@ -204,12 +204,7 @@ def shed_cost(
         deadline = time.monotonic() + 60
         while True:
             text = httpx.get(f"{url}/metrics", timeout=60).text
-            flying = sum(
-                x.value
-                for f in text_string_to_metric_families(text)
-                for x in f.samples
-                if x.name == "multigrasp_http_requests_in_flight"
-            )
+            flying = metric_sum(text, "multigrasp_http_requests_in_flight")
             if flying - 1 >= len(held) or time.monotonic() > deadline:
                 break
             time.sleep(0.05)

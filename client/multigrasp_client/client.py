@@ -339,6 +339,35 @@ class _Base:
     def _request_kwargs(self, clouds, camera_poses, frame_id, options) -> dict[str, Any]:
         return encode_request(clouds, camera_poses, build_options(**options), self.encoding, frame_id)
 
+    def _answer(
+        self, path: str, attempt: int, response: httpx.Response | None, error: httpx.HTTPError | None
+    ) -> httpx.Response | None:
+        """What one try of :meth:`_send` came to: the response to return (an error status
+        raises), or None to try again after :meth:`_delay`. A failure that is not retried, or
+        the last try's, raises :class:`ConnectionFailed`."""
+        if error is not None:
+            # not retried (e.g. a read timeout): the request may still be running
+            if not isinstance(error, RETRY_EXCEPTIONS):
+                raise ConnectionFailed(f"{self.url}{path}: {error!r}") from error
+            if attempt == self.retries:
+                raise ConnectionFailed(
+                    f"no answer from {self.url}{path} after {self.retries + 1} tries: {error!r}"
+                )
+            return None
+        assert response is not None
+        if response.status_code != 503 or attempt == self.retries:
+            _raise_for(response)
+            return response
+        return None
+
+    def _delay(self, attempt: int, response: httpx.Response | None) -> float:
+        return _retry_delay(attempt, self.backoff, self.max_backoff, response)
+
+
+def _one_view(cloud: Any, camera_pose: Any) -> tuple[list[Any], list[Any] | None]:
+    """(clouds, camera_poses) of a request with one cloud (``camera_pose`` None: camera frame)."""
+    return [cloud], None if camera_pose is None else [camera_pose]
+
 
 class GraspClient(_Base):
     """Blocking client. Use as a context manager, or call :meth:`close`.
@@ -365,22 +394,17 @@ class GraspClient(_Base):
         self._http.close()
 
     def _send(self, method: str, path: str, **kwargs: Any) -> httpx.Response:
-        last: Exception | None = None
-        for attempt in range(self.retries + 1):
-            response = None
+        attempt = 0
+        while True:
+            response, error = None, None
             try:
                 response = self._http.request(method, path, **kwargs)
-                if response.status_code != 503 or attempt == self.retries:
-                    _raise_for(response)
-                    return response
-            except RETRY_EXCEPTIONS as exc:
-                last = exc
-                if attempt == self.retries:
-                    break
-            except httpx.HTTPError as exc:  # e.g. a read timeout: the request may still be running
-                raise ConnectionFailed(f"{self.url}{path}: {exc!r}") from exc
-            time.sleep(_retry_delay(attempt, self.backoff, self.max_backoff, response))
-        raise ConnectionFailed(f"no answer from {self.url}{path} after {self.retries + 1} tries: {last!r}")
+            except httpx.HTTPError as exc:
+                error = exc
+            if (answer := self._answer(path, attempt, response, error)) is not None:
+                return answer
+            time.sleep(self._delay(attempt, response))
+            attempt += 1
 
     def detect(
         self,
@@ -412,17 +436,15 @@ class GraspClient(_Base):
     ) -> GraspResult:
         """Grasps from one depth image (H×W array, PNG/.npy bytes or path) and its intrinsics
         ({fx, fy, cx, cy, width, height}, a CameraInfo, or K): see :class:`DepthImage`."""
-        poses = None if camera_pose is None else [camera_pose]
-        return self.detect([DepthImage(depth, intrinsics, depth_scale)], poses, frame_id, **options)
+        clouds, poses = _one_view(DepthImage(depth, intrinsics, depth_scale), camera_pose)
+        return self.detect(clouds, poses, frame_id, **options)
 
     def detect_pointcloud2(
         self, msg: Any, camera_pose: Any = None, frame_id: str | None = None, **options: Any
     ) -> GraspResult:
         """Grasps from one ROS PointCloud2 (the message, a rosbridge dict, or a :class:`PointCloud2`)."""
-        poses = None if camera_pose is None else [camera_pose]
-        return self.detect(
-            [as_input(msg) if not isinstance(msg, PointCloud2) else msg], poses, frame_id, **options
-        )
+        clouds, poses = _one_view(as_input(msg), camera_pose)
+        return self.detect(clouds, poses, frame_id, **options)
 
     def health(self) -> bool:
         try:
@@ -486,22 +508,17 @@ class AsyncGraspClient(_Base):
         await self._http.aclose()
 
     async def _send(self, method: str, path: str, **kwargs: Any) -> httpx.Response:
-        last: Exception | None = None
-        for attempt in range(self.retries + 1):
-            response = None
+        attempt = 0
+        while True:
+            response, error = None, None
             try:
                 response = await self._http.request(method, path, **kwargs)
-                if response.status_code != 503 or attempt == self.retries:
-                    _raise_for(response)
-                    return response
-            except RETRY_EXCEPTIONS as exc:
-                last = exc
-                if attempt == self.retries:
-                    break
-            except httpx.HTTPError as exc:  # e.g. a read timeout: the request may still be running
-                raise ConnectionFailed(f"{self.url}{path}: {exc!r}") from exc
-            await asyncio.sleep(_retry_delay(attempt, self.backoff, self.max_backoff, response))
-        raise ConnectionFailed(f"no answer from {self.url}{path} after {self.retries + 1} tries: {last!r}")
+            except httpx.HTTPError as exc:
+                error = exc
+            if (answer := self._answer(path, attempt, response, error)) is not None:
+                return answer
+            await asyncio.sleep(self._delay(attempt, response))
+            attempt += 1
 
     async def detect(
         self,
@@ -524,15 +541,15 @@ class AsyncGraspClient(_Base):
         **options: Any,
     ) -> GraspResult:
         """See :meth:`GraspClient.detect_depth`."""
-        poses = None if camera_pose is None else [camera_pose]
-        return await self.detect([DepthImage(depth, intrinsics, depth_scale)], poses, frame_id, **options)
+        clouds, poses = _one_view(DepthImage(depth, intrinsics, depth_scale), camera_pose)
+        return await self.detect(clouds, poses, frame_id, **options)
 
     async def detect_pointcloud2(
         self, msg: Any, camera_pose: Any = None, frame_id: str | None = None, **options: Any
     ) -> GraspResult:
         """See :meth:`GraspClient.detect_pointcloud2`."""
-        poses = None if camera_pose is None else [camera_pose]
-        return await self.detect([as_input(msg)], poses, frame_id, **options)
+        clouds, poses = _one_view(as_input(msg), camera_pose)
+        return await self.detect(clouds, poses, frame_id, **options)
 
     async def health(self) -> bool:
         try:

@@ -280,6 +280,16 @@ def _as_points(arr, field: str, keep_invalid: bool = False) -> np.ndarray:
     return _finite(arr.astype(np.float64), field, keep_invalid)
 
 
+def npy_header(data: bytes) -> tuple[tuple[int, ...], bool, np.dtype]:
+    """(shape, fortran_order, dtype) from the header of ``np.save`` bytes, without reading the
+    array. Damaged bytes raise whatever numpy's header parser raises (ValueError, SyntaxError…)."""
+    fmt = np.lib.format
+    buf = io.BytesIO(data)
+    version = fmt.read_magic(buf)
+    read = fmt.read_array_header_1_0 if version == (1, 0) else fmt.read_array_header_2_0
+    return read(buf)
+
+
 def read_npy_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
     """An N×3 (or H×W×3) array saved with ``np.save`` (no pickles)."""
     try:

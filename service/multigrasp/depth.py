@@ -29,6 +29,7 @@ from typing import Any
 
 import numpy as np
 
+from multigrasp.cloud_io import npy_header
 from multigrasp.errors import InputError
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -225,12 +226,8 @@ def _read_png(data: bytes, field: str, max_pixels: int | None) -> np.ndarray:
 
 
 def _read_npy(data: bytes, field: str, max_pixels: int | None) -> np.ndarray:
-    fmt = np.lib.format
     try:
-        buf = io.BytesIO(data)
-        version = fmt.read_magic(buf)
-        read = fmt.read_array_header_1_0 if version == (1, 0) else fmt.read_array_header_2_0
-        shape, _, dtype = read(buf)
+        shape, _, dtype = npy_header(data)
     except Exception as exc:  # noqa: BLE001 - numpy's header parser raises many types on damaged bytes
         raise UndecodableImage(f"is not a readable .npy ({type(exc).__name__}: {exc})", field) from None
     if len(shape) != 2:

@@ -1,6 +1,6 @@
 """What real cells send, below HTTP: depth back-projection, PointCloud2 bytes, invalid points, `auto` tables.
 
-The PointCloud2 bytes are built here with ``struct``, field by field, exactly as a ROS driver
+The PointCloud2 bytes are built with ``struct`` (tests/helpers/inputs.py), field by field, as a ROS driver
 lays them out (x y z, padding, rgb packed in a float, intensity; little- and big-endian;
 padded rows) — independently of the reader under test. Back-projection is checked against the
 simulator's own depth → points conversion (:func:`multigrasp.sim.camera.depth_to_points`).
@@ -12,47 +12,12 @@ import struct
 
 import numpy as np
 import pytest
+from helpers.inputs import example_views, ros_pointcloud2, segmented_object
+from helpers.scenes import sim_box
 from multigrasp import depth as depth_mod
 from multigrasp.cloud import accept_table, assemble, fit_table_ransac, valid_rows
 from multigrasp.errors import InputError
 from multigrasp.pointcloud2 import read_pointcloud2
-
-ROS_TYPES = {7: "f", 8: "d", 2: "B", 4: "H", 6: "I", 5: "i"}
-
-
-def ros_pointcloud2(
-    points: np.ndarray, *, height: int = 1, big_endian: bool = False, xyz: int = 7, row_pad: int = 0
-) -> tuple[dict, bytes]:
-    """(layout, data) of a PointCloud2 as a driver writes it, point by point with struct:
-    x, y, z (FLOAT32 or FLOAT64), 4 padding bytes, rgb (FLOAT32), intensity (UINT16), 2 padding."""
-    end = ">" if big_endian else "<"
-    c = ROS_TYPES[xyz]
-    size = struct.calcsize(c)
-    fields = [
-        {"name": "x", "offset": 0, "datatype": xyz, "count": 1},
-        {"name": "y", "offset": size, "datatype": xyz, "count": 1},
-        {"name": "z", "offset": 2 * size, "datatype": xyz, "count": 1},
-        {"name": "rgb", "offset": 3 * size + 4, "datatype": 7, "count": 1},
-        {"name": "intensity", "offset": 3 * size + 8, "datatype": 4, "count": 1},
-    ]
-    fmt = end + c * 3 + "4x" + "f" + "H" + "2x"
-    step = struct.calcsize(fmt)
-    width = len(points) // height
-    rows = []
-    for r in range(height):
-        row = b"".join(struct.pack(fmt, *map(float, p), 1.5, 7) for p in points[r * width : (r + 1) * width])
-        rows.append(row + b"\xee" * row_pad)
-    layout = {
-        "height": height,
-        "width": width,
-        "fields": fields,
-        "is_bigendian": big_endian,
-        "point_step": step,
-        "row_step": step * width + row_pad,
-        "is_dense": False,
-    }
-    return layout, b"".join(rows)
-
 
 CLOUD = np.random.default_rng(0).uniform(-0.2, 0.2, (24, 3)).astype(np.float32) + np.float32([0, 0, 0.6])
 CLOUD[5] = np.nan  # a driver's invalid pixel
@@ -142,13 +107,7 @@ def test_backprojection_matches_the_simulators_camera():
     p = connect(SimParams(), render=True)
     try:
         add_plane(p)
-        half = [0.04, 0.03, 0.04]
-        p.createMultiBody(
-            0,
-            p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
-            p.createVisualShape(p.GEOM_BOX, halfExtents=half),
-            basePosition=[0.0, 0.0, 0.04],
-        )
+        sim_box(p, [0.04, 0.03, 0.04], [0.0, 0.0, 0.04])
         K = camera.Intrinsics(width=160, height=120)
         pose = camera.look_at(np.array([0.4, -0.3, 0.45]), np.zeros(3))
         z, _ = camera.render_depth(p, pose, K)
@@ -251,31 +210,14 @@ def test_assembly_drops_counts_and_warns_about_invalid_points():
 
 
 # ------------------------------------------------------------------------------ auto table
-def _example():
-    from helpers.paths import ROOT
-
-    z = np.load(ROOT / "service/multigrasp/examples/scene.npz")
-    return [z["points_0"], z["points_1"]], [z["camera_pose_0"], z["camera_pose_1"]]
-
-
 def test_auto_finds_the_example_table():
-    clouds, poses = _example()
+    clouds, poses = example_views()
     scene = assemble(clouds, poses, table="auto")
     assert scene.table_plane is not None and not scene.warnings
     np.testing.assert_allclose(scene.table_plane[:3], [0, 0, 1], atol=1e-3)
     # a 30 cm workspace crop still shows a table
     scene = assemble(clouds, poses, table="auto", workspace=((-0.3, -0.3, -0.1), (0.0, 0.0, 0.3)))
     assert scene.table_plane is not None
-
-
-def segmented_object(centred: bool = False) -> np.ndarray:
-    """One object of the bundled scene as a segmentation gives it: camera 0's points of the
-    object only (in the camera frame), no table."""
-    clouds, poses = _example()
-    world = clouds[0] @ poses[0][:3, :3].T + poses[0][:3, 3]
-    inside = np.all((world >= (-0.3, -0.23, 0.012)) & (world <= (-0.145, -0.08, 0.2)), axis=1)
-    obj = clouds[0][inside]
-    return obj - obj.mean(axis=0) if centred else obj
 
 
 @pytest.mark.parametrize("centred", [False, True])
@@ -304,7 +246,7 @@ def test_a_plane_through_the_objects_is_refused():
 
 
 def test_table_none_spellings():
-    clouds, poses = _example()
+    clouds, poses = example_views()
     for table in (None, False, "none", "None"):
         scene = assemble(clouds, poses, table=table, voxel_size=0.01)
         assert scene.table_plane is None and scene.counts["after_table"] == scene.counts["after_workspace"]

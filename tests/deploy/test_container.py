@@ -25,6 +25,7 @@ import pytest
 import yaml
 from helpers.paths import ROOT
 from helpers.server import json_request, start_server
+from multigrasp.testing.metrics import metric_sum
 from prometheus_client.parser import text_string_to_metric_families
 
 DOCKERFILE = ROOT / "Dockerfile"
@@ -224,12 +225,7 @@ def test_image_entrypoint_runs_outside_a_container(model_path, scene, tmp_path):
             )
             assert r.status_code == 200, r.text
         text = httpx.get(f"{srv.url}/metrics").text
-        total = sum(
-            s.value
-            for fam in text_string_to_metric_families(text)
-            for s in fam.samples
-            if s.name == "multigrasp_http_requests_total" and s.labels.get("route") == "/grasps"
-        )
+        total = metric_sum(text, "multigrasp_http_requests_total", route="/grasps")
         assert total == 4
         pids = {entry.get("pid") for entry in srv.logs() if entry.get("msg") == "model ready"}
         assert len(pids) == 2  # two workers loaded the model

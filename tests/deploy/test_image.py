@@ -38,7 +38,7 @@ import numpy as np
 import psutil
 import pytest
 from helpers.paths import ROOT
-from helpers.server import SERVER_ENV, start_server
+from helpers.server import SERVER_ENV, json_lines, start_server
 from multigrasp.net import free_port
 
 pytestmark = [pytest.mark.image, pytest.mark.timeout(2400)]
@@ -190,13 +190,7 @@ class Container:
         raise AssertionError("no multigrasp process under buildah run")
 
     def logs(self) -> list[dict]:
-        out = []
-        for line in self.log_path.read_text().splitlines():
-            try:
-                out.append(json.loads(line))
-            except ValueError:
-                pass
-        return out
+        return json_lines(self.log_path)
 
     def remove(self) -> None:
         """Stop what still runs (the service first: killing buildah alone would orphan it),

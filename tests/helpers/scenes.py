@@ -5,7 +5,8 @@
 * :func:`view` / :func:`views` — exact ray-cast depth views of planes, boxes, cylinders and
   spheres (:mod:`multigrasp.testing.scenes`, shared with the benchmarks) at 5/16 of a
   640×480 camera, small enough to keep each core test fast;
-* :func:`plane_patch` / :func:`box_points` — points on a plane square and on a box's faces.
+* :func:`plane_patch` / :func:`box_points` — points on a plane square and on a box's faces;
+* :func:`sim_box` — a static box in a simulator world (``multigrasp.sim.world.connect``).
 """
 
 from __future__ import annotations
@@ -101,3 +102,15 @@ def tabletop_scene(seed: int = 0, spacing: float = 0.004) -> dict[str, list[np.n
 
 
 __all__ = ["SMALL", "TABLETOP_TARGET", "box_points", "plane_patch", "tabletop_scene", "view", "views"]
+
+
+def sim_box(p, half, position) -> int:
+    """A static box (collision and visual shape, half extents ``half``) centred at ``position``
+    in the simulator world ``p``; its body id."""
+    half, position = [float(v) for v in half], [float(v) for v in position]
+    return p.createMultiBody(
+        0,
+        p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
+        p.createVisualShape(p.GEOM_BOX, halfExtents=half),
+        basePosition=position,
+    )

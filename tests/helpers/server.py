@@ -36,13 +36,19 @@ class Server(LocalServer):
     plus its JSON log lines for the tests that read them."""
 
     def logs(self) -> list[dict]:
-        out = []
-        for line in self.log_path.read_text().splitlines():
-            try:
-                out.append(json.loads(line))
-            except ValueError:
-                pass  # non-JSON output (a library printing to stderr)
-        return out
+        return json_lines(self.log_path)
+
+
+def json_lines(path: Path) -> list[dict]:
+    """The JSON lines of a service's log file, in order; other output (a library printing to
+    stderr) is passed over."""
+    out = []
+    for line in path.read_text().splitlines():
+        try:
+            out.append(json.loads(line))
+        except ValueError:
+            pass
+    return out
 
 
 def start_server(
@@ -134,17 +140,12 @@ class AdmissionHold:
         import time
 
         import httpx
-        from prometheus_client.parser import text_string_to_metric_families
+        from multigrasp.testing.metrics import metric_sum
 
         deadline = time.monotonic() + timeout
         while True:
             text = httpx.get(f"{url}/metrics", headers=headers or {}, timeout=60).text
-            flying = sum(
-                s.value
-                for f in text_string_to_metric_families(text)
-                for s in f.samples
-                if s.name == "multigrasp_http_requests_in_flight"
-            )
+            flying = metric_sum(text, "multigrasp_http_requests_in_flight")
             if flying - 1 >= self.n:  # minus the scrape itself
                 return
             assert time.monotonic() < deadline, f"only {flying - 1:g} of {self.n} held requests in flight"

@@ -107,18 +107,13 @@ def test_503_is_retried_until_served(guarded, scene):
     import json
 
     import httpx
-    from prometheus_client.parser import text_string_to_metric_families
+    from multigrasp.testing.metrics import metric_sum
 
     auth = {"Authorization": f"Bearer {GUARD_KEY}"}
 
     def overloads() -> float:
         text = httpx.get(f"{guarded.url}/metrics", headers=auth, timeout=60).text
-        return sum(
-            s.value
-            for fam in text_string_to_metric_families(text)
-            for s in fam.samples
-            if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload"
-        )
+        return metric_sum(text, "multigrasp_rejected_requests_total", reason="overload")
 
     results, errors = [], []
 
@@ -158,68 +153,33 @@ def test_wrong_key_raises_unauthorized(guarded, scene):
 def test_detect_verb_writes_grasps_and_a_plot(server, scene, tmp_path):
     """``multigrasp detect SCENE.npz --url … --out … --plot …`` end to end."""
     import json
-    import subprocess
-    import sys
 
-    import numpy as np
-    from helpers.paths import ROOT
+    from helpers.cli import run_cli, save_scene
 
-    path = tmp_path / "scene.npz"
-    np.savez(
-        path,
-        points_0=scene["clouds"][0],
-        camera_pose_0=scene["poses"][0],
-        points_1=scene["clouds"][1],
-        camera_pose_1=scene["poses"][1],
-    )
+    path = save_scene(tmp_path / "scene.npz", scene)
     out, png = tmp_path / "grasps.json", tmp_path / "grasps.png"
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "multigrasp.cli",
-            "detect",
-            str(path),
-            "--url",
-            server.url,
-            "--out",
-            str(out),
-            "--plot",
-            str(png),
-            "--k",
-            "60",
-            "--top-k",
-            "5",
-            "--seed",
-            "5",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-        check=False,
+    r = run_cli(
+        "detect",
+        str(path),
+        "--url",
+        server.url,
+        "--out",
+        str(out),
+        "--plot",
+        str(png),
+        "--k",
+        "60",
+        "--top-k",
+        "5",
+        "--seed",
+        "5",
     )
     assert r.returncode == 0, r.stdout + r.stderr
     body = json.loads(out.read_text())
     assert 0 < len(body["grasps"]) <= 5
     assert body["grasps"][0]["type"] in r.stdout
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 20_000
-    bad = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "multigrasp.cli",
-            "detect",
-            str(tmp_path / "missing.npz"),
-            "--url",
-            server.url,
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        cwd=ROOT,
-        check=False,
-    )
+    bad = run_cli("detect", str(tmp_path / "missing.npz"), "--url", server.url, timeout=120)
     assert bad.returncode == 2 and "missing.npz" in bad.stderr
 
 

@@ -28,11 +28,12 @@ import httpx
 import numpy as np
 import psutil
 import pytest
+from helpers.cli import run_cli
 from helpers.paths import ROOT
 from helpers.server import start_server
+from multigrasp.testing.metrics import metric_sum
 from multigrasp_client import GraspClient
 from multigrasp_client.client import encode_request
-from prometheus_client.parser import text_string_to_metric_families
 
 SMALL = {"num_candidates": 60, "seed": 3, "top_k": 5}
 BUDGET_S, SLOW_S = 8.0, 14.0  # the faulty server's time budget; how long a fault-slow request works
@@ -58,16 +59,7 @@ def post(url: str, kwargs: dict, rid: str | None = None, timeout: float = 120) -
 
 # ------------------------------------------------------------------------- model files
 def run_serve(env: dict[str, str], *args: str) -> subprocess.CompletedProcess:
-    full = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")} | env
-    return subprocess.run(
-        [sys.executable, "-m", "multigrasp.cli", "serve", "--port", "1", *args],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        env=full,
-        cwd=ROOT,
-        check=False,
-    )
+    return run_cli("serve", "--port", "1", *args, env=env, timeout=120)
 
 
 @pytest.mark.parametrize("kind", ["missing", "directory"])
@@ -170,14 +162,7 @@ def test_an_exception_in_one_request_neither_kills_nor_poisons(faulty, scene):
     failed = {e.get("request_id") for e in logs if e.get("level") == "error"}
     assert {"fault-raise-1", "fault-memory-1", "fault-model-1"} <= failed, failed
     metrics = httpx.get(f"{faulty.url}/metrics", timeout=10).text
-    errors_500 = sum(
-        s.value
-        for family in text_string_to_metric_families(metrics)
-        for s in family.samples
-        if s.name == "multigrasp_http_requests_total"
-        and s.labels["route"] == "/grasps"
-        and s.labels["status"] == "500"
-    )
+    errors_500 = metric_sum(metrics, "multigrasp_http_requests_total", route="/grasps", status="500")
     assert errors_500 == 3
 
 
@@ -412,9 +397,4 @@ def test_sigterm_lets_in_flight_requests_finish(two_workers, scene):
 def _in_flight(srv) -> float:
     """``multigrasp_http_requests_in_flight`` over the workers (the scrape counts itself)."""
     text = httpx.get(f"{srv.url}/metrics", timeout=60).text
-    return sum(
-        s.value
-        for f in text_string_to_metric_families(text)
-        for s in f.samples
-        if s.name == "multigrasp_http_requests_in_flight"
-    )
+    return metric_sum(text, "multigrasp_http_requests_in_flight")

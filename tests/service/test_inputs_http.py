@@ -13,19 +13,18 @@ from __future__ import annotations
 import base64
 import io
 import json
-import subprocess
-import sys
 
 import httpx
 import msgpack
 import numpy as np
 import pytest
-from helpers.paths import ROOT
+from helpers.cli import run_cli, save_scene
+from helpers.inputs import ros_pointcloud2, segmented_object
+from helpers.scenes import sim_box
 from helpers.server import json_request
 from multigrasp import depth as depth_mod
 from multigrasp.cloud_io import write_pcd, write_ply
 from multigrasp_client import NO_TABLE, DepthImage, GraspClient, InvalidRequest, PointCloud2
-from test_inputs_core import ros_pointcloud2, segmented_object
 
 OPTS = {"num_candidates": 60, "top_k": 10, "seed": 3}
 W, H = 256, 192
@@ -41,13 +40,7 @@ def rendered() -> dict:
     p = connect(SimParams(), render=True)
     try:
         add_plane(p)
-        half = [0.04, 0.03, 0.04]
-        p.createMultiBody(
-            0,
-            p.createCollisionShape(p.GEOM_BOX, halfExtents=half),
-            p.createVisualShape(p.GEOM_BOX, halfExtents=half),
-            basePosition=[0.03, -0.02, 0.04],
-        )
+        sim_box(p, [0.04, 0.03, 0.04], [0.03, -0.02, 0.04])
         cyl = {"radius": 0.03, "height": 0.12}
         p.createMultiBody(
             0,
@@ -241,38 +234,21 @@ def test_no_table_is_expressible_everywhere(server, scene, tmp_path):
         for value in (False, "none", NO_TABLE):
             bodies[f"sdk-{value}"] = client.detect(scene["clouds"], scene["poses"], table=value, **OPTS).raw
         default = client.detect(scene["clouds"], scene["poses"], table=None, **OPTS)  # None = server default
-    path = tmp_path / "scene.npz"
-    np.savez(
-        path,
-        points_0=scene["clouds"][0],
-        camera_pose_0=scene["poses"][0],
-        points_1=scene["clouds"][1],
-        camera_pose_1=scene["poses"][1],
-    )
+    path = save_scene(tmp_path / "scene.npz", scene)
     out = tmp_path / "g.json"
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "multigrasp.cli",
-            "detect",
-            str(path),
-            "--url",
-            server.url,
-            "--out",
-            str(out),
-            "--table",
-            "none",
-            "--k",
-            "60",
-            "--seed",
-            "3",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-        check=False,
+    r = run_cli(
+        "detect",
+        str(path),
+        "--url",
+        server.url,
+        "--out",
+        str(out),
+        "--table",
+        "none",
+        "--k",
+        "60",
+        "--seed",
+        "3",
     )
     assert r.returncode == 0, r.stdout + r.stderr
     bodies["cli-none"] = json.loads(out.read_text())
@@ -586,38 +562,28 @@ def test_cli_detect_takes_a_depth_png_with_intrinsics(server, rendered, tmp_path
     png.write_bytes(rendered["png"])
     i = rendered["intr"]
     out = tmp_path / "g.json"
-    r = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "multigrasp.cli",
-            "detect",
-            str(png),
-            "--url",
-            server.url,
-            "--out",
-            str(out),
-            "--intrinsics",
-            str(i["fx"]),
-            str(i["fy"]),
-            str(i["cx"]),
-            str(i["cy"]),
-            "--camera-pose",
-            *map(str, rendered["pose"].reshape(-1)),
-            "--k",
-            "60",
-            "--top-k",
-            "10",
-            "--seed",
-            "3",
-            "--plot",
-            str(tmp_path / "g.png"),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        cwd=ROOT,
-        check=False,
+    r = run_cli(
+        "detect",
+        str(png),
+        "--url",
+        server.url,
+        "--out",
+        str(out),
+        "--intrinsics",
+        str(i["fx"]),
+        str(i["fy"]),
+        str(i["cx"]),
+        str(i["cy"]),
+        "--camera-pose",
+        *map(str, rendered["pose"].reshape(-1)),
+        "--k",
+        "60",
+        "--top-k",
+        "10",
+        "--seed",
+        "3",
+        "--plot",
+        str(tmp_path / "g.png"),
     )
     assert r.returncode == 0, r.stdout + r.stderr
     body = json.loads(out.read_text())
@@ -633,41 +599,24 @@ def test_cli_detect_takes_a_depth_png_with_intrinsics(server, rendered, tmp_path
         ["--intrinsics", str(tmp_path / "info.json")],
         ["--intrinsics", str(i["fx"]), "0", str(i["cx"]), "0", str(i["fy"]), str(i["cy"]), "0", "0", "1"],
     ):
-        r = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "multigrasp.cli",
-                "detect",
-                str(png),
-                "--url",
-                server.url,
-                "--out",
-                str(out),
-                *intr_args,
-                "--camera-pose",
-                *map(str, rendered["pose"].reshape(-1)),
-                "--k",
-                "60",
-                "--seed",
-                "3",
-            ],
-            capture_output=True,
-            text=True,
-            timeout=300,
-            cwd=ROOT,
-            check=False,
+        r = run_cli(
+            "detect",
+            str(png),
+            "--url",
+            server.url,
+            "--out",
+            str(out),
+            *intr_args,
+            "--camera-pose",
+            *map(str, rendered["pose"].reshape(-1)),
+            "--k",
+            "60",
+            "--seed",
+            "3",
         )
         assert r.returncode == 0, r.stdout + r.stderr
         assert key(json.loads(out.read_text())) == key(want.raw)
-    bad = subprocess.run(
-        [sys.executable, "-m", "multigrasp.cli", "detect", str(png), "--url", server.url],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        cwd=ROOT,
-        check=False,
-    )
+    bad = run_cli("detect", str(png), "--url", server.url, timeout=120)
     assert bad.returncode == 2 and "--intrinsics" in bad.stderr
 
 

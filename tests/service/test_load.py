@@ -33,6 +33,7 @@ import numpy as np
 import pytest
 from helpers.paths import ROOT
 from helpers.server import AdmissionHold, start_server
+from multigrasp.testing.metrics import metric_sum
 from multigrasp_client import GraspClient
 from multigrasp_client.errors import ServiceUnavailable
 from prometheus_client.parser import text_string_to_metric_families
@@ -215,12 +216,7 @@ def test_a_full_bound_sheds_at_once_without_reading_the_body(loaded_server):
 
     def rejected() -> float:
         text = httpx.get(f"{srv.url}/metrics", timeout=60).text
-        return sum(
-            s.value
-            for f in text_string_to_metric_families(text)
-            for s in f.samples
-            if s.name == "multigrasp_rejected_requests_total" and s.labels.get("reason") == "overload"
-        )
+        return metric_sum(text, "multigrasp_rejected_requests_total", reason="overload")
 
     with AdmissionHold(srv.url, body, ctype, CONCURRENCY + MAX_QUEUE) as hold:
         hold.wait_admitted(srv.url)

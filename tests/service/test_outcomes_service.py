@@ -7,16 +7,14 @@ from __future__ import annotations
 import asyncio
 import concurrent.futures as cf
 import json
-import os
 import re
 import subprocess
-import sys
 import time
 
 import httpx
 import numpy as np
 import pytest
-from helpers.paths import ROOT
+from helpers.cli import run_cli
 from helpers.postgres import PostgresServer
 from helpers.server import start_server
 from multigrasp_client import AsyncGraspClient, GraspClient, InvalidRequest
@@ -46,16 +44,7 @@ def samples(text: str, name: str) -> dict[tuple, float]:
 
 
 def cli(*args: str, env: dict[str, str]) -> subprocess.CompletedProcess:
-    full = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")} | env
-    return subprocess.run(
-        [sys.executable, "-m", "multigrasp.cli", *args],
-        check=False,
-        capture_output=True,
-        text=True,
-        env=full,
-        cwd=ROOT,
-        timeout=600,
-    )
+    return run_cli(*args, env=env, timeout=600)
 
 
 @pytest.fixture(scope="module")

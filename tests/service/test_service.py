@@ -6,13 +6,12 @@ import base64
 import io
 import json
 import subprocess
-import sys
 
 import httpx
 import msgpack
 import numpy as np
 import pytest
-from helpers.paths import ROOT
+from helpers.cli import run_cli
 from helpers.server import GUARD_KEY, AdmissionHold, json_request, start_server
 from multigrasp.gripper import load_gripper
 
@@ -366,18 +365,7 @@ def test_cors_off_by_default(server):
 
 # --------------------------------------------------------------------------- start-up
 def run_serve(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
-    import os
-
-    full = {k: v for k, v in os.environ.items() if not k.startswith("MULTIGRASP_")} | (env or {})
-    return subprocess.run(
-        [sys.executable, "-m", "multigrasp.cli", "serve", *args],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        env=full,
-        cwd=ROOT,
-        check=False,
-    )
+    return run_cli("serve", *args, env=env or {}, timeout=120)
 
 
 def test_refuses_to_start_with_a_missing_model_or_bad_setting(tmp_path, model_path):

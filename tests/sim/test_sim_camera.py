@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from helpers.scenes import sim_box
 from multigrasp.sim import camera
 from multigrasp.sim.world import SimParams, add_plane, connect
 
@@ -15,9 +16,7 @@ HALF = np.array([0.04, 0.03, 0.04])  # an 8 × 6 × 8 cm box resting on the plan
 def scene():
     p = connect(SimParams(), render=True)
     plane = add_plane(p)
-    col = p.createCollisionShape(p.GEOM_BOX, halfExtents=HALF.tolist())
-    vis = p.createVisualShape(p.GEOM_BOX, halfExtents=HALF.tolist())
-    box = p.createMultiBody(0, col, vis, basePosition=CENTRE.tolist())
+    box = sim_box(p, HALF, CENTRE)
     yield p, plane, box
     p.disconnect()
 

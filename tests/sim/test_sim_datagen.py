@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from helpers.cli import run_cli
 from helpers.paths import ROOT
 from multigrasp.errors import InputError
 from multigrasp.shards import (
@@ -80,9 +81,10 @@ def test_labelling_is_deterministic_for_a_seed(reference, tmp_path):
     assert _same(load_shard(path), reference[1])
 
 
-def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(reference, tmp_path):
-    out = tmp_path / "shards"
-    cmd = [
+def _datagen_cli(out: Path, shards: int) -> list[str]:
+    """The ``multigrasp datagen`` command the interruption tests stop: one worker, seed 3, tiny
+    shards (the settings of ``DatagenConfig(seed=3, candidates_per_shard=2, max_samples_per_shard=4)``)."""
+    return [
         sys.executable,
         "-m",
         "multigrasp.cli",
@@ -95,12 +97,17 @@ def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(refer
         "--seed",
         "3",
         "--shards",
-        "3",
+        str(shards),
         "--candidates-per-shard",
         "2",
         "--max-samples-per-shard",
         "4",
     ]
+
+
+def test_interrupted_datagen_resumes_without_duplicating_or_losing_a_shard(reference, tmp_path):
+    out = tmp_path / "shards"
+    cmd = _datagen_cli(out, shards=3)
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
     proc = subprocess.Popen(
         cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
@@ -246,24 +253,16 @@ def test_corrupt_shard_is_a_clear_error_naming_the_file(tmp_path):
         load_shard(bad)
     with pytest.raises(ShardError, match=str(bad)):
         dataset_card(tmp_path)
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "multigrasp.cli",
-            "datagen",
-            "--card",
-            "--out",
-            str(tmp_path),
-            "--card-json",
-            str(tmp_path / "c.json"),
-            "--card-readme",
-            str(tmp_path / "c.md"),
-        ],
-        capture_output=True,
-        text=True,
+    proc = run_cli(
+        "datagen",
+        "--card",
+        "--out",
+        str(tmp_path),
+        "--card-json",
+        str(tmp_path / "c.json"),
+        "--card-readme",
+        str(tmp_path / "c.md"),
         timeout=120,
-        check=False,
     )
     assert proc.returncode == 2 and str(bad) in proc.stderr
 
@@ -391,25 +390,7 @@ def test_sigterm_stops_datagen_at_once_and_keeps_whole_shards(tmp_path):
     import psutil
 
     out = tmp_path / "shards"
-    cmd = [
-        sys.executable,
-        "-m",
-        "multigrasp.cli",
-        "datagen",
-        "--out",
-        str(out),
-        "--workers",
-        "1",
-        "--quiet",
-        "--seed",
-        "3",
-        "--shards",
-        "50",
-        "--candidates-per-shard",
-        "2",
-        "--max-samples-per-shard",
-        "4",
-    ]
+    cmd = _datagen_cli(out, shards=50)
     err_path = tmp_path / "stderr.txt"
     with open(err_path, "wb") as err:
         proc = subprocess.Popen(

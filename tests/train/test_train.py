@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from helpers.cli import run_cli
 from helpers.paths import FIXTURE_SHARD
 from multigrasp.gripper import load_gripper
 from multigrasp.network import load_model
@@ -158,20 +159,22 @@ def test_train_learns_writes_card_and_resumes(box_shard, tmp_path):
     assert card2["history"][:6] == card["history"]
 
 
+def short_run(shard, tmp_path, out, **options) -> TrainOptions:
+    """Options of a one-epoch, one-thread run on ``shard`` (object split, crops cached in
+    ``tmp_path/c``), writing ``out``; ``options`` override any of them."""
+    base = {
+        "split": "object",
+        "data": str(shard),
+        "out": str(out),
+        "epochs": 1,
+        "cache_dir": str(tmp_path / "c"),
+    }
+    return TrainOptions(**(base | {"progress": False, "threads": 1} | options))
+
+
 def test_two_type_training(shard, tmp_path):
     out = tmp_path / "2type.pt"
-    card = train(
-        TrainOptions(
-            split="object",
-            data=str(shard),
-            out=str(out),
-            epochs=1,
-            types=["basic_power", "basic_precision"],
-            cache_dir=str(tmp_path / "c"),
-            progress=False,
-            threads=1,
-        )
-    )
+    card = train(short_run(shard, tmp_path, out, types=["basic_power", "basic_precision"]))
     assert card["type_names"] == ["basic_power", "basic_precision"] and card["n_types"] == 2
     assert set(card["metrics"]["object"]["types"]) == {"basic_power", "basic_precision"}
 
@@ -184,37 +187,14 @@ def test_warm_start_carries_a_models_weights_over(shard, tmp_path):
 
     src = train_quick(shard, tmp_path / "src.pt", seed=0, steps=20)
     out = tmp_path / "warm.pt"
-    card = train(
-        TrainOptions(
-            split="object",
-            data=str(shard),
-            out=str(out),
-            epochs=0,
-            warm_start=str(src),
-            cache_dir=str(tmp_path / "c"),
-            progress=False,
-            threads=1,
-        )
-    )
+    card = train(short_run(shard, tmp_path, out, epochs=0, warm_start=str(src)))
     assert card["warm_start"]["file"] == "src.pt" and card["warm_start"]["member"] == 0
     a, b = read_model_file(src)[0].state_dict(), read_model_file(out)[0].state_dict()
     for k, v in a.items():
         if v.is_floating_point() and "running" not in k:  # batch-norm statistics are recomputed
             assert torch.equal(v, b[k]), k
     with pytest.raises(InputError, match="warm-start"):
-        train(
-            TrainOptions(
-                split="object",
-                data=str(shard),
-                out=str(tmp_path / "x.pt"),
-                epochs=0,
-                warm_start=str(src),
-                types=["pincher"],
-                cache_dir=str(tmp_path / "c"),
-                progress=False,
-                threads=1,
-            )
-        )
+        train(short_run(shard, tmp_path, tmp_path / "x.pt", epochs=0, warm_start=str(src), types=["pincher"]))
 
 
 def test_quick_model_is_trained_not_random(shard, tmp_path):
@@ -276,18 +256,10 @@ def test_cli_train_and_evaluate(shard, tmp_path):
 def test_combined_vs_separate_table(shard, tmp_path, capsys):
     from multigrasp.cli import main as cli
 
-    common = {
-        "split": "object",
-        "data": str(shard),
-        "epochs": 1,
-        "cache_dir": str(tmp_path / "c"),
-        "progress": False,
-        "threads": 1,
-    }
     comb = tmp_path / "combined.pt"
     sep = tmp_path / "separate.pt"
-    train(TrainOptions(out=str(comb), **common))
-    card = train(TrainOptions(out=str(sep), arch="separate", **common))
+    train(short_run(shard, tmp_path, comb))
+    card = train(short_run(shard, tmp_path, sep, arch="separate"))
     from multigrasp.network import build_model, count_parameters
 
     assert card["arch"] == "separate" and card["params"] == 5 * count_parameters(build_model("compact", 1))
@@ -410,17 +382,9 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
     tested on the members' split; members trained unlike are refused with exit 2."""
     from multigrasp.cli import main as cli
 
-    common = {
-        "split": "object",
-        "data": str(shard),
-        "epochs": 1,
-        "cache_dir": str(tmp_path / "c"),
-        "progress": False,
-        "threads": 1,
-    }
     paths = [tmp_path / f"s{s}.pt" for s in (0, 1)]
     for s, p in enumerate(paths):
-        train(TrainOptions(out=str(p), seed=s, **common))
+        train(short_run(shard, tmp_path, p, seed=s))
     out = tmp_path / "ens.pt"
     assert cli(["ensemble", *map(str, paths), "--out", str(out), "--data", str(shard)]) == 0
     # both in fp32: on an AMX CPU "auto" may pick bf16 for one file and not another
@@ -437,23 +401,14 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
     assert [e["seed"] for e in ens.card["ensemble_of"]] == [0, 1]
     assert json.loads(out.with_suffix(".json").read_text())["arch"] == "ensemble"
     other = tmp_path / "2type.pt"
-    train(TrainOptions(out=str(other), types=["basic_power", "basic_precision"], **common))
-    res = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "multigrasp.cli",
-            "ensemble",
-            str(paths[0]),
-            str(other),
-            "--out",
-            str(tmp_path / "bad.pt"),
-            "--data",
-            str(shard),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=300,
-        check=False,
+    train(short_run(shard, tmp_path, other, types=["basic_power", "basic_precision"]))
+    res = run_cli(
+        "ensemble",
+        str(paths[0]),
+        str(other),
+        "--out",
+        str(tmp_path / "bad.pt"),
+        "--data",
+        str(shard),
     )
     assert res.returncode == 2 and "type_names" in res.stderr and not (tmp_path / "bad.pt").exists()

@@ -82,7 +82,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
 
 def main(args: argparse.Namespace) -> int:
     from multigrasp.sim.clearing import report
-    from multigrasp.sim.clearing.runner import ClearConfig, run_seeds
+    from multigrasp.sim.clearing.runner import ClearConfig, run_meta, run_seeds
     from multigrasp.sim.clearing.servers import serving
 
     systems = [s.strip() for s in args.systems.split(",") if s.strip()]
@@ -130,17 +130,7 @@ def main(args: argparse.Namespace) -> int:
     except InputError as exc:
         print(f"multigrasp clear-table: {exc}", file=sys.stderr)
         return 2
-    meta = {
-        "trials": cfg.trials * len(seeds),
-        "seed": cfg.seed,
-        "seeds": seeds,
-        "n_large": cfg.n_large,
-        "n_pile": cfg.n_pile,
-        "systems": systems,
-        "k": cfg.k,
-        "fingerprint": cfg.fingerprint(),
-    }
-    summary = report.write(args.out, results, meta)
+    summary = report.write(args.out, results, run_meta(cfg, seeds))
     report.print_summary(summary)
     print(f"\nreport: {Path(args.out) / 'report.md'}")
     return 0

@@ -19,6 +19,8 @@ from pathlib import Path
 from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from multigrasp.service.settings import invalid_variables
+
 DB_FILE = "outcomes.sqlite3"
 
 
@@ -84,5 +86,4 @@ def load_outcome_settings(**overrides: object) -> OutcomeSettings:
     try:
         return OutcomeSettings(**overrides)
     except ValidationError as exc:
-        lines = [f"  MULTIGRASP_{'.'.join(map(str, e['loc'])).upper()}: {e['msg']}" for e in exc.errors()]
-        raise ValueError("invalid outcome settings:\n" + "\n".join(lines)) from None
+        raise ValueError("invalid outcome settings:\n" + invalid_variables(exc)) from None

@@ -535,14 +535,10 @@ def read_cloud_bytes(
 def _npy_is_complex(data: bytes) -> bool:
     """Whether an .npy header declares a complex dtype (``astype(float)`` would silently drop
     the imaginary part). Unreadable headers are left to the reader's own error."""
-    import io
+    from multigrasp.cloud_io import npy_header
 
-    fmt = np.lib.format
     try:
-        buf = io.BytesIO(data)
-        version = fmt.read_magic(buf)
-        read = fmt.read_array_header_1_0 if version == (1, 0) else fmt.read_array_header_2_0
-        _, _, dtype = read(buf)
+        _, _, dtype = npy_header(data)
     except Exception:  # noqa: BLE001
         return False
     return np.issubdtype(dtype, np.complexfloating)

@@ -117,6 +117,13 @@ class Settings(BaseSettings):
         return self
 
 
+def invalid_variables(exc: ValidationError) -> str:
+    """One line per bad variable of ``exc``: ``  MULTIGRASP_NAME: what is wrong``."""
+    return "\n".join(
+        f"  {ENV_PREFIX}{'.'.join(map(str, e['loc'])).upper()}: {e['msg']}" for e in exc.errors()
+    )
+
+
 def load_settings(**overrides: object) -> Settings:
     """Settings from the environment (plus explicit overrides), or :class:`SettingsError`
     with one line per bad variable, named as the operator wrote it."""

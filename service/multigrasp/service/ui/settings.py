@@ -10,7 +10,7 @@ from __future__ import annotations
 from pydantic import Field, ValidationError
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from multigrasp.service.settings import SettingsError
+from multigrasp.service.settings import SettingsError, invalid_variables
 
 
 class UISettings(BaseSettings):
@@ -38,5 +38,4 @@ def load_ui_settings(**overrides: object) -> UISettings:
     try:
         return UISettings(**overrides)
     except ValidationError as exc:
-        lines = [f"  MULTIGRASP_{'.'.join(map(str, e['loc'])).upper()}: {e['msg']}" for e in exc.errors()]
-        raise SettingsError("invalid UI settings:\n" + "\n".join(lines)) from None
+        raise SettingsError("invalid UI settings:\n" + invalid_variables(exc)) from None

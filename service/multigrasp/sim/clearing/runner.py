@@ -549,6 +549,20 @@ def run_seeds(
     return out
 
 
+def run_meta(cfg: ClearConfig, seeds: list[int]) -> dict:
+    """The settings of a :func:`run_seeds` run, for :func:`report.write`'s ``meta``."""
+    return {
+        "trials": cfg.trials * len(seeds),
+        "seed": cfg.seed,
+        "seeds": seeds,
+        "n_large": cfg.n_large,
+        "n_pile": cfg.n_pile,
+        "systems": cfg.systems,
+        "k": cfg.k,
+        "fingerprint": cfg.fingerprint(),
+    }
+
+
 def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     """Every (system, trial) not already done, ``cfg.workers`` at a time; all results."""
     from tqdm import tqdm
