@@ -23,10 +23,9 @@ The loop end to end in simulation, every grasp and every outcome through the liv
    noise*. Prints a table and writes ``--out`` with the CPU, the seeds and the settings.
 
 Why training-split scenes for collection: the test trials must be on objects neither the base
-network nor the fine-tuning saw, as in the paper's Table II. The clearing scene draws from the
-split's test list only (``scene.choose_objects`` refuses others), so the collection scenes are
-made here with the split's lists swapped and cached where the runner looks for them
-(``WORK/train/scenes``); every trial's objects are checked against the split afterwards.
+network nor the fine-tuning saw, as in the paper's Table II. So the collection run draws its
+scenes from the training split (``ClearConfig(split="train")``) and the test runs from the test
+split; every trial's objects are checked against its split afterwards.
 
 ``--work DIR`` keeps runs, stores and the fine-tuned model (default: a new temporary folder,
 kept and printed). A rerun on the same folder resumes finished trials and reuses a fine-tuned
@@ -44,7 +43,6 @@ import sys
 import tempfile
 import time
 from pathlib import Path
-from unittest import mock
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
@@ -53,9 +51,9 @@ from multigrasp import cli
 from multigrasp.outcomes.examples import example_files
 from multigrasp.outcomes.service import file_sha256
 from multigrasp.outcomes.settings import OutcomeSettings
-from multigrasp.sim.clearing import report, runner
+from multigrasp.sim.clearing import report
 from multigrasp.sim.clearing.executor import SIM_FAILURE
-from multigrasp.sim.clearing.runner import ClearConfig, run_seeds, trial_seed
+from multigrasp.sim.clearing.runner import ClearConfig, run_seeds
 from multigrasp.sim.clearing.servers import LocalServer
 from multigrasp.sim.objects import load_split
 
@@ -71,19 +69,6 @@ def store_env(data_dir: Path) -> dict[str, str]:
 def store_url(data_dir: Path) -> str:
     """The SQLite URL that service uses (the settings' own default under ``data_dir``)."""
     return OutcomeSettings(outcomes=True, outcomes_url=None, data_dir=data_dir).url
-
-
-def make_training_scenes(cfg: ClearConfig) -> None:
-    """Make (and cache under ``cfg.out/scenes``) the scenes of ``cfg``'s trials from the
-    *training* split: ``scene.load_split`` answers with the lists swapped while they are made.
-    The runner then finds them cached; :func:`check_split` verifies the result."""
-    from multigrasp.sim.clearing import scene
-
-    split = load_split()
-    swapped = {**split, "train": split["test"], "test": split["train"]}
-    with mock.patch.object(scene, "load_split", lambda: swapped):
-        for t in range(cfg.trials):
-            runner._scene(Path(cfg.out), trial_seed(cfg.seed, t), cfg.n_large, cfg.n_pile)
 
 
 def check_split(results: list[dict], split: str) -> None:
@@ -311,7 +296,7 @@ def main() -> int:
     print(f"work folder: {work}", file=sys.stderr)
     t0 = time.perf_counter()
 
-    def config(out: str, trials: int, seed: int) -> ClearConfig:
+    def config(out: str, trials: int, seed: int, split: str = "test") -> ClearConfig:
         return ClearConfig(
             urls={},
             out=str(work / out),
@@ -321,12 +306,12 @@ def main() -> int:
             k=args.k,
             workers=args.workers,
             report_outcomes=True,
+            split=split,
             **scene,
         )
 
     # 1. collect outcomes on training-split objects
-    collect_cfg = config("train", args.train_trials, args.train_seed)
-    make_training_scenes(collect_cfg)
+    collect_cfg = config("train", args.train_trials, args.train_seed, split="train")
     collected, collect_outcomes = clear("train", model, work, collect_cfg, [args.train_seed])
     check_split(collected, "train")
     t_collect = time.perf_counter()

@@ -8,7 +8,6 @@ The whole loop (services, trials, export, fine-tune) is checked by ``--smoke`` (
 from __future__ import annotations
 
 import importlib.util
-import json
 
 import pytest
 from helpers.paths import ROOT
@@ -26,19 +25,25 @@ def loop():
     return module
 
 
-def test_collection_scenes_are_training_split_and_cached_where_the_runner_looks(loop, tmp_path):
+def test_a_train_split_config_makes_its_scenes_from_training_objects_only(loop, tmp_path):
     from multigrasp.sim.clearing.runner import ClearConfig, _scene, trial_seed
     from multigrasp.sim.objects import load_split
 
-    cfg = ClearConfig(urls={}, out=str(tmp_path), systems=["5type"], trials=1, seed=3, n_large=1, n_pile=2)
-    loop.make_training_scenes(cfg)
-    files = list((tmp_path / "scenes").glob("*.json"))
-    assert len(files) == 1
-    ids = [o["object_id"] for o in json.loads(files[0].read_text())["objects"]]
+    cfg = ClearConfig(
+        urls={}, out=str(tmp_path), systems=["5type"], trials=1, seed=3, n_large=1, n_pile=2, split="train"
+    )
+    test_cfg = ClearConfig(
+        urls={}, out=str(tmp_path), systems=["5type"], trials=1, seed=3, n_large=1, n_pile=2
+    )
+    assert cfg.fingerprint() != test_cfg.fingerprint()  # a train run never resumes a test run's trials
+    scene = _scene(tmp_path, trial_seed(cfg.seed, 0), cfg.n_large, cfg.n_pile, cfg.split)
+    ids = [o.object_id for o in scene.objects]
     assert len(ids) == 3 and set(ids) <= set(load_split()["train"])
-    # the runner reads the cached scene, not a new test-split one
-    scene = _scene(tmp_path, trial_seed(cfg.seed, 0), cfg.n_large, cfg.n_pile)
-    assert [o.object_id for o in scene.objects] == ids
+    assert [p.name for p in (tmp_path / "scenes").glob("*.json")] == [
+        f"scene-{trial_seed(3, 0)}-1L2P-train.json"
+    ]
+    again = _scene(tmp_path, trial_seed(cfg.seed, 0), cfg.n_large, cfg.n_pile, cfg.split)  # cached
+    assert [o.object_id for o in again.objects] == ids
     loop.check_split([{"scene": scene.to_json()}], "train")
     with pytest.raises(SystemExit, match="outside the test split"):
         loop.check_split([{"scene": scene.to_json()}], "test")

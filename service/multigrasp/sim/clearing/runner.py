@@ -82,6 +82,7 @@ class ClearConfig:
     timeout_s: float = 120.0
     api_key: str | None = None
     report_outcomes: bool = False  # report each executed grasp's outcome through the SDK (issue 20)
+    split: str = "test"  # the objects' split: "train" only to collect outcomes to fine-tune on (issue 20)
 
     def validate(self) -> None:
         for s in self.systems:
@@ -95,6 +96,8 @@ class ClearConfig:
             raise InputError("--trials must be ≥ 1", field="trials")
         if self.n_large < 0 or self.n_pile < 0 or self.n_large + self.n_pile < 1:
             raise InputError("a scene needs at least one object", field="objects")
+        if self.split not in ("train", "test"):
+            raise InputError(f"unknown split {self.split!r}; choose train or test", field="split")
 
     def fingerprint(self) -> str:
         """What a trial's result depends on (not the URL, the worker count or the trial count)."""
@@ -103,6 +106,9 @@ class ClearConfig:
             for k, v in asdict(self).items()
             if k
             not in ("urls", "out", "workers", "trials", "systems", "timeout_s", "api_key", "report_outcomes")
+            and not (
+                k == "split" and v == "test"
+            )  # the default leaves earlier runs' fingerprints as they were
         }
         return hashlib.sha256(json.dumps(keep, sort_keys=True).encode()).hexdigest()[:12]
 
@@ -348,7 +354,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     types = SYSTEMS[system]
     features = FEATURES.get(system, frozenset())
     out = Path(cfg.out)
-    scene = _scene(out, trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile)
+    scene = _scene(out, trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile, cfg.split)
     world = ClearingWorld(spec, scene)
     try:
         rgb0 = cameras.render_rgb(world.p, cameras.overview_pose())
@@ -490,14 +496,15 @@ def report_outcome(client, result, grasp, success: bool, cause: str) -> None:
         print(f"outcome report failed: {exc}", file=sys.stderr)
 
 
-def _scene(out: Path, seed: int, n_large: int, n_pile: int):
+def _scene(out: Path, seed: int, n_large: int, n_pile: int, split: str = "test"):
     """The trial's scene, made once and shared by every system (``OUT/scenes/*.json``)."""
     from multigrasp.sim.clearing.scene import ClearingScene, make_scene
 
-    path = out / "scenes" / f"scene-{seed}-{n_large}L{n_pile}P.json"
+    tag = "" if split == "test" else f"-{split}"
+    path = out / "scenes" / f"scene-{seed}-{n_large}L{n_pile}P{tag}.json"
     if path.exists():
         return ClearingScene.from_json(json.loads(path.read_text()))
-    scene = make_scene(seed, n_large, n_pile)
+    scene = make_scene(seed, n_large, n_pile, split=split)
     write_json(path, scene.to_json(), indent=None)
     return scene
 

@@ -90,24 +90,32 @@ class ClearingScene:
         return path
 
 
+def split_objects(split: str) -> list[str]:
+    """The object ids of ``split``: ``test`` for the benchmark's trials (objects the networks
+    never saw), ``train`` for collecting outcomes to fine-tune on (issue 20's loop)."""
+    lists = load_split()
+    if split not in ("train", "test"):
+        raise InputError(f"unknown split {split!r}; choose train or test", field="split")
+    return list(lists[split])
+
+
 def choose_objects(
-    rng: np.random.Generator, n_large: int, n_pile: int, pool: list[str] | None = None
+    rng: np.random.Generator, n_large: int, n_pile: int, pool: list[str] | None = None, split: str = "test"
 ) -> list[SceneObject]:
-    """Distinct test-split objects: ``n_pile`` small/medium ones for the pile and ``n_large``
+    """Distinct objects of ``split``: ``n_pile`` small/medium ones for the pile and ``n_large``
     large ones (sizes and masses from :func:`multigrasp.sim.objects.sample_instance`)."""
-    split = load_split()
-    pool = list(split["test"] if pool is None else pool)
-    test = set(split["test"])
-    outside = [o for o in pool if o not in test]
+    allowed = split_objects(split)
+    pool = list(allowed if pool is None else pool)
+    outside = [o for o in pool if o not in set(allowed)]
     if outside:
         raise InputError(
-            f"objects {outside[:5]} are not in the test split; the clearing benchmark uses "
-            "objects the networks never saw",
+            f"objects {outside[:5]} are not in the {split} split; the clearing benchmark's trials use "
+            "objects the networks never saw, its outcome collection objects they trained on",
             field="objects",
         )
     if n_large + n_pile > len(pool) or n_large < 0 or n_pile < 0:
         raise InputError(
-            f"{n_large} large + {n_pile} pile objects asked from {len(pool)} test objects", field="objects"
+            f"{n_large} large + {n_pile} pile objects asked from {len(pool)} {split} objects", field="objects"
         )
     ids = [str(i) for i in rng.choice(pool, n_large + n_pile, replace=False)]
     out = []
@@ -196,6 +204,7 @@ def make_scene(
     n_pile: int = 10,
     pool: list[str] | None = None,
     params: SimParams | None = None,
+    split: str = "test",
 ) -> ClearingScene:
     """Make the paper's scene with seed ``seed`` (see the module docstring). Large objects
     that topple when placed are swapped for another test object (the paper places them so
@@ -203,7 +212,7 @@ def make_scene(
     rng = np.random.default_rng([seed, 6])
     # 150 iterations: what bench/results/clear_table* was made with (switch at its next rerun)
     params = params or SimParams.fast()
-    objects = choose_objects(rng, n_large, n_pile, pool)
+    objects = choose_objects(rng, n_large, n_pile, pool, split)
     p = connect(params, render=False)
     try:
         add_plane(p)
@@ -269,7 +278,7 @@ def make_scene(
         # 5. large objects upright around the pile, evenly spaced with some jitter
         swaps = 0
         used = {o.object_id for o in objects}
-        spare = [i for i in (pool or load_split()["test"]) if i not in used]
+        spare = [i for i in (pool or split_objects(split)) if i not in used]
         theta0 = rng.uniform(0, 2 * np.pi)
         final_objects = list(pile)
         for j, o in enumerate(large):
