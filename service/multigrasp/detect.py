@@ -246,7 +246,9 @@ def _rounds(sc: _Assembled, options: DetectOptions, spec: GripperSpec) -> Iterat
         yield prop
 
 
-def _finish(sc: _Assembled, prop: Proposal | None, options: DetectOptions, spec: GripperSpec) -> Proposal:
+def _finish(
+    sc: _Assembled, prop: Proposal | None, options: DetectOptions, spec: GripperSpec, eval_ms: float = 0.0
+) -> Proposal:
     """The last round's proposal with the scene's timings and counts (an empty one, with
     the counts that explain it, when assembly left no points)."""
     if prop is None:
@@ -267,7 +269,8 @@ def _finish(sc: _Assembled, prop: Proposal | None, options: DetectOptions, spec:
     if sc.labels is not None:  # the segmentation exists only for the filter: counted in the filters' stage
         prop.timings["filters_ms"] = prop.timings.get("filters_ms", 0.0) + sc.timings["segments_ms"]
         prop.segment_labels = sc.labels
-    prop.timings["proposal_ms"] = (time.perf_counter() - sc.started) * 1e3
+    # everything since assembly began but EVAL: the proposal side of every round run
+    prop.timings["proposal_ms"] = (time.perf_counter() - sc.started) * 1e3 - eval_ms
     prop.counts = {**sc.counts, **prop.counts, "rounds": prop.rounds}
     return prop
 
@@ -358,7 +361,7 @@ def detect(
         grasps = rank(prop, scores, spec, options)
         if grasps:
             break
-    prop = _finish(sc, prop, options, spec)
+    prop = _finish(sc, prop, options, spec, eval_ms)
     timings = {**prop.timings, "eval_ms": eval_ms, "total_ms": (time.perf_counter() - sc.started) * 1e3}
     counts = {**prop.counts, **history_counts, "scored": len(prop.crop_index), "returned": len(grasps)}
     return DetectionResult(grasps, prop, timings, counts)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import time
 
 import numpy as np
 import pytest
@@ -73,6 +74,22 @@ def test_detect_ranks_feasible_pairs_by_probability():
     s = np.where(feasible[res.proposal.crop_index], scores, -1)
     assert res.grasps[0].probability == pytest.approx(s.max())
     assert res.counts["returned"] == len(res.grasps) and res.timings["eval_ms"] >= 0
+
+
+def test_the_proposal_time_leaves_out_eval_in_every_round():
+    """``proposal_ms`` is the proposal side only (what a user compares with the ≤ 80 ms goal):
+    with a scorer that takes a while, and the retries that a high threshold forces, the
+    proposal and EVAL times add up to no more than the whole, whatever the machine's load."""
+
+    def slow_unsure_scorer(crops: np.ndarray) -> np.ndarray:
+        time.sleep(0.2)
+        return np.full((len(crops), SPEC.n_types), 0.5)
+
+    opts = DetectOptions(num_candidates=40, table=TABLE_PLANE, min_probability=0.9, max_retries=2)
+    res = detect(CLOUDS, POSES, opts, SPEC, slow_unsure_scorer)
+    t = res.timings
+    assert res.rounds == 3 and t["eval_ms"] >= 3 * 200
+    assert 0 < t["proposal_ms"] and t["proposal_ms"] + t["eval_ms"] <= t["total_ms"] + 1e-6
 
 
 def test_grasp_type_subset_min_probability_and_same_seed():
