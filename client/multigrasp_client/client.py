@@ -326,6 +326,8 @@ class _Base:
     ):
         if encoding not in ("npy", "json"):
             raise ValueError("encoding must be 'npy' or 'json'")
+        if isinstance(retries, bool) or not isinstance(retries, int) or retries < 0:
+            raise ValueError(f"retries must be an integer ≥ 0 (more tries after the first), not {retries!r}")
         self.url = url.rstrip("/")
         self.retries = retries
         self.backoff = backoff
@@ -349,13 +351,13 @@ class _Base:
             # not retried (e.g. a read timeout): the request may still be running
             if not isinstance(error, RETRY_EXCEPTIONS):
                 raise ConnectionFailed(f"{self.url}{path}: {error!r}") from error
-            if attempt == self.retries:
+            if attempt >= self.retries:
                 raise ConnectionFailed(
                     f"no answer from {self.url}{path} after {self.retries + 1} tries: {error!r}"
                 )
             return None
         assert response is not None
-        if response.status_code != 503 or attempt == self.retries:
+        if response.status_code != 503 or attempt >= self.retries:
             _raise_for(response)
             return response
         return None

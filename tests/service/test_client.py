@@ -97,6 +97,16 @@ def test_connection_errors_are_retried_then_raised():
         with pytest.raises(ConnectionFailed, match="3 tries"):
             client.detect([np.zeros((10, 3))], [np.eye(4)])
         client.close()
+        once = GraspClient(f"http://127.0.0.1:{held.getsockname()[1]}", retries=0)
+        with pytest.raises(ConnectionFailed, match="1 tries"):
+            once.detect([np.zeros((10, 3))], [np.eye(4)])
+        once.close()
+
+
+@pytest.mark.parametrize("retries", [-1, 1.5, True, "3"])
+def test_a_bad_retry_count_is_refused_up_front(retries):
+    with pytest.raises(ValueError, match="retries must be an integer"):
+        GraspClient("http://127.0.0.1:9", retries=retries)
 
 
 def test_503_is_retried_until_served(guarded, scene):
