@@ -2,11 +2,12 @@
 # Remake the shipped models and every figure that rests on them, in order (issues 18 and 20):
 #
 #   train      default / 2type / 1type members, seeds 0-2, object split, warm-started from BASE
-#   compare    the Table I comparison runs: scratch-s0, separate-s0, random-split default and separate
-#   ensemble   models/{default,2type,1type}.pt, Table I on both splits, models/README.md
+#   ensemble   models/{default,2type,1type}.pt, then table1
 #   clear      bench/clear_table.py: 20 trials per system (seeds 0,1 × 10) at k = 400, then 5type at k = 1000
 #   loop       bench/outcomes_loop.py: collect on training objects, fine-tune, compare on test objects
 #   latency    bench/latency.py with the new default model
+#   compare    the Table I comparison runs: scratch-s0, separate-s0, random-split default and separate
+#   table1     Table I on both splits from the runs there are (models/table1-*), models/README.md
 #
 # Why a script: the whole chain is ~5 h on two cores and spans sessions. Every step writes a file
 # and is skipped when that file exists; `multigrasp train` resumes a killed run from its
@@ -97,12 +98,16 @@ step_ensemble() {
   for m in default 2type 1type; do
     "$MG" ensemble "$RUNS/$m-s0.pt" "$RUNS/$m-s1.pt" "$RUNS/$m-s2.pt" --out "models/$m.pt" --data "$D"
   done
+  step_table1
+}
+
+# Table I from whatever runs exist (the comparison rows join once `compare` has made them)
+step_table1() {
   say "Table I"
-  local obj=("$RUNS"/default-s{0,1,2}.pt)
+  local obj=("$RUNS"/default-s{0,1,2}.pt) rnd=()
   for f in scratch-s0 separate-s0; do [[ -f $RUNS/$f.pt ]] && obj+=("$RUNS/$f.pt"); done
-  "$MG" evaluate --split object --data "$D" --out models/table1-object models/default.pt "${obj[@]}"
-  local rnd=()
   for f in random-s0 separate-random-s0; do [[ -f $RUNS/$f.pt ]] && rnd+=("$RUNS/$f.pt"); done
+  "$MG" evaluate --split object --data "$D" --out models/table1-object models/default.pt "${obj[@]}"
   if ((${#rnd[@]})); then
     "$MG" evaluate --split random --data "$D" --out models/table1-random "${rnd[@]}"
   fi
@@ -137,11 +142,12 @@ step_latency() {
   "$PY" bench/latency.py
 }
 
+# the shipped models and the clearing figures first; the Table I comparison runs (~1 h) last
 steps=("$@")
-((${#steps[@]})) || steps=(train compare ensemble clear loop latency)
+((${#steps[@]})) || steps=(train ensemble clear loop latency compare table1)
 for s in "${steps[@]}"; do
   declare -F "step_$s" >/dev/null || {
-    echo "unknown step '$s' (train compare ensemble clear loop latency)" >&2
+    echo "unknown step '$s' (train ensemble table1 clear loop latency compare)" >&2
     exit 2
   }
   "step_$s"
