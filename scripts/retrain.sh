@@ -9,10 +9,10 @@
 #   compare    the Table I comparison runs: scratch-s0, separate-s0, random-split default and separate
 #   table1     Table I on both splits from the runs there are (models/table1-*), models/README.md
 #
-# Why a script: the whole chain is ~5 h on two cores and spans sessions. Every step writes a file
-# and is skipped when that file exists; `multigrasp train` resumes a killed run from its
-# checkpoint (OUT.ckpt); so `bash scripts/retrain.sh STEP…` after an interruption goes on where it
-# stopped. Two trainings run at a time, one torch thread each (the CPU has two cores).
+# Why a script: the whole chain is ~5 h on two cores and spans sessions. Each training and each
+# benchmark run (clear, loop) is skipped once its file exists, and `multigrasp train` resumes a
+# killed run from its checkpoint (OUT.ckpt); the cheap steps (ensemble, table1, latency) simply
+# run again. So `bash scripts/retrain.sh STEP…` after an interruption goes on where it stopped. Two trainings run at a time, one torch thread each (the CPU has two cores).
 #
 #   bash scripts/retrain.sh                 # every step
 #   bash scripts/retrain.sh train ensemble  # only these
@@ -73,7 +73,10 @@ step_train() {
   fi
   # crop the shards once (cached by data hash) rather than in both of the first two runs
   say "train: crop cache for $D"
-  "$PY" -c "import sys; from multigrasp.train.dataset import load_dataset; load_dataset(sys.argv[1], 256)" "$D"
+  "$PY" -c "import sys
+from multigrasp.network.model import CONFIGS
+from multigrasp.train.dataset import load_dataset
+load_dataset(sys.argv[1], CONFIGS['compact'].n_points)" "$D"
   local jobs=()
   for s in 0 1 2; do
     jobs+=("$RUNS/default-s$s.pt --split object --seed $s --warm-start $BASE/default.pt")
@@ -111,7 +114,8 @@ step_table1() {
   if ((${#rnd[@]})); then
     "$MG" evaluate --split random --data "$D" --out models/table1-random "${rnd[@]}"
   fi
-  "$PY" -m multigrasp.train.modelcard
+  "$PY" -m multigrasp.train.modelcard models/default.pt models/2type.pt models/1type.pt \
+    --notes models/card-notes.md
 }
 
 step_clear() {
