@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Remake the shipped models and every figure that rests on them, in order (issues 18 and 20):
 #
-#   train      default / 2type / 1type members, seeds 0-2, object split, warm-started from BASE
+#   train      default / 2type / 1type members, seeds $SEEDS (0 1 2), object split, warm-started from BASE
 #   ensemble   models/{default,2type,1type}.pt, then table1
 #   clear      bench/clear_table.py: 20 trials per system (seeds 0,1 × 10) at k = 400, then 5type at k = 1000
 #   loop       bench/outcomes_loop.py: collect on training objects, fine-tune, compare on test objects
@@ -26,6 +26,7 @@ BASE=${BASE:-$RUNS/base}
 MG=${MG:-.venv/bin/multigrasp}
 PY=${PY:-.venv/bin/python}
 PATIENCE=${PATIENCE:-6}
+SEEDS=${SEEDS:-0 1 2} # ensemble members (seeds); fewer is faster, e.g. SEEDS="0 1"
 TWO=basic_power,basic_precision
 ONE=pincher
 mkdir -p "$RUNS"
@@ -78,7 +79,7 @@ from multigrasp.network.model import CONFIGS
 from multigrasp.train.dataset import load_dataset
 load_dataset(sys.argv[1], CONFIGS['compact'].n_points)" "$D"
   local jobs=()
-  for s in 0 1 2; do
+  for s in $SEEDS; do
     jobs+=("$RUNS/default-s$s.pt --split object --seed $s --warm-start $BASE/default.pt")
     jobs+=("$RUNS/2type-s$s.pt --split object --seed $s --types $TWO --warm-start $BASE/2type.pt")
     jobs+=("$RUNS/1type-s$s.pt --split object --seed $s --types $ONE --warm-start $BASE/1type.pt")
@@ -98,8 +99,11 @@ step_compare() {
 
 step_ensemble() {
   say "ensemble: models/{default,2type,1type}.pt"
+  local m s members
   for m in default 2type 1type; do
-    "$MG" ensemble "$RUNS/$m-s0.pt" "$RUNS/$m-s1.pt" "$RUNS/$m-s2.pt" --out "models/$m.pt" --data "$D"
+    members=()
+    for s in $SEEDS; do members+=("$RUNS/$m-s$s.pt"); done
+    "$MG" ensemble "${members[@]}" --out "models/$m.pt" --data "$D"
   done
   step_table1
 }
@@ -107,7 +111,8 @@ step_ensemble() {
 # Table I from whatever runs exist (the comparison rows join once `compare` has made them)
 step_table1() {
   say "Table I"
-  local obj=("$RUNS"/default-s{0,1,2}.pt) rnd=()
+  local obj=() rnd=() s
+  for s in $SEEDS; do obj+=("$RUNS/default-s$s.pt"); done
   for f in scratch-s0 separate-s0; do [[ -f $RUNS/$f.pt ]] && obj+=("$RUNS/$f.pt"); done
   for f in random-s0 separate-random-s0; do [[ -f $RUNS/$f.pt ]] && rnd+=("$RUNS/$f.pt"); done
   "$MG" evaluate --split object --data "$D" --out models/table1-object models/default.pt "${obj[@]}"
