@@ -127,6 +127,22 @@ def test_same_seed_gives_the_same_scene_and_another_seed_another():
     assert np.all(np.abs(a.positions[:, :2]) < WORKSPACE[1][:2])
 
 
+def test_a_large_object_that_never_stays_upright_is_kept_toppled_not_lost():
+    """Trial 8 of seed 0 (scene seed 679961800, 3 large + 10 pile): two large draws topple on
+    every try. The last try must stay in the scene: it used to be removed and then listed
+    anyway, and PyBullet's reuse of the removed id crashed the settle ("getBaseVelocity
+    failed"), failing the trial for every system and stopping the clearing benchmark."""
+    from multigrasp.sim.clearing.scene import UPRIGHT_TRIES, WORKSPACE, make_scene
+
+    scene = make_scene(679961800, n_large=3, n_pile=10)
+    assert scene.notes["large_swaps"] >= UPRIGHT_TRIES - 1  # the keep-toppled branch ran
+    assert len(scene) == 13 and sorted(o.role for o in scene.objects).count("large") == 3
+    # one body per object: no two entries share a pose (a reused id would list one body twice)
+    poses = np.round(np.hstack([scene.positions, scene.quaternions]), 6)
+    assert len(np.unique(poses, axis=0)) == 13
+    assert np.all(scene.positions[:, 2] > 0) and np.all(np.abs(scene.positions[:, :2]) < WORKSPACE[1][:2])
+
+
 def test_a_scene_round_trips_through_json(tmp_path):
     from multigrasp.sim.clearing.scene import ClearingScene, make_scene
 

@@ -34,6 +34,7 @@ PILE_SMALL_FRACTION = 0.35  # of the pile: small (2â€“6 cm); the rest medium (6â
 BOX_INNER = (0.22, 0.22, 0.16)  # the dumping box: inner size x, y, height
 BOX_WALL = 0.01
 UPRIGHT_TOL_DEG = 25.0  # a large object counts as upright if its long axis is this close to z
+UPRIGHT_TRIES = 6  # large objects drawn (the first, then spares) before one is kept toppled
 
 
 @dataclass(frozen=True)
@@ -283,14 +284,16 @@ def make_scene(
         final_objects = list(pile)
         for j, o in enumerate(large):
             theta = theta0 + 2 * np.pi * j / max(1, len(large)) + rng.uniform(-0.3, 0.3)
-            for attempt in range(6):
+            for attempt in range(UPRIGHT_TRIES):
                 inst = o.instance()
                 foot = float(np.sort(inst.extent)[1]) / 2  # half the second-largest extent
                 rad = min(pile_r + foot + 0.04, 0.30 - foot)
                 pos = (rad * np.cos(theta), rad * np.sin(theta), float(inst.extent.max()) / 2 + 0.003)
                 b = spawn(p, inst, pos, _upright_quat(inst, rng.uniform(0, 2 * np.pi)), color=o.color)
                 settle_all(p, [b], 1.5, dt)
-                if _is_upright(p, b, inst):
+                if _is_upright(p, b, inst) or attempt == UPRIGHT_TRIES - 1:
+                    # the last try stays, toppled, rather than leave the scene an object short
+                    # (it must not be removed first: PyBullet reuses a removed body's id)
                     bodies.append(b)
                     final_objects.append(o)
                     break
@@ -301,9 +304,6 @@ def make_scene(
                 oid = str(spare.pop(int(rng.integers(len(spare)))))
                 new = sample_instance(oid, rng, "large")
                 o = SceneObject(oid, "large", "large", float(new.scale), float(new.mass), o.color)
-            else:
-                bodies.append(b)  # keep the last one, toppled, rather than fewer objects
-                final_objects.append(o)
         settle_all(p, bodies, 2.0, dt)
         positions = np.array([p.getBasePositionAndOrientation(b)[0] for b in bodies]).reshape(-1, 3)
         quats = np.array([p.getBasePositionAndOrientation(b)[1] for b in bodies]).reshape(-1, 4)
