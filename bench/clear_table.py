@@ -5,7 +5,7 @@
                                           [--workers 1] [--models-dir models] [--out runs/clear/bench]
 
     # the issue-18 protocol: two seeds × 10 trials = 20 trials per system, one command
-    .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10
+    .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10 --publish bench/results/clear_table
     # more candidates (issue 18 item 4): the same trials at k = 1000, in its own run folder
     .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10 --k 1000 --out runs/clear/bench-k1000 \
         --results bench/results/clear_table_k1000.json
@@ -37,6 +37,7 @@ import argparse
 import json
 import os
 import platform
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -69,6 +70,11 @@ def main() -> int:
     ap.add_argument("--server-threads", type=int, default=1)
     ap.add_argument("--out", default="runs/clear/bench")
     ap.add_argument("--results", default=str(RESULTS))
+    ap.add_argument(
+        "--publish",
+        help="also copy the report, the per-attempt log and the trial pictures here (the folder "
+        "committed beside the JSON, e.g. bench/results/clear_table; replaced, not merged)",
+    )
     args = ap.parse_args()
     systems = [s.strip() for s in args.systems.split(",") if s.strip()]
     seeds = [int(v) for v in args.seeds.split(",") if v.strip()] if args.seeds else [args.seed]
@@ -166,12 +172,29 @@ def main() -> int:
             "platform": platform.platform(),
             "python": platform.python_version(),
         },
-        "report": str(Path(args.out) / "report.md"),
+        "report": str(Path(args.publish or args.out) / "report.md"),
     }
+    if args.publish:
+        publish(Path(args.out), Path(args.publish))
     Path(args.results).parent.mkdir(parents=True, exist_ok=True)
     Path(args.results).write_text(json.dumps(out, indent=1) + "\n")
     print(f"\nwrote {args.results} ({wall:.0f} s)")
     return 0
+
+
+def publish(run: Path, dest: Path) -> None:
+    """The part of a run folder worth committing: report, attempt log, one picture per trial
+    (the trial JSONs and scenes stay in the run folder: they are what a resume reads)."""
+    if dest.exists():
+        shutil.rmtree(dest)
+    dest.mkdir(parents=True)
+    for name in ("report.md", "report.json", "attempts.jsonl"):
+        shutil.copy2(run / name, dest / name)
+    for png in sorted(run.glob("seed*/trials/*.png")):
+        target = dest / png.relative_to(run)
+        target.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(png, target)
+    print(f"published the report and {len(list(dest.rglob('*.png')))} pictures to {dest}")
 
 
 if __name__ == "__main__":

@@ -127,7 +127,8 @@ step_clear() {
   local out=bench/results/clear_table.json k1000=bench/results/clear_table_k1000.json
   if [[ ! -f $RUNS/clear.done ]]; then
     say "clear: 20 trials per system, k = 400"
-    "$PY" bench/clear_table.py --seeds 0,1 --trials 10 --workers 2 --k 400 --results "$out"
+    "$PY" bench/clear_table.py --seeds 0,1 --trials 10 --workers 2 --k 400 --results "$out" \
+      --publish bench/results/clear_table
     touch "$RUNS/clear.done"
   fi
   if [[ ! -f $RUNS/clear-k1000.done ]]; then
