@@ -134,7 +134,8 @@ step_clear() {
   if [[ ! -f $RUNS/clear-k1000.done ]]; then
     say "clear: 5type at k = 1000, same trials"
     "$PY" bench/clear_table.py --seeds 0,1 --trials 10 --workers 2 --k 1000 --systems 5type \
-      --out runs/clear/bench-k1000 --results "$k1000"
+      --out runs/clear/bench-k1000 --results "$k1000" \
+      --publish bench/results/clear_table_k1000
     touch "$RUNS/clear-k1000.done"
   fi
 }
