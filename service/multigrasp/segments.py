@@ -25,8 +25,10 @@ Deterministic: DBSCAN has no randomness (KD-tree neighbours, clusters grown in p
 and the point order is the assembled cloud's, itself a function of the request; the same
 request gives the same labels (tests/core/test_segments.py runs it repeatedly).
 
-Off by default: the issue makes it "on by default only if it measures better", and that
-measurement (the clearing table's ``5type+segments`` system) needs the retrained models.
+Off by default: the issue makes it "on by default only if it measures better", and it did
+not: in the clearing table's ``5type+segments`` system (20 trials, the retrained hand-v2
+models, 2026-12-21) removal was 0.581 against 0.592 for plain 5type, inside each other's 95 %
+intervals, though multi-object picks fell from 3 to 0 (``bench/results/clear_table.json``).
 open3d is imported only when the option is used, so serving without it stays as light.
 """
 
