@@ -136,7 +136,7 @@ def test_a_large_object_that_never_stays_upright_is_kept_toppled_not_lost():
 
     scene = make_scene(679961800, n_large=3, n_pile=10)
     assert scene.notes["large_swaps"] >= UPRIGHT_TRIES - 1  # the keep-toppled branch ran
-    assert len(scene) == 13 and sorted(o.role for o in scene.objects).count("large") == 3
+    assert len(scene) == 13 and [o.role for o in scene.objects].count("large") == 3
     # one body per object: no two entries share a pose (a reused id would list one body twice)
     poses = np.round(np.hstack([scene.positions, scene.quaternions]), 6)
     assert len(np.unique(poses, axis=0)) == 13
