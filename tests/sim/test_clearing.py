@@ -144,12 +144,33 @@ def test_a_large_object_that_never_stays_upright_is_kept_toppled_not_lost():
 
 
 def test_a_scene_round_trips_through_json(tmp_path):
-    from multigrasp.sim.clearing.scene import ClearingScene, make_scene
+    from multigrasp.sim.clearing.scene import GENERATOR, ClearingScene, make_scene
 
     a = make_scene(3, n_large=0, n_pile=2)
     b = ClearingScene.from_json(json.loads(a.save(tmp_path / "s.json").read_text()))
     assert b.objects == a.objects
     np.testing.assert_array_equal(b.positions, a.positions)
+    assert b.generator == a.generator == GENERATOR and b.digest() == a.digest()
+
+
+def test_a_cached_scene_of_another_generator_version_is_made_again(tmp_path):
+    """The seed 0 trial 3 scene of the issue-18 clearing table was cached before the
+    toppled-large-object fix and reused after it, so the k = 1000 rerun (a fresh cache) started
+    that trial from another table. A scene file written by another version of make_scene must
+    not be reused."""
+    from multigrasp.sim.clearing.runner import _scene
+    from multigrasp.sim.clearing.scene import GENERATOR, ClearingScene, make_scene
+
+    fresh = make_scene(5, n_large=0, n_pile=2)
+    stale = ClearingScene(fresh.seed, fresh.objects, fresh.positions + 0.01, fresh.quaternions, generator=1)
+    path = tmp_path / "scenes" / "scene-5-0L2P.json"
+    stale.save(path)
+    assert json.loads(path.read_text())["generator"] == 1
+    assert stale.digest() != fresh.digest()
+    got = _scene(tmp_path, 5, 0, 2)
+    assert got.generator == GENERATOR and got.digest() == fresh.digest()
+    assert ClearingScene.from_json(json.loads(path.read_text())).digest() == fresh.digest()  # rewritten
+    assert _scene(tmp_path, 5, 0, 2).digest() == fresh.digest()  # ... and reused from now on
 
 
 # ---- executor -----------------------------------------------------------------------------------
@@ -291,17 +312,21 @@ def test_config_errors_name_the_problem(server, tmp_path):
         ClearConfig(urls={"5type": server.url}, out=str(tmp_path), systems=["5type", "1type"]).validate()
 
 
-def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_and_model(tmp_path):
+def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_model_and_scenes(tmp_path):
     from multigrasp.sim.clearing.runner import ClearConfig, load_done
+    from multigrasp.sim.clearing.scene import GENERATOR
 
-    cfg = ClearConfig(urls={"5type": "http://127.0.0.1:1"}, out=str(tmp_path), systems=["5type"], trials=2)
+    cfg = ClearConfig(urls={"5type": "http://127.0.0.1:1"}, out=str(tmp_path), systems=["5type"], trials=3)
     (tmp_path / "trials").mkdir()
-    (tmp_path / "trials" / "5type-trial00.json").write_text(
-        json.dumps({"fingerprint": cfg.fingerprint(), "model_id": "A"})
-    )
-    (tmp_path / "trials" / "5type-trial01.json").write_text(
-        json.dumps({"fingerprint": "other", "model_id": "A"})
-    )
+    scene = {"generator": GENERATOR}
+    for trial, record in enumerate(
+        [
+            {"fingerprint": cfg.fingerprint(), "model_id": "A", "scene": scene},
+            {"fingerprint": "other", "model_id": "A", "scene": scene},
+            {"fingerprint": cfg.fingerprint(), "model_id": "A", "scene": {}},  # an older scene generator
+        ]
+    ):
+        (tmp_path / "trials" / f"5type-trial{trial:02d}.json").write_text(json.dumps(record))
     assert list(load_done(cfg, {"5type": "A"})) == [("5type", 0)]
     assert load_done(cfg, {"5type": "B"}) == {}  # another model: everything runs again
     more_objects = ClearConfig(urls=cfg.urls, out=str(tmp_path), systems=["5type"], trials=2, n_pile=5)
@@ -331,6 +356,7 @@ def test_history_and_segments_systems_run_a_short_trial_through_the_live_service
     by = {r["system"]: r for r in results}
     assert set(by) == set(systems)
     assert by["5type+history"]["scene_seed"] == by["5type+segments"]["scene_seed"]  # the same trial
+    assert by["5type+history"]["scene_digest"] == by["5type+segments"]["scene_digest"]  # ... and table
     for r in results:
         assert r["model_types"] == SPEC.type_names and not r["masked"] and 1 <= r["attempts"] <= 5
     failures = 0
@@ -350,7 +376,25 @@ def test_history_and_segments_systems_run_a_short_trial_through_the_live_service
         lo, hi = s["removal_ci"]
         assert 0.0 <= lo <= s["removal_rate"] <= hi <= 1.0
         assert s["attempts_per_trial_ci"] == [s["attempts"], s["attempts"]]  # one trial: no spread
-    assert "Wilson 95 %" in (tmp_path / "extras" / "report.md").read_text()
+    md = (tmp_path / "extras" / "report.md").read_text()
+    assert "Wilson 95 %" in md and "Every system started each of the 1 trials from the same table" in md
+    assert json.loads((tmp_path / "extras" / "report.json").read_text())["scenes"]["identical_across_systems"]
+
+
+def test_the_report_warns_when_systems_of_a_trial_started_from_different_tables():
+    from multigrasp.sim.clearing import report
+
+    def record(system, seed, trial, x):
+        return {"system": system, "seed": seed, "trial": trial, "scene": {"positions": [[x, 0.0, 0.1]]}}
+
+    same = [record("5type", 0, 0, 0.1), record("1type", 0, 0, 0.1), record("5type", 1, 0, 0.3)]
+    assert report.scene_check(same) == {"tables": 2, "identical_across_systems": True, "differing": []}
+    check = report.scene_check([*same, record("1type", 1, 0, 0.2)])
+    assert not check["identical_across_systems"]
+    assert [(d["seed"], d["trial"], sorted(d["digests"])) for d in check["differing"]] == [
+        (1, 0, ["1type", "5type"])
+    ]
+    assert "seed 1 trial 0" in report._scene_line(check) and "not paired" in report._scene_line(check)
 
 
 def test_two_seeds_pool_their_trials_and_a_repeated_seed_is_refused(tmp_path):

@@ -227,16 +227,48 @@ def details_markdown(summary: dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
+def scene_check(results: list[dict]) -> dict:
+    """Did every system of each trial start from the same table? The comparison between
+    systems is paired by trial, so a trial whose systems saw different scenes (a scene cache
+    made by other code) would quietly compare unlike with unlike."""
+    from multigrasp.sim.clearing.scene import scene_digest
+
+    by_trial: dict[tuple[int, int], dict[str, str]] = {}
+    for r in results:
+        by_trial.setdefault((r["seed"], r["trial"]), {})[r["system"]] = scene_digest(r["scene"])
+    differing = [
+        {"seed": seed, "trial": trial, "digests": digests}
+        for (seed, trial), digests in sorted(by_trial.items())
+        if len(set(digests.values())) > 1
+    ]
+    return {"tables": len(by_trial), "identical_across_systems": not differing, "differing": differing}
+
+
+def _scene_line(check: dict) -> str:
+    if check["identical_across_systems"]:
+        return (
+            f"Every system started each of the {check['tables']} trials from the same table (`scene_digest`)."
+        )
+    where = ", ".join(f"seed {d['seed']} trial {d['trial']}" for d in check["differing"])
+    return (
+        f"**Warning: the systems did not start from the same table in {len(check['differing'])} of "
+        f"{check['tables']} trials ({where}); the comparison is not paired there.**"
+    )
+
+
 def write(out: str | Path, results: list[dict], meta: dict) -> dict:
     """report.md, report.json and attempts.jsonl under ``out`` (each written atomically);
     returns the summary."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(results)
+    scenes = scene_check(results)
     write_text(
         out / "attempts.jsonl",
         "".join(
-            json.dumps({**a, "scene_seed": r["scene_seed"]}) + "\n" for r in results for a in r["attempt_log"]
+            json.dumps({**a, "scene_seed": r["scene_seed"], "scene_digest": r.get("scene_digest")}) + "\n"
+            for r in results
+            for a in r["attempt_log"]
         ),
     )
     per_trial = [
@@ -244,7 +276,8 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
         for r in results
     ]
     write_text(
-        out / "report.json", json.dumps({"meta": meta, "summary": summary, "trials": per_trial}, indent=1)
+        out / "report.json",
+        json.dumps({"meta": meta, "summary": summary, "scenes": scenes, "trials": per_trial}, indent=1),
     )
     md = [
         "# Clearing benchmark (paper Table II protocol, simulated)",
@@ -255,6 +288,8 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
         ),
         "",
         table_markdown(summary),
+        "",
+        _scene_line(scenes),
         "",
         (
             "Intervals: Wilson 95 % for the rates (removal pooled over trials), a seeded bootstrap over trials "

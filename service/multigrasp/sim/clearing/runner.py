@@ -240,6 +240,7 @@ class TrialRecord(_Record):
     trial: int
     seed: int
     scene_seed: int
+    scene_digest: str  # ClearingScene.digest: equal in two runs = the same starting table
     fingerprint: str  # ClearConfig.fingerprint
     model: str | None
     model_id: str
@@ -454,6 +455,7 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             trial=trial,
             seed=cfg.seed,
             scene_seed=scene.seed,
+            scene_digest=scene.digest(),
             fingerprint=cfg.fingerprint(),
             model=card.get("name"),
             model_id=model_id(card),
@@ -497,13 +499,17 @@ def report_outcome(client, result, grasp, success: bool, cause: str) -> None:
 
 
 def _scene(out: Path, seed: int, n_large: int, n_pile: int, split: str = "test"):
-    """The trial's scene, made once and shared by every system (``OUT/scenes/*.json``)."""
-    from multigrasp.sim.clearing.scene import ClearingScene, make_scene
+    """The trial's scene, made once and shared by every system (``OUT/scenes/*.json``). A
+    file another version of ``make_scene`` wrote is made again: a resumed run must not mix
+    tables made by two versions of the code."""
+    from multigrasp.sim.clearing.scene import GENERATOR, ClearingScene, make_scene
 
     tag = "" if split == "test" else f"-{split}"
     path = out / "scenes" / f"scene-{seed}-{n_large}L{n_pile}P{tag}.json"
     if path.exists():
-        return ClearingScene.from_json(json.loads(path.read_text()))
+        cached = ClearingScene.from_json(json.loads(path.read_text()))
+        if cached.generator == GENERATOR:
+            return cached
     scene = make_scene(seed, n_large, n_pile, split=split)
     write_json(path, scene.to_json(), indent=None)
     return scene
@@ -523,8 +529,10 @@ def _task(key: tuple[str, int], cfg: ClearConfig) -> dict:
 
 
 def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tuple[str, int], dict]:
-    """Trials already finished with this configuration and, given ``models`` (system →
-    model id), with the same model (the resume)."""
+    """Trials already finished with this configuration, on scenes of today's generator and,
+    given ``models`` (system → model id), with the same model (the resume)."""
+    from multigrasp.sim.clearing.scene import GENERATOR
+
     done = {}
     for system in cfg.systems:
         for trial in range(cfg.trials):
@@ -535,7 +543,8 @@ def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tu
                 except ValueError:
                     continue
                 same_model = models is None or data.get("model_id") == models.get(system)
-                if data.get("fingerprint") == cfg.fingerprint() and same_model:
+                same_scenes = data.get("scene", {}).get("generator", 1) == GENERATOR
+                if data.get("fingerprint") == cfg.fingerprint() and same_model and same_scenes:
                     done[(system, trial)] = data
     return done
 

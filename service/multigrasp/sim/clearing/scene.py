@@ -10,12 +10,17 @@ can re-create it exactly (``spawn_scene``). The same seed gives the same scene: 
 choice comes from ``numpy.random.default_rng(seed)`` and the physics is deterministic
 (``deterministicOverlappingPairs=1``, fixed step).
 
+Scenes are cached as files and shared by every system and every resumed run, so a change to
+:func:`make_scene` that gives a seed a different scene must bump :data:`GENERATOR`: a scene file
+(and a clearing trial run on one) of another generator version is then made again, not reused.
+
 Objects come from the catalogue's **test split** only (``object_split.json``): the networks
 never saw them in training, as in the paper.
 """
 
 from __future__ import annotations
 
+import hashlib
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -35,6 +40,18 @@ BOX_INNER = (0.22, 0.22, 0.16)  # the dumping box: inner size x, y, height
 BOX_WALL = 0.01
 UPRIGHT_TOL_DEG = 25.0  # a large object counts as upright if its long axis is this close to z
 UPRIGHT_TRIES = 6  # large objects drawn (the first, then spares) before one is kept toppled
+
+# The version of make_scene's output for a given seed (see the module docstring); files from
+# before versions were recorded read as 1. 2: a large object that topples on every try stays
+# in the scene, toppled (before, it was removed but still listed).
+GENERATOR = 2
+
+
+def scene_digest(scene: dict) -> str:
+    """:meth:`ClearingScene.digest` of a scene's JSON (as a trial record stores it). The
+    generator version is left out: two versions that make the same table agree."""
+    content = {k: v for k, v in scene.items() if k != "generator"}
+    return hashlib.sha256(json.dumps(content, sort_keys=True).encode()).hexdigest()[:12]
 
 
 @dataclass(frozen=True)
@@ -61,6 +78,7 @@ class ClearingScene:
     positions: np.ndarray
     quaternions: np.ndarray
     notes: dict = field(default_factory=dict)
+    generator: int = GENERATOR  # the make_scene version that made it
 
     def __len__(self) -> int:
         return len(self.objects)
@@ -72,7 +90,14 @@ class ClearingScene:
             "positions": np.asarray(self.positions).tolist(),
             "quaternions": np.asarray(self.quaternions).tolist(),
             "notes": self.notes,
+            "generator": self.generator,
         }
+
+    def digest(self) -> str:
+        """A short hash of the scene's objects and poses: equal digests, the same scene
+        (``scene_digest`` in the trial records, to check that runs compared trial by trial
+        started from the same table)."""
+        return scene_digest(self.to_json())
 
     @classmethod
     def from_json(cls, data: dict) -> ClearingScene:
@@ -83,6 +108,7 @@ class ClearingScene:
             np.array(data["positions"], float),
             np.array(data["quaternions"], float),
             dict(data.get("notes", {})),
+            int(data.get("generator", 1)),
         )
 
     def save(self, path: str | Path) -> Path:
@@ -309,7 +335,9 @@ def make_scene(
         quats = np.array([p.getBasePositionAndOrientation(b)[1] for b in bodies]).reshape(-1, 4)
     finally:
         p.disconnect()
-    return ClearingScene(seed, final_objects, positions, quats, {"large_swaps": swaps, "pile_radius": pile_r})
+    return ClearingScene(
+        seed, final_objects, positions, quats, {"large_swaps": swaps, "pile_radius": pile_r}, GENERATOR
+    )
 
 
 def spawn_scene(p, scene: ClearingScene) -> list[int]:
