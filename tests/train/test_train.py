@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import torch
 from helpers.cli import run_cli
-from helpers.paths import FIXTURE_SHARD
+from helpers.paths import FIXTURE_SHARD, ROOT
 from multigrasp.gripper import load_gripper
 from multigrasp.network import load_model
 from multigrasp.train.dataset import load_dataset, make_split
@@ -268,6 +268,45 @@ def test_combined_vs_separate_table(shard, tmp_path, capsys):
     table = (tmp_path / "t1.md").read_text()
     assert "COMBINED" in table and "SEPARATE" in table
     assert table.count("\n| ") >= 4  # header, two models, majority row
+
+
+def test_evaluate_all_shards_scores_a_model_on_test_objects_of_shards_it_was_not_trained_on(tmp_path):
+    """``evaluate --all-shards``: a model trained on fewer shards is scored on the test objects
+    of every shard in --data, the same candidates a model trained on all of them is scored on
+    (the fixed object split's test objects are never trained on). A random-split model is
+    refused: its test set, drawn again from other shards, would overlap what it trained on."""
+    from multigrasp.cli import main as cli
+
+    shards = sorted((ROOT / "data" / "shards").glob("shard-*.npz"))[:6]
+    data = tmp_path / "shards"
+    data.mkdir()
+    for src in shards[:3]:
+        (data / src.name).write_bytes(src.read_bytes())
+    model = tmp_path / "three.pt"
+    train(short_run(data, tmp_path, model))
+    for src in shards[3:]:  # the dataset grows after training
+        (data / src.name).write_bytes(src.read_bytes())
+    table = tmp_path / "table"
+    assert cli(["evaluate", str(model), "--data", str(data), "--out", str(table)]) == 0
+    own = json.loads(table.with_suffix(".json").read_text())[str(model)]
+    assert cli(["evaluate", str(model), "--data", str(data), "--all-shards", "--out", str(table)]) == 0
+    every = json.loads(table.with_suffix(".json").read_text())[str(model)]
+    assert own["shards"] == {"scored": 3, "trained_on": 3} and every["shards"] == {
+        "scored": 6,
+        "trained_on": 3,
+    }
+    full = load_dataset(data, 256, cache_dir=tmp_path / "c", progress=False)
+    assert every["split"]["n_test"] == len(make_split(full, "object", 0).test) > own["split"]["n_test"] > 0
+    assert "trained on 3 of these 6 shards" in table.with_suffix(".md").read_text()
+
+    rnd = tmp_path / "random.pt"
+    train(short_run(data, tmp_path, rnd, split="random"))
+    refused = run_cli("evaluate", str(rnd), "--data", str(data), "--all-shards")
+    assert (
+        refused.returncode == 2
+        and "fixed object split" in refused.stderr
+        and "--all-shards" in refused.stderr
+    )
 
 
 def _shifted_shard(src: Path, dst: Path, lift: float, sink: dict[int, float], sim_meta: bool = True) -> Path:

@@ -1,7 +1,8 @@
 """``multigrasp evaluate``: Table I for one or more model files (e.g. COMBINED and SEPARATE).
 
 Each model is scored on the test set of the split it was trained with (rebuilt from its card:
-same shards, same seed). Prints a markdown table and writes it with the full figures to
+same shards, same seed; with ``--all-shards``, every shard of ``--data``, for object-split models
+trained on fewer shards). Prints a markdown table and writes it with the full figures to
 ``--out`` (``.md`` and ``.json``).
 """
 
@@ -21,6 +22,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--data", default="data/shards", help="shard folder the models were trained on")
     parser.add_argument("--out", help="write OUT.md and OUT.json (default: beside the first model)")
+    parser.add_argument(
+        "--all-shards",
+        action="store_true",
+        help="score every shard in --data, not only those each model was trained on: models trained "
+        "on less data are then scored on the same test candidates (object split only)",
+    )
 
 
 def main(args: argparse.Namespace) -> int:
@@ -31,7 +38,7 @@ def main(args: argparse.Namespace) -> int:
     rows, results = [], {}
     for path in args.models:
         try:
-            res = evaluate_model_file(path, args.data, args.split)
+            res = evaluate_model_file(path, args.data, args.split, all_shards=args.all_shards)
         except (InputError, ModelFileError) as exc:
             print(f"multigrasp evaluate: {exc}", file=sys.stderr)
             return 2
@@ -39,7 +46,9 @@ def main(args: argparse.Namespace) -> int:
 
         _, card = read_model_file(path)
         label = f"{Path(path).stem} ({card['arch'].upper()}, {card['config']['name']}, {card['params'] / 1e6:.2f}M)"
-        if not res["same_data_as_training"]:
+        if args.all_shards and res["shards"]["trained_on"] != res["shards"]["scored"]:
+            label += f" [trained on {res['shards']['trained_on']} of these {res['shards']['scored']} shards]"
+        elif not res["same_data_as_training"]:
             label += " [data changed since training]"
         rows.append((label, res))
         results[path] = {

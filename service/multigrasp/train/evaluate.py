@@ -131,13 +131,23 @@ def evaluate_scorer(scorer, crops: np.ndarray, labels: np.ndarray, type_names: l
 
 
 def evaluate_model_file(
-    model_path: str | Path, data: str | Path, split: str | None = None, cache_dir=None
+    model_path: str | Path,
+    data: str | Path,
+    split: str | None = None,
+    cache_dir=None,
+    all_shards: bool = False,
 ) -> dict:
     """Metrics of a model file on the test set of the split it was trained with, rebuilt
     from its card (same data, same seed). Refuses another split than the model's (its test
-    set would overlap the model's training data) and warns when the data changed."""
+    set would overlap the model's training data) and warns when the data changed.
+
+    ``all_shards``: score on every shard in ``data``, not only the ones the model was trained
+    on, so that models trained on different amounts of data are compared on the same test
+    candidates. Only for a model of the fixed object split (``sim/object_split.json``): its
+    test objects were never trained on, whichever shards they come from; a random split drawn
+    from other shards would overlap the model's training candidates."""
     from ..network import load_model
-    from .dataset import load_dataset, split_from_card
+    from .dataset import SPLIT_FILE, load_dataset, split_from_card
 
     scorer = load_model(model_path, bf16=False)
     card = scorer.card
@@ -150,7 +160,15 @@ def evaluate_model_file(
             f"split would test on its training data — train a model with --split {split}",
             field="split",
         )
-    names = card.get("shards") if Path(data).is_dir() else None
+    if all_shards and not (info["kind"] == "object" and SPLIT_FILE.name in str(info.get("source", ""))):
+        raise InputError(
+            f"{model_path}: scoring on other shards than the model's needs a model of the fixed object "
+            f"split (its test objects, from {SPLIT_FILE.name}, are never trained on); this one was "
+            f"trained on the {info['kind']!r} split ({info.get('source', 'no source recorded')}): "
+            "leave out --all-shards",
+            field="all_shards",
+        )
+    names = card.get("shards") if Path(data).is_dir() and not all_shards else None
     ds = load_dataset(data, card["n_points"], cache_dir=cache_dir, progress=False, names=names)
     if card["type_names"] != ds.type_names:
         ds = ds.select_types(card["type_names"])
@@ -159,4 +177,5 @@ def evaluate_model_file(
     result["split"] = sp.describe()
     result["dataset_hash"] = ds.hash
     result["same_data_as_training"] = ds.hash == card.get("dataset_hash")
+    result["shards"] = {"scored": len(ds.shards), "trained_on": len(card.get("shards") or [])}
     return result
