@@ -6,7 +6,10 @@ use, so every grasp comes from a running ``multigrasp serve`` exactly as a robot
 Why processes: PyBullet and the GIL make threads useless for the physics; each worker has
 its own world and its own HTTP client. Every trial is a pure function of (seed, trial index,
 system, service), and its result is written as soon as it ends (``trials/*.json``), so an
-interrupted run resumes where it stopped.
+interrupted run resumes where it stopped. A resume keeps a trial only if its settings, its
+model and its scene generator (:data:`~multigrasp.sim.clearing.scene.GENERATOR`) are today's;
+every record carries its ``scene_digest``, so two runs can be checked to have started each
+trial from the same table before they are compared trial by trial.
 
 Systems (the paper's Table II): ``5type`` (all five types), ``2type`` (basic power + basic
 precision), ``1type`` (pincher). Each is served by its own model; the request also names the
