@@ -243,7 +243,6 @@ class TrialRecord(_Record):
     trial: int
     seed: int
     scene_seed: int
-    scene_digest: str  # ClearingScene.digest: equal in two runs = the same starting table
     fingerprint: str  # ClearConfig.fingerprint
     model: str | None
     model_id: str
@@ -264,11 +263,15 @@ class TrialRecord(_Record):
     latency_ms: list[float]  # per service request, as the client measured it
     server_ms: list[float]  # per service request, the service's own total
     scene: dict  # ClearingScene.to_json
+    scene_digest: str = field(init=False)  # ClearingScene.digest: equal in two runs = the same table
     attempt_log: list[AttemptRecord]
     planning_log: list[PlanningRecord]
     seconds: float
 
     def __post_init__(self) -> None:
+        from multigrasp.sim.clearing.scene import scene_digest
+
+        self.scene_digest = scene_digest(self.scene)
         log = self.attempt_log
         self.removal_rate = self.removed / self.initial_objects
         self.attempts = len(log)
@@ -458,7 +461,6 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             trial=trial,
             seed=cfg.seed,
             scene_seed=scene.seed,
-            scene_digest=scene.digest(),
             fingerprint=cfg.fingerprint(),
             model=card.get("name"),
             model_id=model_id(card),
@@ -534,7 +536,7 @@ def _task(key: tuple[str, int], cfg: ClearConfig) -> dict:
 def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tuple[str, int], dict]:
     """Trials already finished with this configuration, on scenes of today's generator and,
     given ``models`` (system → model id), with the same model (the resume)."""
-    from multigrasp.sim.clearing.scene import GENERATOR
+    from multigrasp.sim.clearing.scene import GENERATOR, scene_generator
 
     done = {}
     for system in cfg.systems:
@@ -546,7 +548,7 @@ def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tu
                 except ValueError:
                     continue
                 same_model = models is None or data.get("model_id") == models.get(system)
-                same_scenes = data.get("scene", {}).get("generator", 1) == GENERATOR
+                same_scenes = scene_generator(data.get("scene", {})) == GENERATOR
                 if data.get("fingerprint") == cfg.fingerprint() and same_model and same_scenes:
                     done[(system, trial)] = data
     return done

@@ -41,10 +41,15 @@ BOX_WALL = 0.01
 UPRIGHT_TOL_DEG = 25.0  # a large object counts as upright if its long axis is this close to z
 UPRIGHT_TRIES = 6  # large objects drawn (the first, then spares) before one is kept toppled
 
-# The version of make_scene's output for a given seed (see the module docstring); files from
-# before versions were recorded read as 1. 2: a large object that topples on every try stays
-# in the scene, toppled (before, it was removed but still listed).
+# The version of make_scene's output for a given seed (see the module docstring). 2: a large
+# object that topples on every try stays in the scene, toppled (before, it was removed but
+# still listed).
 GENERATOR = 2
+
+
+def scene_generator(scene: dict) -> int:
+    """The generator version of a scene's JSON: 1 for files from before versions were recorded."""
+    return int(scene.get("generator", 1))
 
 
 def scene_digest(scene: dict) -> str:
@@ -108,7 +113,7 @@ class ClearingScene:
             np.array(data["positions"], float),
             np.array(data["quaternions"], float),
             dict(data.get("notes", {})),
-            int(data.get("generator", 1)),
+            scene_generator(data),
         )
 
     def save(self, path: str | Path) -> Path:
