@@ -3,8 +3,10 @@
 #   docker run -p 8000:8000 multigrasp                      # one worker
 #   docker run -p 8000:8000 -e MULTIGRASP_WORKERS=2 multigrasp
 # Every setting is an environment variable MULTIGRASP_* (README: settings table).
-# Slim: the base install only (what serving needs: no PyBullet, matplotlib, Ray or training
-# code), CPU-only torch, no compilers, pip, caches, headers or test suites.
+# Slim: the base install only (what serving needs: no PyBullet, matplotlib, Ray, open3d or
+# training code), CPU-only torch, no compilers, pip, caches, headers or test suites. Every
+# request field works here: mesh obstacles are checked by the compiled box–triangle test
+# (multigrasp.mesh_collision), object segments by scipy's DBSCAN (multigrasp.segments).
 
 # ---- stage 1: a virtual environment with pinned, CPU-only wheels --------------------------
 FROM python:3.11-slim AS build
@@ -56,11 +58,13 @@ RUN apt-get update \
  && useradd --system --uid 10001 --user-group --home-dir /app --shell /usr/sbin/nologin multigrasp
 COPY --from=build /opt/venv /opt/venv
 # Compile the numba kernels once at build time (the cache is reused when the host CPU matches,
-# recompiled into the same writable directory when it does not): the detection core's, and
-# the `paper` network's FPS + kNN grouping and fused gathers (one forward of an untrained net).
+# recompiled into the same writable directory when it does not): the detection core's, the
+# mesh obstacles' box–triangle test, and the `paper` network's FPS + kNN grouping and fused
+# gathers (one forward of an untrained net).
 # These runs also leave the bytecode of the modules serving imports (the service's, torch's),
 # so a cold start does not compile them again.
 RUN NUMBA_CACHE_DIR=/opt/numba-cache /opt/venv/bin/python -c "from multigrasp.detect import warm_up; warm_up()" \
+ && NUMBA_CACHE_DIR=/opt/numba-cache /opt/venv/bin/python -c "from multigrasp.mesh_collision import warm_up; warm_up()" \
  && NUMBA_CACHE_DIR=/opt/numba-cache /opt/venv/bin/python -c "import torch; from multigrasp.network import build_model; net = build_model('paper', 5).eval(); torch.inference_mode()(net)(torch.rand(2, 1024, 3) * 0.05)" \
  && /opt/venv/bin/python -c "import multigrasp.cli, multigrasp.commands.serve, multigrasp.service.app, uvicorn.main" \
  && chown -R 10001:10001 /opt/numba-cache

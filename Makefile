@@ -36,6 +36,7 @@ test: install
 lint: install
 	$(VENV)/bin/ruff format --check service client tests bench
 	$(VENV)/bin/ruff check service client tests bench
+	$(VENV)/bin/python -m pytest -q -p no:cacheprovider tests/test_architecture.py
 
 # The serving image (docker if an engine answers, else buildah with a cached stand-in base).
 IMAGE ?= multigrasp:0.1.0

@@ -124,6 +124,11 @@ def build_options(
     history_angle_deg: float | None = None,
     history_factor: float | None = None,
     segments: bool | Mapping[str, Any] | None = None,
+    ranking: str | None = None,
+    distinct_radius: float | None = None,
+    distinct_angle_deg: float | None = None,
+    approach: Any = None,
+    tool_frame: Any = None,
 ) -> dict[str, Any]:
     """The request's option fields from Pythonic arguments (boxes as (min, max) pairs, the
     table as ``"auto"``, (a, b, c, d), or ``False`` / ``"none"`` / :data:`NO_TABLE` for "there is
@@ -133,7 +138,15 @@ def build_options(
     ``{"pose", "type"}`` mappings or ``(pose, type)`` pairs, world frame — so the service
     down-weights the same grasp (``history_radius`` m, ``history_angle_deg``, ``history_factor``;
     server defaults 0.02, 20, 0.5). ``segments``: True (or ``{"eps", "min_points"}``) rejects
-    grasps whose closing volume holds two objects (off by default)."""
+    grasps whose closing volume holds two objects (off by default).
+
+    ``ranking``: ``"distinct"`` (the server's default: the best type of each pose, and no two
+    poses within ``distinct_radius`` m and ``distinct_angle_deg`` of each other; defaults 0.02
+    and 20) or ``"per_type"`` (every feasible (pose, type) pair). ``approach``: only approaches
+    within a cone, as ``(direction, max_angle_deg)`` or ``{"direction", "max_angle_deg"}``
+    (world frame; ``((0, 0, -1), 30)`` is top-down within 30°). ``tool_frame``: the robot's TCP
+    in the palm frame (4×4 palm→tool, or (position, quaternion xyzw)), so each grasp's
+    ``tool_matrix`` is the pose to command the arm to."""
     out: dict[str, Any] = {}
     if workspace is not None:
         out["workspace"] = _box_json(workspace)
@@ -179,6 +192,43 @@ def build_options(
         out["history"] = history
     if segments is not None:
         out["segments"] = dict(segments) if isinstance(segments, Mapping) else bool(segments)
+    out.update(_ranking_json(ranking, distinct_radius, distinct_angle_deg, approach, tool_frame))
+    return out
+
+
+def _ranking_json(
+    ranking: str | None, radius: float | None, angle_deg: float | None, approach: Any, tool_frame: Any
+) -> dict[str, Any]:
+    """The ranking and robot options of :func:`build_options` as request fields."""
+    out: dict[str, Any] = {}
+    if ranking is not None:
+        if ranking not in ("distinct", "per_type"):
+            raise ValueError(f"ranking must be 'distinct' or 'per_type', not {ranking!r}")
+        out["ranking"] = ranking
+    suppression = {k: float(v) for k, v in (("radius", radius), ("angle_deg", angle_deg)) if v is not None}
+    if suppression:
+        out["suppression"] = suppression
+    if approach is not None:
+        if isinstance(approach, Mapping):
+            out["approach"] = {
+                k: (list(map(float, v)) if k == "direction" else v) for k, v in approach.items()
+            }
+        elif isinstance(approach, (tuple, list)) and len(approach) == 2 and np.ndim(approach[1]) == 0:
+            out["approach"] = {
+                "direction": [float(v) for v in approach[0]],
+                "max_angle_deg": float(approach[1]),
+            }
+        else:
+            raise ValueError(
+                "approach: give (direction xyz, max_angle_deg) or {'direction', 'max_angle_deg'}"
+            )
+    if tool_frame is not None:
+        try:
+            out["tool_frame"] = _pose_json(tool_frame)
+        except (ValueError, TypeError, KeyError) as exc:
+            raise ValueError(
+                "tool_frame: give a 4×4 palm→tool matrix or (position, quaternion xyzw)"
+            ) from exc
     return out
 
 
@@ -422,8 +472,9 @@ class GraspClient(_Base):
         Options: ``workspace``, ``table`` (``"auto"``, a plane, or ``False`` / ``"none"``: no
         table), ``target_box``, ``target_mask``, ``num_candidates``, ``grasp_types``, ``top_k``,
         ``min_probability``, ``max_retries``, ``seed``, ``voxel_size``, ``obstacles``, and beyond the
-        paper ``failed_grasps`` (+ ``history_radius``, ``history_angle_deg``, ``history_factor``) and
-        ``segments``: see :func:`build_options`."""
+        paper ``failed_grasps`` (+ ``history_radius``, ``history_angle_deg``, ``history_factor``),
+        ``segments``, ``ranking`` (+ ``distinct_radius``, ``distinct_angle_deg``), ``approach`` and
+        ``tool_frame``: see :func:`build_options`."""
         kwargs = self._request_kwargs(clouds, camera_poses, frame_id, options)
         return GraspResult.from_json(self._send("POST", "/grasps", **kwargs).json())
 

@@ -22,6 +22,10 @@ class Grasp:
 
     ``matrix`` is the 4×4 palm pose at grasp time (palm centre c − d·approach; columns: closing,
     axis, approach, position); ``pregrasp_matrix`` the palm pose before the straight approach.
+    ``tool_matrix`` / ``tool_pregrasp_matrix`` are where the robot's TCP goes (``matrix @
+    tool_frame``; the palm poses when the request gave no tool frame): command the arm to these.
+    ``feasible_types``: the types feasible at this pose, best first (``type`` is the first); with
+    ``probabilities`` they are this pose's alternatives when ``type`` cannot be executed.
     """
 
     id: int
@@ -38,6 +42,9 @@ class Grasp:
     closing: np.ndarray
     axis: np.ndarray
     candidate_index: int
+    feasible_types: tuple[str, ...] = ()
+    tool_matrix: np.ndarray | None = None
+    tool_pregrasp_matrix: np.ndarray | None = None
 
     @classmethod
     def from_json(cls, g: dict[str, Any]) -> Grasp:
@@ -56,11 +63,19 @@ class Grasp:
             closing=_vec(g["closing"]),
             axis=_vec(g["axis"]),
             candidate_index=int(g["candidate_index"]),
+            feasible_types=tuple(str(t) for t in g.get("feasible_types", (g["type"],))),
+            # a service without tool frames: the TCP is the palm frame
+            tool_matrix=_vec(g.get("tool_pose", g["pose"])["matrix"]),
+            tool_pregrasp_matrix=_vec(g.get("tool_pregrasp", g["pregrasp"])["matrix"]),
         )
 
     @property
     def pregrasp_position(self) -> np.ndarray:
         return self.pregrasp_matrix[:3, 3]
+
+    def alternatives(self) -> list[tuple[str, float]]:
+        """(type, probability) of the other types feasible at this pose, best first."""
+        return [(t, self.probabilities[t]) for t in self.feasible_types if t != self.type]
 
 
 @dataclass(frozen=True)

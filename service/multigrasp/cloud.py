@@ -1,8 +1,11 @@
-"""Cloud assembly: N camera clouds + poses → one validated, cropped, table-free world cloud.
+"""Cloud assembly: N camera clouds + poses → one validated, table-free world cloud.
 
-Why this order (workspace → table → voxel): a 640×480 depth camera gives ~300 k points,
-most of them on the table. Cropping and removing the table first leaves the voxel grid only
-the objects, which is what keeps assembly inside the proposal budget.
+Order: every camera's valid points to the world (an organised cloud only its pixel lattice:
+:mod:`multigrasp.organised`) → the table, found on the *whole* cloud (a tight workspace never
+hides it) and cut, its inliers kept aside (``SceneCloud.table_points``) → the workspace crop →
+voxels → with no workspace given, the table's extent marks which points are graspable. The
+table and the crop are one compiled pass, so finding the table before cropping costs one RANSAC
+on a sample and nothing per point beyond that pass.
 
 Normals are *not* computed for the whole cloud. GEN only needs them on the neighbourhoods
 of its k/2 sampled points, so :meth:`SceneCloud.normals_at` estimates them there (PCA of
@@ -21,6 +24,7 @@ from scipy.spatial import cKDTree
 from scipy.spatial.transform import Rotation
 
 from multigrasp import _kernels as _k
+from multigrasp import organised
 from multigrasp.errors import InputError
 
 MAX_EXTENT_M = 20.0  # a scene wider than this is almost certainly in millimetres
@@ -33,6 +37,9 @@ TABLE_MIN_OUTSIDE = 0.25  # this share of it lies outside the footprint of what 
 TABLE_MAX_FAR_SIDE = 0.2  # at most this share of the off-plane points lies on its far side from the cameras
 TABLE_OFF_PLANE_M = 0.015  # "off the plane": beyond sensor noise (so table noise cannot widen the footprint)
 INVALID_WARN_FRACTION = 0.5  # warn when more than half of a cloud's points are invalid
+OCCUPANCY_M = 0.01  # the table rule and the table's extent count 1 cm cells, not points
+OCCUPANCY_SAMPLE = 200_000  # occupancy reads at most this many points (a 3 mm voxel cloud: all)
+AUTO_WORKSPACE_MARGIN_M = 0.02  # grasps reach this far past the table's inliers (its edge, a lip)
 
 
 @dataclass
@@ -46,6 +53,12 @@ class SceneCloud:
     table_plane: np.ndarray | None
     counts: dict[str, int]
     target_mask: np.ndarray | None = None  # N bool, carried from per-input-point masks
+    # M×3 world: the support plane's inliers (within the table threshold of it), voxelised like
+    # the scene, kept aside when the table is removed — what a finger or palm may touch but
+    # must not pass through; empty when no table is used
+    table_points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    # N bool: points GEN may sample (inside the table's extent under the auto workspace); None = all
+    graspable: np.ndarray | None = None
     timings: dict[str, float] = field(default_factory=dict)
     warnings: list[dict[str, str]] = field(default_factory=list)  # {"code", "message"}: what was assumed
     _tree: cKDTree | None = field(default=None, repr=False)
@@ -347,6 +360,27 @@ def _fmt_plane(plane: np.ndarray) -> str:
     return "(" + ", ".join(f"{v:.3f}" for v in plane) + ")"
 
 
+def _plane_basis(normal: np.ndarray) -> np.ndarray:
+    """3×2: two orthonormal directions along a plane with unit ``normal`` (in-plane coordinates
+    are ``points @ basis``)."""
+    a = np.cross(normal, [1.0, 0.0, 0.0] if abs(normal[0]) < 0.9 else [0.0, 1.0, 0.0])
+    a /= np.linalg.norm(a)
+    return np.stack([a, np.cross(normal, a)], axis=1)
+
+
+def occupancy(points: np.ndarray, cell: float = OCCUPANCY_M) -> np.ndarray:
+    """One point (the centroid) per occupied ``cell``-sized voxel: the cloud with its density
+    taken out, so rules that weigh shares of it answer the same for a raw frame and its
+    voxelised copy (any voxel up to the cell size). A compiled hash pass, no sort."""
+    if len(points) == 0:
+        return np.zeros((0, 3))
+    if len(points) > OCCUPANCY_SAMPLE:  # even steps through the cloud: seedless, and no cell is missed
+        points = points[:: int(np.ceil(len(points) / OCCUPANCY_SAMPLE))]
+    pts = np.ascontiguousarray(points, dtype=np.float64)
+    sums, counts, _, _, _ = _k.voxel_hash(pts, cell, np.zeros(len(pts), np.int8), np.zeros(0, bool), False)
+    return sums / counts[:, None]
+
+
 def accept_table(
     points: np.ndarray,
     plane: np.ndarray,
@@ -356,42 +390,45 @@ def accept_table(
 ) -> tuple[np.ndarray | None, str | None]:
     """(oriented plane, None) when RANSAC's plane looks like a table, else (None, why not).
 
-    The largest plane of a scene is a table only if
+    Judged on the cloud's :func:`occupancy` (one point per occupied 1 cm voxel), so every share
+    below is a share of *area*, not of points: a raw frame, dense near the camera, and its
+    voxelised copy (2–8 mm) get the same answer. The largest plane of a scene is a table only if
 
-    1. it is **large**: its points span ≥ ``TABLE_MIN_EXTENT_M`` (0.2 m) in both directions
+    1. it is **large**: its cells span ≥ ``TABLE_MIN_EXTENT_M`` (0.2 m) in both directions
        along it (2nd–98th percentiles) — more than any object the hand can grasp, so the face
        of a segmented object is never taken for a table;
-    2. it **shows around what stands on it**: ≥ ``TABLE_MIN_OUTSIDE`` (25 %) of its points lie
-       outside the footprint (1st–99th percentile rectangle, in the plane) of the points more
-       than ``TABLE_OFF_PLANE_M`` (1.5 cm) off it — an object's face or cross-section lies
-       inside the object's own footprint;
-    3. **most points are on one side**: ≤ ``TABLE_MAX_FAR_SIDE`` (20 %) of those off-plane
-       points lie on its far side — objects stand on a table, a plane through an object has
-       them on both sides.
+    2. it **shows around what stands on it**: ≥ ``TABLE_MIN_OUTSIDE`` (25 %) of its cells lie
+       outside the footprint (1st–99th percentile rectangle, in the plane) of the cells more
+       than ``TABLE_OFF_PLANE_M`` (1.5 cm) off it over the plane's own extent — an object's face
+       or cross-section lies inside the object's own footprint;
+    3. **most of what is over it is on one side**: ≤ ``TABLE_MAX_FAR_SIDE`` (20 %) of those
+       off-plane cells lie on its far side — objects stand on a table, a plane through an
+       object has them on both sides.
 
-    "Up" (the side the objects are on) is the cameras' side when every camera is more than
-    1.5 cm off the plane on the same side, else (a cloud in some world frame sent with the
-    identity pose) the side most off-plane points are on. Measured on a seeded sample of at most
-    50 000 points."""
-    rng = np.random.default_rng(seed)
-    sub = points if len(points) <= 50_000 else points[rng.integers(0, len(points), 50_000)]
-    d = sub @ plane[:3] + plane[3]
+    "Over the plane's extent" (its cells' 1st–99th percentile rectangle) leaves out what the
+    cameras see past the table's edges — the floor below it, a wall behind it. "Up" (the side
+    the objects are on) is the cameras' side when every camera is more than 1.5 cm off the plane
+    on the same side, else (a cloud in some world frame sent with the identity pose) the side
+    most off-plane cells are on. ``seed`` is unused (kept for callers: the rule is not sampled)."""
+    del seed
+    occ = occupancy(points)
+    d = occ @ plane[:3] + plane[3]
     cam_d = cam_pos @ plane[:3] + plane[3]
     off_m = TABLE_OFF_PLANE_M
-    by_camera = bool(np.all(cam_d > off_m) or np.all(cam_d < -off_m))
-    if (cam_d.mean() < 0) if by_camera else ((d < -off_m).sum() > (d > off_m).sum()):
-        plane, d = -plane, -d
     on = np.abs(d) <= threshold
-    above, below = d > off_m, d < -off_m
-    n = plane[:3]
-    a = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
-    a /= np.linalg.norm(a)
-    basis = np.stack([a, np.cross(n, a)], axis=1)
-    flat = sub[on] @ basis
+    basis = _plane_basis(plane[:3])
+    flat_all = occ @ basis
+    flat = flat_all[on]
     what = f"the largest plane {_fmt_plane(plane)} (RANSAC) is not taken for a table"
     keep = "all points kept (send table: null if there is none, or the plane if you know it)"
     if len(flat) < 3:
         return None, f"{what}: it holds fewer than 3 points; {keep}"
+    lo_t, hi_t = np.percentile(flat, 1, axis=0), np.percentile(flat, 99, axis=0)
+    over = np.all((flat_all >= lo_t) & (flat_all <= hi_t), axis=1)
+    by_camera = bool(np.all(cam_d > off_m) or np.all(cam_d < -off_m))
+    if (cam_d.mean() < 0) if by_camera else ((over & (d < -off_m)).sum() > (over & (d > off_m)).sum()):
+        plane, d = -plane, -d
+    above, below = over & (d > off_m), over & (d < -off_m)
     extent = np.percentile(flat, 98, axis=0) - np.percentile(flat, 2, axis=0)
     if extent.min() < TABLE_MIN_EXTENT_M:
         return None, (
@@ -404,10 +441,10 @@ def accept_table(
         if far > TABLE_MAX_FAR_SIDE:
             side = " from the cameras" if by_camera else ""
             return None, (
-                f"{what}: {far:.0%} of the points off it lie on its far side{side} — it would cut through an "
+                f"{what}: {far:.0%} of what lies over it is on its far side{side} — it would cut through an "
                 f"object (or the camera pose is wrong); {keep}"
             )
-        foot = sub[off] @ basis
+        foot = flat_all[off]
         lo, hi = np.percentile(foot, 1, axis=0), np.percentile(foot, 99, axis=0)
         outside = 1.0 - float(np.all((flat >= lo) & (flat <= hi), axis=1).mean())
         if outside < TABLE_MIN_OUTSIDE:
@@ -427,44 +464,60 @@ def assemble(
     table_threshold: float = TABLE_THRESHOLD_M,
     masks: Sequence[np.ndarray] | None = None,
     seed: int = 0,
+    auto_workspace: bool = True,
 ) -> SceneCloud:
     """Validate and merge clouds (each in its camera frame) into one world cloud.
 
-    ``table``: None / False / ``"none"`` (keep everything), ``"auto"`` (RANSAC, seeded, kept
-    only if it looks like a table: :func:`accept_table`, else a ``table_not_found`` warning) or
-    a plane (a, b, c, d); points within ``table_threshold`` of it, or below it, are removed.
+    ``table``: None / False / ``"none"`` (keep everything), ``"auto"`` (RANSAC, seeded, on the
+    whole cloud before any workspace crop, kept only if it looks like a table:
+    :func:`accept_table`, else a ``table_not_found`` warning) or a plane (a, b, c, d); points
+    within ``table_threshold`` of it, or below it, are removed and its inliers kept aside,
+    voxelised, as ``SceneCloud.table_points``. ``auto_workspace``: with no ``workspace`` and a
+    table, points outside the table's extent (its inliers' convex hull in the plane, plus
+    ``AUTO_WORKSPACE_MARGIN_M``) stay in the cloud (they still collide) but are not graspable
+    (``SceneCloud.graspable``), counted in ``counts["outside_table_extent"]`` and warned about.
     ``masks``: optional per-input-point booleans (e.g. one object's pixels) carried to
     ``SceneCloud.target_mask``. Invalid points (:func:`valid_rows`) are dropped first and
     counted in ``counts["invalid_points"]``; a cloud with no valid point is an error.
+
+    Organised clouds (a :class:`multigrasp.organised.GridCloud`, or an H×W×3 array) take the
+    pixel-grid fast path (:func:`multigrasp.organised.lattice`): only a lattice of pixels no
+    coarser than the voxel grid is transformed; the others keep today's path.
     """
     t0 = time.perf_counter()
     clouds, camera_poses = _as_inputs(clouds, camera_poses, masks)
     poses = [as_pose(p, f"clouds[{i}].camera_pose") for i, p in enumerate(camera_poses)]
+    grids = [organised.grid_of(c) for c in clouds]
     arrays = [_as_cloud(c, i) for i, c in enumerate(clouds)]
     mask_arrays = _as_masks(masks, arrays) if masks is not None else None
     _check_voxel_size(voxel_size)
     warnings: list[dict[str, str]] = []
-    received = int(sum(len(c) for c in arrays))
-    invalid = _drop_invalid(arrays, mask_arrays, warnings)
     cam_pos = np.array([p[:3, 3] for p in poses])
     box = _as_workspace(workspace) if workspace is not None else None
     auto, plane = _table_option(table, cam_pos)
-    counts = {"points_in": received - invalid, "points_received": received, "invalid_points": invalid}
-
-    world, cam_index, mask, counts["after_workspace"] = _transform_crop(
-        arrays, poses, mask_arrays, box, plane, table_threshold
-    )
+    world, cam_index, mask, counts = _to_world(arrays, grids, poses, mask_arrays, voxel_size, warnings)
     t1 = time.perf_counter()
-    if auto:  # the plane is fitted to what the crop left, then cut
-        plane, world, cam_index, mask = _cut_auto_table(
-            world, cam_index, mask, cam_pos, table_threshold, seed, warnings
-        )
-    t2 = time.perf_counter()
+    if auto:  # on the whole cloud: a tight workspace never hides the table
+        plane = _find_table(world, cam_pos, table_threshold, seed, warnings)
+    keep, inlier, counts["after_workspace"] = _split(
+        world, plane if plane is not None else np.zeros(4), table_threshold, plane is not None, box
+    )
+    table_pts = (
+        _voxelise(world[inlier], cam_index[inlier], None, voxel_size)[0] if plane is not None else None
+    )
+    world, cam_index = world[keep], cam_index[keep]
+    mask = mask[keep] if mask is not None else None
     counts["after_table"] = len(world)
+    t2 = time.perf_counter()
 
     world, cam_index, mask = _voxelise(world, cam_index, mask, voxel_size)
     counts["after_voxel"] = len(world)
     t3 = time.perf_counter()
+    graspable = None
+    if auto_workspace and box is None and plane is not None and table_pts is not None and len(world):
+        graspable = _table_extent_mask(world, table_pts, plane)
+        _report_extent(graspable, counts, warnings)
+    t3b = time.perf_counter()
     scene = SceneCloud(
         points=np.ascontiguousarray(world),
         camera_index=cam_index.astype(np.int64),
@@ -473,6 +526,8 @@ def assemble(
         counts=counts,
         target_mask=mask,
         warnings=warnings,
+        table_points=table_pts if table_pts is not None else np.zeros((0, 3)),
+        graspable=graspable,
     )
     if len(world):
         # the neighbour index, built now so its cost is accounted to assembly: the cell grid
@@ -483,7 +538,8 @@ def assemble(
         "merge_crop_ms": (t1 - t0) * 1e3,
         "table_ms": (t2 - t1) * 1e3,
         "voxel_ms": (t3 - t2) * 1e3,
-        "kdtree_ms": (t4 - t3) * 1e3,
+        "kdtree_ms": (t4 - t3b) * 1e3,
+        "table_extent_ms": (t3b - t3) * 1e3,
     }
     return scene
 
@@ -491,7 +547,7 @@ def assemble(
 # ---- assemble's steps -----------------------------------------------------------------------
 def _as_inputs(clouds, camera_poses, masks) -> tuple[Sequence, Sequence]:
     """(clouds, camera poses) as sequences of one per camera, their counts checked against each other."""
-    if isinstance(clouds, np.ndarray) and clouds.ndim == 2:
+    if isinstance(clouds, np.ndarray) and (clouds.ndim == 2 or organised.grid_of(clouds) is not None):
         clouds = [clouds]
     if clouds is None or len(clouds) == 0:
         raise InputError("no clouds given; send at least one N×3 cloud", "clouds")
@@ -510,10 +566,13 @@ def _as_inputs(clouds, camera_poses, masks) -> tuple[Sequence, Sequence]:
 
 
 def _as_masks(masks: Sequence, arrays: list[np.ndarray]) -> list[np.ndarray]:
-    """The target masks as arrays, each one bool per point of its (validated) cloud."""
+    """The target masks as arrays, each one bool per point of its (validated) cloud (an
+    organised cloud's mask may be H×W)."""
     mask_arrays = []
     for i, (m, c) in enumerate(zip(masks, arrays)):
         m = np.asarray(m)
+        if m.ndim == 2 and m.size == len(c):
+            m = m.reshape(-1)
         if m.shape != (len(c),) or m.dtype != bool:
             got = (
                 f"dtype {m.dtype}"
@@ -535,34 +594,77 @@ def _check_voxel_size(voxel_size) -> None:
         raise InputError("voxel size must be between 0 and 0.05 m", "voxel_size")
 
 
-def _drop_invalid(arrays: list[np.ndarray], mask_arrays: list[np.ndarray] | None, warnings: list) -> int:
-    """Drop each cloud's invalid points (and their mask flags) in place, warning where most are; returns how many."""
-    invalid = 0
-    for i, c in enumerate(arrays):
-        keep = valid_rows(c)
-        if keep is None:
-            continue
-        bad = len(c) - int(keep.sum())
-        if bad == len(c):
-            raise InputError(
-                f"holds no valid point: all {len(c)} are NaN, inf or (0, 0, 0) (invalid depth pixels); check "
-                "the camera (range, exposure) and that this is the right cloud",
-                f"clouds[{i}].points",
-                code="no_valid_points",
-            )
-        if bad > INVALID_WARN_FRACTION * len(c):
-            warnings.append(
-                {
-                    "code": "many_invalid_points",
-                    "message": f"clouds[{i}]: {bad} of {len(c)} points ({bad / len(c):.0%}) are invalid (NaN, inf or "
-                    "zero depth) and were dropped; the camera may be out of range or blinded",
-                }
-            )
-        arrays[i] = np.ascontiguousarray(c[keep])
-        if mask_arrays is not None:
-            mask_arrays[i] = mask_arrays[i][keep]
+def _no_valid_points(i: int, n: int) -> InputError:
+    return InputError(
+        f"holds no valid point: all {n} are NaN, inf or (0, 0, 0) (invalid depth pixels); check "
+        "the camera (range, exposure) and that this is the right cloud",
+        f"clouds[{i}].points",
+        code="no_valid_points",
+    )
+
+
+def _warn_invalid(i: int, bad: int, n: int, warnings: list) -> None:
+    if bad > INVALID_WARN_FRACTION * n:
+        warnings.append(
+            {
+                "code": "many_invalid_points",
+                "message": f"clouds[{i}]: {bad} of {n} points ({bad / n:.0%}) are invalid (NaN, inf or "
+                "zero depth) and were dropped; the camera may be out of range or blinded",
+            }
+        )
+
+
+def _world_unorganised(c: np.ndarray, pose: np.ndarray, keep: np.ndarray | None) -> tuple[np.ndarray, float]:
+    """(world points of the rows ``keep`` (None: all), their camera-frame extent)."""
+    if keep is not None:
+        c = np.ascontiguousarray(c[keep])
+    pts, _, _, extent = _k.transform_filter(
+        c, pose[:3, :3].copy(), pose[:3, 3].copy(), np.zeros(3), np.zeros(3), False, np.zeros(4), 0.0, False
+    )
+    return pts, extent
+
+
+def _to_world(
+    arrays: list[np.ndarray],
+    grids: list[tuple[int, int] | None],
+    poses: list[np.ndarray],
+    mask_arrays: list[np.ndarray] | None,
+    voxel_size: float,
+    warnings: list,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, dict[str, int]]:
+    """(world points, camera index, mask, counts) of every camera's valid points: an organised
+    cloud's pixel lattice, or every valid row of an unorganised one."""
+    parts, cams, masks_kept = [], [], []
+    received = invalid = lattice_clouds = 0
+    for i, (c, pose) in enumerate(zip(arrays, poses)):
+        n = len(c)
+        received += n
+        if grids[i] is not None:
+            pts, index, bad, extent, _ = organised.lattice(c, grids[i], pose, voxel_size)
+            if not len(pts) and bad < n:  # a sparse frame whose lattice misses every valid pixel
+                pts, index, bad, extent, _ = organised.lattice(c, grids[i], pose, 0.0)
+            keep: np.ndarray | None = index
+            lattice_clouds += 1
+        else:
+            keep = valid_rows(c)
+            bad = 0 if keep is None else n - int(keep.sum())
+            if bad == n:
+                raise _no_valid_points(i, n)
+            pts, extent = _world_unorganised(c, pose, keep)
+        if bad == n:
+            raise _no_valid_points(i, n)
+        _warn_invalid(i, bad, n, warnings)
+        _check_units(i, extent)
         invalid += bad
-    return invalid
+        parts.append(pts)
+        cams.append(np.full(len(pts), i, np.int16))
+        if mask_arrays is not None:
+            masks_kept.append(mask_arrays[i] if keep is None else mask_arrays[i][keep])
+    counts = {"points_in": received - invalid, "points_received": received, "invalid_points": invalid}
+    if lattice_clouds:
+        counts["organised_clouds"] = lattice_clouds
+    mask = np.concatenate(masks_kept) if mask_arrays is not None else None
+    return np.concatenate(parts), np.concatenate(cams), mask, counts
 
 
 def _table_option(table, cam_pos: np.ndarray) -> tuple[bool, np.ndarray | None]:
@@ -586,61 +688,104 @@ def _check_units(i: int, extent: float) -> None:
         )
 
 
-def _transform_crop(
-    arrays: list[np.ndarray],
-    poses: list[np.ndarray],
-    mask_arrays: list[np.ndarray] | None,
-    box: np.ndarray | None,
-    plane: np.ndarray | None,
-    table_threshold: float,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, int]:
-    """(world points, camera index, mask, points in the workspace): one compiled pass per camera
-    transforms, crops to ``box`` and cuts a known ``plane`` (``_kernels.transform_filter``)."""
-    parts, cams, masks_kept, n_box = [], [], [], 0
+@_k._njit()
+def _split_pass(world, plane, threshold, use_plane, lo, hi, use_box):  # pragma: no cover - compiled
+    """One pass over the world points: (kept: inside the box and more than ``threshold`` above
+    the plane, the plane's inliers: within ``threshold`` of it, how many lie inside the box)."""
+    n = world.shape[0]
+    keep = np.zeros(n, np.bool_)
+    inlier = np.zeros(n, np.bool_)
+    in_box = 0
+    for j in range(n):
+        x, y, z = world[j, 0], world[j, 1], world[j, 2]
+        above = True
+        if use_plane:
+            d = plane[0] * x + plane[1] * y + plane[2] * z + plane[3]
+            inlier[j] = abs(d) <= threshold
+            above = d > threshold
+        if use_box and (x < lo[0] or x > hi[0] or y < lo[1] or y > hi[1] or z < lo[2] or z > hi[2]):
+            continue
+        in_box += 1
+        keep[j] = above
+    return keep, inlier, in_box
+
+
+def _split(
+    world: np.ndarray, plane: np.ndarray, threshold: float, use_plane: bool, box: np.ndarray | None
+) -> tuple[np.ndarray, np.ndarray, int]:
+    """(points kept, the table's inliers, points inside the workspace) — see ``_split_pass``."""
     lo, hi = box if box is not None else np.zeros((2, 3))
-    pl = plane if plane is not None else np.zeros(4)
-    for i, (c, p) in enumerate(zip(arrays, poses)):
-        pts, keep, in_box, extent = _k.transform_filter(
-            c,
-            p[:3, :3].copy(),
-            p[:3, 3].copy(),
-            lo,
-            hi,
-            box is not None,
-            pl,
-            table_threshold,
-            plane is not None,
-        )
-        _check_units(i, extent)
-        parts.append(pts)
-        cams.append(np.full(len(pts), i, np.int16))
-        n_box += in_box
-        if mask_arrays is not None:
-            masks_kept.append(mask_arrays[i][keep])
-    mask = np.concatenate(masks_kept) if mask_arrays is not None else None
-    return np.concatenate(parts), np.concatenate(cams), mask, n_box
+    keep, inlier, in_box = _split_pass(world, plane, float(threshold), use_plane, lo, hi, box is not None)
+    return keep, inlier, int(in_box)
 
 
-def _cut_auto_table(
-    world: np.ndarray,
-    cam_index: np.ndarray,
-    mask: np.ndarray | None,
-    cam_pos: np.ndarray,
-    table_threshold: float,
-    seed: int,
-    warnings: list,
-) -> tuple[np.ndarray | None, np.ndarray, np.ndarray, np.ndarray | None]:
-    """(plane, world, camera index, mask) for table="auto": RANSAC's plane, if it looks like a
-    table, and the points above it; else None, the points kept and a ``table_not_found`` warning."""
+def _find_table(
+    world: np.ndarray, cam_pos: np.ndarray, table_threshold: float, seed: int, warnings: list
+) -> np.ndarray | None:
+    """For table="auto": RANSAC's plane if it looks like a table (:func:`accept_table`), else
+    None and a ``table_not_found`` warning."""
     if len(world) < 3:
-        raise InputError("no points left in the workspace to find a table in", "workspace")
+        raise InputError("too few valid points to find a table in; give the plane or table=None", "table")
     fitted = fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold))
     plane, why = accept_table(world, fitted, cam_pos, table_threshold, seed)
     if plane is None:
         warnings.append({"code": "table_not_found", "message": why})
-        return None, world, cam_index, mask
-    keep = world @ plane[:3] + plane[3] > table_threshold
-    return plane, world[keep], cam_index[keep], (mask[keep] if mask is not None else None)
+    return plane
+
+
+def _table_cells(table_points: np.ndarray, basis: np.ndarray) -> np.ndarray:
+    """In-plane centres (m×2) of the table's occupied cells that belong to the table itself:
+    the largest connected region of its occupancy after a morphological opening, which drops
+    the thin strips of inlier-height points that are not table — flying pixels where a ray
+    from an object's edge to the floor behind it crosses the table's height."""
+    from scipy import ndimage
+
+    flat = occupancy(table_points) @ basis
+    q = np.floor(flat / OCCUPANCY_M).astype(np.int64)
+    q -= q.min(axis=0)
+    image = np.zeros(q.max(axis=0) + 1, bool)
+    image[q[:, 0], q[:, 1]] = True
+    opened = ndimage.binary_opening(image, structure=np.ones((3, 3), bool))
+    labels, n = ndimage.label(opened if opened.any() else image, structure=np.ones((3, 3), bool))
+    if n == 0:
+        return flat
+    sizes = np.bincount(labels.ravel())[1:]
+    biggest = labels[q[:, 0], q[:, 1]] == 1 + int(np.argmax(sizes))
+    return flat[biggest]
+
+
+def _table_extent_mask(points: np.ndarray, table_points: np.ndarray, plane: np.ndarray) -> np.ndarray:
+    """Which points lie over the table: inside the convex hull of its cells
+    (:func:`_table_cells`, projected into the plane) grown by ``AUTO_WORKSPACE_MARGIN_M``. On
+    1 cm cells, so its cost does not grow with the frame."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    basis = _plane_basis(plane[:3])
+    cells = _table_cells(table_points, basis)
+    if len(cells) < 3:
+        return np.ones(len(points), bool)
+    try:
+        hull = ConvexHull(cells)
+    except QhullError:  # a degenerate (collinear) table: no extent to judge by
+        return np.ones(len(points), bool)
+    eq = hull.equations  # a·p + b ≤ 0 inside; grown by the margin and half a cell
+    dist = (points @ basis) @ eq[:, :2].T + eq[:, 2]
+    return np.all(dist <= AUTO_WORKSPACE_MARGIN_M + OCCUPANCY_M / 2, axis=1)
+
+
+def _report_extent(graspable: np.ndarray, counts: dict[str, int], warnings: list) -> None:
+    """Count (and warn about) the points the table's extent leaves out of grasping."""
+    outside = int((~graspable).sum())
+    counts["outside_table_extent"] = outside
+    if outside:
+        warnings.append(
+            {
+                "code": "outside_table_extent",
+                "message": f"{outside} of {len(graspable)} points lie beyond the table's extent (its inliers' hull + "
+                f"{AUTO_WORKSPACE_MARGIN_M * 100:.0f} cm) and are not grasped; send a workspace, or "
+                "auto_workspace: false, to grasp there",
+            }
+        )
 
 
 def _voxelise(
@@ -675,6 +820,7 @@ __all__ = [
     "assemble",
     "fit_table_ransac",
     "look_at",
+    "occupancy",
     "pose_to_matrix",
     "valid_rows",
     "voxel_downsample",

@@ -71,12 +71,32 @@ def _split_header(data: bytes, end_marker: bytes, field: str, limit: int = 65536
 
 
 # ---- PLY ----------------------------------------------------------------------------------
-def read_ply_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
-    """x, y, z of a PLY file's vertex element (ascii, binary_little_endian/big_endian)."""
+def check_count(n: int, max_points: int | None, field: str, what: str = "points") -> None:
+    """Refuse a declared size over ``max_points`` (what the request may still decode) before
+    anything of that size is allocated: the answer is a 413 (``code`` ``too_large``)."""
+    if max_points is not None and n > max_points:
+        raise InputError(
+            f"declares {n} {what}; this request may decode at most {max_points} more points "
+            "(MULTIGRASP_MAX_POINTS over all clouds: voxel-downsample on the robot side or send fewer clouds)",
+            field,
+            code="too_large",
+        )
+
+
+def _ply_property(parts: list[str], line: str, field: str) -> tuple[str, str]:
+    if parts[1] == "list":
+        return ("list", parts[-1])
+    if len(parts) == 3 and parts[1] in _PLY_TYPES:
+        return (parts[2], _PLY_TYPES[parts[1]])
+    raise InputError(f"bad property line {line!r}", field)
+
+
+def _ply_header(data: bytes, field: str) -> tuple[str, list[tuple[str, str]], int, int]:
+    """(format, the vertex element's properties, its count, where the body starts)."""
     if not data.startswith(b"ply"):
         raise InputError("is not a PLY file (it must start with 'ply')", field)
     lines, body = _split_header(data, b"end_header", field)
-    fmt, elements, current = None, [], None
+    fmt, elements = None, []
     for line in lines[1:]:
         parts = line.split()
         if not parts or parts[0] in ("comment", "obj_info", "end_header"):
@@ -84,52 +104,64 @@ def read_ply_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False
         if parts[0] == "format" and len(parts) >= 2:
             fmt = parts[1]
         elif parts[0] == "element" and len(parts) == 3:
-            try:
-                current = {"name": parts[1], "count": int(parts[2]), "props": []}
-            except ValueError:
-                raise InputError(f"bad element line {line!r}", field) from None
-            elements.append(current)
-        elif parts[0] == "property" and current is not None:
-            if parts[1] == "list":
-                current["props"].append(("list", parts[-1]))
-            elif len(parts) == 3 and parts[1] in _PLY_TYPES:
-                current["props"].append((parts[2], _PLY_TYPES[parts[1]]))
-            else:
-                raise InputError(f"bad property line {line!r}", field)
+            if not parts[2].isdigit():
+                raise InputError(f"bad element line {line!r}", field)
+            elements.append({"name": parts[1], "count": int(parts[2]), "props": []})
+        elif parts[0] == "property" and elements:
+            elements[-1]["props"].append(_ply_property(parts, line, field))
     if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
         raise InputError(f"unknown PLY format {fmt!r}", field)
     if not elements or elements[0]["name"] != "vertex":
         raise InputError("the first PLY element must be 'vertex'", field)
     vert = elements[0]
     names = [p[0] for p in vert["props"]]
-    if not {"x", "y", "z"} <= set(names) or any(p[0] == "list" for p in vert["props"]):
+    if not {"x", "y", "z"} <= set(names) or "list" in names:
         raise InputError("vertex element needs scalar x, y, z properties", field)
-    n = vert["count"]
-    if n <= 0:
+    if vert["count"] <= 0:
         raise InputError("has no vertices", field)
+    return fmt, vert["props"], vert["count"], body
+
+
+def _ply_ascii(data: bytes, body: int, props: list[tuple[str, str]], n: int, field: str) -> np.ndarray:
+    names = [p[0] for p in props]
+    text = data[body:].decode("ascii", errors="replace").split("\n")
+    rows = [r for r in text[: n + 1] if r.strip()][:n]
+    if len(rows) < n:
+        raise InputError(f"truncated: header promises {n} vertices, file holds {len(rows)}", field)
+    try:
+        table = np.array([r.split()[: len(names)] for r in rows], dtype=np.float64)
+    except ValueError:
+        raise InputError("vertex rows must be numbers, one vertex per line", field) from None
+    if table.ndim != 2 or table.shape[1] != len(names):
+        raise InputError("every vertex row needs all properties", field)
+    return table[:, [names.index(a) for a in "xyz"]]
+
+
+def _ply_binary(
+    data: bytes, body: int, props: list[tuple[str, str]], n: int, big_endian: bool, field: str
+) -> np.ndarray:
+    end = ">" if big_endian else "<"
+    dtype = np.dtype([(nm, end + t) for nm, t in props])
+    need = n * dtype.itemsize
+    if len(data) - body < need:
+        raise InputError(
+            f"truncated: header promises {n} vertices ({need} bytes), file holds {len(data) - body}", field
+        )
+    rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
+    return np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+
+
+def read_ply_bytes(
+    data: bytes, field: str = "cloud", keep_invalid: bool = False, max_points: int | None = None
+) -> np.ndarray:
+    """x, y, z of a PLY file's vertex element (ascii, binary_little_endian/big_endian).
+    ``max_points``: the most vertices the caller accepts, checked from the header."""
+    fmt, props, n, body = _ply_header(data, field)
+    check_count(n, max_points, field, "vertices")
     if fmt == "ascii":
-        text = data[body:].decode("ascii", errors="replace").split("\n")
-        rows = [r for r in text[: n + 1] if r.strip()][:n]
-        if len(rows) < n:
-            raise InputError(f"truncated: header promises {n} vertices, file holds {len(rows)}", field)
-        try:
-            table = np.array([r.split()[: len(names)] for r in rows], dtype=np.float64)
-        except ValueError:
-            raise InputError("vertex rows must be numbers, one vertex per line", field) from None
-        if table.ndim != 2 or table.shape[1] != len(names):
-            raise InputError("every vertex row needs all properties", field)
-        pts = table[:, [names.index(a) for a in "xyz"]]
+        pts = _ply_ascii(data, body, props, n, field)
     else:
-        end = "<" if fmt == "binary_little_endian" else ">"
-        dtype = np.dtype([(nm, end + t) for nm, t in vert["props"]])
-        need = n * dtype.itemsize
-        if len(data) - body < need:
-            raise InputError(
-                f"truncated: header promises {n} vertices ({need} bytes), file holds {len(data) - body}",
-                field,
-            )
-        rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
-        pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+        pts = _ply_binary(data, body, props, n, fmt == "binary_big_endian", field)
     return _finite(pts, field, keep_invalid)
 
 
@@ -142,21 +174,27 @@ def write_ply(path: str | Path, points: np.ndarray) -> None:
 
 
 # ---- PCD ----------------------------------------------------------------------------------
-def read_pcd_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
+def read_pcd_bytes(
+    data: bytes, field: str = "cloud", keep_invalid: bool = False, max_points: int | None = None
+) -> np.ndarray:
     """x, y, z points of a PCD file (ascii / binary)."""
-    return read_pcd_with_viewpoint(data, field, keep_invalid)[0]
+    return read_pcd_with_viewpoint(data, field, keep_invalid, max_points)[0]
 
 
-def read_pcd_with_viewpoint(
-    data: bytes, field: str = "cloud", keep_invalid: bool = False
-) -> tuple[np.ndarray, np.ndarray | None]:
-    """(x, y, z points, 4×4 sensor pose from VIEWPOINT or None) of a PCD file."""
+def _pcd_header(data: bytes, field: str) -> tuple[dict[str, list[str]], int]:
     lines, body = _split_header(data, b"DATA", field)
     head = {}
     for line in lines:
         parts = line.split()
         if parts and not parts[0].startswith("#"):
             head[parts[0].upper()] = parts[1:]
+    return head, body
+
+
+def _pcd_layout(
+    head: dict[str, list[str]], field: str
+) -> tuple[list[str], list[int], list[int], int, str, np.dtype]:
+    """(fields, sizes, counts, points, DATA mode, record dtype) of a PCD header."""
     try:
         fields = head["FIELDS"]
         sizes = [int(s) for s in head["SIZE"]]
@@ -174,6 +212,8 @@ def read_pcd_with_viewpoint(
         raise InputError("PCD needs x, y, z fields", field)
     if npts <= 0:
         raise InputError("has no points", field)
+    if any(c < 1 or c > 65535 for c in count) or any(s not in (1, 2, 4, 8) for s in sizes):
+        raise InputError(f"PCD SIZE must be 1, 2, 4 or 8 and COUNT 1–65535, got {sizes} / {count}", field)
     kinds = {"F": "f", "I": "i", "U": "u"}
     try:
         dtype = np.dtype(
@@ -184,51 +224,80 @@ def read_pcd_with_viewpoint(
         )
     except (KeyError, TypeError):
         raise InputError(f"unsupported PCD TYPE/SIZE {types}/{sizes}", field) from None
+    return fields, sizes, count, npts, mode, dtype
+
+
+def _pcd_ascii(
+    data: bytes, body: int, fields: list[str], count: list[int], npts: int, field: str
+) -> np.ndarray:
+    rows = data[body:].decode("ascii", errors="replace").split()
+    width = sum(count)
+    if len(rows) < npts * width:
+        raise InputError(f"truncated: header promises {npts} points, file holds {len(rows) // width}", field)
+    try:
+        table = np.array(rows[: npts * width], dtype=np.float64).reshape(npts, width)
+    except ValueError:
+        raise InputError("point rows must be numbers", field) from None
+    offsets = np.cumsum([0] + count[:-1])
+    return table[:, [offsets[fields.index(a)] for a in "xyz"]]
+
+
+def _pcd_binary(data: bytes, body: int, npts: int, dtype: np.dtype, field: str) -> np.ndarray:
+    need = npts * dtype.itemsize
+    if len(data) - body < need:
+        raise InputError(
+            f"truncated: header promises {npts} points ({need} bytes), file holds {len(data) - body}", field
+        )
+    rec = np.frombuffer(data, dtype=dtype, count=npts, offset=body)
+    return np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+
+
+def _pcd_viewpoint(values: list[str], field: str) -> np.ndarray:
+    try:
+        tx, ty, tz, qw, qx, qy, qz = (float(v) for v in values)
+    except ValueError:
+        raise InputError("VIEWPOINT must be tx ty tz qw qx qy qz", field) from None
+    from scipy.spatial.transform import Rotation
+
+    if not abs(np.linalg.norm([qx, qy, qz, qw]) - 1) <= 1e-3:
+        raise InputError("VIEWPOINT quaternion must be unit length", field)
+    pose = np.eye(4)
+    pose[:3, :3] = Rotation.from_quat([qx, qy, qz, qw]).as_matrix()
+    pose[:3, 3] = (tx, ty, tz)
+    return pose
+
+
+def read_pcd_with_viewpoint(
+    data: bytes,
+    field: str = "cloud",
+    keep_invalid: bool = False,
+    max_points: int | None = None,
+    max_bytes: int | None = None,
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """(x, y, z points, 4×4 sensor pose from VIEWPOINT or None) of a PCD file.
+
+    ``max_points`` (points) and ``max_bytes`` (what a ``binary_compressed`` body may inflate
+    to) are checked from the header, before anything of that size is allocated."""
+    head, body = _pcd_header(data, field)
+    fields, sizes, count, npts, mode, dtype = _pcd_layout(head, field)
+    check_count(npts, max_points, field)
     if mode == "ascii":
-        rows = data[body:].decode("ascii", errors="replace").split()
-        width = sum(count)
-        if len(rows) < npts * width:
-            raise InputError(
-                f"truncated: header promises {npts} points, file holds {len(rows) // width}", field
-            )
-        try:
-            table = np.array(rows[: npts * width], dtype=np.float64).reshape(npts, width)
-        except ValueError:
-            raise InputError("point rows must be numbers", field) from None
-        offsets = np.cumsum([0] + count[:-1])
-        pts = table[:, [offsets[fields.index(a)] for a in "xyz"]]
+        pts = _pcd_ascii(data, body, fields, count, npts, field)
     elif mode == "binary":
-        need = npts * dtype.itemsize
-        if len(data) - body < need:
-            raise InputError(
-                f"truncated: header promises {npts} points ({need} bytes), file holds {len(data) - body}",
-                field,
-            )
-        rec = np.frombuffer(data, dtype=dtype, count=npts, offset=body)
-        pts = np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+        pts = _pcd_binary(data, body, npts, dtype, field)
     elif mode == "binary_compressed":
-        pts = _pcd_compressed(data[body:], npts, fields, sizes, count, dtype, field)
+        pts = _pcd_compressed(data[body:], npts, fields, sizes, count, dtype, field, max_bytes)
     else:
         raise InputError(
             f"PCD DATA {mode!r} is not supported; save it as ascii, binary or binary_compressed", field
         )
-    pose = None
-    if "VIEWPOINT" in head:
-        try:
-            tx, ty, tz, qw, qx, qy, qz = (float(v) for v in head["VIEWPOINT"])
-        except ValueError:
-            raise InputError("VIEWPOINT must be tx ty tz qw qx qy qz", field) from None
-        from scipy.spatial.transform import Rotation
-
-        if abs(np.linalg.norm([qx, qy, qz, qw]) - 1) > 1e-3:
-            raise InputError("VIEWPOINT quaternion must be unit length", field)
-        pose = np.eye(4)
-        pose[:3, :3] = Rotation.from_quat([qx, qy, qz, qw]).as_matrix()
-        pose[:3, 3] = (tx, ty, tz)
+    pose = _pcd_viewpoint(head["VIEWPOINT"], field) if "VIEWPOINT" in head else None
     return _finite(pts, field, keep_invalid), pose
 
 
-def _pcd_compressed(body: bytes, npts: int, fields, sizes, count, dtype, field: str) -> np.ndarray:
+def _pcd_compressed(
+    body: bytes, npts: int, fields, sizes, count, dtype, field: str, max_bytes: int | None = None
+) -> np.ndarray:
     """PCL's binary_compressed: uint32 compressed size, uint32 raw size, an LZF stream of
     the fields one after another (all x, then all y, …)."""
     from multigrasp import _kernels
@@ -239,6 +308,13 @@ def _pcd_compressed(body: bytes, npts: int, fields, sizes, count, dtype, field: 
     if raw != npts * dtype.itemsize:
         raise InputError(
             f"binary_compressed PCD holds {raw} bytes, header promises {npts * dtype.itemsize}", field
+        )
+    if max_bytes is not None and raw > max_bytes:
+        raise InputError(
+            f"binary_compressed PCD inflates to {raw} bytes; this request may inflate at most {max_bytes} more "
+            "(send fewer fields per point, or fewer points)",
+            field,
+            code="too_large",
         )
     if len(body) - 8 < comp:
         raise InputError(f"truncated: {comp} compressed bytes promised, file holds {len(body) - 8}", field)
@@ -290,8 +366,43 @@ def npy_header(data: bytes) -> tuple[tuple[int, ...], bool, np.dtype]:
     return read(buf)
 
 
-def read_npy_bytes(data: bytes, field: str = "cloud", keep_invalid: bool = False) -> np.ndarray:
-    """An N×3 (or H×W×3) array saved with ``np.save`` (no pickles)."""
+def check_npy(data: bytes, field: str, max_points: int | None, last_axis: int | None = 3) -> None:
+    """The ``.npy`` header's shape against the bytes that follow and against ``max_points``
+    (a row of ``last_axis`` numbers is one point; ``None``: every element is one, a depth
+    image's pixels), before ``np.load`` allocates the declared array. A file it cannot read
+    is left to the loader's own error."""
+    try:
+        shape, _, dtype = npy_header(data)
+        header_end = _npy_data_offset(data)
+    except Exception:  # noqa: BLE001 - the loader reports unreadable headers
+        return
+    elements = int(np.prod(shape, dtype=object)) if shape else 1
+    points = elements // last_axis if last_axis and shape and shape[-1] == last_axis else elements
+    check_count(points, max_points, field)
+    need = elements * dtype.itemsize
+    if dtype.itemsize and len(data) - header_end != need:
+        raise InputError(
+            f"is a truncated or padded .npy: its header declares {shape} of {dtype} ({need} bytes), "
+            f"{len(data) - header_end} bytes follow",
+            field,
+            code="decode_error",
+        )
+
+
+def _npy_data_offset(data: bytes) -> int:
+    buf = io.BytesIO(data)
+    version = np.lib.format.read_magic(buf)
+    read = np.lib.format.read_array_header_1_0 if version == (1, 0) else np.lib.format.read_array_header_2_0
+    read(buf)
+    return buf.tell()
+
+
+def read_npy_bytes(
+    data: bytes, field: str = "cloud", keep_invalid: bool = False, max_points: int | None = None
+) -> np.ndarray:
+    """An N×3 (or H×W×3) array saved with ``np.save`` (no pickles); ``max_points`` checked
+    from the header."""
+    check_npy(data, field, max_points)
     try:
         arr = np.load(io.BytesIO(data), allow_pickle=False)
     except Exception as exc:  # noqa: BLE001 - numpy's header parser on damaged bytes raises
@@ -378,6 +489,8 @@ def load_scene(path: str | Path) -> tuple[list[np.ndarray], list[np.ndarray]]:
 
 
 __all__ = [
+    "check_count",
+    "check_npy",
     "load_scene",
     "read_npy_bytes",
     "read_npz_bytes",

@@ -17,12 +17,14 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from multigrasp import cloud as cloud_mod
 from multigrasp import history as history_mod
+from multigrasp import placement as placement_mod
+from multigrasp import ranking as ranking_mod
 from multigrasp import segments as segments_mod
 from multigrasp.encode import DEFAULT_POINTS, crop
 from multigrasp.errors import InputError
@@ -39,7 +41,11 @@ class DetectOptions:
     ``target_box`` (2×3) / ``target_mask`` (one bool array per input cloud) restrict
     sampling to one object; ``table``: None, "auto" or (a, b, c, d). ``segments``: reject
     pairs whose closing volume holds two objects (None = off); ``history``: recent failures
-    that down-weight the same grasp (None = none)."""
+    that down-weight the same grasp (None = none). ``ranking``: "distinct" (best type per
+    pose, then ``suppression`` between poses) or "per_type" (every feasible pair, the paper's
+    list); ``approach``: a cone the approach must lie in (None = any); ``tool_frame``: the
+    robot's TCP in the palm frame (None = the gripper spec's, else the palm frame itself):
+    :mod:`multigrasp.ranking`."""
 
     num_candidates: int = 400
     grasp_types: Sequence[str] | None = None
@@ -56,6 +62,13 @@ class DetectOptions:
     n_points: int = DEFAULT_POINTS
     segments: segments_mod.SegmentOptions | None = None
     history: history_mod.History | None = None
+    ranking: str = "distinct"
+    suppression: ranking_mod.Suppression = field(default_factory=ranking_mod.Suppression)
+    approach: ranking_mod.ApproachCone | None = None
+    tool_frame: object = None
+    placement: placement_mod.PlacementOptions | None = field(default_factory=placement_mod.PlacementOptions)
+    table_in_crop: bool = False
+    auto_workspace: bool = True  # no workspace given: grasp only over the table's extent (cloud.assemble)
 
     def validated(self, spec: GripperSpec) -> DetectOptions:
         if not isinstance(self.num_candidates, (int, np.integer)) or not 2 <= self.num_candidates <= 20000:
@@ -84,7 +97,28 @@ class DetectOptions:
             if not isinstance(self.history, history_mod.History):
                 raise InputError("give a multigrasp.history.History (or None)", "history")
             self.history.validated(spec.n_types)
-        return self
+        if self.placement is not None:
+            if not isinstance(self.placement, placement_mod.PlacementOptions):
+                raise InputError("give a multigrasp.placement.PlacementOptions (or None: off)", "placement")
+            self.placement.validated()
+        if not isinstance(self.table_in_crop, (bool, np.bool_)):
+            raise InputError("must be true or false", "table_in_crop")
+        return self._validated_ranking()
+
+    def _validated_ranking(self) -> DetectOptions:
+        """The ranking options checked, and the tool frame as a 4×4 matrix."""
+        if self.ranking not in ranking_mod.RANKINGS:
+            raise InputError(f"must be one of {', '.join(ranking_mod.RANKINGS)}", "ranking")
+        if not isinstance(self.suppression, ranking_mod.Suppression):
+            raise InputError("give a multigrasp.ranking.Suppression", "suppression")
+        self.suppression.validated()
+        if self.approach is not None:
+            if not isinstance(self.approach, ranking_mod.ApproachCone):
+                raise InputError("give a multigrasp.ranking.ApproachCone (or None: any)", "approach")
+            self.approach.validated()
+        if self.tool_frame is None:
+            return self
+        return replace(self, tool_frame=ranking_mod.as_tool_frame(self.tool_frame))
 
     def type_mask(self, spec: GripperSpec) -> np.ndarray:
         if self.grasp_types is None:
@@ -95,7 +129,13 @@ class DetectOptions:
 @dataclass(frozen=True)
 class Grasp:
     """One ranked grasp: candidate point, rotation (columns x closing, y, z approach),
-    grasp type, its probability and all n probabilities, and the poses to execute."""
+    grasp type, its probability and all n probabilities, and the poses to execute.
+    ``feasible`` (n bool): the types that passed the filters at this pose and are allowed;
+    ``tool_pose`` / ``tool_pregrasp_pose``: where the robot's TCP goes (``palm_pose @ tool
+    frame``; the palm poses themselves when the TCP is the palm frame). ``position`` is the
+    sampled point on the object; the palm sits ``palm_offset + backoff`` behind it along the
+    approach (``backoff`` > 0 where the finger placement moved the hand back to clear the
+    table or an obstacle over the whole close: :mod:`multigrasp.placement`)."""
 
     position: np.ndarray
     rotation: np.ndarray
@@ -106,6 +146,10 @@ class Grasp:
     palm_pose: np.ndarray
     pregrasp_pose: np.ndarray
     candidate_index: int
+    feasible: np.ndarray | None = None
+    tool_pose: np.ndarray | None = None
+    tool_pregrasp_pose: np.ndarray | None = None
+    backoff: float = 0.0  # the palm sits this much behind the type's nominal offset (placement)
 
     @property
     def scores(self) -> np.ndarray:
@@ -125,6 +169,8 @@ class Proposal:
     counts: dict[str, int] = field(default_factory=dict)
     rounds: int = 1
     segment_labels: np.ndarray | None = None  # per scene point, with ``segments`` on (−1: noise)
+    # with placement on: ``candidates`` are its rows (row j < k = sampled candidate j)
+    placement: placement_mod.Placement | None = None
 
 
 @dataclass
@@ -145,6 +191,40 @@ class DetectionResult:
         return len(self.proposal.candidates)
 
 
+def crop_points(scene: cloud_mod.SceneCloud, table_in_crop: bool) -> np.ndarray:
+    """The points TF crops: the scene's, plus the support plane's inliers when the model was
+    trained with the table in its crops (its card's ``table_in_crop``)."""
+    table = getattr(scene, "table_points", None)
+    if not table_in_crop or table is None or not len(table):
+        return scene.points
+    return np.concatenate([scene.points, table])
+
+
+def _feasible_sampled(mask: np.ndarray, placed: placement_mod.Placement | None) -> int:
+    """How many sampled candidates still have a feasible type (rows of one candidate count once)."""
+    rows = mask.any(axis=1)
+    if placed is None:
+        return int(rows.sum())
+    return len(np.unique(placed.source[rows]))
+
+
+def _apply_approach_cone(
+    feas: Feasibility,
+    cands: Candidates,
+    cone: ranking_mod.ApproachCone | None,
+    placed: placement_mod.Placement | None = None,
+) -> dict:
+    """Drop the candidates whose approach lies outside ``cone`` from ``feas.mask``, before the
+    segment filter, TF and EVAL, so they cost no crop and no score; the counts that say so."""
+    if cone is None:
+        return {}
+    feas.mask = feas.mask & cone.contains(cands.rotations)[:, None]
+    return {
+        "after_approach_cone": int(feas.mask.sum()),
+        "feasible_candidates": _feasible_sampled(feas.mask, placed),
+    }
+
+
 def _propose_once(
     scene,
     options: DetectOptions,
@@ -156,9 +236,14 @@ def _propose_once(
 ) -> Proposal:
     t0 = time.perf_counter()
     gen_t: dict = {}
-    cands = generate(scene, k, seed=seed, target_box=options.target_box, timings=gen_t)
+    sampled = generate(scene, k, seed=seed, target_box=options.target_box, timings=gen_t)
     t1 = time.perf_counter()
-    feas = feasibility(scene, cands, spec, obstacles=options.obstacles)
+    placed, cands = None, sampled
+    if options.placement is not None:  # the palm depth per (candidate, type): the rows below
+        placed = placement_mod.place(sampled, spec, scene.table_plane, options.obstacles, options.placement)
+        cands = placed.candidates
+    feas = feasibility(scene, cands, spec, obstacles=options.obstacles, placement=placed)
+    cone_counts = _apply_approach_cone(feas, cands, options.approach, placed)
     seg_counts: dict[str, int] = {}
     ts = time.perf_counter()
     if labels is not None:  # object-aware: one more filter, on the pairs still feasible
@@ -166,29 +251,32 @@ def _propose_once(
         multi = segments_mod.multi_object(scene.points, labels, cands, spec, rows)
         feas.mask = feas.mask & ~multi
         seg_counts["after_segments"] = int(feas.mask.sum())
-        seg_counts["feasible_candidates"] = int(feas.mask.any(axis=1).sum())
+        seg_counts["feasible_candidates"] = _feasible_sampled(feas.mask, placed)
     t2 = time.perf_counter()
     mask = feas.mask & type_mask[None]
     wanted = np.flatnonzero(mask.any(axis=1))
     # TF only where EVAL will look: the candidates with at least one feasible type
-    crops, valid = crop(scene.points, cands.subset(wanted), n_points=options.n_points, seed=seed)
+    crops, valid = crop(
+        crop_points(scene, options.table_in_crop), cands.subset(wanted), n_points=options.n_points, seed=seed
+    )
     t3 = time.perf_counter()
     crop_index = wanted[valid]
     mask[wanted[~valid]] = False
-    counts = {**feas.counts, **seg_counts}
+    counts = {**feas.counts, **cone_counts, **seg_counts}
     counts["after_types"] = int(mask.sum())
     counts["cropped_candidates"] = len(crop_index)
     timings = {
         "gen_ms": (t1 - t0) * 1e3,  # includes normals_ms
         "normals_ms": gen_t.get("normals_ms", 0.0),
         **feas.timings,
-        "filters_ms": (t2 - t1) * 1e3,
+        **(placed.timings if placed is not None else {}),
+        "filters_ms": (t2 - t1) * 1e3,  # includes placement_ms
         "tf_ms": (t3 - t2) * 1e3,
     }
     if labels is not None:
         timings["segment_filter_ms"] = (t2 - ts) * 1e3
     return Proposal(
-        scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels
+        scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels, placement=placed
     )
 
 
@@ -213,6 +301,7 @@ def _assemble(clouds, camera_poses, options: DetectOptions) -> _Assembled:
         voxel_size=options.voxel_size,
         masks=options.target_mask,
         seed=options.seed,
+        auto_workspace=bool(options.auto_workspace),
     )
     t1 = time.perf_counter()
     timings = {"assembly_ms": (t1 - t0) * 1e3, **scene.timings}
@@ -291,33 +380,48 @@ def propose(
 
 
 def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectOptions) -> list[Grasp]:
-    """The max entries of S over feasible pairs, one grasp per (candidate, type), best
-    first, at most ``top_k``, each ≥ ``min_probability``."""
+    """At most ``top_k`` grasps, best first, each ≥ ``min_probability``: with ``ranking``
+    "distinct" (the default) the best type of each pose, no two poses the same grasp under
+    ``suppression``; with "per_type" the max entries of S over feasible (candidate, type) pairs,
+    the paper's list (:mod:`multigrasp.ranking`)."""
     f = len(prop.crop_index)
     scores = np.asarray(scores, dtype=np.float64)
     if scores.shape != (f, spec.n_types):
         raise ValueError(f"scorer returned shape {scores.shape}, expected {(f, spec.n_types)}")
-    s = np.where(prop.mask[prop.crop_index], scores, -np.inf)
+    feasible = prop.mask[prop.crop_index]
+    s = np.where(feasible, scores, -np.inf)
     s = np.where(s >= options.min_probability, s, -np.inf)
-    order = np.argsort(-s, axis=None, kind="stable")[: options.top_k]
+    ci = prop.crop_index
+    pairs = ranking_mod.select(
+        s,
+        prop.candidates.positions[ci],
+        prop.candidates.rotations[ci],
+        int(options.top_k),
+        options.ranking,
+        options.suppression,
+    )
+    tool = options.tool_frame if options.tool_frame is not None else getattr(spec, "tool_frame", None)
     grasps = []
-    for flat in order:
-        row, t = divmod(int(flat), spec.n_types)
-        if not np.isfinite(s[row, t]):
-            break
-        ci = int(prop.crop_index[row])
-        c, r = prop.candidates.positions[ci], prop.candidates.rotations[ci]
+    for row, t in pairs:
+        c, r = prop.candidates.positions[ci[row]], prop.candidates.rotations[ci[row]]
+        # the frame carries the placement: its nominal palm pose is the placed one
+        palm, pre = spec.palm_pose(c, r, t), spec.pregrasp_pose(c, r, t)
+        back = 0.0 if prop.candidates.backoff is None else float(prop.candidates.backoff[ci[row]])
         grasps.append(
             Grasp(
-                position=c.copy(),
+                position=c + r[:, 2] * back,  # the sampled point, on the object
                 rotation=r.copy(),
                 type_index=t,
                 type_name=spec.type_names[t],
                 probability=float(scores[row, t]),
                 probabilities=scores[row].copy(),
-                palm_pose=spec.palm_pose(c, r, t),
-                pregrasp_pose=spec.pregrasp_pose(c, r, t),
-                candidate_index=ci,
+                palm_pose=palm,
+                pregrasp_pose=pre,
+                candidate_index=int(ci[row]),
+                feasible=feasible[row].copy(),
+                tool_pose=palm if tool is None else palm @ tool,
+                tool_pregrasp_pose=pre if tool is None else pre @ tool,
+                backoff=back,
             )
         )
     return grasps
@@ -367,20 +471,35 @@ def detect(
     return DetectionResult(grasps, prop, timings, counts)
 
 
+def warm_up_scene(
+    side: int = 300, box_points: int = 20_000, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray]:
+    """The one synthetic warm-up scene: a ``side``² grid of a 40 cm table at z = 0 and a
+    6 × 8 × 10 cm box's surface on it, seen by a camera 70 cm above looking down. Returns
+    (points in the camera frame, the camera→world pose)."""
+    rng = np.random.default_rng(seed)
+    g = np.linspace(-0.2, 0.2, side)
+    xx, yy = np.meshgrid(g, g)
+    table = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
+    half = np.array([0.03, 0.04, 0.05])
+    u = rng.uniform(-1, 1, (box_points, 3)) * half
+    face = rng.integers(0, 3, len(u))
+    rows = np.arange(len(u))
+    u[rows, face] = np.sign(u[rows, face]) * half[face]  # onto the box's faces
+    box = u + [0, 0, 0.05]
+    world = np.r_[table, box[box[:, 2] > 0.001]]
+    cam = np.diag([1.0, -1.0, -1.0, 1.0])  # 180° about x: looking down
+    cam[:3, 3] = [0.0, 0.0, 0.7]
+    return (world - cam[:3, 3]) @ cam[:3, :3], cam
+
+
 def warm_up(spec: GripperSpec | None = None) -> float:
     """Load (or compile) the compiled kernels and rasterise the gripper once, so the first
     real request is not the slow one. Call at service start-up; returns seconds taken."""
     t0 = time.perf_counter()
-    rng = np.random.default_rng(0)
-    top = rng.uniform([-0.05, -0.05, 0.0], [0.05, 0.05, 0.0], (3000, 3))
-    side = rng.uniform([-0.02, -0.02, 0.0], [0.02, 0.02, 0.06], (600, 3))
-    cloud = np.concatenate([top, side])  # world frame: table patch at z = 0
-    pose = np.eye(4)
-    pose[2, 3] = 0.6  # a camera 60 cm above a table patch with a small box on it
+    cloud, pose = warm_up_scene(side=60, box_points=600)  # small: the kernels, not the heap
     for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # the RANSAC table fit and the fused known-plane pass
-        propose(
-            [cloud - [0, 0, 0.6]], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec
-        )
+        propose([cloud], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec)
     return time.perf_counter() - t0
 
 

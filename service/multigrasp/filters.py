@@ -7,8 +7,8 @@
     gripper's boxes at the palm pose, and swept along the straight approach from the
     pre-grasp pose, against the known static scene (table plane, declared boxes/meshes).
     Reference: PyBullet ``p.DIRECT`` (batched ``performCollisionDetection``). Fast path: an
-    exact analytic test (plane: box corners; boxes: separating axes of the swept box),
-    tested to agree with PyBullet.
+    exact analytic test (plane: box corners; boxes and mesh triangles: separating axes of
+    the swept box), tested to agree with PyBullet.
 (d) ``approach_ok``: no approach from below the table.
 
 Why a lookup grid for (a)/(b): 400 candidates × thousands of nearby points × 5 types ×
@@ -22,16 +22,21 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from multigrasp import _kernels as _k
+from multigrasp import mesh_collision
 from multigrasp.cloud import SceneCloud
 from multigrasp.encode import LocalPoints, buckets, local_points
 from multigrasp.errors import InputError
 from multigrasp.gen import Candidates
 from multigrasp.gripper import Boxes, GripperSpec
+
+if TYPE_CHECKING:
+    from multigrasp.placement import Placement
 
 GRID_CELL = 0.0025
 SCENE_MARGIN = 1e-4  # penetrations shallower than 0.1 mm are contact, not collision
@@ -345,23 +350,26 @@ def points_between_fingers(points, candidates: Candidates, spec: GripperSpec, lo
 
 
 # ---- scene: analytic --------------------------------------------------------------------------
-def _world_boxes(spec: GripperSpec, i: int, positions, rotations):
-    b = spec.collision_boxes(i)
+def _world_boxes(spec: GripperSpec, i: int, positions, rotations, closing: bool = False):
+    """Type i's open-hand boxes (or, ``closing``, the whole closing hand's) at every
+    candidate's palm pose: centres k×m×3, axes k×m×3×3 (columns), half extents m×3."""
+    b = spec.closing_boxes(i) if closing else spec.collision_boxes(i)
     centers = positions[:, None] + np.einsum("kij,mj->kmi", rotations, b.centers)
     axes = np.einsum("kij,mjl->kmil", rotations, b.rotations)  # columns = box axes
     return centers, axes, b.half_extents
 
 
 def _plane_depth(spec, i, positions, rotations, plane, sweep):
-    """Deepest penetration (m, > 0 = below the plane) of type i's boxes, at the palm pose
-    and over the approach (the sweep is a translation, so the extremes are its ends)."""
+    """Deepest penetration (m, > 0 = below the plane) of type i's whole closing hand at the
+    palm pose (its closest convex-hull vertex), and of the open hand over the approach (the
+    approach is a translation, so the extremes are its ends)."""
     corners = spec.collision_boxes(i).corners().reshape(-1, 3)
     n, d = plane[:3], plane[3]
     base = positions @ n + d  # k
     rn = rotations.transpose(0, 2, 1) @ n  # k×3, plane normal in gripper frame
     dist = base[:, None] + rn @ corners.T  # k×(8m)
-    palm = -dist.min(axis=1)
-    approach = np.maximum(palm, -(dist - sweep * rn[:, 2:3]).min(axis=1))
+    palm = -(base[:, None] + rn @ spec.closing_hull(i).T).min(axis=1)
+    approach = np.maximum(-dist.min(axis=1), -(dist - sweep * rn[:, 2:3]).min(axis=1))
     return palm, approach
 
 
@@ -395,16 +403,17 @@ def _sat_overlap(ca, axa, ha, cb, axb, hb, v):
 
 
 def _box_depth(spec, i, positions, rotations, boxes: Boxes, sweep):
-    centers, axes, halves = _world_boxes(spec, i, positions, rotations)
-    ca = centers[:, :, None]  # k×m×1×3
-    axa = axes[:, :, None]
-    ha = halves[None, :, None]
+    """Deepest separating-axis overlap with the declared boxes: of the whole closing hand
+    at the palm pose, and of the open hand swept along the approach."""
     cb, axb, hb = boxes.centers[None, None], boxes.rotations[None, None], boxes.half_extents[None, None]
-    zero = np.zeros_like(ca)
-    palm = _sat_overlap(ca, axa, ha, cb, axb, hb, zero).max(axis=(1, 2))
+    centers, axes, halves = _world_boxes(spec, i, positions, rotations, closing=True)
+    ca = centers[:, :, None]  # k×m×1×3
+    palm = _sat_overlap(ca, axes[:, :, None], halves[None, :, None], cb, axb, hb, np.zeros_like(ca))
+    centers, axes, halves = _world_boxes(spec, i, positions, rotations)
+    ca = centers[:, :, None]
     v = np.broadcast_to((rotations[:, :, 2] * sweep)[:, None, None], ca.shape)
-    approach = _sat_overlap(ca, axa, ha, cb, axb, hb, v).max(axis=(1, 2))
-    return palm, approach
+    approach = _sat_overlap(ca, axes[:, :, None], halves[None, :, None], cb, axb, hb, v)
+    return palm.max(axis=(1, 2)), approach.max(axis=(1, 2))
 
 
 def scene_collision(
@@ -416,19 +425,19 @@ def scene_collision(
     margin: float = SCENE_MARGIN,
     approach_step: float = 0.005,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(at_palm k×n bool, on_approach k×n bool): the gripper's boxes hit the table plane
-    or a declared obstacle at the palm pose / anywhere on the straight approach from the
-    pre-grasp pose. ``method``: "analytic" (planes and boxes, exact), "pybullet"
-    (reference; meshes need it), "auto" (analytic unless meshes are declared)."""
+    """(at_palm k×n bool, on_approach k×n bool): the whole closing hand (palm and every
+    pose of the type's closing sweep, :meth:`GripperSpec.closing_boxes`) hits the table plane
+    or a declared obstacle at the palm pose / the open hand hits one anywhere on the straight
+    approach from the pre-grasp pose. ``method``: "analytic" (planes, boxes and meshes, exact; meshes by
+    ``multigrasp.mesh_collision``), "pybullet" (the reference), "auto" (= "analytic")."""
     obst = as_obstacles(obstacles)
     if method == "auto":
-        method = "pybullet" if obst.meshes else "analytic"
+        method = "analytic"
     if method == "pybullet":
         return scene_collision_pybullet(candidates, spec, table_plane, obst, margin, approach_step)
     if method != "analytic":
         raise ValueError(f"unknown scene collision method {method!r}")
-    if obst.meshes:
-        raise ValueError("mesh obstacles need method='pybullet'")
+    tris = mesh_collision.triangles(obst.meshes)
     k, n = len(candidates), spec.n_types
     at_palm = np.zeros((k, n), bool)
     on_app = np.zeros((k, n), bool)
@@ -446,6 +455,11 @@ def scene_collision(
         if obst.boxes is not None and len(obst.boxes):
             p, a = _box_depth(spec, i, candidates.positions, candidates.rotations, obst.boxes, sweep)
             palm, app = np.maximum(palm, p), np.maximum(app, a)
+        if len(tris):
+            pos, rot = candidates.positions, candidates.rotations
+            p = mesh_collision.mesh_depth(spec.closing_boxes(i), pos, rot, tris, 0.0, -margin)[0]
+            a = mesh_collision.mesh_depth(spec.collision_boxes(i), pos, rot, tris, sweep, -margin)[1]
+            palm, app = np.maximum(palm, p), np.maximum(app, a)
         at_palm[:, i] = palm > margin
         on_app[:, i] = app > margin
     return at_palm, on_app
@@ -461,9 +475,10 @@ def scene_collision_pybullet(
     approach_step: float = 0.005,
     batch: int = 128,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The reference scene check: the gripper's boxes as PyBullet bodies in ``p.DIRECT``,
-    placed at the palm pose and at poses every ``approach_step`` along the approach, all
-    placements of a batch tested by one ``performCollisionDetection``."""
+    """The reference scene check: the gripper's boxes as PyBullet bodies in ``p.DIRECT`` —
+    the open hand at poses every ``approach_step`` along the approach (palm pose included),
+    the whole closing hand at the palm pose — all placements of a batch tested by one
+    ``performCollisionDetection``."""
     import pybullet as p
 
     obst = as_obstacles(obstacles)
@@ -517,7 +532,7 @@ def scene_collision_pybullet(
             return (1000.0 * up + 10.0 * b * side).tolist()
 
         # create bodies lazily per distinct half extents (types share shapes)
-        all_halves = {tuple(np.round(h, 9)) for i in range(n) for h in spec.collision_boxes(i).half_extents}
+        all_halves = {tuple(np.round(h, 9)) for i in range(n) for h in spec.closing_boxes(i).half_extents}
         for h in all_halves:
             shapes[h] = p.createCollisionShape(p.GEOM_BOX, halfExtents=list(h), physicsClientId=cid)
         pool_bodies: dict[tuple, list[int]] = {h: [] for h in shapes}
@@ -532,22 +547,26 @@ def scene_collision_pybullet(
             return lst
 
         # world poses of every type's boxes for every candidate, computed in bulk
-        world = []
+        world = {}
         for i in range(n):
-            centers, axes, halves = _world_boxes(spec, i, candidates.positions, candidates.rotations)
-            quats = Rotation.from_matrix(axes.reshape(-1, 3, 3)).as_quat().reshape(k, -1, 4)
-            keys = [tuple(np.round(h, 9)) for h in halves]
-            world.append((centers, quats.tolist(), keys))
-        # every (candidate, type, step) placement, a batch at a time
-        jobs = [(c, i, s) for c in range(k) for i in range(n) for s in range(len(steps))]
+            for closing in (False, True):
+                centers, axes, halves = _world_boxes(spec, i, candidates.positions, candidates.rotations, closing)
+                quats = Rotation.from_matrix(axes.reshape(-1, 3, 3)).as_quat().reshape(k, -1, 4)
+                keys = [tuple(np.round(h, 9)) for h in halves]
+                world[i, closing] = (centers, quats.tolist(), keys)
+        # every (candidate, type, step) placement of the open hand, and the closing hand at
+        # the palm pose (step None), a batch at a time
+        jobs = [
+            (c, i, s) for c in range(k) for i in range(n) for s in (*range(len(steps)), None)
+        ]
         parked: set[int] = set()
         for start in range(0, len(jobs), batch):
             chunk = jobs[start : start + batch]
             used: dict[tuple, int] = {h: 0 for h in shapes}
             owner: dict[int, int] = {}
             for slot, (c, i, s) in enumerate(chunk):
-                centers, quats, keys = world[i]
-                shift = steps[s] * candidates.rotations[c][:, 2]
+                centers, quats, keys = world[i, s is None]
+                shift = (0.0 if s is None else steps[s]) * candidates.rotations[c][:, 2]
                 for j, h in enumerate(keys):
                     b = bodies_for(h, used[h] + 1)[used[h]]
                     used[h] += 1
@@ -570,9 +589,10 @@ def scene_collision_pybullet(
                             hit.add(owner[body])
             for slot in hit:
                 c, i, s = chunk[slot]
-                on_app[c, i] = True
-                if s == len(steps) - 1:
+                if s is None:
                     at_palm[c, i] = True
+                else:
+                    on_app[c, i] = True
     finally:
         p.disconnect(physicsClientId=cid)
     return at_palm, on_app
@@ -612,12 +632,19 @@ def feasibility(
     local: LocalPoints | None = None,
     scene_method: str = "auto",
     cell: float = GRID_CELL,
+    placement: Placement | None = None,
 ) -> Feasibility:
     """Every filter on every (candidate, type); ``counts`` are (candidate, type) pairs still
-    feasible after each stage, in the order collision → point count → approach → scene."""
+    feasible after each stage, in the order (placement →) collision → point count → approach
+    → scene. With ``placement`` (:func:`multigrasp.placement.place`), ``candidates`` are its
+    rows and each row keeps only the types placed on it; the counts are still over the
+    sampled (candidate, type) pairs."""
     import time
 
     k, n = len(candidates), spec.n_types
+    types = np.ones((k, n), bool) if placement is None else placement.types
+    if placement is not None and len(placement.types) != k:
+        raise ValueError("feasibility with a placement takes the placement's rows as candidates")
     t1 = time.perf_counter()
     collides, between = _cloud_filters(scene.points, candidates, spec, local, cell)
     enough = between >= spec.min_points_between_fingers
@@ -626,18 +653,29 @@ def feasibility(
     t2a = time.perf_counter()
     at_palm, on_app = scene_collision(candidates, spec, scene.table_plane, obstacles, method=scene_method)
     t3 = time.perf_counter()
-    m1 = ~collides
+    m1 = types & ~collides
     m2 = m1 & enough
     m3 = m2 & app[:, None]
     mask = m3 & ~at_palm & ~on_app
     counts = {
         "candidates": k,
         "generated": k * n,
+    }
+    feasible_rows = mask.any(axis=1)
+    if placement is not None:
+        counts = {
+            "candidates": placement.pairs // max(n, 1),
+            "generated": placement.pairs,
+            **placement.counts,
+        }
+        feasible_rows = np.zeros(counts["candidates"], bool)
+        feasible_rows[placement.source[mask.any(axis=1)]] = True
+    counts |= {
         "after_collision": int(m1.sum()),
         "after_point_count": int(m2.sum()),
         "after_approach": int(m3.sum()),
         "after_scene": int(mask.sum()),
-        "feasible_candidates": int(mask.any(axis=1).sum()),
+        "feasible_candidates": int(feasible_rows.sum()),
     }
     timings = {
         "cloud_filters_ms": (t2 - t1) * 1e3,  # collision + points between fingers: one fused pass

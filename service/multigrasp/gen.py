@@ -31,16 +31,27 @@ class Candidates:
     positions: np.ndarray
     rotations: np.ndarray
     point_index: np.ndarray
+    # (k,) metres each frame was moved back along −approach from its sampled point by the
+    # finger placement (multigrasp.placement); None = every frame sits on its sampled point
+    backoff: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.positions)
 
     def subset(self, index) -> Candidates:
-        return Candidates(self.positions[index], self.rotations[index], self.point_index[index])
+        back = None if self.backoff is None else self.backoff[index]
+        return Candidates(self.positions[index], self.rotations[index], self.point_index[index], back)
+
+    @property
+    def sampled_points(self) -> np.ndarray:
+        """(k×3) the scene points GEN sampled: ``positions`` moved forward by ``backoff``."""
+        if self.backoff is None:
+            return self.positions
+        return self.positions + self.rotations[:, :, 2] * self.backoff[:, None]
 
 
 def _eligible(scene: SceneCloud, target_box, target_mask) -> np.ndarray:
-    ok = np.ones(len(scene.points), dtype=bool)
+    ok = np.ones(len(scene.points), dtype=bool) if scene.graspable is None else scene.graspable.copy()
     if target_box is not None:
         try:
             box = np.asarray(target_box, dtype=np.float64)

@@ -31,6 +31,7 @@ import numpy as np
 
 GRIPPER_DIR = Path(__file__).parent / "grippers"
 DEFAULT_GRIPPER = "robotiq_3f"
+CLOSING_STEPS = 16  # poses of the close sampled by closing_boxes: < 0.1 mm from the true extremes
 
 
 class GripperSpecError(ValueError):
@@ -121,6 +122,9 @@ class GripperSpec:
     grasp_types: tuple[GraspType, ...]
     actuation: dict[str, float] = field(default_factory=dict)
     raw_text: str = ""
+    # the robot's TCP in the palm frame (4×4, palm→tool) from an optional [tool] table
+    # (position, quaternion xyzw); None: the TCP is the palm frame. A request's tool_frame wins.
+    tool_frame: np.ndarray | None = None
 
     # ---- identity -------------------------------------------------------------------
     @property
@@ -196,12 +200,39 @@ class GripperSpec:
         start, d = self.finger_link_poses(finger, mode, joints)[-1]
         return start + self.link_lengths[-1] * d
 
+    @property
+    def distal_coupling(self) -> float | None:
+        """``[actuation] distal_coupling``: how far ``joint_3`` turns outward per unit of
+        ``joint_1`` in a free close (the linkage's ratio); None where the spec has none: the
+        distal link is then kept parallel to the approach and ``joint_1`` closes to its limit."""
+        c = self.actuation.get("distal_coupling")
+        return None if c is None else float(c)
+
+    def distal_angle(self, q1: float, q2: float) -> float:
+        """``joint_3`` of a finger whose distal joint follows the linkage (not curled) at
+        ``joint_1`` = ``q1`` and ``joint_2`` = ``q2``."""
+        c = self.distal_coupling
+        if c is None:
+            return -(q1 + q2)
+        o = self.open_joints
+        return float(o[2] - c * (q1 - o[0]) - (q2 - o[1]))
+
+    def coupled_stop(self) -> float | None:
+        """``joint_1`` at which a coupled distal joint reaches its outer limit in a free close:
+        the linkage stops the proximal link there and the finger starts to curl (None without
+        a coupling)."""
+        c = self.distal_coupling
+        if c is None:
+            return None
+        o, lo3 = self.open_joints, float(self.joint_limits[2][0])
+        return float(min(self.joint_limits[0][1], o[0] + (o[2] - lo3) / c))
+
     def free_close(self, q1: float) -> np.ndarray:
         """Joint angles of a finger closing on nothing before its proximal link is stopped:
-        ``joint_1`` at ``q1``, the middle link straight on, the distal link kept parallel to
-        the approach (the real hand's coupling, joint_3 ≈ −joint_1)."""
+        ``joint_1`` at ``q1``, the middle link straight on, the distal joint following the
+        linkage (:meth:`distal_angle`: joint_3 ≈ −joint_1, the pads near parallel)."""
         q2 = float(self.open_joints[1])
-        return np.array([q1, q2, -(q1 + q2)])
+        return np.array([q1, q2, self.distal_angle(q1, q2)])
 
     def _pads_meet(self, mode: str) -> float:
         """``joint_1`` at which the thumb's and the other fingers' distal pads meet on the
@@ -231,12 +262,14 @@ class GripperSpec:
             # opposing fingers whose open tips overlap sideways would meet: their stroke ends
             # where the pads touch (the real pinch stops there; PyBullet would let them pass)
             meet = any(abs(t[1] - thumb_y) < self.link_width for f, t in zip(self.fingers[1:], tips[1:]))
-            out[mode] = self._pads_meet(mode) if meet else float(self.joint_limits[0][1])
+            end = self.coupled_stop() or float(self.joint_limits[0][1])
+            out[mode] = min(self._pads_meet(mode), end) if meet else end
         return out
 
     def stroke_limit(self, mode: str) -> float:
-        """The largest ``joint_1`` a finger reaches in ``mode``: the joint limit, or in a
-        mode whose fingers close onto each other (pinch) the angle at which the pads meet."""
+        """The largest ``joint_1`` a finger reaches in ``mode``: the joint limit (or the
+        :meth:`coupled_stop`), or in a mode whose fingers close onto each other (pinch) the
+        angle at which the pads meet."""
         return self._strokes[mode]
 
     def closing_sweep(self, mode: str, steps: int = 64) -> np.ndarray:
@@ -297,17 +330,60 @@ class GripperSpec:
         """Palm + open fingers of grasp type ``type_index``, in its gripper frame."""
         return self._collision_per_type[type_index]
 
+    @cached_property
+    def _closing_per_type(self) -> tuple[Boxes, ...]:
+        out = []
+        for t in self.grasp_types:
+            sweep = self.closing_sweep(t.mode, CLOSING_STEPS)
+            parts = [self._palm_box()] + [self.finger_boxes(t.mode, q) for q in sweep]
+            out.append(Boxes.concat(parts).shifted(-t.palm_offset))
+        return tuple(out)
+
+    def closing_boxes(self, type_index: int) -> Boxes:
+        """Palm + every finger link at ``CLOSING_STEPS`` poses of a free close from open to
+        the mode's stroke limit, in the type's gripper frame: everything the hand occupies at
+        the palm pose from opening to closing. The close dips deeper than the open hand
+        (the proximal link passes the vertical mid-stroke), so a scene check or a placement
+        that looked at the open hand only would let the fingertips jam on the table."""
+        return self._closing_per_type[type_index]
+
+    @cached_property
+    def _closing_hulls(self) -> tuple[np.ndarray, ...]:
+        from scipy.spatial import ConvexHull
+
+        out = []
+        for i in range(self.n_types):
+            corners = self.closing_boxes(i).corners().reshape(-1, 3)
+            out.append(corners[ConvexHull(corners).vertices])
+        return tuple(out)
+
+    def closing_hull(self, type_index: int) -> np.ndarray:
+        """(H×3) vertices of the convex hull of :meth:`closing_boxes` (gripper frame): a
+        plane's closest approach to the whole closing hand is its closest hull vertex."""
+        return self._closing_hulls[type_index]
+
+    def closing_reach(self, type_index: int) -> float:
+        """How far past the candidate point (along the approach) the fingers reach at the
+        deepest of the close, at the type's nominal palm offset."""
+        return float(self.closing_hull(type_index)[:, 2].max())
+
     def swept_boxes(self, type_index: int) -> Boxes:
         """The volume the fingers sweep while closing, in the type's gripper frame."""
         return self._swept_per_type[type_index]
 
-    def palm_pose(self, position: np.ndarray, rotation: np.ndarray, type_index: int) -> np.ndarray:
-        """4×4 world pose of the palm frame for a candidate (c, R) and a grasp type."""
-        return _pose(position - rotation[..., :, 2] * self.palm_offsets[type_index], rotation)
+    def palm_pose(
+        self, position: np.ndarray, rotation: np.ndarray, type_index: int, backoff=0.0
+    ) -> np.ndarray:
+        """4×4 world pose of the palm frame for a candidate (c, R) and a grasp type; with
+        ``backoff`` (placement along the approach) the palm sits that much further back."""
+        d = self.palm_offsets[type_index] + np.asarray(backoff, float)[..., None]
+        return _pose(position - rotation[..., :, 2] * d, rotation)
 
-    def pregrasp_pose(self, position: np.ndarray, rotation: np.ndarray, type_index: int) -> np.ndarray:
+    def pregrasp_pose(
+        self, position: np.ndarray, rotation: np.ndarray, type_index: int, backoff=0.0
+    ) -> np.ndarray:
         """4×4 world pose of the palm frame at the pre-grasp, further back along −approach."""
-        d = self.palm_offsets[type_index] + self.pregrasp_distance
+        d = self.palm_offsets[type_index] + self.pregrasp_distance + np.asarray(backoff, float)[..., None]
         return _pose(position - rotation[..., :, 2] * d, rotation)
 
 
@@ -317,6 +393,28 @@ def _pose(position: np.ndarray, rotation: np.ndarray) -> np.ndarray:
     out[..., :3, 3] = position
     out[..., 3, 3] = 1.0
     return out
+
+
+def _tool_frame(table: dict | None, path: Path) -> np.ndarray | None:
+    """The optional ``[tool]`` table (``position`` m, ``quaternion`` xyzw: the TCP in the palm
+    frame) → a 4×4 palm→tool matrix."""
+    if table is None:
+        return None
+    from scipy.spatial.transform import Rotation
+
+    try:
+        pos = np.asarray(table["position"], float).reshape(3)
+        quat = np.asarray(table.get("quaternion", [0.0, 0.0, 0.0, 1.0]), float).reshape(4)
+        if not (np.all(np.isfinite(pos)) and np.all(np.isfinite(quat))):
+            raise ValueError("not finite")
+        out = np.eye(4)
+        out[:3, :3] = Rotation.from_quat(quat).as_matrix()  # normalised; a zero quaternion raises
+        out[:3, 3] = pos
+        return out
+    except (KeyError, TypeError, ValueError) as exc:
+        raise GripperSpecError(
+            f"gripper spec {path}: [tool] needs position (m) and quaternion xyzw ({exc})"
+        ) from exc
 
 
 def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:
@@ -369,6 +467,7 @@ def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:
             grasp_types=types,
             actuation={k: float(v) for k, v in data.get("actuation", {}).items()},
             raw_text=text,
+            tool_frame=_tool_frame(data.get("tool"), path),
         )
     except (KeyError, TypeError, ValueError) as exc:
         raise GripperSpecError(f"gripper spec {path} is malformed: missing or bad {exc}") from exc

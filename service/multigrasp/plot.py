@@ -3,6 +3,12 @@
 Each drawn gripper is its grasp type's simplified collision model (palm + open fingers,
 ``spec.collision_boxes``) placed at the candidate, as box outlines coloured by type; an
 arrow marks the approach. Used by ``multigrasp propose --plot`` and ``detect --plot``.
+
+The view frames the grippers, not the whole cloud: a real frame carries a few stray points a
+metre away (sensor flyers, the floor, a wall), and axes set by them leave the grasps a speck.
+:func:`view_bounds` is the drawn grippers' extent plus a margin (the points around them), or
+without grippers the points' robust (1–99 %) extent plus the margin; points outside are not
+drawn and the title says how many.
 """
 
 from __future__ import annotations
@@ -14,6 +20,7 @@ import numpy as np
 from multigrasp.gripper import GripperSpec
 
 _EDGES = [(0, 1), (0, 2), (0, 4), (1, 3), (1, 5), (2, 3), (2, 6), (3, 7), (4, 5), (4, 6), (5, 7), (6, 7)]
+VIEW_MARGIN = 0.08  # m around the grippers: the objects they grasp and what stands beside them
 _COLOURS = ["#d62728", "#ff7f0e", "#1f77b4", "#17becf", "#2ca02c", "#9467bd", "#8c564b", "#e377c2"]
 
 
@@ -35,10 +42,36 @@ def _items(grasps_or_candidates, mask, max_grippers):
     else:
         for g in list(grasps_or_candidates)[:max_grippers]:
             p = g.probability
-            rows.append(
-                (g.position, g.rotation, g.type_index, None if p is None or np.isnan(p) else f"{p:.2f}")
-            )
+            frame = np.asarray(g.position) - np.asarray(g.rotation)[:, 2] * getattr(g, "backoff", 0.0)
+            rows.append((frame, g.rotation, g.type_index, None if p is None or np.isnan(p) else f"{p:.2f}"))
     return rows
+
+
+def view_bounds(
+    points: np.ndarray, focus: np.ndarray | None = None, margin: float = VIEW_MARGIN, quantile: float = 0.01
+) -> tuple[np.ndarray, np.ndarray]:
+    """(lo, hi) corners of the region to draw: ``focus`` (m×3: what the plot is about, e.g. the
+    grippers' corners) plus ``margin``; with no focus, the ``quantile``…1 − ``quantile`` extent
+    of ``points`` plus ``margin``, so a few far-away points do not set the axes."""
+    focus = None if focus is None else np.asarray(focus, float).reshape(-1, 3)
+    points = np.asarray(points, float).reshape(-1, 3)
+    if focus is not None and len(focus):
+        lo, hi = focus.min(axis=0), focus.max(axis=0)
+    elif len(points):
+        lo, hi = np.quantile(points, [quantile, 1.0 - quantile], axis=0)
+    else:
+        lo = hi = np.zeros(3)
+    return lo - margin, hi + margin
+
+
+def _gripper_corners(rows, spec: GripperSpec) -> np.ndarray:
+    """(m×3) every drawn gripper box's corners and approach-arrow tail, world frame."""
+    out = [np.zeros((0, 3))]
+    for pos, rot, t, _ in rows:
+        boxes = spec.collision_boxes(t)
+        out.append((pos + np.einsum("ij,mkj->mki", rot, boxes.corners())).reshape(-1, 3))
+        out.append(np.asarray([pos, pos - 0.06 * rot[:, 2]]))
+    return np.concatenate(out)
 
 
 class _Pose:
@@ -90,8 +123,11 @@ def _plot(
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
 
-    points = np.asarray(points, float)
+    points = np.asarray(points, float).reshape(-1, 3)
     rows = _items(grasps_or_candidates, mask, max_grippers)
+    lo, hi = view_bounds(points, _gripper_corners(rows, spec) if rows else None)
+    inside = np.all((points >= lo) & (points <= hi), axis=1)
+    total, points = len(points), points[inside]
     fig, axes = plt.subplots(1, 2, figsize=(14, 6.6), dpi=110)
     views = [("top view (x–y)", 0, 1), ("side view (x–z)", 0, 2)]
     shown = max(1, len(points) // 20000)
@@ -140,7 +176,9 @@ def _plot(
         ax.set_title(name)
         ax.set_xlabel("xyz"[a] + " (m)")
         ax.set_ylabel("xyz"[b] + " (m)")
-        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlim(lo[a], hi[a])
+        ax.set_ylim(lo[b], hi[b])
+        ax.set_aspect("equal", adjustable="box")
         ax.grid(alpha=0.3)
     handles = [
         Line2D([0], [0], color=_COLOURS[t % len(_COLOURS)], lw=2, label=spec.type_names[t])
@@ -148,8 +186,9 @@ def _plot(
     ]
     if handles:
         fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
+    outside = f" ({total - len(points)} outside the view)" if total > len(points) else ""
     fig.suptitle(
-        f"{title}  —  {len(points)} points, {len(rows)} grippers drawn "
+        f"{title}  —  {total} points{outside}, {len(rows)} grippers drawn "
         "(open fingers solid, palm dashed, arrow = approach)"
     )
     fig.tight_layout(rect=(0, 0.05, 1, 0.95))
@@ -159,4 +198,4 @@ def _plot(
     return path
 
 
-__all__ = ["plot_grasps", "plot_poses"]
+__all__ = ["VIEW_MARGIN", "plot_grasps", "plot_poses", "view_bounds"]

@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from multigrasp.cloud_io import check_count
 from multigrasp.errors import InputError
 
 # sensor_msgs/PointField datatypes: code → (name, numpy kind+size)
@@ -45,10 +46,29 @@ def _get(obj: Any, key: str, default: Any = None) -> Any:
     return getattr(obj, key, default)
 
 
-def _int(value: Any, field: str, minimum: int = 0) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or int(value) < minimum:
-        raise InputError(f"must be an integer ≥ {minimum}", field)
+MAX_POINT_STEP = 65535  # bytes per point: far more than any driver's layout (PCL's largest is < 200)
+MAX_COUNT = 65535  # elements of one PointField
+MAX_SIDE = 2**31 - 1  # height, width: uint32 in the message
+
+
+def _int(value: Any, field: str, minimum: int = 0, maximum: int = 2**32 - 1) -> int:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, np.integer))
+        or not minimum <= int(value) <= maximum
+    ):
+        raise InputError(f"must be an integer ≥ {minimum} and ≤ {maximum}", field)
     return int(value)
+
+
+def _bool(value: Any, field: str) -> bool:
+    """A JSON boolean only: ``bool("false")`` is True, and a wrong endianness reads every
+    coordinate as noise."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)) and int(value) in (0, 1):  # ROS 1 messages carry uint8
+        return bool(value)
+    raise InputError(f"must be true or false, not {type(value).__name__} {value!r:.20}", field)
 
 
 def layout_dict(msg: Any) -> dict[str, Any]:
@@ -70,7 +90,7 @@ def layout_dict(msg: Any) -> dict[str, Any]:
 
 def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype:
     """A structured dtype of ``point_step`` bytes holding only x, y, z at their offsets."""
-    point_step = _int(layout.get("point_step"), f"{field}.point_step", 1)
+    point_step = _int(layout.get("point_step"), f"{field}.point_step", 1, MAX_POINT_STEP)
     fields = layout.get("fields")
     if not isinstance(fields, Sequence) or isinstance(fields, (str, bytes)):
         raise InputError("must be a list of {name, offset, datatype, count}", f"{field}.fields")
@@ -84,7 +104,7 @@ def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype
         fname = f"{field}.fields[{i}]"
         if name in found:
             raise InputError(f"field {name!r} appears twice", fname)
-        offset = _int(_get(f, "offset"), f"{fname}.offset")
+        offset = _int(_get(f, "offset"), f"{fname}.offset", 0, MAX_POINT_STEP)
         datatype = _get(f, "datatype")
         if isinstance(datatype, str):
             datatype = BY_NAME.get(datatype.upper(), datatype)
@@ -104,7 +124,9 @@ def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype
                 "cloud (e.g. pcl::PointXYZ) before sending",
                 f"{fname}.datatype",
             )
-        _int(_get(f, "count", 1), f"{fname}.count", 1)  # count > 1 (a vector field): its first element
+        _int(
+            _get(f, "count", 1), f"{fname}.count", 1, MAX_COUNT
+        )  # count > 1 (a vector field): its first element
         size = int(kind[1])
         if offset + size > point_step:
             raise InputError(
@@ -122,7 +144,7 @@ def xyz_dtype(layout: Mapping[str, Any], field: str = "pointcloud2") -> np.dtype
     spans = sorted((found[a][0], found[a][0] + int(found[a][1][1])) for a in "xyz")
     if any(b[0] < a[1] for a, b in itertools.pairwise(spans)):
         raise InputError("x, y, z overlap in the point's bytes; check the offsets", f"{field}.fields")
-    end = ">" if bool(layout.get("is_bigendian", False)) else "<"
+    end = ">" if _bool(layout.get("is_bigendian", False), f"{field}.is_bigendian") else "<"
     return np.dtype(
         {
             "names": ["x", "y", "z"],
@@ -139,14 +161,20 @@ def point_count(layout: Mapping[str, Any], field: str = "pointcloud2") -> int:
         raise InputError(
             "must be an object {height, width, fields, point_step, row_step, is_bigendian}", field
         )
-    h = _int(layout.get("height"), f"{field}.height", 1)
-    w = _int(layout.get("width"), f"{field}.width", 1)
+    h = _int(layout.get("height"), f"{field}.height", 1, MAX_SIDE)
+    w = _int(layout.get("width"), f"{field}.width", 1, MAX_SIDE)
     return h * w
 
 
-def read_pointcloud2(layout: Mapping[str, Any], data: bytes, field: str = "pointcloud2") -> np.ndarray:
-    """(height·width)×3 float64 x, y, z from a PointCloud2 layout and its ``data`` bytes."""
+def read_pointcloud2(
+    layout: Mapping[str, Any], data: bytes, field: str = "pointcloud2", max_points: int | None = None
+) -> np.ndarray:
+    """(height·width)×3 float64 x, y, z from a PointCloud2 layout and its ``data`` bytes.
+
+    ``max_points`` (what the caller accepts) is checked from height × width before anything
+    is allocated; every size is then checked against the bytes given."""
     n = point_count(layout, field)
+    check_count(n, max_points, f"{field}", "points (height × width)")
     h, w = int(layout["height"]), int(layout["width"])
     dtype = xyz_dtype(layout, field)
     step = dtype.itemsize
@@ -169,10 +197,42 @@ def read_pointcloud2(layout: Mapping[str, Any], data: bytes, field: str = "point
     if row_step != step * w:  # padded rows: keep each row's points, drop the padding
         buf = np.ascontiguousarray(buf.reshape(h, row_step)[:, : step * w]).reshape(-1)
     rec = np.frombuffer(buf, dtype=dtype, count=n)
-    out = np.empty((n, 3), np.float64)
-    for j, a in enumerate("xyz"):
-        out[:, j] = rec[a]
+    out = _xyz(rec)
+    _check_byte_order(out, rec, field)
     return out
+
+
+def _xyz(rec: np.ndarray) -> np.ndarray:
+    out = np.empty((len(rec), 3), np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):  # a driver's NaN pixels are kept as NaN
+        for j, a in enumerate("xyz"):
+            out[:, j] = rec[a]
+    return out
+
+
+PLAUSIBLE_M = 1e3  # no coordinate of a camera's cloud is this far, in metres
+
+
+def _check_byte_order(out: np.ndarray, rec: np.ndarray, field: str) -> None:
+    """Coordinates that are nonsense in the declared byte order but a plausible scene in the
+    other are a wrong ``is_bigendian``: named as such, not as points in the wrong units."""
+    sample = out[:: max(1, len(out) // 4096)]
+    with np.errstate(invalid="ignore", over="ignore"):
+        finite = sample[np.isfinite(sample).all(axis=1)]
+        if not len(finite) or float(np.abs(finite).max()) < PLAUSIBLE_M:
+            return
+        swapped = _xyz(rec[:: max(1, len(out) // 4096)].view(rec.dtype.newbyteorder()))
+        fine = swapped[np.isfinite(swapped).all(axis=1)]
+        plausible = len(fine) and float(np.abs(fine).max()) < PLAUSIBLE_M
+    if plausible:
+        declared = "big" if rec.dtype["x"].byteorder == ">" else "little"
+        other = "little" if declared == "big" else "big"
+        raise InputError(
+            f"read as {declared}-endian the coordinates reach {float(np.abs(finite).max()):.3g} m; read as "
+            f"{other}-endian they are a scene within {float(np.abs(fine).max()):.3g} m: is_bigendian should be "
+            f"{str(other == 'big').lower()} (the message's own flag)",
+            f"{field}.is_bigendian",
+        )
 
 
 __all__ = ["DATATYPES", "layout_dict", "point_count", "read_pointcloud2", "xyz_dtype"]

@@ -4,7 +4,7 @@ Why: the paper's multi-object grasps (two pile objects picked, or one pushed int
 by a finger) come from candidates whose fingers close around more than one object; its
 suggested fix is "an off-the-shelf … segmentation … and an additional filtering step in
 GEN". Here the table-free cloud the filters see is split into objects by Euclidean
-clustering — open3d's DBSCAN (``PointCloud.cluster_dbscan``) — and a (candidate, type) pair
+clustering — DBSCAN, on scipy's KD-tree and connected components — and a (candidate, type) pair
 is rejected when the volume that type's fingers sweep while closing
 (``GripperSpec.swept_boxes``, the points-between-fingers filter's volume, counted by
 :func:`multigrasp.filters.points_between_fingers` once per segment) holds points of more
@@ -16,20 +16,28 @@ Parameters, and why:
   stays connected where a camera sees it obliquely (spacing 2–3× the voxel) and across
   small holes; objects closer than 1 cm to each other become one segment (the filter then
   does nothing for them: DBSCAN cannot split touching objects). At most 3 cm (``MAX_EPS``):
-  open3d keeps every point's neighbour list, so memory and time grow as eps² × points.
+  every pair of points within eps is held at once, so memory and time grow as eps² × points.
 * ``min_points`` 10 — points within ``eps`` for a core point: a surface patch of 1 cm radius
   at 3 mm spacing holds ≈ 30, so real surfaces are cores even at their edges, while a few
   stray points (flying pixels at depth edges) are noise rather than an extra "object".
 
-Deterministic: DBSCAN has no randomness (KD-tree neighbours, clusters grown in point order),
+The labels are open3d's ``PointCloud.cluster_dbscan``, point for point (tests/core/test_segments.py
+compares them with open3d, a dev dependency): a point is a core point when at least
+``min_points`` points, itself included, lie within ``eps``; clusters are the connected groups
+of core points, numbered in the order of their first core point; a non-core point next to a
+core point joins the lowest-numbered such cluster, any other point is noise (−1). Why not
+open3d itself: it is a wheel of hundreds of megabytes that the serving install (and so the
+container image) does not carry, while scipy is already there; both do the same
+fixed-radius neighbour search in C.
+
+Deterministic: DBSCAN defined this way has no randomness and no dependence on search order,
 and the point order is the assembled cloud's, itself a function of the request; the same
-request gives the same labels (tests/core/test_segments.py runs it repeatedly).
+request gives the same labels.
 
 Off by default: the issue makes it "on by default only if it measures better", and it did
 not: in the clearing table's ``5type+segments`` system (20 trials, the retrained hand-v2
 models, 2026-12-21) removal was 0.581 against 0.592 for plain 5type, inside each other's 95 %
 intervals, though multi-object picks fell from 3 to 0 (``bench/results/clear_table.json``).
-open3d is imported only when the option is used, so serving without it stays as light.
 """
 
 from __future__ import annotations
@@ -38,6 +46,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
 
 from multigrasp.errors import InputError
 from multigrasp.filters import gripper_region, points_between_fingers
@@ -46,13 +57,7 @@ from multigrasp.gripper import GripperSpec
 
 DEFAULT_EPS = 0.01  # m
 DEFAULT_MIN_POINTS = 10
-MAX_EPS = 0.03  # DBSCAN keeps every point's neighbour list: memory grows as eps² × points; 3 cm is 10 voxels
-
-
-class SegmentsUnavailable(InputError):
-    """The option needs open3d, which this install lacks: the server's limitation, not the caller's (501)."""
-
-    status = 501
+MAX_EPS = 0.03  # every pair within eps is held: memory grows as eps² × points; 3 cm is 10 voxels
 
 
 @dataclass(frozen=True)
@@ -71,23 +76,35 @@ class SegmentOptions:
 
 
 def segment(points: np.ndarray, options: SegmentOptions | None = None) -> np.ndarray:
-    """(N int) segment label of every point, −1 for DBSCAN's noise."""
+    """(N int) segment label of every point, −1 for DBSCAN's noise (open3d's labels)."""
     opts = (options or SegmentOptions()).validated()
     points = np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
-    if len(points) == 0:
-        return np.zeros(0, np.int64)
-    try:
-        import open3d as o3d
-    except ImportError as exc:
-        raise SegmentsUnavailable(
-            "object-aware candidates need open3d, which this server lacks: install open3d-cpu==0.20.0 (the [dev] "
-            "extra) where the service runs, or send the request without `segments`",
-            "segments",
-            code="not_installed",
-        ) from exc
-    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-    labels = cloud.cluster_dbscan(eps=float(opts.eps), min_points=int(opts.min_points), print_progress=False)
-    return np.asarray(labels, dtype=np.int64)
+    n = len(points)
+    labels = np.full(n, -1, np.int64)
+    if n == 0:
+        return labels
+    pairs = cKDTree(points).query_pairs(float(opts.eps), output_type="ndarray").astype(np.int64)
+    core = np.bincount(pairs.ravel(), minlength=n) + 1 >= int(opts.min_points)  # +1: the point itself
+    if not core.any():
+        return labels
+    both = core[pairs[:, 0]] & core[pairs[:, 1]]
+    links = pairs[both]
+    graph = coo_matrix((np.ones(len(links), np.int8), (links[:, 0], links[:, 1])), shape=(n, n))
+    _, component = connected_components(graph, directed=False)
+    cores = np.flatnonzero(core)  # ascending: a component's first entry is its first core point
+    found, first = np.unique(component[cores], return_index=True)
+    number = np.empty(component.max() + 1, np.int64)
+    number[found[np.argsort(first)]] = np.arange(len(found))
+    labels[cores] = number[component[cores]]
+    # border points: the lowest-numbered cluster among their core neighbours
+    edge = pairs[~both & (core[pairs[:, 0]] | core[pairs[:, 1]])]
+    inner = np.where(core[edge[:, 0]], edge[:, 0], edge[:, 1])
+    outer = np.where(core[edge[:, 0]], edge[:, 1], edge[:, 0])
+    border = np.full(n, np.iinfo(np.int64).max)
+    np.minimum.at(border, outer, labels[inner])
+    joined = border < np.iinfo(np.int64).max
+    labels[joined] = border[joined]
+    return labels
 
 
 def segments_held(
@@ -136,7 +153,6 @@ __all__ = [
     "DEFAULT_MIN_POINTS",
     "MAX_EPS",
     "SegmentOptions",
-    "SegmentsUnavailable",
     "multi_object",
     "segment",
     "segments_held",

@@ -31,11 +31,13 @@ def centred_scorer(crops: np.ndarray) -> np.ndarray:
 
 def test_propose_runs_every_stage_and_reports_it():
     prop = propose(CLOUDS, POSES, DetectOptions(num_candidates=80, table=TABLE_PLANE), SPEC)
-    assert prop.candidates.positions.shape == (80, 3) and prop.mask.shape == (80, SPEC.n_types)
+    rows = prop.counts["placed_rows"]  # the 80 sampled candidates, then their backed-off copies
+    assert rows >= 80 and prop.candidates.positions.shape == (rows, 3)
+    assert prop.mask.shape == (rows, SPEC.n_types)
     assert prop.crops.shape == (len(prop.crop_index), 1024, 3) and prop.crops.dtype == np.float32
     assert (
         np.all(prop.mask[prop.crop_index].any(axis=1))
-        and not prop.mask[np.setdiff1d(np.arange(80), prop.crop_index)].any()
+        and not prop.mask[np.setdiff1d(np.arange(rows), prop.crop_index)].any()
     )
     for key in (
         "points_in",
@@ -64,11 +66,12 @@ def test_detect_ranks_feasible_pairs_by_probability():
     for g in res.grasps:
         assert feasible[g.candidate_index, g.type_index]
         assert g.type_name == SPEC.type_names[g.type_index] and g.probabilities.shape == (SPEC.n_types,)
-        assert np.allclose(g.palm_pose, SPEC.palm_pose(g.position, g.rotation, g.type_index))
-        assert np.allclose(g.pregrasp_pose, SPEC.pregrasp_pose(g.position, g.rotation, g.type_index))
-        # the palm sits d behind the candidate point, the pre-grasp further back
+        assert np.allclose(g.palm_pose, SPEC.palm_pose(g.position, g.rotation, g.type_index, g.backoff))
+        pre = SPEC.pregrasp_pose(g.position, g.rotation, g.type_index, g.backoff)
+        assert np.allclose(g.pregrasp_pose, pre)
+        # the palm sits d (+ the placement's back-off) behind the candidate point
         back = g.position - g.palm_pose[:3, 3]
-        assert np.allclose(back, SPEC.palm_offsets[g.type_index] * g.rotation[:, 2])
+        assert np.allclose(back, (SPEC.palm_offsets[g.type_index] + g.backoff) * g.rotation[:, 2])
     # the best grasp is the max entry of S over feasible pairs
     scores = centred_scorer(res.proposal.crops)
     s = np.where(feasible[res.proposal.crop_index], scores, -1)
@@ -132,10 +135,10 @@ def test_target_mask_and_box_select_one_object():
     prop = propose(
         clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_mask=masks), SPEC
     )
-    assert np.all(np.linalg.norm(prop.candidates.positions - sphere.center, axis=1) < sphere.radius + 0.005)
+    assert np.all(np.linalg.norm(prop.candidates.sampled_points - sphere.center, axis=1) < sphere.radius + 0.005)
     box = ((0.15, -0.1, 0.0), (0.3, 0.1, 0.1))
     prop = propose(clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_box=box), SPEC)
-    assert np.all(prop.candidates.positions[:, 0] > 0.15)
+    assert np.all(prop.candidates.sampled_points[:, 0] > 0.15)
 
 
 @pytest.mark.parametrize(
@@ -176,13 +179,16 @@ def test_propose_command_writes_candidates_and_a_plot(tmp_path, capsys):
     )
     assert rc == 0 and png.stat().st_size > 20000
     doc = json.loads(out.read_text())
-    assert len(doc["candidates"]) == 60 and doc["gripper"]["types"] == SPEC.type_names
+    assert len(doc["candidates"]) == doc["counts"]["placed_rows"] >= 60  # sampled, then backed-off rows
+    assert [r["candidate"] for r in doc["candidates"][:60]] == list(range(60))
+    assert doc["gripper"]["types"] == SPEC.type_names
     row = doc["candidates"][0]
     assert set(row["feasible"]) == set(SPEC.type_names) and len(row["quaternion"]) == 4
     for r in doc["candidates"]:
         for name, ok in r["feasible"].items():
             assert ok != bool(r["infeasible_because"].get(name))  # every infeasible pair says why
-    assert sum(any(r["feasible"].values()) for r in doc["candidates"]) == doc["counts"]["feasible_candidates"]
+    feasible = {r["candidate"] for r in doc["candidates"] if any(r["feasible"].values())}
+    assert len(feasible) == doc["counts"]["feasible_candidates"]
     bad = tmp_path / "bad.ply"
     bad.write_bytes(b"ply\nformat ascii 1.0\n")
     assert cli.main(["propose", str(bad), "--out", str(out)]) == 2

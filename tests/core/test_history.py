@@ -124,7 +124,8 @@ def test_malformed_failures_name_the_field(failures, kw, field):
 
 
 # ---- over HTTP -------------------------------------------------------------------------------------
-ASK = {"num_candidates": 200, "top_k": 10000, "min_probability": 0.0, "seed": 5}
+# every (candidate, type) pair, so each pair's probability can be compared before and after
+ASK = {"num_candidates": 200, "top_k": 10000, "min_probability": 0.0, "seed": 5, "ranking": "per_type"}
 
 
 def _by_pair(grasps: list[dict]) -> dict[tuple[int, str], dict]:

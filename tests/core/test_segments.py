@@ -2,8 +2,9 @@
 that rejects a (candidate, type) whose closing volume holds points of two objects.
 
 Real components: ray-cast depth views of two boxes on a table, the real assembly (table
-removal, 3 mm voxels), open3d's DBSCAN, the real gripper geometry through the filters'
-``points_between_fingers``, and the live service over HTTP.
+removal, 3 mm voxels), the DBSCAN of ``multigrasp.segments`` compared label for label with
+open3d's ``cluster_dbscan`` (a dev dependency; the serving install has no open3d), the real
+gripper geometry through the filters' ``points_between_fingers``, and the live service over HTTP.
 """
 
 from __future__ import annotations
@@ -55,6 +56,42 @@ def test_dbscan_finds_the_two_boxes_and_gives_the_same_labels_every_time(two_box
     assert (labels < 0).mean() < 0.01  # a rendered surface is core points, not noise
     for _ in range(5):
         np.testing.assert_array_equal(segment(scene.points), labels)
+
+
+def open3d_labels(points: np.ndarray, eps: float, min_points: int) -> np.ndarray:
+    import open3d as o3d
+
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(np.ascontiguousarray(points, np.float64)))
+    return np.asarray(cloud.cluster_dbscan(eps=eps, min_points=min_points, print_progress=False), np.int64)
+
+
+def test_labels_are_open3ds_on_the_scene(two_boxes):
+    _, _, scene = two_boxes
+    for eps, min_points in ((0.01, 10), (0.006, 12), (0.02, 40)):
+        ours = segment(scene.points, SegmentOptions(eps=eps, min_points=min_points))
+        np.testing.assert_array_equal(ours, open3d_labels(scene.points, eps, min_points))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_labels_are_open3ds_on_random_clusters_with_noise_and_shared_border_points(seed):
+    """Blobs close enough that border points sit between two clusters, sparse noise, points
+    in random order: every label (cluster numbering, border assignment, noise) is open3d's."""
+    rng = np.random.default_rng(seed)
+    centres = rng.uniform(-0.1, 0.1, (6, 3))
+    blobs = [c + rng.normal(0, 0.008, (rng.integers(50, 400), 3)) for c in centres]
+    points = np.concatenate([*blobs, rng.uniform(-0.15, 0.15, (300, 3))])
+    points = points[rng.permutation(len(points))]
+    for eps, min_points in ((0.01, 10), (0.015, 5), (0.005, 3), (0.03, 1)):
+        ours = segment(points, SegmentOptions(eps=eps, min_points=min_points))
+        theirs = open3d_labels(points, eps, min_points)
+        np.testing.assert_array_equal(ours, theirs)
+    assert len(np.unique(theirs)) > 1
+
+
+def test_no_points_and_all_noise():
+    assert segment(np.zeros((0, 3))).shape == (0,)
+    far = np.arange(30, dtype=float)[:, None] * [1.0, 0, 0]  # 1 m apart: no point has a neighbour
+    np.testing.assert_array_equal(segment(far), np.full(30, -1))
 
 
 def test_a_pincher_straddling_both_boxes_is_rejected_and_one_on_a_single_box_is_kept(two_boxes):
@@ -133,7 +170,7 @@ def test_over_http_segments_on_returns_no_grasp_that_holds_both_boxes(server, tw
     from multigrasp_client import GraspClient
 
     clouds, poses, scene = two_boxes  # the server assembles the same cloud: same table, same voxels
-    ask = {"table": TABLE_PLANE, "num_candidates": 200, "top_k": 10000, "seed": 1}
+    ask = {"table": TABLE_PLANE, "num_candidates": 200, "top_k": 10000, "seed": 1, "ranking": "per_type"}
     with GraspClient(server.url, timeout=120) as client:
         off = client.detect(clouds, poses, **ask).raw
         on = client.detect(clouds, poses, segments=True, **ask).raw

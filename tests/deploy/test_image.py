@@ -11,6 +11,8 @@ ENV, USER and HEALTHCHECK, read from the built image. The test
 * starts it, waits for /readyz, sends the README's SDK example and compares the grasps with
   those of the same model served on the host; checks the server runs as uid 10001; runs the
   image's HEALTHCHECK command inside it;
+* every documented request field works in it: the example with a triangle-mesh obstacle and
+  with ``segments`` (neither PyBullet nor open3d is in the image) answers as on the host;
 * checks the verbs that need an extra say which one;
 * stops it with SIGTERM while a request is in flight: the request completes, the process
   exits 0 and its log says so;
@@ -225,7 +227,15 @@ def container(image, tmp_path_factory):
         c.remove()
 
 
-def detect_example(url: str):
+# a triangle-mesh wall through the middle of the example's table: it blocks some approaches
+WALL = {
+    "type": "mesh",
+    "vertices": [[-0.3, 0.0, 0.0], [0.3, 0.0, 0.0], [0.3, 0.0, 0.3], [-0.3, 0.0, 0.3]],
+    "faces": [[0, 1, 2], [0, 2, 3]],
+}
+
+
+def detect_example(url: str, **options):
     from multigrasp_client import GraspClient
 
     scene = np.load(EXAMPLE)
@@ -235,7 +245,25 @@ def detect_example(url: str):
             [scene["camera_pose_0"], scene["camera_pose_1"]],
             top_k=5,
             seed=0,
+            **options,
         )
+
+
+@pytest.fixture(scope="module")
+def host(tmp_path_factory):
+    """The same model served on this machine (the full install), to compare answers with."""
+    server = start_server(ROOT / "models" / "default.pt", tmp_path_factory.mktemp("host"))
+    yield server
+    server.stop()
+
+
+def assert_same_grasps(inside, outside) -> None:
+    assert len(inside) == len(outside) > 0
+    assert [g.type for g in inside] == [g.type for g in outside]
+    np.testing.assert_allclose([g.probability for g in inside], [g.probability for g in outside], atol=1e-4)
+    np.testing.assert_allclose(
+        np.stack([g.matrix for g in inside]), np.stack([g.matrix for g in outside]), atol=1e-5
+    )
 
 
 def test_image_holds_the_base_install_only(container):
@@ -261,19 +289,27 @@ def test_image_holds_the_base_install_only(container):
     print("\nlargest in the image (MB):\n" + r.stdout)
 
 
-def test_container_serves_the_example_as_the_host_does(container, tmp_path):
-    inside = detect_example(container.url)
-    host = start_server(ROOT / "models" / "default.pt", tmp_path)
-    try:
-        outside = detect_example(host.url)
-    finally:
-        host.stop()
-    assert len(inside) == len(outside) > 0
-    assert [g.type for g in inside] == [g.type for g in outside]
-    np.testing.assert_allclose([g.probability for g in inside], [g.probability for g in outside], atol=1e-4)
-    np.testing.assert_allclose(
-        np.stack([g.matrix for g in inside]), np.stack([g.matrix for g in outside]), atol=1e-5
-    )
+def test_container_serves_the_example_as_the_host_does(container, host):
+    assert_same_grasps(detect_example(container.url), detect_example(host.url))
+
+
+@pytest.mark.parametrize(
+    "options",
+    [{"obstacles": [WALL]}, {"segments": True}, {"obstacles": [WALL], "segments": {"eps": 0.012}}],
+    ids=["mesh", "segments", "both"],
+)
+def test_mesh_obstacles_and_segments_work_in_the_image_as_on_the_host(container, host, options):
+    """The image has neither PyBullet nor open3d (test above); these fields still answer 200,
+    filter what they filter, and give the host's grasps and counts."""
+    inside, outside = detect_example(container.url, **options), detect_example(host.url, **options)
+    plain = detect_example(container.url)
+    assert_same_grasps(inside, outside)
+    counts = inside.counts
+    assert counts == outside.counts
+    if "obstacles" in options:  # the wall rejects candidates that the plain request keeps
+        assert 0 < counts["after_scene"] < plain.counts["after_scene"]
+    if "segments" in options:
+        assert counts["segments"] > 1 and counts["after_segments"] < counts["after_scene"]
 
 
 def test_container_runs_as_uid_10001(container):

@@ -15,7 +15,7 @@ import pytest
 import sqlalchemy as sa
 from helpers.postgres import PostgresServer
 from multigrasp.outcomes import schema as S
-from multigrasp.outcomes.examples import export_examples, load_examples
+from multigrasp.outcomes.examples import export_examples
 from multigrasp.outcomes.stats import summarise
 from multigrasp.outcomes.store import (
     HEAD,
@@ -27,6 +27,7 @@ from multigrasp.outcomes.store import (
     ServedRecord,
     utcnow,
 )
+from multigrasp.train.dataset import load_examples
 
 TYPES = ["wide_power", "wide_precision", "basic_power", "basic_precision", "pincher"]
 N_POINTS = 16

@@ -173,6 +173,70 @@ def test_a_cached_scene_of_another_generator_version_is_made_again(tmp_path):
     assert _scene(tmp_path, 5, 0, 2).digest() == fresh.digest()  # ... and reused from now on
 
 
+def test_the_benchmark_tables_are_shipped_with_their_digests_and_used_by_the_runner(tmp_path):
+    """Settling a pile is chaotic: on another CPU the same seed gave another table for 10 of the
+    20 benchmark trials. The 20 tables bench/clear_table.py runs are shipped, each checked
+    against the digest its manifest records, and the runner takes them before its own cache."""
+    from multigrasp.sim.clearing.runner import _scene, trial_seed
+    from multigrasp.sim.clearing.scene import (
+        GENERATOR,
+        SCENE_DIR,
+        ClearingScene,
+        scene_file_name,
+        shipped_digest,
+        shipped_scene,
+    )
+
+    manifest = json.loads((SCENE_DIR / "manifest.json").read_text())
+    seeds = [trial_seed(s, t) for s in (0, 1) for t in range(10)]
+    assert sorted(manifest["scenes"]) == sorted(scene_file_name(s, 3, 10) for s in seeds)
+    test = set(load_split()["test"])
+    for s in seeds:
+        scene = shipped_scene(s, 3, 10)
+        assert scene is not None and scene.generator == GENERATOR  # remade on a generator bump
+        assert scene.digest() == shipped_digest(s, 3, 10) and scene.seed == s
+        assert len(scene) == 13 and all(o.object_id in test for o in scene.objects)
+        assert np.all(scene.positions[:, 2] > 0)
+    assert shipped_scene(seeds[0], 3, 9) is None and shipped_scene(5, 0, 2) is None  # not shipped
+    # the runner: the shipped table, not a cached one another machine settled differently
+    other = shipped_scene(seeds[0], 3, 10)
+    moved = ClearingScene(other.seed, other.objects, other.positions + 0.01, other.quaternions)
+    moved.save(tmp_path / "scenes" / scene_file_name(seeds[0], 3, 10))
+    assert _scene(tmp_path, seeds[0], 3, 10).digest() == shipped_digest(seeds[0], 3, 10)
+
+
+def test_an_edited_shipped_scene_is_refused_naming_the_file(tmp_path):
+    import shutil
+
+    from multigrasp.sim.clearing.scene import SCENE_DIR, SceneFileError, scene_file_name, shipped_scene
+
+    seed = next(iter(json.loads((SCENE_DIR / "manifest.json").read_text())["scenes"].values()))["seed"]
+    name = scene_file_name(seed, 3, 10)
+    shutil.copy(SCENE_DIR / "manifest.json", tmp_path / "manifest.json")
+    data = json.loads((SCENE_DIR / name).read_text())
+    data["positions"][0][0] += 1e-4  # a tenth of a millimetre: another table
+    (tmp_path / name).write_text(json.dumps(data))
+    with pytest.raises(SceneFileError, match=name):
+        shipped_scene(seed, 3, 10, folder=tmp_path)
+    (tmp_path / name).unlink()
+    with pytest.raises(SceneFileError, match="cannot be read"):
+        shipped_scene(seed, 3, 10, folder=tmp_path)
+
+
+def test_a_resume_redoes_a_trial_run_on_another_table_than_the_shipped_one(tmp_path):
+    from multigrasp.sim.clearing.runner import ClearConfig, _trial_path, load_done, trial_seed
+    from multigrasp.sim.clearing.scene import GENERATOR, shipped_digest
+
+    cfg = ClearConfig(urls={"5type": "http://x"}, out=str(tmp_path), systems=["5type"], trials=2)
+    scene = {"generator": GENERATOR}
+    for trial, digest in enumerate([shipped_digest(trial_seed(0, 0), 3, 10), "0123456789ab"]):
+        record = {"fingerprint": cfg.fingerprint(), "scene": scene, "scene_digest": digest}
+        path = _trial_path(cfg, "5type", trial)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(record))
+    assert list(load_done(cfg)) == [("5type", 0)]
+
+
 # ---- executor -----------------------------------------------------------------------------------
 def _cube_world(size=0.08, mass=0.3):
     from multigrasp.sim.clearing.executor import ClearingWorld
@@ -313,15 +377,16 @@ def test_config_errors_name_the_problem(server, tmp_path):
 
 
 def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_model_and_scenes(tmp_path):
-    from multigrasp.sim.clearing.runner import ClearConfig, load_done
-    from multigrasp.sim.clearing.scene import GENERATOR
+    from multigrasp.sim.clearing.runner import ClearConfig, load_done, trial_seed
+    from multigrasp.sim.clearing.scene import GENERATOR, shipped_digest
 
     cfg = ClearConfig(urls={"5type": "http://127.0.0.1:1"}, out=str(tmp_path), systems=["5type"], trials=3)
     (tmp_path / "trials").mkdir()
     scene = {"generator": GENERATOR}
+    table = shipped_digest(trial_seed(0, 0), 3, 10)  # trial 0 ran on the shipped table
     for trial, record in enumerate(
         [
-            {"fingerprint": cfg.fingerprint(), "model_id": "A", "scene": scene},
+            {"fingerprint": cfg.fingerprint(), "model_id": "A", "scene": scene, "scene_digest": table},
             {"fingerprint": "other", "model_id": "A", "scene": scene},
             {"fingerprint": cfg.fingerprint(), "model_id": "A", "scene": {}},  # an older scene generator
         ]

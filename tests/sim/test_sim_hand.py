@@ -204,11 +204,101 @@ def test_simulated_pinch_closes_to_its_pads_meeting_on_air():
                 local = [np.linalg.solve(links[-1], t)[:3] for t in tips]
                 gaps.append(local[1][0] - local[0][0] - SPEC.link_thickness)
         first = int(np.argmax(np.array(gaps) < 0.002))  # the pads arrive
-        assert first > 5 and np.all(np.diff(gaps[: first + 1]) < 0), gaps
+        # falling all the way (the pads pressing on each other jitter by < 0.1 mm)
+        assert first > 5 and np.all(np.diff(gaps[: first + 1]) < 1e-4), gaps
         # the distal joint's tracking lags while moving (tip leans in by < 4 mm), then settles
         assert min(gaps) > -0.004 and abs(gaps[-1]) < 5e-4, gaps
     finally:
         world.close()
+
+
+def _free_close(spec, mode: str, steps: int = 480) -> dict:
+    """Close the hand on nothing (parked far from the table) and record, every 8 steps, the
+    joint angles, the stages, the closest approach of two fingers and how far a distal link
+    reaches behind the palm face."""
+    from multigrasp.sim.hand import UnderactuatedClose
+
+    world = GraspWorld(spec, SimParams.fast(), render=False)
+    try:
+        h, p = world.hand, world.p
+        h.open(mode)
+        closer = UnderactuatedClose(h)
+        joints = [j for js in h.joints for j in js]
+        half = np.array([spec.link_thickness, spec.link_width, 0.0]) / 2
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (0.0, 1.0)])
+        out = {"q": [], "stage": [], "gap": [], "depth": []}
+        for k in range(steps):
+            touching, _ = world._touching()
+            closer.step(touching)
+            p.stepSimulation()
+            if k % 8:
+                continue
+            out["q"].append(np.array([s[0] for s in p.getJointStates(h.body, joints)]).reshape(-1, 3))
+            out["stage"].append(list(closer.stage))
+            gap = min(
+                (
+                    c[8]
+                    for a, b in ((0, 1), (0, 2), (1, 2))
+                    for la in h.joints[a]
+                    for lb in h.joints[b]
+                    for c in p.getClosestPoints(h.body, h.body, 0.01, la, lb)
+                ),
+                default=0.01,
+            )
+            out["gap"].append(gap)
+            links = h.link_poses()
+            inv = np.linalg.inv(links[-1])
+            deepest = 0.0
+            for js in h.joints:
+                m = inv @ links[js[-1]]
+                local = corners * (half + [0, 0, spec.link_lengths[-1]])
+                deepest = max(deepest, -float((local @ m[:3, :3].T + m[:3, 3])[:, 2].min()))
+            out["depth"].append(deepest)
+        return {k: np.array(v) for k, v in out.items()}
+    finally:
+        world.close()
+
+
+@pytest.mark.parametrize("gripper", ["robotiq_3f", "robotiq_3f_v3"])
+def test_a_free_close_follows_the_linkage_and_curls_in_front_of_the_palm(gripper):
+    """The real hand's free close (docs/gripper.md, Under-actuated close): joint_1 turns with
+    the distal joint coupled to it until the distal joint reaches its outer limit, then the
+    finger curls at joint_2 to 90°, the distal joint staying at its limit. The simulated one
+    used to let the distal pads lag 3.6° inward, and to curl joint_2 and joint_3 at once the
+    moment the stall detector saw the held joint_2 standing still, so the distal links ended
+    26 mm inside the palm."""
+    spec = load_gripper(gripper)
+    run = _free_close(spec, "basic", steps=720)
+    q, stage = run["q"], run["stage"]
+    stage0 = np.all(stage == 0, axis=1)
+    # stage 0: the distal tilt follows the linkage within 1° (v3: outward, to −3.8° in [J])
+    tilt = np.degrees(q[stage0].sum(-1))
+    want = np.degrees([[q1 + spec.distal_angle(q1, 0.0) for q1 in row] for row in q[stage0][..., 0]])
+    assert np.abs(tilt - want).max() < 1.0, (tilt - want).max()
+    if spec.distal_coupling is not None:
+        assert abs(tilt.min() - -3.8) < 1.0, tilt.min()
+    # the end: joint_1 at the linkage's stop, joint_2 at 90°, joint_3 at its outer limit
+    end = np.degrees(q[-1])
+    stop = spec.coupled_stop() or spec.joint_limits[0][1]
+    np.testing.assert_allclose(end[:, 0], np.degrees(stop), atol=1.0)
+    np.testing.assert_allclose(end[:, 1], np.degrees(spec.joint_limits[1][1]), atol=1.0)
+    np.testing.assert_allclose(end[:, 2], np.degrees(spec.joint_limits[2][0]), atol=1.0)
+    assert stage[-1].tolist() == [1, 1, 1]  # never the distal curl in free air
+    assert run["depth"].max() < 0.001  # no distal link behind the palm face
+
+
+@pytest.mark.parametrize("gripper", ["robotiq_3f", "robotiq_3f_v3"])
+def test_in_pinch_the_fingers_press_on_each_other_instead_of_passing_through(gripper):
+    """The hand collides with itself: over a pinch close B and C stay side by side and A's
+    pad stops on theirs (they overlapped by up to 3.9 and 5.1 mm when the URDF loaded without
+    self-collision), and pressing on each other is not a reason to curl."""
+    spec = load_gripper(gripper)
+    run = _free_close(spec, "pincher", steps=360)
+    gap = run["gap"]
+    assert gap.min() > -0.0025, gap.min()  # the pads arriving at speed sink in briefly
+    assert gap[-len(gap) // 4 :].min() > -0.001, gap  # then pressed on each other: within 1 mm
+    assert np.all(run["stage"] == 0)
+    np.testing.assert_allclose(run["q"][-1][:, 0], spec.stroke_limit("pincher"), atol=np.radians(3.0))
 
 
 def test_grasp_far_from_any_object_fails():

@@ -40,6 +40,11 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--card", action="store_true", help="write the dataset card from --out and exit")
     parser.add_argument("--card-json", default="data/dataset.json")
     parser.add_argument("--card-readme", default="data/README.md")
+    parser.add_argument(
+        "--card-strength",
+        default="bench/results/hand_strength.json",
+        help="bench/hand_strength.py results shown on the card (skipped if missing)",
+    )
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
 
@@ -56,7 +61,7 @@ def main(args: argparse.Namespace) -> int:
     log = lambda msg: print(msg, file=sys.stderr, flush=True)
     try:
         if args.card:
-            card = write_card(args.out, args.card_json, args.card_readme)
+            card = write_card(args.out, args.card_json, args.card_readme, args.card_strength)
             print(
                 json.dumps(
                     {

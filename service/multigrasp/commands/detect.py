@@ -15,6 +15,12 @@ camera frame). ``--table none`` says there is no table (a segmented object).
 ``--segments`` turns on object-aware candidates; ``--failed FILE`` sends recent failed grasps
 (a JSON list of ``{"pose", "type"}``, e.g. entries of an earlier ``grasps.json``'s ``grasps``,
 or such a file itself) so the service down-weights them (``multigrasp.history``).
+
+The list is distinct poses by default (each with its pose's other feasible types);
+``--per-type`` asks for every (pose, type) pair. ``--approach DX DY DZ DEG`` keeps only
+approaches within DEG of a world direction (``0 0 -1 30``: top-down), ``--tool-frame`` gives the
+robot's TCP in the palm frame so the table prints (and the JSON holds) the TCP pose to command.
+``--plot`` frames the grasps and the points around them, not the stray points of a real frame.
 """
 
 from __future__ import annotations
@@ -88,6 +94,33 @@ def configure(parser: argparse.ArgumentParser) -> None:
         metavar="FILE",
         help="JSON of recent failed grasps: a list of {pose, type} (as in a response's grasps), "
         '{"failures": [...]}, or a response whose grasps all failed',
+    )
+    parser.add_argument(
+        "--per-type",
+        action="store_true",
+        help="every feasible (pose, type) pair, the paper's list (default: distinct poses, best type each)",
+    )
+    parser.add_argument(
+        "--distinct",
+        type=float,
+        nargs=2,
+        metavar=("RADIUS_M", "ANGLE_DEG"),
+        help="two poses are the same grasp within this contact-point distance and frame angle "
+        "(server default 0.02 20)",
+    )
+    parser.add_argument(
+        "--approach",
+        type=float,
+        nargs=4,
+        metavar=("DX", "DY", "DZ", "DEG"),
+        help="only approaches within DEG of the world direction (DX, DY, DZ); 0 0 -1 30 = top-down",
+    )
+    parser.add_argument(
+        "--tool-frame",
+        type=float,
+        nargs="+",
+        metavar="V",
+        help="the robot's TCP in the palm frame: x y z qx qy qz qw, or 16 numbers of a row-major 4×4",
     )
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--timeout", type=float, default=60.0)
@@ -240,6 +273,7 @@ def main(args: argparse.Namespace) -> int:
         "target_box": None if args.target is None else (args.target[:3], args.target[3:]),
         "segments": True if args.segments else None,
         "failed_grasps": failed,
+        **_ranking_options(args),
     }
     try:
         with GraspClient(args.url, api_key=args.api_key, timeout=args.timeout) as client:
@@ -256,14 +290,36 @@ def main(args: argparse.Namespace) -> int:
     )
     for w in result.warnings:
         print(f"warning [{w.get('code')}]: {w.get('message')}", file=sys.stderr)
-    print(f"{'#':>3} {'type':<16} {'p':>6}   palm position (m)")
-    for g in result:
-        x, y, z = g.position
-        print(f"{g.id:>3} {g.type:<16} {g.probability:6.3f}   {x:+.3f} {y:+.3f} {z:+.3f}")
+    _print_table(result, tool=args.tool_frame is not None)
     if args.plot is not None:
         _plot(clouds, poses, result, args.plot)
         print(f"plot -> {args.plot}")
     return 0
+
+
+def _ranking_options(args: argparse.Namespace) -> dict:
+    """``--per-type``, ``--distinct``, ``--approach`` and ``--tool-frame`` as SDK options."""
+    out: dict = {"ranking": "per_type" if args.per_type else None}
+    if args.distinct is not None:
+        out["distinct_radius"], out["distinct_angle_deg"] = args.distinct
+    if args.approach is not None:
+        out["approach"] = (args.approach[:3], args.approach[3])
+    if args.tool_frame is not None:
+        if len(args.tool_frame) not in (7, 16):
+            raise SystemExit("--tool-frame takes 7 numbers (x y z qx qy qz qw) or 16 (a 4×4 row-major)")
+        tf = np.asarray(args.tool_frame)
+        out["tool_frame"] = tf.reshape(4, 4) if len(tf) == 16 else (tf[:3], tf[3:])
+    return out
+
+
+def _print_table(result, tool: bool) -> None:
+    """One line per grasp: type, probability, palm (or TCP) position, the pose's other feasible types."""
+    where = "TCP position (m)" if tool else "palm position (m)"
+    print(f"{'#':>3} {'type':<16} {'p':>6}   {where:<22} also feasible")
+    for g in result:
+        x, y, z = g.tool_matrix[:3, 3] if tool and g.tool_matrix is not None else g.position
+        also = ", ".join(f"{t} {p:.2f}" for t, p in g.alternatives())
+        print(f"{g.id:>3} {g.type:<16} {g.probability:6.3f}   {x:+.3f} {y:+.3f} {z:+.3f}   {also}")
 
 
 def _plot(clouds: list, poses: list[np.ndarray] | None, result, path: Path) -> None:

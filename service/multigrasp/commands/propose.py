@@ -135,12 +135,17 @@ def main(args: argparse.Namespace) -> int:
     names = spec.type_names
     feas = prop.feasibility
     cands = prop.candidates
+    placed = prop.placement
     rows = []
     for i in range(len(cands)):
         r = cands.rotations[i]
         reasons = {}
         for t, name in enumerate(names):
             why = []
+            if placed is not None and not placed.types[i, t]:
+                # no depth clears the table/obstacles, or this type sits on another row
+                moved = np.isfinite(placed.backoff[placed.source[i], t])
+                why.append("placed_on_another_row" if moved else "no_placement")
             if feas.cloud_collision[i, t]:
                 why.append("cloud_collision")
             if not feas.enough_points[i, t]:
@@ -155,6 +160,8 @@ def main(args: argparse.Namespace) -> int:
         rows.append(
             {
                 "index": i,
+                "candidate": int(placed.source[i]) if placed is not None else i,
+                "backoff": float(cands.backoff[i]) if cands.backoff is not None else 0.0,
                 "position": cands.positions[i].tolist(),
                 "rotation": r.tolist(),
                 "quaternion": Rotation.from_matrix(r).as_quat().tolist(),

@@ -1,5 +1,5 @@
 """Reported outcomes as training examples: ``multigrasp outcomes export --out DIR`` writes them,
-``multigrasp train --data DIR`` reads them (:func:`load_examples`, via ``train.dataset``).
+``multigrasp train --data DIR`` reads them (:func:`read_examples`, via ``train.dataset.load_examples``).
 
 One example per executed grasp: the crop the network scored (N×3, gripper frame, float16 as
 stored), and a label row over the gripper's grasp types where the *executed* type is 1
@@ -135,10 +135,11 @@ def export_examples(
     return meta
 
 
-def load_examples(data: str | Path, n_points: int):
-    """A :class:`multigrasp.train.dataset.CropDataset` of every example file in ``data``."""
-    from multigrasp.train.dataset import CropDataset
-
+def read_examples(data: str | Path, n_points: int) -> dict[str, Any]:
+    """Every example file in ``data``, concatenated: ``crops``, ``labels``, ``object_id``,
+    ``sample`` (numbered apart per file), ``type_names``, ``gripper_hash``, ``hash`` (of
+    the files' hashes) and ``files``. ``multigrasp.train.dataset.load_examples`` makes the
+    trainer's dataset of it."""
     paths = example_files(data)
     if not paths:
         raise InputError(
@@ -146,37 +147,38 @@ def load_examples(data: str | Path, n_points: int):
         )
     parts, metas, base = [], [], 0
     for p in paths:
-        with np.load(p, allow_pickle=False) as z:
-            meta = json.loads(str(z["meta"]))
-            if meta.get("format") != FORMAT or meta.get("format_version") != FORMAT_VERSION:
-                raise InputError(
-                    f"{p} is not a multigrasp outcome-example file of version {FORMAT_VERSION}", field="data"
-                )
-            if meta["n_points"] != n_points:
-                raise InputError(
-                    f"{p} holds crops of {meta['n_points']} points; the model takes {n_points} "
-                    "(export outcomes served by a model of this input size)",
-                    field="data",
-                )
-            parts.append({k: z[k] for k in ("crops", "labels", "object_id", "sample")})
-            parts[-1]["sample"] = parts[-1]["sample"] + base
-            base = int(parts[-1]["sample"].max(initial=base - 1)) + 1
-            metas.append(meta)
+        part, meta = _read_example_file(p, n_points)
+        part["sample"] = part["sample"] + base
+        base = int(part["sample"].max(initial=base - 1)) + 1
+        parts.append(part)
+        metas.append(meta)
     first = metas[0]
     for p, m in zip(paths, metas, strict=True):
         if m["type_names"] != first["type_names"] or m["gripper_hash"] != first["gripper_hash"]:
             raise InputError(
                 f"{p} was exported for another gripper or type list than {paths[0]}", field="data"
             )
-    h = hashlib.sha256("".join(m["hash"] for m in metas).encode()).hexdigest()[:16]
-    return CropDataset(
-        np.concatenate([q["crops"] for q in parts]),
-        np.concatenate([q["labels"] for q in parts]),
-        np.concatenate([q["object_id"] for q in parts]).astype(str),
-        np.concatenate([q["sample"] for q in parts]),
-        list(first["type_names"]),
-        str(first["gripper_hash"]),
-        h,
-        [p.name for p in paths],
-        {},
-    )
+    return {
+        **{k: np.concatenate([q[k] for q in parts]) for k in ("crops", "labels", "object_id", "sample")},
+        "type_names": list(first["type_names"]),
+        "gripper_hash": str(first["gripper_hash"]),
+        "hash": hashlib.sha256("".join(m["hash"] for m in metas).encode()).hexdigest()[:16],
+        "files": [p.name for p in paths],
+    }
+
+
+def _read_example_file(path: Path, n_points: int) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """One example file's arrays and meta, refused when of another format or crop size."""
+    with np.load(path, allow_pickle=False) as z:
+        meta = json.loads(str(z["meta"]))
+        if meta.get("format") != FORMAT or meta.get("format_version") != FORMAT_VERSION:
+            raise InputError(
+                f"{path} is not a multigrasp outcome-example file of version {FORMAT_VERSION}", field="data"
+            )
+        if meta["n_points"] != n_points:
+            raise InputError(
+                f"{path} holds crops of {meta['n_points']} points; the model takes {n_points} "
+                "(export outcomes served by a model of this input size)",
+                field="data",
+            )
+        return {k: z[k] for k in ("crops", "labels", "object_id", "sample")}, meta

@@ -12,10 +12,15 @@ An outcome report is the opposite: it is committed before it is acknowledged, so
 acknowledged outcome survives ``kill -9``. A served record still in the queue when the
 process is killed is lost — its request can then no longer be reported on (404), which the
 robot learns at once; nothing it was told was stored is ever missing.
+
+Why a thread pool of its own (``MULTIGRASP_OUTCOMES_THREADS``) for the routes' database work,
+and an awaited grace instead of a sleeping thread: a flood of reports to unknown ids must
+cost the rest of the service a few short queries, not the event loop's shared threads.
 """
 
 from __future__ import annotations
 
+import asyncio
 import contextvars
 import hashlib
 import io
@@ -25,9 +30,11 @@ import threading
 import time
 import uuid
 from collections import deque
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 
@@ -42,13 +49,18 @@ from multigrasp.outcomes.store import (
     utcnow,
 )
 
+if TYPE_CHECKING:
+    from multigrasp.service.engine import Served
+
 log = logging.getLogger("multigrasp.outcomes")
+T = TypeVar("T")
 
 # True while the request being handled brought its own X-Request-ID (set by api.TraceOrigin):
 # then the stored id is a fresh UUID4, because a caller-chosen id may be guessable
 client_chose_id: contextvars.ContextVar[bool] = contextvars.ContextVar("client_chose_id", default=False)
 _HEX32 = re.compile(r"^[0-9a-f]{32}$")
 BATCH = 64
+GRACE_S = 0.25  # another worker's writer commits a served record within milliseconds
 POSE_KEYS = ("pose", "pregrasp", "contact_point", "approach", "closing", "axis", "candidate_index")
 
 
@@ -66,13 +78,10 @@ class _Job:
 
     id: str
     created_at: Any
-    trace_id: str | None
-    engine: Any
-    request: Any
-    grasps: list[dict]
+    served: Served
+    grasps: list[dict]  # the response's grasps (the engine moves them out of the response after)
     crops: np.ndarray | None
-    arrays: list[np.ndarray] | None
-    arrays_seen: list[int]
+    store_clouds: bool
     record: ServedRecord | None = None
 
 
@@ -151,6 +160,15 @@ class OutcomeService:
         self._thread: threading.Thread | None = None
         self._ready_lock = threading.Lock()
         self._next_prune = 0.0
+        self._io: ThreadPoolExecutor | None = None
+
+    async def call(self, fn: Callable[..., T], *args: Any) -> T:
+        """``fn(*args)`` in the outcome routes' own bounded pool (database work off the loop)."""
+        if self._io is None:
+            self._io = ThreadPoolExecutor(
+                self.settings.outcomes_threads, thread_name_prefix="multigrasp-outcomes-io"
+            )
+        return await asyncio.get_running_loop().run_in_executor(self._io, fn, *args)
 
     @property
     def enabled(self) -> bool:
@@ -172,6 +190,8 @@ class OutcomeService:
 
     def close(self, timeout: float = 10.0) -> None:
         """Stop the writer after it has written what is queued (up to ``timeout``)."""
+        if self._io is not None:
+            self._io.shutdown(wait=True)
         if self._thread is None:
             return
         self.flush(timeout)
@@ -222,51 +242,26 @@ class OutcomeService:
             self._mark(True)
             log.info("outcome store schema ready", extra={"revision": rev})
 
-    # ---------------------------------------------------------------- the request hook
-    def on_served(
-        self,
-        engine: Any,
-        request: Any,
-        arrays: list[np.ndarray],
-        result: Any,
-        out: dict,
-        request_id: str | None,
-    ) -> None:
-        """Called by the engine with every answered detection (request thread): queue its
-        record and put ``outcome_id`` into the response."""
-        t0 = time.perf_counter()
-        if not self.enabled or self._thread is None:
-            return
-        trace = request_id or None
+    # ---------------------------------------------------------- the answered-request subscriber
+    def on_served(self, served: Served) -> dict[str, str | None]:
+        """A subscriber of answered requests (request thread): queue the record and return
+        the response's ``outcome_id`` (``None`` when the queue is full)."""
+        trace = served.request_id or None
         rid = trace if trace and _HEX32.match(trace) and not client_chose_id.get() else uuid.uuid4().hex
-        prop = result.proposal
-        crops = None
-        if result.grasps:
-            want = np.fromiter((g.candidate_index for g in result.grasps), np.int64, len(result.grasps))
-            rows = np.searchsorted(prop.crop_index, want)
-            if (rows < len(prop.crop_index)).all() and (
-                prop.crop_index[np.minimum(rows, len(prop.crop_index) - 1)] == want
-            ).all():
-                crops = prop.crops[rows].astype(np.float16)
         job = _Job(
             rid,
             utcnow(),
-            trace,
-            engine,
-            request,
-            out["grasps"],
-            crops,
-            list(arrays) if self.settings.store_clouds else None,
-            [len(a) for a in arrays],
+            served,
+            served.response["grasps"],
+            _served_crops(served.result),
+            self.settings.store_clouds,
         )
         with self._cv:
-            if len(self._queue) >= self.settings.outcomes_queue:
-                accepted = False
-            else:
+            accepted = len(self._queue) < self.settings.outcomes_queue
+            if accepted:
                 self._queue.append(job)
                 self._pending.add(rid)
                 self._cv.notify()
-                accepted = True
         if accepted:
             self.metrics.queue.inc()
         else:
@@ -275,72 +270,39 @@ class OutcomeService:
                 "outcome record queue full: this request cannot be reported on",
                 extra={"queued": len(self._queue)},
             )
-        out["outcome_id"] = rid if accepted else None
-        out["timings_ms"]["store"] = (time.perf_counter() - t0) * 1e3
+        return {"outcome_id": rid if accepted else None}
 
     def _to_record(self, job: _Job) -> ServedRecord:
-        eng = job.engine
-        req = job.request
-        options = req.model_dump(mode="json", exclude={"clouds", "target"})
-        options["clouds"] = [
-            {
-                "camera_pose": c.camera_pose
-                if c.camera_pose is None or isinstance(c.camera_pose, list)
-                else c.camera_pose.model_dump(),
-                "frame_id": c.frame_id,
-                "points": int(n),
-            }
-            for c, n in zip(req.clouds, job.arrays_seen, strict=False)
+        served = job.served
+        options = _request_options(served)
+        n_points = served.n_points if job.crops is None else int(job.crops.shape[1])
+        grasps = [
+            ServedGrasp(
+                grasp_id=int(g["id"]),
+                type=g["type"],
+                type_index=int(g["type_index"]),
+                probability=float(g["probability"]),
+                probabilities=dict(g["probabilities"]),
+                pose=_compact_pose(g),
+                crop=job.crops[i].tobytes() if job.crops is not None else None,
+                crop_points=n_points,
+            )
+            for i, g in enumerate(job.grasps)
         ]
-        if req.target is not None:
-            options["target"] = (
-                {"box": req.target.box.model_dump()}
-                if req.target.box is not None
-                else {"mask_points": [int(sum(m)) for m in req.target.mask]}
-            )
-        else:
-            options["target"] = None
-        n_points = eng.scorer.n_points if job.crops is None else int(job.crops.shape[1])
-        grasps = []
-        for i, g in enumerate(job.grasps):
-            crop = job.crops[i].tobytes() if job.crops is not None else None
-            grasps.append(
-                ServedGrasp(
-                    grasp_id=int(g["id"]),
-                    type=g["type"],
-                    type_index=int(g["type_index"]),
-                    probability=float(g["probability"]),
-                    probabilities=dict(g["probabilities"]),
-                    pose=_compact_pose(g),
-                    crop=crop,
-                    crop_points=n_points,
-                )
-            )
         clouds, n_cloud = None, 0
-        if job.arrays is not None:
-            buf = io.BytesIO()
-            named = {f"points_{i}": np.asarray(a, np.float32) for i, a in enumerate(job.arrays)}
-            for i, c in enumerate(options["clouds"]):
-                pose = c["camera_pose"]
-                named[f"camera_pose_{i}"] = (
-                    np.eye(4)
-                    if pose is None
-                    else np.asarray(pose)
-                    if isinstance(pose, list)
-                    else _pose_matrix(pose)
-                )
-            np.savez_compressed(buf, **named)
-            clouds, n_cloud = buf.getvalue(), int(sum(len(a) for a in job.arrays))
+        if job.store_clouds:
+            clouds, n_cloud = _clouds_npz(served.arrays, options["clouds"]), int(sum(map(len, served.arrays)))
+        spec = served.spec
         return ServedRecord(
             id=job.id,
             created_at=job.created_at,
-            trace_id=job.trace_id,
-            model_name=eng.model_ref["name"],
-            model_version=eng.model_ref["version"],
+            trace_id=served.request_id or None,
+            model_name=served.model["name"],
+            model_version=served.model["version"],
             model_hash=self.model_hash,
-            gripper_name=eng.spec.name,
-            gripper_hash=eng.spec.hash,
-            type_names=list(eng.spec.type_names),
+            gripper_name=spec.name,
+            gripper_hash=spec.hash,
+            type_names=list(spec.type_names),
             options=options,
             grasps=grasps,
             clouds=clouds,
@@ -428,25 +390,94 @@ class OutcomeService:
         return True
 
     # -------------------------------------------------------------------------- reports
-    def report(self, request_id: str, entries: list[dict]) -> ReportResult:
-        """Commit outcomes before answering. A request still in this worker's queue is
-        written first; one served by another worker moments ago gets a short grace."""
+    async def report(self, request_id: str, entries: list[dict]) -> ReportResult:
+        """Commit outcomes before answering, the database work in :meth:`call`'s pool. A
+        request still in this worker's queue is written first; one served by another worker
+        moments ago gets a short grace, awaited without holding a thread."""
+        result = await self.call(self._report_here, request_id, entries)
+        if result is None:
+            await asyncio.sleep(GRACE_S)
+            result = await self.call(self.store.report, request_id, entries)
+        self._count(result)
+        return result
+
+    def _report_here(self, request_id: str, entries: list[dict]) -> ReportResult | None:
+        """The report, if this worker's store knows the request (after writing it out of this
+        worker's queue); ``None`` for a request this worker has not served."""
         self.ensure_ready()
         try:
-            result = self.store.report(request_id, entries)
+            return self.store.report(request_id, entries)
         except NotFound:
-            if request_id in self._pending:
-                if not self.flush(self.settings.outcomes_db_timeout_s):
-                    raise StoreUnavailable("the served request is still waiting for the database") from None
-            else:
-                time.sleep(0.25)  # another worker's writer commits within milliseconds
-            result = self.store.report(request_id, entries)
+            if request_id not in self._pending:
+                return None
+        if not self.flush(self.settings.outcomes_db_timeout_s):
+            raise StoreUnavailable("the served request is still waiting for the database") from None
+        return self.store.report(request_id, entries)
+
+    def served(self, request_id: str) -> dict | None:
+        """What was served and reported for one request (written out of the queue first)."""
+        self.ensure_ready()
+        if request_id in self._pending:
+            self.flush(self.settings.outcomes_db_timeout_s)
+        return self.store.served(request_id)
+
+    def _count(self, result: ReportResult) -> None:
         for o in result.outcomes:
             if o["new"]:
                 label = "success" if o["success"] else "failure"
                 self.metrics.outcomes.labels(o["type"], label).inc()
                 self.metrics.predicted.labels(o["type"], label).observe(o["probability"])
-        return result
+
+
+def _served_crops(result: Any) -> np.ndarray | None:
+    """The returned grasps' crops (float16), or ``None`` when one of them has no crop."""
+    prop = result.proposal
+    if not result.grasps:
+        return None
+    want = np.fromiter((g.candidate_index for g in result.grasps), np.int64, len(result.grasps))
+    rows = np.searchsorted(prop.crop_index, want)
+    if (rows < len(prop.crop_index)).all() and (
+        prop.crop_index[np.minimum(rows, len(prop.crop_index) - 1)] == want
+    ).all():
+        return prop.crops[rows].astype(np.float16)
+    return None
+
+
+def _request_options(served: Served) -> dict[str, Any]:
+    """The request's options as stored: clouds by pose, frame and size, targets by extent."""
+    req = served.request
+    options = req.model_dump(mode="json", exclude={"clouds", "target"})
+    options["clouds"] = [
+        {
+            "camera_pose": c.camera_pose
+            if c.camera_pose is None or isinstance(c.camera_pose, list)
+            else c.camera_pose.model_dump(),
+            "frame_id": c.frame_id,
+            "points": len(a),
+        }
+        for c, a in zip(req.clouds, served.arrays, strict=False)
+    ]
+    if req.target is None:
+        options["target"] = None
+    elif req.target.box is not None:
+        options["target"] = {"box": req.target.box.model_dump()}
+    else:
+        options["target"] = {"mask_points": [int(sum(m)) for m in req.target.mask]}
+    return options
+
+
+def _clouds_npz(arrays: list[np.ndarray], clouds: list[dict]) -> bytes:
+    """The request's clouds and camera poses as one compressed npz (``points_i``, ``camera_pose_i``)."""
+    named = {f"points_{i}": np.asarray(a, np.float32) for i, a in enumerate(arrays)}
+    for i, c in enumerate(clouds):
+        pose = c["camera_pose"]
+        if pose is None:
+            named[f"camera_pose_{i}"] = np.eye(4)
+        else:
+            named[f"camera_pose_{i}"] = np.asarray(pose) if isinstance(pose, list) else _pose_matrix(pose)
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **named)
+    return buf.getvalue()
 
 
 def _compact_pose(grasp: dict) -> dict:

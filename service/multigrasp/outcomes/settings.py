@@ -3,7 +3,7 @@
 Why a settings class of its own: storage is an optional part of the service with its own
 knobs, and the CLI (``multigrasp outcomes …``) must find the same database as the service
 without loading a model (the service's :class:`~multigrasp.service.settings.Settings`
-insists on a readable model file).
+insists on a readable model file, and carries this class as ``settings.outcomes``).
 
 Storage is off unless ``MULTIGRASP_OUTCOMES=true`` or ``MULTIGRASP_OUTCOMES_URL`` is set.
 The default database is the SQLite file ``<data dir>/outcomes.sqlite3``; the data directory
@@ -19,7 +19,7 @@ from pathlib import Path
 from pydantic import Field, ValidationError, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from multigrasp.service.settings import invalid_variables
+from multigrasp.envsettings import ENV_PREFIX, invalid_variables
 
 DB_FILE = "outcomes.sqlite3"
 
@@ -33,7 +33,7 @@ def default_data_dir() -> Path:
 class OutcomeSettings(BaseSettings):
     """Where outcomes are stored, what is kept, and for how long."""
 
-    model_config = SettingsConfigDict(env_prefix="MULTIGRASP_", extra="ignore", frozen=True)
+    model_config = SettingsConfigDict(env_prefix=ENV_PREFIX, extra="ignore", frozen=True)
 
     outcomes: bool | None = Field(
         None,
@@ -63,6 +63,12 @@ class OutcomeSettings(BaseSettings):
     outcomes_max_entries: int = Field(1000, ge=1, description="outcomes in one report, at most")
     outcomes_db_timeout_s: float = Field(5.0, gt=0, le=120, description="connect / lock / statement timeout")
     outcomes_retry_after_s: int = Field(5, ge=1, description="Retry-After of a 503 when the database is down")
+    outcomes_threads: int = Field(
+        4,
+        ge=1,
+        le=64,
+        description="threads for the outcome routes' database work, apart from every other route's",
+    )
 
     @field_validator("outcomes_url", mode="before")
     @classmethod

@@ -3,25 +3,16 @@
 Why these figures: a success rate alone cannot say whether the model is *right* about its
 grasps; the Brier score (mean (p − y)²) and the 10-bin reliability table (mean predicted
 probability against the observed success rate in each bin) show whether "0.8" means 80 %.
-The interval is Wilson's score interval (``scipy.stats.binomtest``), which stays inside
-[0, 1] and is honest for the handful of outcomes a new type has.
+The interval is Wilson's score interval (:func:`multigrasp.intervals.wilson`), which stays
+inside [0, 1] and is honest for the handful of outcomes a new type has.
 """
 
 from __future__ import annotations
 
 from typing import Any
 
+from multigrasp.intervals import wilson
 from multigrasp.outcomes.store import BINS
-
-
-def wilson(k: int, n: int, level: float = 0.95) -> list[float] | None:
-    """Wilson score interval of k successes in n trials (None for n = 0)."""
-    if n <= 0:
-        return None
-    from scipy.stats import binomtest
-
-    ci = binomtest(int(k), int(n)).proportion_ci(confidence_level=level, method="wilson")
-    return [float(ci.low), float(ci.high)]
 
 
 def _type_block(bins: dict[int, dict]) -> dict[str, Any]:

@@ -29,6 +29,16 @@ Why pure functions on bytes: the body is already bounded by the size-limit middl
 parsing in memory is safe, nothing is spooled to disk (request data never touches the disk),
 and the decoders can be property-tested without a server.
 
+Memory is bounded by the limits, not by what a body declares (:class:`DecodeBudget`): the
+cloud count is checked before any cloud is decoded, and every decoder compares the sizes its
+header declares (PNG IHDR width × height and bit depth, PointCloud2 height × width, ``.npy``,
+PLY and PCD headers, a ``binary_compressed`` PCD's raw size) with what is *left* of the
+request's budget — ``max_points`` points over all clouds, ``INFLATE_BYTES_PER_POINT`` ×
+``max_points`` bytes inflated from compressed data — before it allocates. JSON and msgpack
+may hold at most ``max_points`` + ``EXTRA_CONTAINERS`` arrays and objects (counted before the
+JSON parser runs, and by msgpack's hooks as it builds them), and msgpack lengths are bounded by
+the body. The peak of one request is documented in the service README ("Memory").
+
 Status codes: a body that cannot be parsed is 400 (:class:`DecodeError`), too many bytes or
 points 413 (:class:`TooLarge`), an unknown content type 415 (:class:`UnsupportedMediaType`);
 arrays of the wrong shape are 422 (:class:`multigrasp.errors.InputError`).
@@ -43,8 +53,11 @@ import json
 from typing import Any
 
 import numpy as np
+from pydantic import BaseModel, TypeAdapter, ValidationError
 
+from multigrasp import cloud_io, depth, organised, pointcloud2
 from multigrasp.errors import InputError
+from multigrasp.service.schemas import DepthScale, Intrinsics, PointCloud2In
 
 JSON_TYPES = ("application/json",)
 MSGPACK_TYPES = ("application/msgpack", "application/x-msgpack", "application/vnd.msgpack")
@@ -77,22 +90,64 @@ def media_type(content_type: str | None) -> str:
     return (content_type or "").split(";", 1)[0].strip().lower()
 
 
+INFLATE_BYTES_PER_POINT = 32  # compressed images and PCDs may inflate to this × max_points bytes
+EXTRA_CONTAINERS = 100_000  # JSON / msgpack arrays and objects beyond one per point
+
+
+class DecodeBudget:
+    """What one request may still decode into: points over all its clouds, and bytes inflated
+    from compressed data. Each decoder checks the sizes its header declares against what is
+    left *before* allocating, and the points it produced are then taken from the budget."""
+
+    def __init__(self, max_points: int, max_clouds: int | None = None):
+        self.max_points, self.max_clouds = max_points, max_clouds
+        self.points_left = max_points
+        self.bytes_left = INFLATE_BYTES_PER_POINT * max_points
+
+    def check_clouds(self, n: int) -> None:
+        if self.max_clouds is not None and n > self.max_clouds:
+            raise TooLarge(
+                f"{n} clouds; the limit is {self.max_clouds} (MULTIGRASP_MAX_CLOUDS)", field="clouds"
+            )
+
+    def check_points(self, n: int, field: str) -> None:
+        if n > self.points_left:
+            used = self.max_points - self.points_left
+            raise TooLarge(
+                f"{n} points here{f' after {used} in the clouds before' if used else ''}; the limit is "
+                f"{self.max_points} per request (voxel-downsample on the robot side or raise MULTIGRASP_MAX_POINTS)",
+                field=field,
+            )
+
+    def take(self, points: np.ndarray, field: str, inflated: int = 0) -> np.ndarray:
+        self.check_points(len(points), field)
+        self.points_left -= len(points)
+        self.bytes_left = max(0, self.bytes_left - inflated)
+        return points
+
+    @property
+    def max_containers(self) -> int:
+        return self.max_points + EXTRA_CONTAINERS
+
+
 def decode_request(
-    content_type: str | None, body: bytes, max_points: int
+    content_type: str | None, body: bytes, max_points: int, max_clouds: int | None = None
 ) -> tuple[dict[str, Any], list[np.ndarray]]:
     """Split a body into the options dict (clouds without ``points``) and the point arrays.
 
     The dict is ready for :class:`multigrasp.service.schemas.GraspRequest`; the i-th array
-    belongs to ``clouds[i]``. Raises a :class:`RequestError` naming the field."""
+    belongs to ``clouds[i]``. ``max_points`` (all clouds together) and ``max_clouds`` bound
+    what is decoded (:class:`DecodeBudget`). Raises a :class:`RequestError` naming the field."""
     kind = media_type(content_type)
+    budget = DecodeBudget(max_points, max_clouds)
     if kind in JSON_TYPES or kind.endswith("+json"):
-        payload = _loads_json(body, "body")
-        arrays = _inline_points(payload, max_points)
+        payload = _loads_json(body, "body", budget)
+        arrays = _inline_points(payload, budget)
     elif kind in MSGPACK_TYPES:
-        payload = _loads_msgpack(body)
-        arrays = _inline_points(payload, max_points)
+        payload = _loads_msgpack(body, budget)
+        arrays = _inline_points(payload, budget)
     elif kind == MULTIPART_TYPE:
-        payload, arrays = _multipart(content_type or "", body, max_points)
+        payload, arrays = _multipart(content_type or "", body, budget)
     elif not kind:
         raise UnsupportedMediaType(
             "missing Content-Type: send application/json, multipart/form-data or application/msgpack",
@@ -104,18 +159,49 @@ def decode_request(
             "(a `request` JSON part + `cloud` .npy/.ply/.pcd files) or application/msgpack",
             field="Content-Type",
         )
-    total = sum(len(a) for a in arrays)
-    if total > max_points:
-        raise TooLarge(
-            f"{total} points in this request; the limit is {max_points} "
-            "(voxel-downsample on the robot side or raise MULTIGRASP_MAX_POINTS)",
-            field="clouds",
-        )
     return payload, arrays
 
 
+def _too_many_containers(n: int, budget: DecodeBudget, field: str) -> TooLarge:
+    return TooLarge(
+        f"{n} arrays and objects in the {field}; at most {budget.max_containers} (one per point, "
+        f"MULTIGRASP_MAX_POINTS, + {EXTRA_CONTAINERS}): send points as base64 {{data, shape, dtype}} or .npy",
+        field=field,
+    )
+
+
+def _translate(exc: InputError) -> RequestError:
+    """A core decoder's :class:`InputError` as the HTTP error its ``code`` says (413 for
+    ``too_large``, 400 for ``decode_error``, else 422)."""
+    kind = {"too_large": TooLarge, "decode_error": DecodeError}.get(exc.code, RequestError)
+    return kind(exc.message, field=exc.field)
+
+
+def _validated(adapter: type[BaseModel] | TypeAdapter, value: Any, field: str) -> Any:
+    """``value`` through the request schema's own model (strict types, limits), before the
+    decoder reads the data it describes; the first problem as a 422 naming the field."""
+    try:
+        if isinstance(adapter, TypeAdapter):
+            return adapter.validate_python(value)
+        return adapter.model_validate(value)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in first.get("loc", ()))
+        raise RequestError(
+            str(first.get("msg", "invalid value")).removeprefix("Value error, "), field + path
+        ) from None
+
+
+_DEPTH_SCALE = TypeAdapter(DepthScale)
+
+
 # ---------------------------------------------------------------------------- JSON / msgpack
-def _loads_json(body: bytes | str, field: str) -> Any:
+def _loads_json(body: bytes | str, field: str, budget: DecodeBudget | None = None) -> Any:
+    if budget is not None:
+        raw = body.encode() if isinstance(body, str) else body
+        containers = raw.count(b"[") + raw.count(b"{")
+        if containers > budget.max_containers:
+            raise _too_many_containers(containers, budget, field)
     try:
         return json.loads(body)
     except (ValueError, UnicodeDecodeError) as exc:
@@ -124,21 +210,54 @@ def _loads_json(body: bytes | str, field: str) -> Any:
         raise DecodeError("JSON nested too deeply", field=field) from None
 
 
-def _loads_msgpack(body: bytes) -> Any:
+_MSGPACK_WHY = {
+    "StackError": "nested too deeply",
+    "ExtraData": "extra bytes after the object",
+    "OutOfData": "truncated: the data ends inside an object",
+    "FormatError": "a byte that starts no msgpack object",
+}
+
+
+def _loads_msgpack(body: bytes, budget: DecodeBudget) -> Any:
     import msgpack
 
+    seen = [0]
+
+    def counted(value: Any) -> Any:  # called once per array / map as msgpack builds it
+        seen[0] += 1
+        if seen[0] > budget.max_containers:
+            raise _too_many_containers(seen[0], budget, "body")
+        return value
+
+    n = len(body)
     try:
-        return msgpack.unpackb(body, raw=False, strict_map_key=True)
+        return msgpack.unpackb(
+            body,
+            raw=False,
+            strict_map_key=True,
+            list_hook=counted,
+            object_hook=counted,
+            max_str_len=n,
+            max_bin_len=n,
+            max_array_len=n,
+            max_map_len=n // 2,
+            max_ext_len=n,
+        )
+    except TooLarge:
+        raise
     except Exception as exc:  # msgpack raises several unrelated types for bad bytes  # noqa: BLE001
-        raise DecodeError(f"not valid msgpack ({type(exc).__name__}: {exc})", field="body") from None
+        name = type(exc).__name__
+        why = _MSGPACK_WHY.get(name) or depth._reason(exc)
+        raise DecodeError(f"not valid msgpack ({why})", field="body") from None
 
 
-def _clouds(payload: Any) -> list[Any]:
+def _clouds(payload: Any, budget: DecodeBudget) -> list[Any]:
     if not isinstance(payload, dict):
         raise InputError("the request must be an object with a `clouds` list", field="body")
     clouds = payload.get("clouds")
     if not isinstance(clouds, list) or not clouds:
         raise InputError("`clouds` must be a non-empty list of {points, camera_pose}", field="clouds")
+    budget.check_clouds(len(clouds))
     return clouds
 
 
@@ -200,21 +319,22 @@ def cloud_kind(entry: Any, i: int, inline: bool = True) -> str:
     return kind
 
 
-def _inline_points(payload: Any, max_points: int | None = None) -> list[np.ndarray]:
+def _inline_points(payload: Any, budget: DecodeBudget) -> list[np.ndarray]:
     """Pop each cloud's data (``points``, ``depth``, ``pointcloud2.data``) out of the payload
     and decode it to an array."""
     arrays = []
-    for i, cloud in enumerate(_clouds(payload)):
+    for i, cloud in enumerate(_clouds(payload, budget)):
         kind = cloud_kind(cloud, i)
         if kind == "points":
-            arrays.append(points_from_value(cloud.pop("points"), f"clouds[{i}].points"))
+            field = f"clouds[{i}].points"
+            arrays.append(budget.take(points_from_value(cloud.pop("points"), field, budget), field))
         elif kind == "depth":
             raw = _blob(cloud.pop("depth"), f"clouds[{i}].depth", "a PNG or .npy depth image")
-            arrays.append(depth_points(raw, cloud, i, f"clouds[{i}].depth", max_points))
+            arrays.append(depth_points(raw, cloud, i, f"clouds[{i}].depth", budget))
         else:
             layout = cloud["pointcloud2"]
             raw = _blob(layout.pop("data"), f"clouds[{i}].pointcloud2.data", "msg.data", wrapped=False)
-            arrays.append(pointcloud2_points(layout, raw, i, max_points))
+            arrays.append(pointcloud2_points(layout, raw, i, budget))
     return arrays
 
 
@@ -235,61 +355,75 @@ def _blob(value: Any, field: str, what: str, wrapped: bool = True) -> bytes:
         raise DecodeError("is not valid base64 (standard alphabet, padded)", field=field) from None
 
 
-def depth_points(raw: bytes, entry: dict[str, Any], i: int, field: str, max_points: int | None) -> np.ndarray:
+def depth_points(
+    raw: bytes, entry: dict[str, Any], i: int, field: str, budget: DecodeBudget | int | None
+) -> np.ndarray:
     """A depth image's bytes + the entry's intrinsics / depth_scale → (H·W)×3 camera-frame
-    points (NaN rows where the depth is invalid). Unreadable bytes are 400, a wrong image or
-    intrinsics 422, an image over the point limit 413."""
-    from multigrasp import depth
-
-    intr = depth.parse_intrinsics(entry.get("intrinsics"), f"clouds[{i}].intrinsics")
+    points (NaN rows where the depth is invalid). The intrinsics and depth_scale pass the
+    request schema's models first (types, limits), the core checks their meaning
+    (:func:`multigrasp.depth.parse_intrinsics`, :func:`multigrasp.depth.backproject`).
+    Unreadable bytes are 400, a wrong image or intrinsics 422, an image over the budget 413."""
+    budget = _as_budget(budget)
+    where = f"clouds[{i}]"
+    _validated(Intrinsics, entry.get("intrinsics"), f"{where}.intrinsics")
     scale = entry.get("depth_scale")
-    if scale is not None and (
-        isinstance(scale, bool)
-        or not isinstance(scale, (int, float))
-        or not scale > 0
-        or not np.isfinite(scale)
-    ):
-        raise InputError(
-            "must be a positive number: metres per depth unit (0.001 for millimetres)",
-            f"clouds[{i}].depth_scale",
-        )
+    if scale is not None:
+        scale = _validated(_DEPTH_SCALE, scale, f"{where}.depth_scale")
     try:
-        image = depth.read_depth_bytes(raw, field, max_pixels=max_points)
-        depth.check_size(image.shape, intr, f"clouds[{i}].intrinsics")
-        points = depth.backproject(image, intr, scale, field)
-    except depth.UndecodableImage as exc:
-        raise DecodeError(exc.message, field=exc.field) from None
-    except depth.TooManyPixels as exc:
-        raise TooLarge(exc.message, field=exc.field) from None
-    except InputError:
-        raise
+        intr = depth.parse_intrinsics(entry.get("intrinsics"), f"{where}.intrinsics")
+        image = depth.read_depth_bytes(raw, field, budget.points_left, budget.bytes_left)
+        points = depth.backproject(image, intr, scale, field, f"{where}.intrinsics", f"{where}.depth_scale")
+    except InputError as exc:
+        raise _translate(exc) from None
     except Exception as exc:  # noqa: BLE001 - a malformed image must be a 400, never a 500
-        raise DecodeError(f"cannot read the depth image ({type(exc).__name__}: {exc})", field=field) from None
-    return np.ascontiguousarray(points, dtype=np.float64)
+        raise DecodeError(
+            f"cannot read the depth image ({type(exc).__name__}: {depth._reason(exc)})", field=field
+        ) from None
+    # float32 as back-projected, marked with its pixel grid: the core's organised fast path
+    # reads it in place (no float64 copy of the whole frame)
+    return budget.take(organised.as_grid(points, image.shape[:2]), field, image.nbytes)
 
 
-def pointcloud2_points(layout: Any, raw: bytes, i: int, max_points: int | None) -> np.ndarray:
-    """A PointCloud2 layout + its data bytes → (height·width)×3 points (NaN rows kept)."""
-    from multigrasp import pointcloud2
-
+def pointcloud2_points(layout: Any, raw: bytes, i: int, budget: DecodeBudget | int | None) -> np.ndarray:
+    """A PointCloud2 layout + its data bytes → (height·width)×3 points (NaN rows kept). The
+    layout passes the request schema's model first (strict types, limits)."""
+    budget = _as_budget(budget)
     field = f"clouds[{i}].pointcloud2"
-    n = pointcloud2.point_count(layout, field)
-    if max_points is not None and n > max_points:
-        raise TooLarge(f"PointCloud2 of {n} points (height × width); the limit is {max_points}", field=field)
+    _validated(
+        PointCloud2In,
+        {k: v for k, v in layout.items() if k != "data"} if isinstance(layout, dict) else layout,
+        field,
+    )
     try:
-        return pointcloud2.read_pointcloud2(layout, raw, field)
-    except InputError:
-        raise
+        points = pointcloud2.read_pointcloud2(layout, raw, field, budget.points_left)
+    except InputError as exc:
+        raise _translate(exc) from None
     except Exception as exc:  # noqa: BLE001
-        raise DecodeError(f"cannot read the PointCloud2 ({type(exc).__name__}: {exc})", field=field) from None
+        raise DecodeError(
+            f"cannot read the PointCloud2 ({type(exc).__name__}: {depth._reason(exc)})", field=field
+        ) from None
+    height, width = layout.get("height"), layout.get("width")
+    if isinstance(height, int) and isinstance(width, int) and height > 1 and height * width == len(points):
+        points = organised.as_grid(points, (height, width))  # an organised cloud: its pixel grid goes along
+    return budget.take(points, field)
 
 
-def points_from_value(value: Any, field: str) -> np.ndarray:
-    """Nested lists or an encoded array → N×3 float64."""
+def _as_budget(budget: DecodeBudget | int | None) -> DecodeBudget:
+    """A budget, or a plain point limit (``None``: unbounded) for a caller decoding one cloud."""
+    if isinstance(budget, DecodeBudget):
+        return budget
+    return DecodeBudget(2**62 if budget is None else budget)
+
+
+def points_from_value(value: Any, field: str, budget: DecodeBudget | None = None) -> np.ndarray:
+    """Nested lists or an encoded array → N×3 float64 (the row count checked against the
+    budget before the array is made)."""
     if isinstance(value, dict):
-        return _encoded_array(value, field)
+        return _encoded_array(value, field, budget)
     if not isinstance(value, list):
         raise InputError("points must be a list of [x, y, z] or {data, shape, dtype}", field=field)
+    if budget is not None:
+        budget.check_points(len(value), field)
     try:
         arr = np.asarray(value, dtype=np.float64)
     except (ValueError, TypeError):
@@ -301,7 +435,7 @@ def points_from_value(value: Any, field: str) -> np.ndarray:
     return check_points(arr, field)
 
 
-def _encoded_array(value: dict[str, Any], field: str) -> np.ndarray:
+def _encoded_array(value: dict[str, Any], field: str, budget: DecodeBudget | None = None) -> np.ndarray:
     unknown = set(value) - {"data", "shape", "dtype"}
     if unknown:
         raise InputError(f"unknown keys {sorted(unknown)}; expected data, shape, dtype", field=field)
@@ -332,6 +466,8 @@ def _encoded_array(value: dict[str, Any], field: str) -> np.ndarray:
             f"data holds {len(raw)} bytes but shape {shape} of {dtype} needs {shape[0] * shape[1] * itemsize}",
             field=f"{field}.data",
         )
+    if budget is not None:  # the bytes match the shape: check the rows before the float64 copy
+        budget.check_points(shape[0], field)
     arr = np.frombuffer(raw, dtype=dtypes[dtype]).reshape(shape)
     return check_points(arr.astype(np.float64), field)
 
@@ -350,7 +486,7 @@ FILE_PARTS = ("cloud", "depth", "pointcloud2")
 
 
 def _multipart(
-    content_type: str, body: bytes, max_points: int | None = None
+    content_type: str, body: bytes, budget: DecodeBudget
 ) -> tuple[dict[str, Any], list[np.ndarray]]:
     from python_multipart.multipart import parse_options_header
 
@@ -370,48 +506,56 @@ def _multipart(
         )
     if len(requests) != 1:
         raise InputError("exactly one `request` part (the JSON options) is required", field="request")
-    payload = _loads_json(requests[0].data, "request")
-    entries = _clouds(payload)
+    payload = _loads_json(requests[0].data, "request", budget)
+    entries = _clouds(payload, budget)
     if len(clouds) != len(entries):
         raise InputError(
             f"{len(clouds)} file parts (`cloud`/`depth`/`pointcloud2`) for {len(entries)} entries in "
             "request.clouds: send one file per cloud, in order",
             field="cloud",
         )
-    arrays = []
-    for i, (entry, part) in enumerate(zip(entries, clouds)):
-        kind = cloud_kind(entry, i, inline=False)
-        inline = "data" if kind == "pointcloud2" else kind
-        holder = entry.get("pointcloud2") if kind == "pointcloud2" else entry
-        if isinstance(holder, dict) and holder.get(inline) is not None:
-            where = f"clouds[{i}].pointcloud2.data" if kind == "pointcloud2" else f"clouds[{i}].{kind}"
-            raise InputError(f"the data comes from the i-th file part: omit {inline} here", field=where)
-        for other in ("points", "depth"):
-            if other != kind and entry.get(other) is not None:
-                raise InputError(
-                    f"this cloud is {kind} (from its file part): omit {other}", f"clouds[{i}].{other}"
-                )
-        field = f"{part.name}[{i}]"
-        if part.name != "cloud" and part.name != kind:
-            hint = {
-                "depth": "clouds[i].intrinsics",
-                "pointcloud2": "clouds[i].pointcloud2 (the layout)",
-                "points": "neither intrinsics nor a pointcloud2 layout",
-            }
+    return payload, [
+        _decode_part(entry, part, i, budget) for i, (entry, part) in enumerate(zip(entries, clouds))
+    ]
+
+
+def _part_kind(entry: Any, part: Part, i: int) -> str:
+    """The kind of cloud entry ``i`` whose data is ``part``, with the entry and the part's name
+    checked to agree."""
+    kind = cloud_kind(entry, i, inline=False)
+    inline = "data" if kind == "pointcloud2" else kind
+    holder = entry.get("pointcloud2") if kind == "pointcloud2" else entry
+    if isinstance(holder, dict) and holder.get(inline) is not None:
+        where = f"clouds[{i}].pointcloud2.data" if kind == "pointcloud2" else f"clouds[{i}].{kind}"
+        raise InputError(f"the data comes from the i-th file part: omit {inline} here", field=where)
+    for other in ("points", "depth"):
+        if other != kind and entry.get(other) is not None:
             raise InputError(
-                f"a `{part.name}` part for a {kind} entry: a {part.name} file needs {hint[part.name]} "
-                f"in request.clouds[{i}]",
-                field=field,
+                f"this cloud is {kind} (from its file part): omit {other}", f"clouds[{i}].{other}"
             )
-        if kind == "depth":
-            arrays.append(depth_points(part.data, entry, i, field, max_points))
-        elif kind == "pointcloud2":
-            arrays.append(pointcloud2_points(entry["pointcloud2"], part.data, i, max_points))
-        else:
-            arrays.append(
-                read_cloud_bytes(part.data, part.filename or "", part.content_type, field, keep_invalid=True)
-            )
-    return payload, arrays
+    if part.name != "cloud" and part.name != kind:
+        hint = {
+            "depth": "clouds[i].intrinsics",
+            "pointcloud2": "clouds[i].pointcloud2 (the layout)",
+            "points": "neither intrinsics nor a pointcloud2 layout",
+        }
+        raise InputError(
+            f"a `{part.name}` part for a {kind} entry: a {part.name} file needs {hint[part.name]} "
+            f"in request.clouds[{i}]",
+            field=f"{part.name}[{i}]",
+        )
+    return kind
+
+
+def _decode_part(entry: Any, part: Part, i: int, budget: DecodeBudget) -> np.ndarray:
+    kind = _part_kind(entry, part, i)
+    field = f"{part.name}[{i}]"
+    if kind == "depth":
+        return depth_points(part.data, entry, i, field, budget)
+    if kind == "pointcloud2":
+        return pointcloud2_points(entry["pointcloud2"], part.data, i, budget)
+    points = read_cloud_bytes(part.data, part.filename or "", part.content_type, field, True, budget)
+    return budget.take(points, field)
 
 
 class Part:
@@ -492,24 +636,29 @@ def parse_multipart(body: bytes, boundary: bytes) -> list[Part]:
 
 
 def read_cloud_bytes(
-    data: bytes, filename: str, content_type: str, field: str, keep_invalid: bool = False
+    data: bytes,
+    filename: str,
+    content_type: str,
+    field: str,
+    keep_invalid: bool = False,
+    budget: DecodeBudget | int | None = None,
 ) -> np.ndarray:
     """A cloud file's bytes → N×3 float64, by file suffix (or content type), with the core's
     decoders (:mod:`multigrasp.cloud_io`: organised H×W×3 arrays are flattened). Non-finite
     points are dropped, or with ``keep_invalid`` kept for the core to drop and count (what the
-    service does). Anything wrong with the file's content is a 400."""
-    from multigrasp import cloud_io
-
+    service does). The header's point count is checked against ``budget`` before decoding.
+    Anything wrong with the file's content is a 400, a file over the budget a 413."""
+    budget = _as_budget(budget)
+    left, inflate = budget.points_left, budget.bytes_left
     name = filename.lower()
     if name.endswith(".npy") or content_type in ("application/x-npy", "application/npy"):
-        fast = _npy_fast_path(data, keep_invalid)
-        if fast is not None:
-            return fast
-        reader = cloud_io.read_npy_bytes
-    elif name.endswith(".ply"):
+        return _read_npy_cloud(data, filename, field, keep_invalid, left)
+    if name.endswith(".ply"):
         reader = cloud_io.read_ply_bytes
     elif name.endswith(".pcd"):
-        reader = cloud_io.read_pcd_bytes
+
+        def reader(data: bytes, field: str, keep_invalid: bool, max_points: int | None) -> np.ndarray:
+            return cloud_io.read_pcd_with_viewpoint(data, field, keep_invalid, max_points, inflate)[0]
     elif name.endswith((".png", ".tif", ".tiff")):
         raise InputError(
             f"{filename!r} is an image: for a depth image give request.clouds[i].intrinsics "
@@ -521,24 +670,43 @@ def read_cloud_bytes(
             f"cloud file {filename!r}: name it *.npy, *.ply or *.pcd (that is how its format is chosen)",
             field=field,
         )
-    if reader is cloud_io.read_npy_bytes and _npy_is_complex(data):
-        raise DecodeError(f"{filename or 'file'} holds complex numbers; give real x, y, z", field=field)
+    return _read_with(reader, data, filename, field, keep_invalid, left)
+
+
+def _read_npy_cloud(data: bytes, filename: str, field: str, keep_invalid: bool, left: int) -> np.ndarray:
     try:
-        points = reader(data, field, keep_invalid=keep_invalid)
+        cloud_io.check_npy(data, field, left)
     except InputError as exc:
+        raise _translate(exc) from None
+    fast = _npy_fast_path(data, keep_invalid)
+    if fast is not None:
+        return fast
+    if _npy_is_complex(data):
+        raise DecodeError(f"{filename or 'file'} holds complex numbers; give real x, y, z", field=field)
+    return _read_with(cloud_io.read_npy_bytes, data, filename, field, keep_invalid, left)
+
+
+def _read_with(
+    reader: Any, data: bytes, filename: str, field: str, keep_invalid: bool, left: int
+) -> np.ndarray:
+    try:
+        points = reader(data, field, keep_invalid, left)
+    except InputError as exc:
+        if exc.code == "too_large":
+            raise TooLarge(f"{filename or 'file'} {exc.message}", field=field) from None
         raise DecodeError(f"{filename or 'file'} {exc.message}", field=field) from None
     except Exception as exc:  # noqa: BLE001 — a malformed file must be a 400, never a 500
-        raise DecodeError(f"cannot read {filename!r} ({type(exc).__name__}: {exc})", field=field) from None
+        raise DecodeError(
+            f"cannot read {filename!r} ({type(exc).__name__}: {depth._reason(exc)})", field=field
+        ) from None
     return check_points(np.asarray(points), field)
 
 
 def _npy_is_complex(data: bytes) -> bool:
     """Whether an .npy header declares a complex dtype (``astype(float)`` would silently drop
     the imaginary part). Unreadable headers are left to the reader's own error."""
-    from multigrasp.cloud_io import npy_header
-
     try:
-        _, _, dtype = npy_header(data)
+        _, _, dtype = cloud_io.npy_header(data)
     except Exception:  # noqa: BLE001
         return False
     return np.issubdtype(dtype, np.complexfloating)
@@ -564,4 +732,5 @@ def _npy_fast_path(data: bytes, keep_invalid: bool = False) -> np.ndarray | None
     flat = arr.reshape(-1, 3)
     if len(flat) == 0 or not (keep_invalid or np.isfinite(flat).all()):
         return None
-    return np.ascontiguousarray(flat, dtype=np.float64)
+    out = np.ascontiguousarray(flat, dtype=np.float64)
+    return organised.as_grid(out, arr.shape[:2]) if arr.ndim == 3 else out  # H×W×3: organised

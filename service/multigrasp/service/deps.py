@@ -6,10 +6,11 @@ routes name them as typed parameters instead of reaching into the request.
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated
 
 from fastapi import Depends, Request
 
+from multigrasp.service.engine import Engine
 from multigrasp.service.errors import ServiceError
 from multigrasp.service.metrics import Metrics
 from multigrasp.service.settings import Settings
@@ -28,7 +29,7 @@ async def get_state(request: Request) -> ServiceState:
     return request.app.state.service
 
 
-async def ready_engine(request: Request) -> Any:
+async def ready_engine(request: Request) -> Engine:
     """The loaded :class:`~multigrasp.service.engine.Engine`, or 503 + Retry-After while it loads (or after loading failed)."""
     state: ServiceState = request.app.state.service
     if not state.ready.is_set():
@@ -45,4 +46,4 @@ async def ready_engine(request: Request) -> Any:
 SettingsDep = Annotated[Settings, Depends(get_settings)]
 MetricsDep = Annotated[Metrics, Depends(get_metrics)]
 StateDep = Annotated[ServiceState, Depends(get_state)]
-ReadyEngine = Annotated[Any, Depends(ready_engine)]  # Engine: imported by the loader, not here
+ReadyEngine = Annotated[Engine, Depends(ready_engine)]

@@ -9,16 +9,26 @@ arguments once here, and the core's arrays back to JSON once here.
 from __future__ import annotations
 
 import base64
+import io
 import json
 import logging
 import re
 import time
-from typing import Any
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from PIL import Image
 from scipy.spatial.transform import Rotation
 
+from multigrasp.detect import DetectionResult, DetectOptions, detect, warm_up_scene
 from multigrasp.errors import InputError
+from multigrasp.gripper import GripperSpec, load_gripper
+from multigrasp.history import History, from_failures
+from multigrasp.ranking import ApproachCone, Suppression
+from multigrasp.segments import SegmentOptions
 from multigrasp.service.batching import MicroBatcher
 from multigrasp.service.checks import check_target_hit
 from multigrasp.service.decoding import TooLarge, decode_request
@@ -26,13 +36,44 @@ from multigrasp.service.metrics import Metrics
 from multigrasp.service.schemas import GraspRequest, Plane, PoseIn
 from multigrasp.service.settings import Settings
 
+if TYPE_CHECKING:
+    from multigrasp.cloud import SceneCloud
+    from multigrasp.network import Scorer
+
 log = logging.getLogger("multigrasp.service.engine")
 
 
+@dataclass(frozen=True)
+class Served:
+    """One answered ``POST /grasps``, as the engine hands it to every subscriber.
+
+    ``response`` is a read-only view of the response so far, with what earlier subscribers
+    returned already merged in (the recent-requests buffer sees the store's ``outcome_id``)."""
+
+    request_id: str | None
+    request: GraspRequest
+    arrays: list[np.ndarray]  # the decoded clouds, camera frame
+    result: DetectionResult
+    response: Mapping[str, Any]
+    model: Mapping[str, str]  # name and version of the loaded model
+    spec: GripperSpec
+    n_points: int  # points per crop the model reads
+
+
+@dataclass(frozen=True)
+class Subscriber:
+    """A feature that sees every answered request: ``fn(served)`` runs in the request thread
+    after detection and returns response fields to add (or ``None``). ``timing``, if set, is
+    the ``timings_ms`` key its own time is reported under."""
+
+    name: str
+    fn: Callable[[Served], Mapping[str, Any] | None]
+    timing: str | None = None
+
+
 def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
-    """m×4×4 poses → JSON dicts. One ``Rotation.from_matrix`` over the whole stack: per-matrix
-    calls cost ≈ 0.16 ms each (20 per response at top_k 10), the stacked call as much as one,
-    with bit-identical quaternions (bench/latency.py)."""
+    """m×4×4 poses → JSON dicts, with one ``Rotation.from_matrix`` over the whole stack (one
+    call per matrix costs as much as the stacked call each, for identical quaternions)."""
     matrices = np.asarray(matrices, dtype=np.float64).reshape(-1, 4, 4)
     if not len(matrices):
         return []
@@ -44,15 +85,22 @@ def _poses_json(matrices: np.ndarray) -> list[dict[str, Any]]:
 
 
 class Engine:
-    """Model + gripper spec + micro-batching scorer of one worker process."""
+    """Model + gripper spec + micro-batching scorer of one worker process; ``subscribers``
+    run in order on every answered request (``create_app`` chooses them)."""
 
-    on_served: Any = None  # called with every answered detection (multigrasp.outcomes stores it)
-
-    def __init__(self, settings: Settings, metrics: Metrics, spec: Any, scorer: Any):
+    def __init__(
+        self,
+        settings: Settings,
+        metrics: Metrics,
+        spec: GripperSpec,
+        scorer: Scorer,
+        subscribers: tuple[Subscriber, ...] = (),
+    ):
         self.settings = settings
         self.metrics = metrics
         self.spec = spec
         self.scorer = scorer
+        self.subscribers = tuple(subscribers)
         card = scorer.card
         self.config_name = str(card.get("config", {}).get("name", "?"))
         self.model_ref = {
@@ -67,15 +115,14 @@ class Engine:
         ).start()
 
     @classmethod
-    def load(cls, settings: Settings, metrics: Metrics) -> Engine:
-        from multigrasp.gripper import load_gripper
-        from multigrasp.network import load_model
+    def load(cls, settings: Settings, metrics: Metrics, subscribers: tuple[Subscriber, ...] = ()) -> Engine:
+        from multigrasp.network import load_model  # torch: imported by the loader thread only
 
         spec = load_gripper(settings.gripper)
         scorer = load_model(settings.model_path, spec, threads=settings.torch_threads or None)
         if settings.mirror_average is not None:  # the operator's latency / accuracy trade-off
             scorer.set_mirror_average(settings.mirror_average)
-        return cls(settings, metrics, spec, scorer)
+        return cls(settings, metrics, spec, scorer, subscribers)
 
     def _on_batch(self, candidates: int, requests: int) -> None:
         self.metrics.batch_size.observe(candidates)
@@ -86,28 +133,12 @@ class Engine:
 
     # ---- warm-up and card ------------------------------------------------------------------
     def warmup(self) -> None:
-        """One real detection on a synthetic box-on-a-table scene: compiles the numba kernels,
-        builds the gripper grids and runs the model once, so ``/readyz`` means *fast*.
-
-        The scene and the uploaded body are camera-sized (≈ 100 000 points, k = 400; a
-        2 × 150 000-point multipart ``.npy`` body through the decoder): with a small scene the
-        first real request still paid ≈ 60 ms for first-time imports and heap growth (decode
-        24 ms instead of 3 ms, GEN, normals and voxelling ≈ 1.5× their usual time:
-        bench/latency.py ``cold_first_request_timings_ms``)."""
+        """One real detection on the synthetic box-on-a-table scene (``detect.warm_up_scene``,
+        camera-sized) and camera-sized bodies through the decoder: compiles the numba kernels,
+        builds the gripper grids, runs the model and makes the first-time imports and heap
+        growth, so ``/readyz`` means *fast* (docs/decisions.md, "Warm-up")."""
         self._warm_decode()
-        rng = np.random.default_rng(0)
-        g = np.linspace(-0.2, 0.2, 300)
-        xx, yy = np.meshgrid(g, g)
-        table = np.c_[xx.ravel(), yy.ravel(), np.zeros(xx.size)]
-        u = rng.uniform(-1, 1, (20000, 3)) * [0.03, 0.04, 0.05]
-        face = rng.integers(0, 3, len(u))
-        u[np.arange(len(u)), face] = np.sign(u[np.arange(len(u)), face]) * np.array([0.03, 0.04, 0.05])[face]
-        box = u + [0, 0, 0.05]
-        world = np.r_[table, box[box[:, 2] > 0.001]]
-        cam = np.eye(4)
-        cam[:3, :3] = Rotation.from_euler("x", 180, degrees=True).as_matrix()  # looking down
-        cam[:3, 3] = [0.0, 0.0, 0.7]
-        local = (world - cam[:3, 3]) @ cam[:3, :3]
+        local, cam = warm_up_scene()
         # request defaults (table "auto": RANSAC), so the paths a request takes are warm;
         # the second round uses a known plane and a target box for the remaining paths
         for extra in (
@@ -128,9 +159,8 @@ class Engine:
 
     def _warm_decode(self, clouds: int = 2, points: int = 150_000) -> None:
         """A client-shaped multipart ``.npy`` body through :func:`decode_request` (imports,
-        the multipart parser, the npy fast path, buffers of a real upload's size)."""
-        import io
-
+        the multipart parser, the npy fast path, buffers of a real upload's size), then a
+        depth PNG and a PointCloud2, so the first camera's request is not the slow one."""
         points = max(1, min(points, self.settings.max_points // clouds))
         buf = io.BytesIO()
         np.save(buf, np.full((points, 3), 0.5, np.float32), allow_pickle=False)
@@ -143,37 +173,14 @@ class Engine:
             "multipart/form-data; boundary=warmup", body + b"--warmup--\r\n", self.settings.max_points
         )
         GraspRequest.model_validate(payload)
-        # a depth PNG (imports Pillow) and a PointCloud2, so the first camera's request is not the slow one
-        from PIL import Image
-
         side = int(min(48, np.sqrt(self.settings.max_points / 2)))  # both clouds within the point limit
-        if side < 1:
-            return
-        png = io.BytesIO()
-        Image.fromarray(np.full((side, side), 600, np.uint16)).save(png, format="PNG")
-        layout = {
-            "height": side,
-            "width": side,
-            "point_step": 12,
-            "row_step": 12 * side,
-            "fields": [{"name": a, "offset": 4 * j, "datatype": 7, "count": 1} for j, a in enumerate("xyz")],
-        }
-        entries = [
-            {
-                "depth": {"data": base64.b64encode(png.getvalue()).decode()},
-                "intrinsics": {"fx": 50.0, "fy": 50.0, "cx": side / 2, "cy": side / 2},
-            },
-            {
-                "pointcloud2": {
-                    **layout,
-                    "data": base64.b64encode(np.ones((side * side, 3), "<f4").tobytes()).decode(),
-                }
-            },
-        ]
-        payload, _ = decode_request(
-            "application/json", json.dumps({"clouds": entries}).encode(), self.settings.max_points
-        )
-        GraspRequest.model_validate(payload)
+        if side >= 1:
+            payload, _ = decode_request(
+                "application/json",
+                json.dumps({"clouds": _camera_entries(side)}).encode(),
+                self.settings.max_points,
+            )
+            GraspRequest.model_validate(payload)
 
     def card_json(self) -> dict[str, Any]:
         card = dict(self.scorer.card)
@@ -190,7 +197,9 @@ class Engine:
     def handle(self, content_type: str | None, body: bytes, request_id: str | None) -> bytes:
         """Decode, validate, detect, serialise: runs in a request worker thread."""
         t0 = time.perf_counter()
-        payload, arrays = decode_request(content_type, body, self.settings.max_points)
+        payload, arrays = decode_request(
+            content_type, body, self.settings.max_points, self.settings.max_clouds
+        )
         request = GraspRequest.model_validate(payload)
         decode_ms = (time.perf_counter() - t0) * 1e3
         out = self.detect(request, arrays, request_id=request_id)
@@ -205,7 +214,10 @@ class Engine:
         rest = json.dumps(out, separators=(",", ":"), allow_nan=False)
         return ('{"grasps":' + grasps + "," + rest[1:]).encode()
 
-    def _check(self, request: GraspRequest, arrays: list[np.ndarray]) -> None:
+    def _check_limits(self, request: GraspRequest) -> None:
+        """This service's limits (``MULTIGRASP_MAX_CLOUDS``, ``_MAX_CANDIDATES``) and what a
+        request must say consistently about its frames; the options' meaning is the core's
+        to check (``DetectOptions.validated``)."""
         s = self.settings
         if len(request.clouds) > s.max_clouds:
             raise TooLarge(f"{len(request.clouds)} clouds; the limit is {s.max_clouds}", field="clouds")
@@ -214,16 +226,6 @@ class Engine:
                 f"{request.num_candidates} candidates asked; the limit is {s.max_candidates} "
                 "(MULTIGRASP_MAX_CANDIDATES)",
                 field="num_candidates",
-            )
-        # the gripper's types are the core's to check (DetectOptions.validated); the model's are ours
-        types = request.grasp_types
-        if (
-            types is not None
-            and set(types) <= set(self.spec.type_names)
-            and not set(types) & set(self.scorer.type_names)
-        ):
-            raise InputError(
-                f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types"
             )
         posed = [c.camera_pose is not None for c in request.clouds]
         if any(posed) and not all(posed):
@@ -240,21 +242,30 @@ class Engine:
                 field="clouds",
             )
 
-    def _options(self, request: GraspRequest, arrays: list[np.ndarray]) -> Any:
-        from multigrasp.detect import DetectOptions
+    def _check_model_types(self, options: DetectOptions) -> None:
+        """After the core accepted the types for the gripper: the loaded model must score one."""
+        types = options.grasp_types
+        if types is not None and not set(types) & set(self.scorer.type_names):
+            raise InputError(
+                f"the loaded model scores only {', '.join(self.scorer.type_names)}", field="grasp_types"
+            )
 
+    def _options(self, request: GraspRequest) -> DetectOptions:
+        """The request as the core's options, checked by the core (unknown types, obstacles,
+        segments, history) and then against the model."""
         table: Any = request.table
         if table == "none":
             table = None
         if isinstance(table, Plane):
             table = (table.a, table.b, table.c, table.d)
         target = request.target
-        return DetectOptions(
+        options = DetectOptions(
             num_candidates=request.num_candidates,
             grasp_types=list(request.grasp_types) if request.grasp_types else None,
             workspace=None if request.workspace is None else [request.workspace.min, request.workspace.max],
             table=table,
             voxel_size=request.voxel_size,
+            auto_workspace=request.auto_workspace,
             target_box=None if target is None or target.box is None else [target.box.min, target.box.max],
             target_mask=None
             if target is None or target.mask is None
@@ -267,20 +278,32 @@ class Engine:
             n_points=self.scorer.n_points,  # crop only as many points as the model reads
             segments=self._segments(request),
             history=self._history(request),
-        )
+            **self._ranking(request),
+        ).validated(self.spec)
+        self._check_model_types(options)
+        return options
 
     @staticmethod
-    def _segments(request: GraspRequest) -> Any:
-        from multigrasp.segments import SegmentOptions
+    def _ranking(request: GraspRequest) -> dict[str, Any]:
+        """The ranking options (``multigrasp.ranking``) as ``DetectOptions`` keywords."""
+        cone, tool = request.approach, request.tool_frame
+        return {
+            "ranking": request.ranking,
+            "suppression": Suppression(request.suppression.radius, request.suppression.angle_deg),
+            "approach": None
+            if cone is None
+            else ApproachCone(np.asarray(cone.direction), cone.max_angle_deg),
+            "tool_frame": tool.model_dump() if isinstance(tool, PoseIn) else tool,
+        }
 
+    @staticmethod
+    def _segments(request: GraspRequest) -> SegmentOptions | None:
         seg = request.segments
         if seg is None or not seg.enabled:
             return None
         return SegmentOptions(eps=seg.eps, min_points=seg.min_points)
 
-    def _history(self, request: GraspRequest) -> Any:
-        from multigrasp.history import from_failures
-
+    def _history(self, request: GraspRequest) -> History | None:
         h = request.history
         if h is None or not h.failures:
             return None
@@ -303,19 +326,11 @@ class Engine:
         request_id: str | None = None,
         record: bool = True,
     ) -> dict[str, Any]:
-        """Run the pipeline; the response as a JSON-ready dict."""
-        from multigrasp.detect import detect
-
-        self._check(request, arrays)
-        poses = [
-            np.eye(4)
-            if c.camera_pose is None  # camera frame only: documented identity
-            else c.camera_pose.model_dump()
-            if hasattr(c.camera_pose, "model_dump")
-            else c.camera_pose
-            for c in request.clouds
-        ]
-        options = self._options(request, arrays)
+        """Run the pipeline; the response as a JSON-ready dict. ``record``: hand the answer to
+        the subscribers and the metrics (the warm-up does not)."""
+        self._check_limits(request)
+        poses = [_pose_of(c.camera_pose) for c in request.clouds]
+        options = self._options(request)
         t0 = time.perf_counter()
         try:
             result = detect(arrays, poses, options, self.spec, self.batcher)
@@ -327,32 +342,74 @@ class Engine:
         t1 = time.perf_counter()
         out = self.response(result, request, request_id, total_ms)
         out["timings_ms"]["serialise"] = (time.perf_counter() - t1) * 1e3  # handle() adds the JSON encoding
-        if record and self.on_served is not None:
-            self.on_served(self, request, arrays, result, out, request_id)
         if record:
+            self._publish(request, arrays, result, out, request_id)
             self.metrics.observe_detection(
                 out["timings_ms"], out["counts"], out["rounds"], [g["type"] for g in out["grasps"]]
             )
         return out
 
+    def _publish(
+        self,
+        request: GraspRequest,
+        arrays: list[np.ndarray],
+        result: DetectionResult,
+        out: dict[str, Any],
+        request_id: str | None,
+    ) -> None:
+        """Call the subscribers in order, merging the fields each returns into ``out``. A
+        subscriber that raises is logged and passed over: a feature never fails a request."""
+        if not self.subscribers:
+            return
+        served = Served(
+            request_id,
+            request,
+            arrays,
+            result,
+            MappingProxyType(out),
+            self.model_ref,
+            self.spec,
+            self.scorer.n_points,
+        )
+        for sub in self.subscribers:
+            t0 = time.perf_counter()
+            try:
+                added = sub.fn(served)
+            except Exception:
+                log.exception("a subscriber of answered requests failed", extra={"subscriber": sub.name})
+                continue
+            if added:
+                out.update(added)
+            if sub.timing is not None:
+                out["timings_ms"][sub.timing] = (time.perf_counter() - t0) * 1e3
+
     def response(
-        self, result: Any, request: GraspRequest, request_id: str | None, total_ms: float
+        self, result: DetectionResult, request: GraspRequest, request_id: str | None, total_ms: float
     ) -> dict[str, Any]:
         names = list(self.spec.type_names)
         grasps = []
-        # palm and pre-grasp poses of all grasps in one conversion (see _poses_json)
-        poses = _poses_json([(g.palm_pose, g.pregrasp_pose) for g in result.grasps])
+        # palm, pre-grasp and the TCP's two poses of all grasps in one conversion (see _poses_json)
+        poses = _poses_json(
+            [(g.palm_pose, g.pregrasp_pose, g.tool_pose, g.tool_pregrasp_pose) for g in result.grasps]
+        )
         for rank, g in enumerate(result.grasps):
             rot = np.asarray(g.rotation, dtype=np.float64)
+            probs = np.asarray(g.probabilities)
+            feasible = np.flatnonzero(g.feasible)
             grasps.append(
                 {
                     "id": rank,
                     "type": g.type_name,
                     "type_index": int(g.type_index),
                     "probability": float(g.probability),
-                    "probabilities": {n: float(p) for n, p in zip(names, np.asarray(g.probabilities))},
-                    "pose": poses[2 * rank],
-                    "pregrasp": poses[2 * rank + 1],
+                    "probabilities": {n: float(p) for n, p in zip(names, probs)},
+                    "feasible_types": [
+                        names[t] for t in feasible[np.argsort(-probs[feasible], kind="stable")]
+                    ],
+                    "pose": poses[4 * rank],
+                    "pregrasp": poses[4 * rank + 1],
+                    "tool_pose": poses[4 * rank + 2],
+                    "tool_pregrasp": poses[4 * rank + 3],
                     "contact_point": np.asarray(g.position, dtype=np.float64).tolist(),
                     "approach": rot[:, 2].tolist(),
                     "closing": rot[:, 0].tolist(),
@@ -379,6 +436,35 @@ class Engine:
         }
 
 
+def _pose_of(pose: Any) -> Any:
+    """A cloud's camera pose as the core takes it; none given: the documented identity."""
+    if pose is None:
+        return np.eye(4)
+    return pose.model_dump() if hasattr(pose, "model_dump") else pose
+
+
+def _camera_entries(side: int) -> list[dict[str, Any]]:
+    """Two ``side``²-pixel clouds as a camera sends them: a 16-bit depth PNG with intrinsics
+    and a PointCloud2 (the warm-up's decoder paths)."""
+    png = io.BytesIO()
+    Image.fromarray(np.full((side, side), 600, np.uint16)).save(png, format="PNG")
+    layout = {
+        "height": side,
+        "width": side,
+        "point_step": 12,
+        "row_step": 12 * side,
+        "fields": [{"name": a, "offset": 4 * j, "datatype": 7, "count": 1} for j, a in enumerate("xyz")],
+    }
+    points = base64.b64encode(np.ones((side * side, 3), "<f4").tobytes()).decode()
+    return [
+        {
+            "depth": {"data": base64.b64encode(png.getvalue()).decode()},
+            "intrinsics": {"fx": 50.0, "fy": 50.0, "cx": side / 2, "cy": side / 2},
+        },
+        {"pointcloud2": {**layout, "data": points}},
+    ]
+
+
 def _kind_field(field: str | None, request: GraspRequest) -> str | None:
     """``clouds[i].points`` of the core → ``clouds[i].depth`` / ``.pointcloud2`` when that is
     what cloud i was sent as (the core only ever sees points)."""
@@ -392,7 +478,7 @@ def _kind_field(field: str | None, request: GraspRequest) -> str | None:
     return field
 
 
-def scene_report(scene: Any, request: GraspRequest) -> tuple[list[dict[str, str]], dict[str, Any]]:
+def scene_report(scene: SceneCloud, request: GraspRequest) -> tuple[list[dict[str, str]], dict[str, Any]]:
     """The response's ``warnings`` (the core's, plus what the service assumed) and ``checks``
     (which table was used, and so whether approaches from below it were refused)."""
     warnings = [dict(w) for w in getattr(scene, "warnings", [])]

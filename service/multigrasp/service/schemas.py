@@ -7,11 +7,17 @@ the rest of the request is validated here; ``CloudIn.points`` exists in the sche
 JSON form is documented, and is ``None`` once decoded. Everything else is validated by
 pydantic, and semantic checks the core owns (a rotation that is not one, NaN points) come back
 from the core as :class:`multigrasp.errors.InputError`.
+
+Input models are *strict*: a boolean is only ``true``/``false``, a number only a JSON number
+(``"1.5"`` and ``true`` are not numbers), an integer only an integer — so a field of the wrong
+type is a 422 naming it rather than a value guessed at. The decoder validates the parts of a
+cloud entry that describe its data (intrinsics, depth_scale, a PointCloud2 layout) with these
+same models before it reads the data, so each rule is written once.
 """
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
@@ -24,7 +30,7 @@ Matrix4 = Annotated[
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 class PoseIn(_Strict):
@@ -54,21 +60,54 @@ class EncodedArray(_Strict):
     dtype: Literal["float32", "<f4", "float64", "<f8"] = Field("float32", description="little-endian")
 
 
-class Intrinsics(_Strict):
-    """Pinhole intrinsics of a rectified depth image, in pixels (ROS ``CameraInfo``): either
-    fx, fy, cx, cy or the 9 numbers of ``K`` (row-major). width/height, when given, must match
-    the image."""
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Pixels = Annotated[int, Field(ge=1, le=65535)]
+DepthScale = Annotated[
+    float,
+    Field(
+        gt=0,
+        allow_inf_nan=False,
+        strict=True,
+        description="metres per depth unit (default 0.001 for 16-bit images, 1 for float images)",
+    ),
+]
 
-    fx: float | None = Field(None, gt=0, description="focal length x (pixels)")
-    fy: float | None = Field(None, gt=0, description="focal length y (pixels)")
-    cx: float | None = Field(None, description="principal point x (pixels, 0 = centre of the first column)")
-    cy: float | None = Field(None, description="principal point y (pixels)")
-    K: Annotated[list[float], Field(min_length=9, max_length=9)] | None = Field(
+
+class Intrinsics(_Strict):
+    """Pinhole intrinsics of a rectified depth image, in pixels: either fx, fy, cx, cy or the 9
+    numbers of ``K`` (row-major) — or a whole ROS 1 / ROS 2 ``sensor_msgs/CameraInfo`` as
+    rosbridge sends it (``K``/``k`` is used; ``D``/``d`` must be all zeros, as it is for a
+    rectified image; ``P``, ``R``, ``roi``, ``header``, binning are accepted and not used).
+    width/height, when given, must match the image."""
+
+    fx: Finite | None = Field(None, gt=0, description="focal length x (pixels)")
+    fy: Finite | None = Field(None, gt=0, description="focal length y (pixels)")
+    cx: Finite | None = Field(None, description="principal point x (pixels, 0 = centre of the first column)")
+    cy: Finite | None = Field(None, description="principal point y (pixels)")
+    K: Annotated[list[Finite], Field(min_length=9, max_length=9)] | None = Field(
         None, validation_alias=AliasChoices("K", "k"), description="CameraInfo K: fx 0 cx 0 fy cy 0 0 1"
     )
-    skew: float | None = Field(None, description="K[0][1]; 0 for every common camera")
-    width: int | None = Field(None, ge=1, le=65535)
-    height: int | None = Field(None, ge=1, le=65535)
+    skew: Finite | None = Field(None, description="K[0][1]; 0 for every common camera")
+    width: Pixels | None = None
+    height: Pixels | None = None
+    D: Annotated[list[Finite], Field(max_length=64)] | None = Field(
+        None,
+        validation_alias=AliasChoices("D", "d"),
+        description="CameraInfo D: must be all zeros (a rectified image); a non-zero D is refused",
+    )
+    distortion_model: str | None = Field(
+        None, max_length=64, description="CameraInfo distortion_model (not used)"
+    )
+    R: Annotated[list[Finite], Field(min_length=9, max_length=9)] | None = Field(
+        None, validation_alias=AliasChoices("R", "r"), description="CameraInfo R (not used)"
+    )
+    P: Annotated[list[Finite], Field(min_length=12, max_length=12)] | None = Field(
+        None, validation_alias=AliasChoices("P", "p"), description="CameraInfo P (not used)"
+    )
+    binning_x: Annotated[int, Field(ge=0, le=65535)] | None = None
+    binning_y: Annotated[int, Field(ge=0, le=65535)] | None = None
+    roi: dict[str, Any] | None = Field(None, description="CameraInfo roi (not used)")
+    header: dict[str, Any] | None = Field(None, description="CameraInfo header (not used)")
 
     @model_validator(mode="after")
     def _complete(self) -> Intrinsics:
@@ -90,31 +129,43 @@ class DepthIn(_Strict):
 class PointFieldIn(BaseModel):
     """A ``sensor_msgs/PointField``. Fields other than x, y, z are ignored."""
 
-    model_config = ConfigDict(extra="ignore")
+    model_config = ConfigDict(extra="ignore", strict=True)
 
-    name: str
-    offset: int = Field(ge=0)
-    datatype: int | str = Field(description="1–8: INT8 … FLOAT64; x, y, z must be 7 (FLOAT32) or 8 (FLOAT64)")
-    count: int = Field(1, ge=1)
+    name: str = Field(max_length=256)
+    offset: int = Field(ge=0, le=65535, description="bytes from the start of the point")
+    datatype: Annotated[int, Field(ge=1, le=8)] | str = Field(
+        description="1–8: INT8 … FLOAT64 (or the name); x, y, z must be 7 (FLOAT32) or 8 (FLOAT64)"
+    )
+    count: int = Field(1, ge=1, le=65535)
 
 
 class PointCloud2In(BaseModel):
     """A ``sensor_msgs/PointCloud2``'s layout and data (``header`` and other keys ignored)."""
 
-    model_config = ConfigDict(extra="ignore")
+    model_config = ConfigDict(extra="ignore", strict=True)
 
-    height: int = Field(ge=1, description="1 for an unorganised cloud")
-    width: int = Field(ge=1)
-    fields: Annotated[list[PointFieldIn], Field(min_length=1)]
-    is_bigendian: bool = False
-    point_step: int = Field(ge=1, description="bytes per point")
-    row_step: int | None = Field(None, ge=1, description="bytes per row (default point_step × width)")
+    height: int = Field(ge=1, le=2**31 - 1, description="1 for an unorganised cloud")
+    width: int = Field(ge=1, le=2**31 - 1)
+    fields: Annotated[list[PointFieldIn], Field(min_length=1, max_length=1024)]
+    is_bigendian: bool = Field(False, description="a JSON boolean (ROS 1's uint8 0 / 1 is accepted too)")
+    point_step: int = Field(ge=1, le=65535, description="bytes per point")
+    row_step: int | None = Field(
+        None, ge=1, le=2**32 - 1, description="bytes per row (default point_step × width)"
+    )
     is_dense: bool | None = None
     data: str | None = Field(
         None,
         description="base64 of msg.data (what rosbridge sends); raw bytes in msgpack; omitted in multipart "
         "(the cloud's file part holds the bytes)",
     )
+
+    @field_validator("is_bigendian", "is_dense", mode="before")
+    @classmethod
+    def _ros1_flag(cls, value: object) -> object:
+        # rosbridge serialises ROS 1's bool as true/false, some bridges as uint8 0 / 1
+        if type(value) is int and value in (0, 1):
+            return bool(value)
+        return value
 
 
 class CloudIn(_Strict):
@@ -129,9 +180,7 @@ class CloudIn(_Strict):
         None, description="a depth image instead of points (needs `intrinsics`); multipart: the file part"
     )
     intrinsics: Intrinsics | None = Field(None, description="pinhole intrinsics of the depth image")
-    depth_scale: float | None = Field(
-        None, gt=0, description="metres per depth unit (default 0.001 for 16-bit images, 1 for float images)"
-    )
+    depth_scale: DepthScale | None = None
     pointcloud2: PointCloud2In | None = Field(None, description="a ROS PointCloud2 instead of points")
     camera_pose: PoseIn | Matrix4 | None = Field(
         None,
@@ -242,7 +291,7 @@ class HistoryIn(_Strict):
 
 
 class SegmentsIn(_Strict):
-    """Object-aware candidates: the table-free cloud is split into objects by DBSCAN (open3d)
+    """Object-aware candidates: the table-free cloud is split into objects by DBSCAN (scipy)
     and a (candidate, type) whose closing volume holds points of more than one object is
     rejected (``counts.segments``, ``counts.after_segments``)."""
 
@@ -254,6 +303,31 @@ class SegmentsIn(_Strict):
         description="DBSCAN neighbourhood radius, m (≈ 3 voxels; the cost grows as eps²)",
     )
     min_points: int = Field(10, ge=1, le=1000, description="DBSCAN points within eps for a core point")
+
+
+class SuppressionIn(_Strict):
+    """When two poses are the same grasp under ``ranking: distinct``: candidate points within
+    ``radius`` and hand frames within ``angle_deg`` (a 180° turn about the approach counts as the
+    same frame). 0 and 0 keep every candidate's best type (one grasp per candidate)."""
+
+    radius: float = Field(0.02, ge=0.0, le=1.0, description="m, between candidate points (contact points)")
+    angle_deg: float = Field(20.0, ge=0.0, le=180.0, description="degrees, rotation between hand frames")
+
+
+class ApproachIn(_Strict):
+    """Only grasps whose approach (+z of the gripper frame: the direction the hand moves in,
+    world frame) lies within ``max_angle_deg`` of ``direction``; the rest are neither scored nor
+    returned (``counts.after_approach_cone``)."""
+
+    direction: Vec3 = Field(description="world frame, any length; [0, 0, -1] is straight down (top-down)")
+    max_angle_deg: float = Field(30.0, ge=0.0, le=180.0, description="half-angle of the cone")
+
+    @field_validator("direction")
+    @classmethod
+    def _nonzero(cls, value: list[float]) -> list[float]:
+        if not 1e-18 < sum(v * v for v in value) < 1e300:
+            raise ValueError("give a non-zero, finite direction, e.g. [0, 0, -1] for top-down")
+        return value
 
 
 class GraspRequest(_Strict):
@@ -285,6 +359,13 @@ class GraspRequest(_Strict):
     )
     seed: int = Field(0, ge=0, le=2**32 - 1)
     voxel_size: float = Field(0.003, ge=0.0, le=0.05, description="voxel downsampling (m); 0 = off")
+    auto_workspace: bool = Field(
+        True,
+        description="with no `workspace` and a table: grasp only over the table's extent (its inliers' hull + "
+        "2 cm); points beside it (a mounting plate, the robot's base) still count as obstacles. "
+        "`counts.outside_table_extent` and an `outside_table_extent` warning say how many points it left out; "
+        "false grasps anywhere",
+    )
     obstacles: list[Annotated[ObstacleBox | ObstacleMesh, Field(discriminator="type")]] = Field(
         default_factory=list, max_length=64
     )
@@ -295,6 +376,30 @@ class GraspRequest(_Strict):
         None,
         description="object-aware candidates: true (default parameters) or {eps, min_points}; false / null: off, "
         "the default until it measures better in the clearing benchmark",
+    )
+
+    ranking: Literal["distinct", "per_type"] = Field(
+        "distinct",
+        description="`distinct` (default): the best type of each pose, then poses that are the same grasp as a "
+        "better one (`suppression`) are dropped — each grasp lists its pose's other types in `probabilities` and "
+        "`feasible_types`; `per_type`: every feasible (pose, type) pair, the paper's list",
+    )
+    suppression: SuppressionIn = Field(
+        default_factory=SuppressionIn,
+        description="with `ranking: distinct`: how close two poses may be and still both be returned",
+        examples=[{"radius": 0.02, "angle_deg": 20.0}],
+    )
+    approach: ApproachIn | None = Field(
+        None,
+        description="only approaches inside this cone (world frame); default: any direction",
+        examples=[{"direction": [0.0, 0.0, -1.0], "max_angle_deg": 30.0}],
+    )
+    tool_frame: PoseIn | Matrix4 | None = Field(
+        None,
+        description="the robot's TCP in the palm frame (palm→tool: position + quaternion xyzw, or a 4×4), so "
+        "each grasp's `tool_pose` = `pose` · tool_frame is what the arm is commanded to; default: the gripper "
+        "spec's, else the palm frame itself",
+        examples=[{"position": [0.0, 0.0, -0.05], "quaternion": [0.0, 0.0, 0.0, 1.0]}],
     )
 
     @field_validator("segments", mode="before")
@@ -322,9 +427,17 @@ class GraspOut(BaseModel):
     type: str
     type_index: int
     probability: float
-    probabilities: dict[str, float] = Field(description="all n types' probabilities for this candidate")
+    probabilities: dict[str, float] = Field(description="all n types' probabilities for this candidate pose")
+    feasible_types: list[str] = Field(
+        description="the types feasible at this pose (passed the filters, allowed by `grasp_types`), best "
+        "first: the alternatives when `type` cannot be executed"
+    )
     pose: PoseOut = Field(description="palm frame at grasp time: c − d·approach")
     pregrasp: PoseOut = Field(description="palm frame before the straight approach")
+    tool_pose: PoseOut = Field(
+        description="the robot's TCP at grasp time: `pose` · tool_frame (equal to `pose` without a tool frame)"
+    )
+    tool_pregrasp: PoseOut = Field(description="the TCP at the pre-grasp: `pregrasp` · tool_frame")
     contact_point: list[float] = Field(description="candidate point c")
     approach: list[float] = Field(description="+z of the gripper frame")
     closing: list[float] = Field(description="+x of the gripper frame (thumb → fingers)")

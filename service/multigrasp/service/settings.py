@@ -5,7 +5,10 @@ Why pydantic-settings: a robot cell configures the container through its environ
 message that names the variable, not surface as a 500 on the first request.
 
 Every field below is one variable, e.g. ``model_path`` ↔ ``MULTIGRASP_MODEL_PATH``. Lists
-(``MULTIGRASP_CORS_ORIGINS``) are JSON arrays or comma-separated strings.
+(``MULTIGRASP_CORS_ORIGINS``) are JSON arrays or comma-separated strings. The optional
+features' settings hang off this tree (``settings.outcomes``, ``settings.ui``) and keep their
+flat variable names (``MULTIGRASP_OUTCOMES_URL``, ``MULTIGRASP_UI_RECENT``): each feature's
+class reads its own variables, so ``create_app(settings)`` is handed everything at once.
 """
 
 from __future__ import annotations
@@ -17,7 +20,10 @@ from typing import Annotated, Literal
 from pydantic import Field, SecretStr, ValidationError, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
-ENV_PREFIX = "MULTIGRASP_"
+from multigrasp.envsettings import ENV_PREFIX, invalid_variables
+from multigrasp.outcomes.settings import OutcomeSettings
+from multigrasp.service.ui.settings import UISettings
+
 DEFAULT_MODEL = Path("models/default.pt")
 
 
@@ -81,6 +87,25 @@ class Settings(BaseSettings):
         default_factory=list, description="allowed CORS origins; empty = CORS off"
     )
 
+    # --- features: each reads its own MULTIGRASP_* variables ---------------------------------
+    outcomes: Annotated[OutcomeSettings, NoDecode] = Field(
+        default_factory=OutcomeSettings, description="outcome storage (multigrasp.outcomes.settings)"
+    )
+    ui: Annotated[UISettings, NoDecode] = Field(
+        default_factory=UISettings,
+        description="the web page and its buffers (multigrasp.service.ui.settings)",
+    )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _feature_flags_are_not_trees(cls, data: object) -> object:
+        """``MULTIGRASP_OUTCOMES`` and ``MULTIGRASP_UI`` are the features' on/off switches,
+        read by their own classes; the environment source also offers them for the tree's
+        fields of the same name, where a string is dropped so the default factory reads it."""
+        if isinstance(data, dict) and any(isinstance(data.get(k), str) for k in ("outcomes", "ui")):
+            return {k: v for k, v in data.items() if not (k in ("outcomes", "ui") and isinstance(v, str))}
+        return data
+
     @field_validator("cors_origins", mode="before")
     @classmethod
     def _split_origins(cls, value: object) -> object:
@@ -117,22 +142,10 @@ class Settings(BaseSettings):
         return self
 
 
-def invalid_variables(exc: ValidationError) -> str:
-    """One line per bad variable of ``exc``: ``  MULTIGRASP_NAME: what is wrong``."""
-    return "\n".join(
-        f"  {ENV_PREFIX}{'.'.join(map(str, e['loc'])).upper()}: {e['msg']}" for e in exc.errors()
-    )
-
-
 def load_settings(**overrides: object) -> Settings:
     """Settings from the environment (plus explicit overrides), or :class:`SettingsError`
     with one line per bad variable, named as the operator wrote it."""
     try:
         return Settings(**overrides)
     except ValidationError as exc:
-        lines = []
-        for err in exc.errors():
-            name = ".".join(str(p) for p in err["loc"]) or "model_path"
-            var = f"{ENV_PREFIX}{name.upper()}"
-            lines.append(f"  {var}: {err['msg'].removeprefix('Value error, ')}")
-        raise SettingsError("invalid service settings:\n" + "\n".join(lines)) from None
+        raise SettingsError("invalid service settings:\n" + invalid_variables(exc, "model_path")) from None

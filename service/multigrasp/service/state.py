@@ -10,10 +10,9 @@ import asyncio
 import logging
 import threading
 import time
-from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from typing import Any
 
+from multigrasp.service.engine import Engine, Subscriber
 from multigrasp.service.metrics import Metrics
 from multigrasp.service.settings import Settings
 
@@ -23,25 +22,22 @@ log = logging.getLogger("multigrasp.service")
 class ServiceState:
     """The model, the scorer thread and the admission counters of one worker process."""
 
-    def __init__(self, settings: Settings, metrics: Metrics):
+    def __init__(self, settings: Settings, metrics: Metrics, subscribers: tuple[Subscriber, ...] = ()):
         self.settings = settings
         self.metrics = metrics
-        self.engine: Any = None  # multigrasp.service.engine.Engine once loaded
+        self.subscribers = subscribers  # handed to the engine: see Engine._publish
+        self.engine: Engine | None = None  # once loaded
         self.ready = threading.Event()
         self.load_error: str | None = None
         self.admitted = 0
         self.slots = asyncio.Semaphore(settings.concurrency)
         self.executor = ThreadPoolExecutor(settings.concurrency, thread_name_prefix="multigrasp-request")
-        self.on_served: Callable | None = None  # outcome storage hook (multigrasp.outcomes.api.install)
 
     def load(self) -> None:
         """Load the gripper spec and the model, start the scorer, warm up (worker thread)."""
-        from multigrasp.service.engine import Engine
-
         t0 = time.perf_counter()
         try:
-            engine = Engine.load(self.settings, self.metrics)
-            engine.on_served = self.on_served
+            engine = Engine.load(self.settings, self.metrics, self.subscribers)
             log.info(
                 "model loaded",
                 extra={

@@ -52,7 +52,7 @@ def dataset_card(shard_dir: str | Path) -> dict:
     names = metas[0]["type_names"]
     off_c = np.concatenate(off_cands)
     # the figures below are over the usable candidates: an object that fell through the plane
-    # (a bug fixed on 2026-12-14; shards made before it hold such samples) was not grasped
+    # (older shards hold such samples: docs/decisions.md, "Dataset card") was not grasped
     # off a support, and training drops it (multigrasp.train.dataset.off_support_samples)
     L, C = L[~off_c], C[~off_c]
     size = np.concatenate(sizes)[~off_c]
@@ -119,20 +119,29 @@ def dataset_card(shard_dir: str | Path) -> dict:
     }
 
 
-def write_card(shard_dir: str | Path, json_path: str | Path, readme_path: str | Path | None = None) -> dict:
+def write_card(
+    shard_dir: str | Path,
+    json_path: str | Path,
+    readme_path: str | Path | None = None,
+    strength_path: str | Path | None = None,
+) -> dict:
     """:func:`dataset_card` of ``shard_dir`` to ``json_path`` and, given ``readme_path``, as
-    Markdown there (both written atomically); returns the card."""
+    Markdown there (both written atomically); returns the card. ``strength_path``: the
+    results of ``bench/hand_strength.py``, shown when measured on this dataset's hand."""
     card = dataset_card(shard_dir)
     previous = Path(shard_dir).parent / "previous-dataset.json"  # the figures of the dataset it replaced
     if previous.is_file():
         card["previous_dataset"] = json.loads(previous.read_text())
     write_json(json_path, card, indent=2)
     if readme_path:
-        write_text(readme_path, _readme(card, shard_dir))
+        strength = None
+        if strength_path is not None and Path(strength_path).is_file():
+            strength = json.loads(Path(strength_path).read_text())
+        write_text(readme_path, _readme(card, shard_dir, strength))
     return card
 
 
-def _readme(card: dict, shard_dir) -> str:
+def _readme(card: dict, shard_dir, strength: dict | None = None) -> str:
     def pct(v: float | None) -> str:
         return "–" if v is None else f"{v:.1%}"
 
@@ -177,7 +186,7 @@ over all usable candidates:
 | size | candidates | {size_head} |
 |---|---|{"---|" * len(card["positive_rate"])}
 {size_rows}
-{_strength_note(card)}{_previous_note(card)}
+{_strength_note(card, strength)}{_previous_note(card)}
 ## How it was made
 Each sample: one object from the `pybullet_data` catalogue (`multigrasp.sim.objects`: the
 procedurally generated `random_urdfs` plus named household-like models and primitives),
@@ -227,14 +236,10 @@ Against the dataset it replaced ({prev["what"]}; gripper spec hash `{prev["gripp
 """
 
 
-def _strength_note(card: dict) -> str:
-    """The heaviest test cylinder each type holds (bench/hand_strength.py), if measured on
-    this dataset's hand."""
-    path = Path(__file__).resolve().parents[3] / "bench" / "results" / "hand_strength.json"
-    if not path.is_file():
-        return ""
-    res = json.loads(path.read_text())
-    if res.get("gripper_hash") != card["gripper_hash"]:
+def _strength_note(card: dict, res: dict | None) -> str:
+    """The heaviest test cylinder each type holds (bench/hand_strength.py's ``res``), if
+    measured on this dataset's hand."""
+    if res is None or res.get("gripper_hash") != card["gripper_hash"]:
         return ""
     rows = "\n".join(
         f"| {t} | {v['heaviest_held_kg']} | {v['first_dropped_kg'] or 'none dropped'} |"
@@ -266,8 +271,8 @@ def _trial_note(card: dict) -> str:
 def _defect_note(card: dict) -> str:
     if not card["off_support_samples"]:
         return ""
-    return f"""**Known defect in the older shards.** Until 2026-12-14 every other object fell through the
-support plane while settling (PyBullet reused a removed body's id together with the plane
+    return f"""**Known defect in the older shards.** In shards made before the fix in
+`GraspWorld.set_object`, every other object fell through the support plane while settling (PyBullet reused a removed body's id together with the plane
 collision pairs the previous attempt had disabled) and was rendered and "grasped" in free fall
 ~9 m below the table. {card["shards_with_off_support_samples"]} shards hold such samples; they are
 counted above but left out of every other figure, and training drops them

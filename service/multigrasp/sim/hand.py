@@ -19,6 +19,11 @@ The close is under-actuated like the real hand (one motor per finger): each fing
 proximal joint turns until the finger meets resistance, then the middle and distal joints
 curl (see :class:`UnderactuatedClose`). Whether the proximal or only the distal link meets
 the object — which the palm offset decides — makes the grip encompassing or fingertip.
+
+The fingers collide with each other (PyBullet's self-collision, every link against the links
+of the other fingers; a finger's own links and the palm, which overlap at their joints by
+construction, are left out): in pinch, B and C press against each other and A against them,
+as the real fingers do, instead of passing through.
 """
 
 from __future__ import annotations
@@ -143,7 +148,8 @@ class Hand:
     def spawn(cls, p, spec: GripperSpec, pose: np.ndarray | None = None) -> Hand:
         pose = np.eye(4) if pose is None else pose
         pos, quat = _pose_to_pq(pose)
-        body = p.loadURDF(str(urdf_path(spec)), pos, quat, useFixedBase=False)
+        flags = p.URDF_USE_SELF_COLLISION | p.URDF_USE_SELF_COLLISION_EXCLUDE_ALL_PARENTS
+        body = p.loadURDF(str(urdf_path(spec)), pos, quat, useFixedBase=False, flags=flags)
         names = {p.getJointInfo(body, j)[1].decode(): j for j in range(p.getNumJoints(body))}
         scissor, joints, finger_of_link, stage_of_link = [], [], {-1: -1}, {}
         for f, finger in enumerate(spec.fingers):
@@ -241,14 +247,20 @@ class UnderactuatedClose:
 
     Why a state machine: the real finger has one motor and a linkage that transfers motion
     to the next phalanx when the previous one is blocked. In simulation: stage 0 drives j1
-    (j2 held straight, j3 keeping the distal link parallel to the approach); a contact on the
-    proximal/middle link or a j1 stall moves to stage 1 (j2 curls, j1 keeps pushing); a
-    contact on the middle/distal link or a j2 stall moves to stage 2 (j3 curls). A contact on
-    the distal link only (fingertip grip, palm far from the object) locks j2/j3 and keeps
-    pushing j1. Motors keep their torque through the hold, like the real hand's worm gear.
-    In a mode whose fingers close onto each other (pinch), ``joint_1`` stops at the spec's
-    stroke limit, where the pads meet, and reaching it is not a reason to curl.
+    (j2 held straight, j3 following the linkage, ``GripperSpec.distal_angle``); a contact on
+    the proximal/middle link or a j1 stall (blocked, or at the end of its travel) moves to
+    stage 1 (j2 curls, j1 keeps pushing, j3 still follows the linkage); a contact on the
+    middle/distal link or j2 blocked short of its limit moves to stage 2 (j3 curls). A j2 at
+    its limit with nothing touched is not blocked: a free close ends with the finger curled at
+    j2 and the distal joint at its outer limit, in front of the palm, as the real hand's free
+    close does. A contact on the distal link only (fingertip grip, palm far from the object)
+    locks j2/j3 and keeps pushing j1. Motors keep their torque through the hold, like the real
+    hand's worm gear. In a mode whose fingers close onto each other (pinch), ``joint_1`` stops
+    at the spec's stroke limit, where the pads meet, and reaching it is not a reason to curl.
     Torques are the same in every mode: the real hand's force setting is (15–60 N per finger).
+
+    A stall is measured over the steps since the finger last changed stage: a joint held still
+    in the stage before (j2 in stage 0) is not stalled the moment it starts to move.
     """
 
     # A joint has stalled when it moved less than STALL_RAD over the last STALL_STEPS steps
@@ -270,6 +282,10 @@ class UnderactuatedClose:
         factor = torque_scale
         self.stroke = spec.stroke_limit(hand.mode)
         self.stroke_limited = self.stroke < spec.joint_limits[0][1] - 1e-9
+        # the pads meet before the linkage's own end of travel: no curl at the stroke (pinch)
+        self.pads_meet = self.stroke < (spec.coupled_stop() or spec.joint_limits[0][1]) - 1e-9
+        self.j2_max = float(spec.joint_limits[1][1])
+        self.coupling = spec.distal_coupling or 1.0
         self.torques = []
         for finger in spec.fingers:
             t = base * factor * (_required(spec, "thumb_torque_factor") if finger.scissor_sign == 0 else 1.0)
@@ -286,10 +302,11 @@ class UnderactuatedClose:
         self._cid = hand.p._client
         self._all = [j for js in hand.joints for j in js]
 
-    def _send(self, joint: int, mode: int, target: float, force: float) -> None:
+    def _send(self, joint: int, mode: int, target: float, force: float, velocity: float = 0.0) -> None:
         """Set a joint motor, skipping the call when the command is unchanged: PyBullet keeps
-        a motor's command across steps, and the calls were ~20 % of a trial's CPU time."""
-        cmd = (mode, target, force)
+        a motor's command across steps, and the calls were ~20 % of a trial's CPU time.
+        ``velocity``: a position target's own speed (a moving target is tracked without lag)."""
+        cmd = (mode, target, force, velocity)
         if self._last.get(joint) == cmd:
             return
         self._last[joint] = cmd
@@ -299,8 +316,40 @@ class UnderactuatedClose:
             )
         else:
             pybullet.setJointMotorControl2(
-                self.hand.body, joint, mode, targetPosition=target, force=force, physicsClientId=self._cid
+                self.hand.body,
+                joint,
+                mode,
+                targetPosition=target,
+                targetVelocity=velocity,
+                force=force,
+                physicsClientId=self._cid,
             )
+
+    def _next_stage(self, f: int, st: int, q: np.ndarray, t: set[int], at_stroke: bool, met: bool) -> int:
+        """Finger ``f``'s stage after this step's contacts ``t`` and stalls (one stage a step:
+        a stall is measured from the stage's first step). ``met``: the finger presses on
+        another finger, which in pinch is where its stroke ends."""
+        nxt = st
+        if st == 0:
+            blocked = self.stalled[f, 0] and not (self.pads_meet and (at_stroke or met))
+            nxt = 1 if t & {0, 1} or blocked else 0
+        elif st == 1:
+            blocked = self.stalled[f, 1] and q[1] < self.j2_max - 0.01
+            nxt = 2 if t & {1, 2} or blocked else 1
+        if nxt != st:
+            self.history[f].clear()
+            self.stalled[f] = False
+        return nxt
+
+    def _meeting(self) -> set[int]:
+        """Fingers pressing on another finger (the hand's contacts with itself)."""
+        h = self.hand
+        return {
+            h.finger_of_link.get(link, -1)
+            for c in pybullet.getContactPoints(bodyA=h.body, bodyB=h.body, physicsClientId=self._cid)
+            if c[8] < 5e-4
+            for link in (c[3], c[4])
+        }
 
     def step(self, touching: dict[int, set[int]]) -> bool:
         """Apply motor commands for one physics step. ``touching[f]`` = stages of finger f's
@@ -309,8 +358,10 @@ class UnderactuatedClose:
         vel, pos = pybullet.VELOCITY_CONTROL, pybullet.POSITION_CONTROL
         states = pybullet.getJointStates(h.body, self._all, physicsClientId=self._cid)
         moving = False
+        meeting = self._meeting() if self.pads_meet else set()
         for f, js in enumerate(h.joints):
             q = np.array([s[0] for s in states[3 * f : 3 * f + 3]])
+            dq = np.array([s[1] for s in states[3 * f : 3 * f + 3]])
             hist = self.history[f]
             hist.append(q)
             if len(hist) > self.STALL_STEPS:
@@ -323,11 +374,7 @@ class UnderactuatedClose:
                 self.locked_at[f] = (float(q[1]), float(q[2]))
             at_stroke = self.stroke_limited and q[0] >= self.stroke - 1e-3
             if not self.tip_locked[f]:
-                if st == 0 and (t & {0, 1} or (self.stalled[f, 0] and not at_stroke)):
-                    st = 1
-                if st == 1 and (t & {1, 2} or self.stalled[f, 1]):
-                    st = 2
-                self.stage[f] = st
+                st = self.stage[f] = self._next_stage(f, st, q, t, at_stroke, f in meeting)
             torq = self.torques[f]
             # j1 pushes inward at its torque limit, up to the mode's stroke.
             if at_stroke:
@@ -346,7 +393,8 @@ class UnderactuatedClose:
                 if st >= 2:
                     self._send(js[2], vel, self.speed, torq[2])
                 else:
-                    self._send(js[2], pos, float(-(q[0] + q[1])), torq[2])
+                    follow = -self.coupling * dq[0] - (dq[1] if st >= 1 else 0.0)
+                    self._send(js[2], pos, h.spec.distal_angle(q[0], q[1]), torq[2], float(follow))
             active = (
                 [0]
                 + ([1] if st >= 1 and not self.tip_locked[f] else [])

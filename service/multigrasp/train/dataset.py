@@ -6,13 +6,15 @@ same every epoch; the cache file is keyed by the shards' content hash, the crop 
 the crop code's version, so a changed shard or crop rebuilds it and nothing stale is ever
 reused. Crops are made at the model's input size by ``encode.crop(n_points=N)`` — exactly
 what the service feeds the model — and cached in float16 (≈0.1 mm resolution in the
-0.24 m box).
+0.24 m box). The cache lives where the caller says (``cache_dir``), by default in the user's
+cache directory (:func:`default_cache_dir`), never inside the checkout.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,6 +24,7 @@ from tqdm import tqdm
 from .. import atomic, encode
 from ..errors import InputError
 from ..gen import Candidates
+from ..outcomes.examples import example_files, read_examples
 from ..shards import SUPPORT_PLANE, off_support_samples, shard_points  # the shard format: no PyBullet
 
 CROP_VERSION = 4  # bump when the way crops are made changes (4: off-support samples dropped)
@@ -157,6 +160,32 @@ def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
     }
 
 
+def default_cache_dir() -> Path:
+    """``$MULTIGRASP_CACHE_DIR``, else ``$XDG_CACHE_HOME/multigrasp``, else
+    ``~/.cache/multigrasp`` (the XDG base-dir rule); crops go in its ``crop-cache``. One cache
+    serves every data folder: files are keyed by the shards' content hash."""
+    base = os.environ.get("MULTIGRASP_CACHE_DIR")
+    if base:
+        return Path(base)
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "multigrasp"
+
+
+def load_examples(data: str | Path, n_points: int) -> CropDataset:
+    """A :class:`CropDataset` of every ``multigrasp outcomes export`` file in ``data``."""
+    ex = read_examples(data, n_points)
+    return CropDataset(
+        ex["crops"],
+        ex["labels"],
+        ex["object_id"].astype(str),
+        ex["sample"],
+        ex["type_names"],
+        ex["gripper_hash"],
+        ex["hash"],
+        ex["files"],
+        {},
+    )
+
+
 def load_dataset(
     data: str | Path,
     n_points: int,
@@ -165,17 +194,14 @@ def load_dataset(
     names: list[str] | None = None,
 ) -> CropDataset:
     """Crop every candidate of the shards in ``data`` to ``n_points`` (cached under
-    ``cache_dir``, default ``<data>/../work/crop-cache``, which git ignores). A folder of
+    ``cache_dir``, default ``default_cache_dir() / "crop-cache"``). A folder of
     ``multigrasp outcomes export`` files is read as it is (crops the service made, labelled
     by robots: :mod:`multigrasp.outcomes.examples`)."""
-    from ..outcomes.examples import example_files, load_examples
-
     if names is None and example_files(data):
         return load_examples(data, n_points)
     paths = shard_paths(data, names)
     dhash = data_hash(paths)
-    root = Path(data) if Path(data).is_dir() else Path(data).parent
-    cache_dir = Path(cache_dir) if cache_dir else root.parent / "work" / "crop-cache"
+    cache_dir = Path(cache_dir) if cache_dir else default_cache_dir() / "crop-cache"
     cache = cache_dir / f"crops-{dhash}-n{n_points}-v{CROP_VERSION}.npz"
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as z:

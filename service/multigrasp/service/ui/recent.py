@@ -16,9 +16,12 @@ import datetime as dt
 import threading
 from collections import deque
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from multigrasp.service.engine import Served
 
 
 @dataclass(frozen=True)
@@ -80,17 +83,11 @@ class RecentRequests:
     def __len__(self) -> int:
         return len(self._entries)
 
-    def record(
-        self,
-        engine: Any,
-        request: Any,
-        arrays: list[np.ndarray],
-        result: Any,
-        out: dict,
-        request_id: str | None,
-    ) -> None:
-        """The engine's ``on_served`` hook (request thread): keep this answer for display."""
-        scene = result.proposal.scene
+    def record(self, served: Served) -> None:
+        """A subscriber of answered requests (request thread): keep this answer for display.
+        Runs after the outcome store's, so ``served.response`` carries its ``outcome_id``."""
+        request, out = served.request, served.response
+        scene = served.result.proposal.scene
         pts = np.asarray(scene.points)
         cam = np.asarray(scene.camera_index)
         total = len(pts)
@@ -100,7 +97,7 @@ class RecentRequests:
         options = request.model_dump(mode="json", exclude={"clouds", "target", "obstacles"})
         options["clouds"] = len(request.clouds)
         entry = RecentEntry(
-            request_id=request_id or "",
+            request_id=served.request_id or "",
             outcome_id=out.get("outcome_id"),
             received_at=dt.datetime.now(dt.UTC).isoformat(timespec="milliseconds"),
             response={k: v for k, v in out.items() if k != "grasps"},

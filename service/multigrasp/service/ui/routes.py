@@ -29,6 +29,7 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Depends, Query, Request
 from fastapi.responses import FileResponse, RedirectResponse, Response
 
+from multigrasp.gripper import GripperSpec, load_gripper
 from multigrasp.service.auth import ApiKey, MetricsKey
 from multigrasp.service.deps import MetricsDep, SettingsDep, StateDep
 from multigrasp.service.errors import ERROR_RESPONSES, error_response
@@ -52,15 +53,13 @@ def _responses(*codes: int) -> dict[int | str, dict[str, Any]]:
     return {c: extra.get(c) or ERROR_RESPONSES[c] for c in codes}
 
 
-async def _spec(request: Request, state: StateDep) -> Any:
+async def _spec(request: Request, state: StateDep) -> GripperSpec:
     """The engine's spec once the model is loaded (the object the filters use); before that
     the same file, read once."""
     if state.engine is not None:
         return state.engine.spec
     cached = getattr(request.app.state, "ui_gripper_spec", None)
     if cached is None:
-        from multigrasp.gripper import load_gripper
-
         cached = load_gripper(state.settings.gripper)
         request.app.state.ui_gripper_spec = cached
     return cached
@@ -70,11 +69,11 @@ async def _recent(request: Request) -> RecentRequests:
     return request.app.state.ui_recent
 
 
-GripperSpecDep = Annotated[Any, Depends(_spec)]
+GripperSpecDep = Annotated[GripperSpec, Depends(_spec)]
 RecentDep = Annotated[RecentRequests, Depends(_recent)]
 
 
-def gripper_json(spec: Any) -> dict[str, Any]:
+def gripper_json(spec: GripperSpec) -> dict[str, Any]:
     """The spec as JSON: what a viewer needs to draw each grasp type's open hand."""
     types = []
     for t in spec.grasp_types:

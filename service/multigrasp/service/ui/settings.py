@@ -1,22 +1,22 @@
 """Settings of the web page and its recent-requests buffer (``MULTIGRASP_UI*``).
 
 Why a settings class of its own (like :mod:`multigrasp.outcomes.settings`): the page is an
-optional part of the service with its own knobs, and adding them must not touch the
-service's :class:`~multigrasp.service.settings.Settings` that several people edit.
+optional part of the service with its own knobs; the service's
+:class:`~multigrasp.service.settings.Settings` carries it as ``settings.ui``.
 """
 
 from __future__ import annotations
 
-from pydantic import Field, ValidationError
+from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-from multigrasp.service.settings import SettingsError, invalid_variables
+from multigrasp.envsettings import ENV_PREFIX
 
 
 class UISettings(BaseSettings):
     """The page at ``GET /ui`` and the in-memory buffer of recent requests it shows."""
 
-    model_config = SettingsConfigDict(env_prefix="MULTIGRASP_", extra="ignore", frozen=True)
+    model_config = SettingsConfigDict(env_prefix=ENV_PREFIX, extra="ignore", frozen=True)
 
     ui: bool = Field(True, description="serve the page at /ui and keep the recent-requests buffer")
     ui_recent: int = Field(
@@ -31,11 +31,3 @@ class UISettings(BaseSettings):
     ui_stats_window_s: float = Field(
         60.0, gt=0, le=3600, description="window of /stats rates and latency quantiles"
     )
-
-
-def load_ui_settings(**overrides: object) -> UISettings:
-    """Settings from the environment, or :class:`SettingsError` naming the bad variables."""
-    try:
-        return UISettings(**overrides)
-    except ValidationError as exc:
-        raise SettingsError("invalid UI settings:\n" + invalid_variables(exc)) from None

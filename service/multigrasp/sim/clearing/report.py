@@ -5,7 +5,7 @@ Why pooled rates: the paper reports success rate = successful grasps / attempted
 removal rate = objects removed / objects initially on the table over its ten trials; every
 trial starts with the same number of objects, so pooling equals averaging the trials.
 
-Why these intervals (95 %): Wilson's score interval (:func:`multigrasp.outcomes.stats.wilson`,
+Why these intervals (95 %): Wilson's score interval (:func:`multigrasp.intervals.wilson`,
 the one the outcome summary uses) for the success rate (successes / attempts) and the removal
 rate (objects removed / objects placed, pooled over trials); a seeded percentile bootstrap over
 trials for attempts per trial (a count, not a rate). Wilson treats the objects of one trial as
@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from multigrasp.atomic import write_text
-from multigrasp.outcomes.stats import wilson
+from multigrasp.intervals import wilson
 
 # Paper Table II (real robot, 10 trials of 13 objects).
 PAPER = {

@@ -16,7 +16,7 @@ precision), ``1type`` (pincher). Each is served by its own model; the request al
 system's types (``grasp_types``), so a system served by a model that scores more types is
 *masked* to its own — the report says which happened.
 
-Beyond the paper (issue 18), on the same trials, scenes and 5-type model: ``5type+history``
+Beyond the paper, on the same trials, scenes and 5-type model: ``5type+history``
 keeps the trial's failed attempts (each as the service returned it: palm pose and type, world
 frame) and sends them with every request (``failed_grasps``), so the service down-weights a
 grasp that just failed (:mod:`multigrasp.history`); ``5type+segments`` asks for object-aware
@@ -38,10 +38,18 @@ from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
 
 import numpy as np
+from multigrasp_client import GraspClient, GraspServiceError, InvalidRequest
 
 from multigrasp.atomic import write_json
 from multigrasp.errors import InputError
+from multigrasp.gripper import GripperSpec, load_gripper
+from multigrasp.history import MAX_FAILURES
+from multigrasp.sim.clearing import report
+from multigrasp.sim.clearing.protocol import Rules, TrialProtocol, choose_reachable
 from multigrasp.sim.pool import TaskPool
+
+# The simulator's modules (PyBullet: the [sim] extra) are imported where a trial runs, so the
+# CLI's argument parsing and the result readers start without loading PyBullet.
 
 SYSTEMS: dict[str, list[str] | None] = {
     "5type": None,  # every type of the gripper
@@ -84,8 +92,8 @@ class ClearConfig:
     gripper: str = "robotiq_3f"
     timeout_s: float = 120.0
     api_key: str | None = None
-    report_outcomes: bool = False  # report each executed grasp's outcome through the SDK (issue 20)
-    split: str = "test"  # the objects' split: "train" only to collect outcomes to fine-tune on (issue 20)
+    report_outcomes: bool = False  # report each executed grasp's outcome through the SDK
+    split: str = "test"  # the objects' split: "train" only to collect outcomes to fine-tune on
 
     def validate(self) -> None:
         for s in self.systems:
@@ -134,8 +142,6 @@ def model_id(card: dict) -> str:
 
 def service_models(cfg: ClearConfig) -> dict[str, str]:
     """system → :func:`model_id` of the service it is pointed at."""
-    from multigrasp_client import GraspClient
-
     out = {}
     for system in cfg.systems:
         with GraspClient(cfg.urls[system], api_key=cfg.api_key, timeout=cfg.timeout_s) as client:
@@ -298,10 +304,7 @@ def plan_grasp(
     service returns nothing it has already regenerated itself (``max_retries=2``), so the
     step ends there. ``extra``: the system's further request options (``failed_grasps``,
     ``segments``)."""
-    from multigrasp_client import InvalidRequest
-
-    from multigrasp.sim.clearing import cameras
-    from multigrasp.sim.clearing.protocol import choose_reachable
+    from multigrasp.sim.clearing import cameras  # PyBullet
 
     plan = Plan()
     if cap.n_points < 20:
@@ -343,119 +346,42 @@ def plan_grasp(
     return plan
 
 
+@dataclass
+class _Trial:
+    """What one trial has done so far (the logs :class:`TrialRecord` is made of)."""
+
+    system: str
+    trial: int
+    proto: TrialProtocol
+    attempts: list[AttemptRecord] = field(default_factory=list)
+    planning: list[PlanningRecord] = field(default_factory=list)
+    latencies: list[float] = field(default_factory=list)
+    server_ms: list[float] = field(default_factory=list)
+    put_backs: int = 0
+    iteration: int = 0
+    failed: list = field(default_factory=list)  # failed grasps, as the service returned them (world frame)
+
+
 def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
     """One trial of ``system`` on scene ``trial``; returns its result (``TrialRecord.as_json``)
     and writes its PNG."""
-    import pybullet
-    from multigrasp_client import GraspClient
-
-    from multigrasp.gripper import load_gripper
-    from multigrasp.history import MAX_FAILURES
-    from multigrasp.sim.clearing import cameras, report
-    from multigrasp.sim.clearing.executor import SIM_FAILURE, ClearingWorld, ExecResult
-    from multigrasp.sim.clearing.protocol import Rules, TrialProtocol
+    from multigrasp.sim.clearing import cameras  # PyBullet
+    from multigrasp.sim.clearing.executor import ClearingWorld
 
     t_start = time.perf_counter()
     spec = load_gripper(cfg.gripper)
     rules = Rules(top_n=cfg.top_n, rounds=cfg.rounds, k=cfg.k, max_attempts=cfg.max_attempts)
-    types = SYSTEMS[system]
-    features = FEATURES.get(system, frozenset())
     out = Path(cfg.out)
     scene = _scene(out, trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile, cfg.split)
     world = ClearingWorld(spec, scene)
     try:
         rgb0 = cameras.render_rgb(world.p, cameras.overview_pose())
-        proto = TrialProtocol(rules)
-        attempts: list[AttemptRecord] = []
-        planning: list[PlanningRecord] = []
-        latencies: list[float] = []
-        server_ms: list[float] = []
-        put_backs = 0
-        iteration = 0
-        failed: list = []  # the trial's failed grasps, as the service returned them (world frame)
+        state = _Trial(system, trial, TrialProtocol(rules))
         with GraspClient(cfg.urls[system], api_key=cfg.api_key, timeout=cfg.timeout_s) as client:
             card = client.model_card()
-            served = _types_served(card)
-            wanted = types or list(spec.type_names)
-            if not set(wanted) <= set(served):
-                raise InputError(
-                    f"system {system} needs a model scoring {wanted}; the service at "
-                    f"{cfg.urls[system]} scores {served}",
-                    field="url",
-                )
-            masked = set(served) != set(wanted)
-            while (reason := proto.stop_reason(len(world.remaining()))) is None:
-                cap = world.capture(np.random.default_rng([cfg.seed, trial, iteration, 3]))
-                sent = failed[-MAX_FAILURES:] if "history" in features else []
-                extra = {"failed_grasps": sent or None, "segments": True if "segments" in features else None}
-                plan = plan_grasp(
-                    client,
-                    world,
-                    cap,
-                    types,
-                    rules,
-                    [_request_seed(cfg.seed, trial, iteration, r) for r in range(rules.rounds)],
-                    extra,
-                )
-                latencies += plan.latency_ms
-                server_ms += plan.server_ms
-                chosen = plan.grasp
-                if chosen is None:
-                    proto.record_no_reachable()
-                    planning.append(
-                        PlanningRecord(iteration=iteration, **plan.log(), points_sent=cap.n_points)
-                    )
-                    iteration += 1
-                    continue
-                target = world.target_object(chosen.contact_point, cap)
-                try:
-                    done = world.execute(chosen.matrix, chosen.pregrasp_matrix, chosen.type_index)
-                except pybullet.error as exc:  # a PyBullet error inside one attempt: a simulator failure
-                    done = ExecResult("failure", SIM_FAILURE, [], [], [], 0, 0.0)
-                    print(f"trial {trial} {system}: execution raised {exc!r}", file=sys.stderr)
-                put_backs += len(done.put_back)
-                proto.record_attempt(target, chosen.type, done.cause)
-                if (
-                    done.outcome != "success" and done.cause != SIM_FAILURE
-                ):  # a simulator failure is no outcome
-                    failed.append(chosen)
-                if cfg.report_outcomes and done.cause != SIM_FAILURE:  # a simulator failure is no outcome
-                    report_outcome(client, plan.result, chosen, done.outcome == "success", done.cause)
-                obj = scene.objects[target] if target is not None else None
-                attempts.append(
-                    AttemptRecord(
-                        system=system,
-                        trial=trial,
-                        attempt=len(attempts),
-                        iteration=iteration,
-                        object=target,
-                        object_id=obj.object_id if obj else None,
-                        object_role=obj.role if obj else None,
-                        object_size=obj.size_class if obj else None,
-                        type=chosen.type,
-                        type_index=chosen.type_index,
-                        probability=chosen.probability,
-                        rank=int(chosen.id),
-                        position=chosen.position.tolist(),
-                        quaternion=chosen.quaternion.tolist(),
-                        contact_point=chosen.contact_point.tolist(),
-                        approach=chosen.approach.tolist(),
-                        outcome=done.outcome,
-                        cause=done.cause,
-                        held=done.held,
-                        held_ids=[scene.objects[i].object_id for i in done.held],
-                        lifted=done.lifted,
-                        touched=done.touched,
-                        put_back=done.put_back,
-                        **{k: v for k, v in plan.log().items() if k != "service_counts"},
-                        failures_sent=len(sent),
-                        history_failures=plan.service_counts.get("history_failures"),
-                        history_downweighted=plan.service_counts.get("history_downweighted"),
-                        segments=plan.service_counts.get("segments"),
-                        sim_seconds=round(done.seconds, 3),
-                    )
-                )
-                iteration += 1
+            served, masked = _check_served(card, system, spec, cfg.urls[system])
+            while (reason := state.proto.stop_reason(len(world.remaining()))) is None:
+                _step(cfg, client, world, scene, rules, state)
         result = TrialRecord(
             system=system,
             trial=trial,
@@ -469,12 +395,12 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
             initial_objects=len(scene),
             removed=len(scene) - len(world.remaining()),
             stop_reason=reason,
-            put_backs=put_backs,
-            latency_ms=latencies,
-            server_ms=server_ms,
+            put_backs=state.put_backs,
+            latency_ms=state.latencies,
+            server_ms=state.server_ms,
             scene=scene.to_json(),
-            attempt_log=attempts,
-            planning_log=planning,
+            attempt_log=state.attempts,
+            planning_log=state.planning,
             seconds=time.perf_counter() - t_start,
         ).as_json()
         (out / "trials").mkdir(parents=True, exist_ok=True)
@@ -486,6 +412,94 @@ def run_trial(cfg: ClearConfig, system: str, trial: int) -> dict:
         world.close()
 
 
+def _check_served(card: dict, system: str, spec: GripperSpec, url: str) -> tuple[list[str], bool]:
+    """The types the service's model scores, and whether the system's types are a mask of them
+    (an :class:`InputError` when the model lacks one of them)."""
+    served = _types_served(card)
+    wanted = SYSTEMS[system] or list(spec.type_names)
+    if not set(wanted) <= set(served):
+        raise InputError(
+            f"system {system} needs a model scoring {wanted}; the service at {url} scores {served}",
+            field="url",
+        )
+    return served, set(served) != set(wanted)
+
+
+def _step(cfg: ClearConfig, client: GraspClient, world, scene, rules: Rules, state: _Trial) -> None:
+    """One planning step of the trial and, if it found a reachable grasp, its execution."""
+    import pybullet
+
+    from multigrasp.sim.clearing.executor import SIM_FAILURE, ExecResult
+
+    features = FEATURES.get(state.system, frozenset())
+    it = state.iteration
+    state.iteration += 1
+    cap = world.capture(np.random.default_rng([cfg.seed, state.trial, it, 3]))
+    sent = state.failed[-MAX_FAILURES:] if "history" in features else []
+    extra = {"failed_grasps": sent or None, "segments": True if "segments" in features else None}
+    seeds = [_request_seed(cfg.seed, state.trial, it, r) for r in range(rules.rounds)]
+    plan = plan_grasp(client, world, cap, SYSTEMS[state.system], rules, seeds, extra)
+    state.latencies += plan.latency_ms
+    state.server_ms += plan.server_ms
+    chosen = plan.grasp
+    if chosen is None:
+        state.proto.record_no_reachable()
+        state.planning.append(PlanningRecord(iteration=it, **plan.log(), points_sent=cap.n_points))
+        return
+    target = world.target_object(chosen.contact_point, cap)
+    try:
+        done = world.execute(chosen.matrix, chosen.pregrasp_matrix, chosen.type_index)
+    except pybullet.error as exc:  # a PyBullet error inside one attempt: a simulator failure
+        done = ExecResult("failure", SIM_FAILURE, [], [], [], 0, 0.0)
+        print(f"trial {state.trial} {state.system}: execution raised {exc!r}", file=sys.stderr)
+    state.put_backs += len(done.put_back)
+    state.proto.record_attempt(target, chosen.type, done.cause)
+    if done.cause != SIM_FAILURE:  # a simulator failure is no outcome
+        if done.outcome != "success":
+            state.failed.append(chosen)
+        if cfg.report_outcomes:
+            report_outcome(client, plan.result, chosen, done.outcome == "success", done.cause)
+    state.attempts.append(_attempt_record(state, it, scene, target, chosen, done, plan, len(sent)))
+
+
+def _attempt_record(
+    state: _Trial, it: int, scene, target, chosen, done, plan: Plan, sent: int
+) -> AttemptRecord:
+    """The attempt log's line for one executed grasp."""
+    obj = scene.objects[target] if target is not None else None
+    return AttemptRecord(
+        system=state.system,
+        trial=state.trial,
+        attempt=len(state.attempts),
+        iteration=it,
+        object=target,
+        object_id=obj.object_id if obj else None,
+        object_role=obj.role if obj else None,
+        object_size=obj.size_class if obj else None,
+        type=chosen.type,
+        type_index=chosen.type_index,
+        probability=chosen.probability,
+        rank=int(chosen.id),
+        position=chosen.position.tolist(),
+        quaternion=chosen.quaternion.tolist(),
+        contact_point=chosen.contact_point.tolist(),
+        approach=chosen.approach.tolist(),
+        outcome=done.outcome,
+        cause=done.cause,
+        held=done.held,
+        held_ids=[scene.objects[i].object_id for i in done.held],
+        lifted=done.lifted,
+        touched=done.touched,
+        put_back=done.put_back,
+        **{k: v for k, v in plan.log().items() if k != "service_counts"},
+        failures_sent=sent,
+        history_failures=plan.service_counts.get("history_failures"),
+        history_downweighted=plan.service_counts.get("history_downweighted"),
+        segments=plan.service_counts.get("segments"),
+        sim_seconds=round(done.seconds, 3),
+    )
+
+
 # the executor's failure causes → the outcome API's
 OUTCOME_CAUSES = {"missed": "missed", "not_lifted": "slipped", "dropped_in_transit": "dropped"}
 
@@ -493,8 +507,6 @@ OUTCOME_CAUSES = {"missed": "missed", "not_lifted": "slipped", "dropped_in_trans
 def report_outcome(client, result, grasp, success: bool, cause: str) -> None:
     """``POST /grasps/{id}/outcomes`` for one executed grasp; a failed report is logged, not fatal
     (the service must run with MULTIGRASP_OUTCOMES=true)."""
-    from multigrasp_client import GraspServiceError
-
     try:
         client.report_outcome(
             result, grasp, success=success, cause=None if success else OUTCOME_CAUSES.get(cause, "other")
@@ -505,12 +517,21 @@ def report_outcome(client, result, grasp, success: bool, cause: str) -> None:
 
 def _scene(out: Path, seed: int, n_large: int, n_pile: int, split: str = "test"):
     """The trial's scene, made once and shared by every system (``OUT/scenes/*.json``). A
+    shipped benchmark table (``scene.shipped_scene``, the same on every CPU) comes first. A
     file another version of ``make_scene`` wrote is made again: a resumed run must not mix
     tables made by two versions of the code."""
-    from multigrasp.sim.clearing.scene import GENERATOR, ClearingScene, make_scene
+    from multigrasp.sim.clearing.scene import (
+        GENERATOR,
+        ClearingScene,
+        make_scene,
+        scene_file_name,
+        shipped_scene,
+    )
 
-    tag = "" if split == "test" else f"-{split}"
-    path = out / "scenes" / f"scene-{seed}-{n_large}L{n_pile}P{tag}.json"
+    shipped = shipped_scene(seed, n_large, n_pile, split)
+    if shipped is not None:
+        return shipped
+    path = out / "scenes" / scene_file_name(seed, n_large, n_pile, split)
     if path.exists():
         cached = ClearingScene.from_json(json.loads(path.read_text()))
         if cached.generator == GENERATOR:
@@ -534,9 +555,10 @@ def _task(key: tuple[str, int], cfg: ClearConfig) -> dict:
 
 
 def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tuple[str, int], dict]:
-    """Trials already finished with this configuration, on scenes of today's generator and,
-    given ``models`` (system → model id), with the same model (the resume)."""
-    from multigrasp.sim.clearing.scene import GENERATOR, scene_generator
+    """Trials already finished with this configuration, on scenes of today's generator (the
+    shipped table where there is one) and, given ``models`` (system → model id), with the same
+    model (the resume)."""
+    from multigrasp.sim.clearing.scene import GENERATOR, scene_generator, shipped_digest
 
     done = {}
     for system in cfg.systems:
@@ -549,6 +571,8 @@ def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tu
                     continue
                 same_model = models is None or data.get("model_id") == models.get(system)
                 same_scenes = scene_generator(data.get("scene", {})) == GENERATOR
+                table = shipped_digest(trial_seed(cfg.seed, trial), cfg.n_large, cfg.n_pile, cfg.split)
+                same_scenes &= table is None or data.get("scene_digest") == table
                 if data.get("fingerprint") == cfg.fingerprint() and same_model and same_scenes:
                     done[(system, trial)] = data
     return done

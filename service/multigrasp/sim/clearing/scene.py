@@ -14,6 +14,13 @@ Scenes are cached as files and shared by every system and every resumed run, so 
 :func:`make_scene` that gives a seed a different scene must bump :data:`GENERATOR`: a scene file
 (and a clearing trial run on one) of another generator version is then made again, not reused.
 
+Why the benchmark's tables are shipped as files (``scenes/``, listed with their digests in
+``scenes/manifest.json``): settling a dumped pile is chaotic, so the last-bit differences of
+another CPU's floating point grow into another table for the same seed, whatever the solver
+settings. The 20 tables of ``bench/clear_table.py`` (seeds 0 and 1 × 10 trials) are therefore
+made once (``bench/make_scenes.py``) and read back by every machine (:func:`shipped_scene`),
+each checked against the digest the manifest records; any other seed is still made here.
+
 Objects come from the catalogue's **test split** only (``object_split.json``): the networks
 never saw them in training, as in the paper.
 """
@@ -28,7 +35,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from multigrasp.atomic import write_text
+from multigrasp.atomic import write_json, write_text
 from multigrasp.errors import InputError
 from multigrasp.sim.objects import ObjectInstance, get_model, load_split, sample_instance, spawn
 from multigrasp.sim.world import SimParams, add_plane, connect
@@ -45,6 +52,23 @@ UPRIGHT_TRIES = 6  # large objects drawn (the first, then spares) before one is 
 # object that topples on every try stays in the scene, toppled (before, it was removed but
 # still listed).
 GENERATOR = 2
+
+
+# The shipped benchmark tables and their manifest (file name -> seed, counts, split, digest).
+SCENE_DIR = Path(__file__).parent / "scenes"
+MANIFEST = "manifest.json"
+
+
+class SceneFileError(InputError):
+    """A shipped scene file does not match the digest its manifest records (edited or damaged)."""
+
+    code = "scene_file_mismatch"
+
+
+def scene_file_name(seed: int, n_large: int, n_pile: int, split: str = "test") -> str:
+    """The file name of a scene, the same in a run's cache and in the shipped folder."""
+    tag = "" if split == "test" else f"-{split}"
+    return f"scene-{seed}-{n_large}L{n_pile}P{tag}.json"
 
 
 def scene_generator(scene: dict) -> int:
@@ -345,6 +369,68 @@ def make_scene(
     )
 
 
+def _manifest(folder: Path) -> dict:
+    path = folder / MANIFEST
+    return json.loads(path.read_text()) if path.is_file() else {"scenes": {}}
+
+
+def shipped_digest(
+    seed: int, n_large: int, n_pile: int, split: str = "test", folder: Path = SCENE_DIR
+) -> str | None:
+    """The digest the manifest records for this scene, or None where none is shipped."""
+    entry = _manifest(folder)["scenes"].get(scene_file_name(seed, n_large, n_pile, split))
+    return None if entry is None else str(entry["digest"])
+
+
+def shipped_scene(
+    seed: int, n_large: int, n_pile: int, split: str = "test", folder: Path = SCENE_DIR
+) -> ClearingScene | None:
+    """The shipped table for this seed and counts, checked against its manifest digest; None
+    where none is shipped, or where it was made by another version of :func:`make_scene`
+    (the benchmark then makes its scenes itself, as for any other seed)."""
+    name = scene_file_name(seed, n_large, n_pile, split)
+    want = shipped_digest(seed, n_large, n_pile, split, folder)
+    if want is None:
+        return None
+    path = folder / name
+    try:
+        scene = ClearingScene.from_json(json.loads(path.read_text()))
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise SceneFileError(
+            f"shipped scene {path} is listed in {folder / MANIFEST} but cannot be read ({exc}); "
+            "restore it from the repository or remake the set with bench/make_scenes.py",
+            field="scene",
+        ) from exc
+    if scene.digest() != want or scene.seed != seed:
+        raise SceneFileError(
+            f"shipped scene {path} has digest {scene.digest()} (seed {scene.seed}) where "
+            f"{folder / MANIFEST} records {want} (seed {seed}); restore it from the repository or "
+            "remake the set with bench/make_scenes.py",
+            field="scene",
+        )
+    return scene if scene.generator == GENERATOR else None
+
+
+def write_shipped(scenes: list[tuple[ClearingScene, int, int, str]], folder: Path, made_on: str) -> Path:
+    """Write ``scenes`` ((scene, n_large, n_pile, split) each) and their manifest to ``folder``:
+    the set :func:`shipped_scene` reads. ``made_on``: the CPU that settled them."""
+    entries = {}
+    for scene, n_large, n_pile, split in scenes:
+        name = scene_file_name(scene.seed, n_large, n_pile, split)
+        write_json(folder / name, scene.to_json(), indent=None)
+        entries[name] = {
+            "seed": scene.seed,
+            "n_large": n_large,
+            "n_pile": n_pile,
+            "split": split,
+            "generator": scene.generator,
+            "digest": scene.digest(),
+        }
+    manifest = {"made_on": made_on, "generator": GENERATOR, "scenes": dict(sorted(entries.items()))}
+    write_json(folder / MANIFEST, manifest, indent=1)
+    return folder / MANIFEST
+
+
 def spawn_scene(p, scene: ClearingScene) -> list[int]:
     """Create the scene's objects in client ``p`` at their settled poses; body ids in order."""
     return [
@@ -354,11 +440,17 @@ def spawn_scene(p, scene: ClearingScene) -> list[int]:
 
 
 __all__ = [
+    "SCENE_DIR",
     "WORKSPACE",
     "ClearingScene",
+    "SceneFileError",
     "SceneObject",
     "choose_objects",
     "make_scene",
+    "scene_file_name",
     "settle_all",
+    "shipped_digest",
+    "shipped_scene",
     "spawn_scene",
+    "write_shipped",
 ]

@@ -392,6 +392,7 @@ function fillGraspTable() {
       el('td', {}, el('span', {className: 'swatch',
         style: `background:${TYPE_COLOURS[g.type_index % TYPE_COLOURS.length]}`}), g.type),
       el('td', {textContent: g.probability.toFixed(3)}),
+      el('td', {className: 'alternatives', textContent: alternatives(g)}),
       el('td', {textContent: g.contact_point.map((v) => v.toFixed(3)).join(', ')}),
       el('td', {className: 'outcome', textContent: state.outcomes[g.id] || ''}));
     tr.dataset.graspId = g.id;
@@ -399,6 +400,13 @@ function fillGraspTable() {
     tr.addEventListener('click', () => select(g.id));
     body.append(tr);
   }
+}
+
+// The pose's other feasible types, best first ("pincher .61 · basic_power .40"): what a robot
+// that cannot execute the listed type can use at the same pose.
+function alternatives(g) {
+  return (g.feasible_types || []).filter((t) => t !== g.type)
+    .map((t) => `${t} ${g.probabilities[t].toFixed(2)}`).join(' · ');
 }
 
 function select(id) {
@@ -422,12 +430,17 @@ function select(id) {
     return;
   }
   box.className = '';
-  const probs = Object.entries(g.probabilities).map(([t, p]) => `${t} ${p.toFixed(3)}`).join(' · ');
+  // every type's probability at this pose; the infeasible ones marked as such
+  const feasible = new Set(g.feasible_types || [g.type]);
+  const probs = Object.entries(g.probabilities)
+    .map(([t, p]) => `${t} ${p.toFixed(3)}${feasible.has(t) ? '' : ' (infeasible)'}`).join(' · ');
+  const tool = g.tool_pose ? g.tool_pose.position : g.pose.position;
   box.replaceChildren(
     el('div', {}, el('b', {textContent: `#${g.id} ${g.type}`}), ` p = ${g.probability.toFixed(3)}`),
-    el('div', {className: 'muted', textContent: probs}),
+    el('div', {className: 'muted probabilities', textContent: probs}),
     el('div', {textContent: `contact ${g.contact_point.map((v) => v.toFixed(3)).join(', ')} m`}),
     el('div', {textContent: `approach ${g.approach.map((v) => v.toFixed(2)).join(', ')}`}),
+    el('div', {className: 'tool', textContent: `tool (TCP) ${tool.map((v) => v.toFixed(3)).join(', ')} m`}),
   );
   const reportable = state.outcomesEnabled && Boolean(state.current.outcome_id);
   $('outcome-buttons').hidden = !reportable;
@@ -645,7 +658,11 @@ function requestOptions() {
     num_candidates: Number($('opt-k').value),
     top_k: Number($('opt-topk').value),
     table: $('opt-table').value,
+    ranking: $('opt-ranking').value,
   };
+  if ($('opt-topdown').checked) {
+    out.approach = {direction: [0, 0, -1], max_angle_deg: Number($('opt-cone').value)};
+  }
   if (state.gripper && types.length !== state.gripper.types.length) out.grasp_types = types;
   return out;
 }

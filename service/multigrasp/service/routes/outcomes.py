@@ -1,40 +1,40 @@
-"""HTTP endpoints of the outcome store, and :func:`install` that wires them into the app.
+"""HTTP endpoints of the outcome store (``multigrasp.outcomes``: the store stays domain code).
 
 * ``POST /grasps/{request_id}/outcomes`` — one or more ``{grasp_id, success, cause?, note?}``;
   ``request_id`` is the response's ``outcome_id`` (the same as its ``request_id`` unless the
   caller chose its own ``X-Request-ID``). 200 recorded (the same report again: 200, nothing
-  new), 404 unknown or expired request, 422 a grasp id the request did not return, 409 a
-  different outcome for a grasp that has one, 413 body too large, 503 + Retry-After while the
-  database is down.
+  new), 400 a body that is not JSON (whatever the parser's error), 404 unknown or expired
+  request, 422 a grasp id the request did not return, 409 a different outcome for a grasp
+  that has one, 413 body too large, 503 + Retry-After while the database is down.
 * ``GET /grasps/{request_id}/outcomes`` — what was served and reported for one request.
 * ``GET /outcomes/summary`` — per grasp type: executed, succeeded, success rate with a Wilson
   95 % interval, mean predicted probability, Brier score, a 10-bin reliability table.
 
 The same API key as ``/grasps`` guards all three. Ids are 128-bit random (UUID4), so a
-request cannot be found by guessing.
+request cannot be found by guessing. The database work runs in the outcome service's own
+bounded pool (:meth:`~multigrasp.outcomes.service.OutcomeService.call`), never in the
+threads other routes share.
 """
 
 from __future__ import annotations
 
-import asyncio
 import datetime as dt
 import json
 import logging
 import re
-from contextlib import asynccontextmanager
 from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter, FastAPI, Query, Request
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import JSONResponse
 from pydantic import BaseModel, ConfigDict, Field, StrictBool, ValidationError, model_validator
+from starlette.types import ASGIApp, Receive, Scope, Send
 
 from multigrasp.outcomes.service import OutcomeService, client_chose_id
-from multigrasp.outcomes.settings import OutcomeSettings, load_outcome_settings
-from multigrasp.outcomes.store import CAUSES, Conflict, GraspNotServed, NotFound, StoreUnavailable
+from multigrasp.outcomes.stats import summarise
+from multigrasp.outcomes.store import Conflict, GraspNotServed, NotFound, StoreUnavailable
 from multigrasp.service.auth import ApiKey
 from multigrasp.service.deps import StateDep
 from multigrasp.service.errors import ERROR_RESPONSES, error_response, validation_error
-from multigrasp.service.openapi import add_component_schemas
 from multigrasp.service.schemas import ErrorResponse
 
 log = logging.getLogger("multigrasp.outcomes")
@@ -139,6 +139,37 @@ async def _read_limited(request: Request, limit: int) -> bytes | JSONResponse:
     return bytes(body)
 
 
+def parse_report(body: bytes, max_entries: int) -> OutcomeReport | JSONResponse:
+    """The body as an :class:`OutcomeReport`, or the 4xx that says why not. Every failure of
+    the JSON parser is a 400 — a syntax error, bad UTF-8, or nesting too deep for it
+    (``RecursionError``) — and so is nesting too deep for validation."""
+    try:
+        payload = json.loads(body)
+    except (ValueError, RecursionError) as exc:
+        reason = "nested too deeply" if isinstance(exc, RecursionError) else str(exc)
+        return error_response(400, "decode_error", f"the body is not JSON ({reason})", "body")
+    if isinstance(payload, list):
+        payload = {"outcomes": payload}
+    elif isinstance(payload, dict) and "outcomes" not in payload:
+        payload = {"outcomes": [payload]}
+    try:
+        report = OutcomeReport.model_validate(payload)
+    except ValidationError as exc:
+        return validation_error(exc)
+    except RecursionError:
+        return error_response(
+            400, "decode_error", "the body is nested too deeply to be an outcome report", "body"
+        )
+    if len(report.outcomes) > max_entries:
+        return error_response(
+            413,
+            "too_large",
+            f"{len(report.outcomes)} outcomes; at most {max_entries} per report (MULTIGRASP_OUTCOMES_MAX_ENTRIES)",
+            "outcomes",
+        )
+    return report
+
+
 router = APIRouter(tags=["outcomes"])
 _DESCRIPTIONS = {
     404: "unknown or expired request, or outcome storage off",
@@ -180,29 +211,11 @@ async def report_outcomes(request_id: str, request: Request, _: ApiKey):
     body = await _read_limited(request, svc.settings.outcomes_max_body_bytes)
     if isinstance(body, JSONResponse):
         return body
+    report = parse_report(body, svc.settings.outcomes_max_entries)
+    if isinstance(report, JSONResponse):
+        return report
     try:
-        payload = json.loads(body)
-    except ValueError as exc:
-        return error_response(400, "decode_error", f"the body is not JSON ({exc})", "body")
-    if isinstance(payload, list):
-        payload = {"outcomes": payload}
-    elif isinstance(payload, dict) and "outcomes" not in payload:
-        payload = {"outcomes": [payload]}
-    try:
-        report = OutcomeReport.model_validate(payload)
-    except ValidationError as exc:
-        return validation_error(exc)
-    if len(report.outcomes) > svc.settings.outcomes_max_entries:
-        return error_response(
-            413,
-            "too_large",
-            f"{len(report.outcomes)} outcomes; at most "
-            f"{svc.settings.outcomes_max_entries} per report (MULTIGRASP_OUTCOMES_MAX_ENTRIES)",
-            "outcomes",
-        )
-    entries = [o.model_dump() for o in report.outcomes]
-    try:
-        result = await asyncio.to_thread(svc.report, key, entries)
+        result = await svc.report(key, [o.model_dump() for o in report.outcomes])
     except StoreUnavailable as exc:
         return _unavailable(request, exc)
     except NotFound:
@@ -232,15 +245,8 @@ async def read_outcomes(request_id: str, request: Request, _: ApiKey) -> dict[st
         return denied
     svc = _service(request)
     key = _request_key(request_id)
-
-    def read() -> dict | None:
-        svc.ensure_ready()
-        if key in svc._pending:
-            svc.flush(svc.settings.outcomes_db_timeout_s)
-        return svc.store.served(key) if key else None
-
     try:
-        found = await asyncio.to_thread(read)
+        found = await svc.call(svc.served, key) if key else await svc.call(svc.ensure_ready)
     except StoreUnavailable as exc:
         return _unavailable(request, exc)
     if found is None:
@@ -273,15 +279,13 @@ async def outcome_summary(
     order = list(engine.spec.type_names) if engine is not None else None
 
     def compute() -> dict:
-        from multigrasp.outcomes.stats import summarise
-
         svc.ensure_ready()
         return summarise(
             svc.store.calibration_rows(model, since), svc.store.cause_counts(model, since), order
         )
 
     try:
-        body = await asyncio.to_thread(compute)
+        body = await svc.call(compute)
     except StoreUnavailable as exc:
         return _unavailable(request, exc)
     body["filters"] = {"model": model, "since": since.isoformat() if since else None}
@@ -292,10 +296,10 @@ class TraceOrigin:
     """Pure ASGI middleware: notes whether the caller chose the request id (``X-Request-ID``),
     so a caller-chosen — possibly guessable — id is never used as the outcome key."""
 
-    def __init__(self, app) -> None:
+    def __init__(self, app: ASGIApp) -> None:
         self.app = app
 
-    async def __call__(self, scope, receive, send) -> None:
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
         token = client_chose_id.set(any(k == b"x-request-id" for k, _ in scope["headers"]))
@@ -303,38 +307,3 @@ class TraceOrigin:
             await self.app(scope, receive, send)
         finally:
             client_chose_id.reset(token)
-
-
-def install(app: FastAPI, state: Any, settings: OutcomeSettings | None = None) -> OutcomeService:
-    """Add the outcome endpoints to ``app`` and hook storage into its engine; the writer
-    starts and stops with the app's lifespan."""
-    settings = settings or load_outcome_settings()
-    svc = OutcomeService(settings, state.settings.model_path, state.metrics.registry)
-    try:
-        from multigrasp.gripper import load_gripper
-
-        svc.metrics.preset(list(load_gripper(state.settings.gripper).type_names))
-    except Exception:  # a bad spec is reported by the model load (/readyz), not here
-        log.debug("no gripper spec for the outcome series", exc_info=True)
-    app.state.outcomes = svc
-    state.on_served = svc.on_served if settings.enabled else None
-    app.include_router(router)
-    app.add_middleware(TraceOrigin)
-    inner = app.router.lifespan_context
-
-    @asynccontextmanager
-    async def lifespan(a: FastAPI):
-        svc.start()
-        try:
-            async with inner(a) as value:
-                yield value
-        finally:
-            await asyncio.to_thread(svc.close)
-
-    app.router.lifespan_context = lifespan
-    # the route reads its body itself (size limit, accepted shapes): its schema goes in by hand
-    add_component_schemas(app, OutcomeReport)
-    return svc
-
-
-__all__ = ["CAUSES", "OutcomeReport", "install", "router"]
