@@ -29,6 +29,11 @@ a masked 5-type network is not the paper's separately trained ablation.
 
 The paper's numbers are 10 trials per system; a run with fewer trials says how many in
 ``note`` — compare rates, not attempt counts, and mind the small sample.
+
+The tables of seeds 0 and 1 (10 trials each, 3 large + 10 pile objects) are read from the
+shipped set (``multigrasp/sim/clearing/scenes/``, checked against their digests), so every
+machine starts each trial from the same table; other seeds and counts are settled here
+(``bench/make_scenes.py`` remakes the shipped set).
 """
 
 from __future__ import annotations

@@ -47,7 +47,11 @@ from pathlib import Path
 
 import numpy as np
 from _machine import cpu_name, matmul_peak  # bench/ is on sys.path when run as a script
+from multigrasp.cloud_io import load_scene
 from multigrasp.net import free_port
+from multigrasp.testing.scenes import two_camera_scene
+from multigrasp_client import GraspClient
+from tqdm import tqdm
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "latency.json"
@@ -278,7 +282,7 @@ def pct(values, q) -> float:
 
 
 # ----------------------------------------------------------------------------------- main
-def main() -> int:
+def parse_args() -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", help="model file (default models/default.pt; a quick model if absent)")
     ap.add_argument(
@@ -308,185 +312,212 @@ def main() -> int:
     ap.add_argument(
         "--out", default=None, help=f"result file (default {RESULTS.relative_to(ROOT)}; '-' = none)"
     )
-    args = ap.parse_args()
-    from multigrasp.cloud_io import load_scene
-    from multigrasp_client import GraspClient
-    from tqdm import tqdm
+    return ap.parse_args()
 
-    out_path = (
-        None
-        if args.out == "-"
-        else Path(args.out)
-        if args.out
-        else (RESULTS if args.config == "compact" else RESULTS.with_name("latency-paper.json"))
-    )
-    load_before = os.getloadavg()
-    tmp = Path(tempfile.mkdtemp(prefix="multigrasp-latency-"))
+
+def result_path(args: argparse.Namespace) -> Path | None:
+    if args.out == "-":
+        return None
+    if args.out:
+        return Path(args.out)
+    return RESULTS if args.config == "compact" else RESULTS.with_name("latency-paper.json")
+
+
+def matmul_peaks(args: argparse.Namespace) -> dict[str, float]:
+    if args.no_peak:
+        return {}
+    import torch  # heavy: only for the peaks
+
+    print("measuring the 2048² matmul peaks (2 threads, best of several) …", flush=True)
+    peaks = {"fp32": matmul_peak(torch.float32)}
+    if not args.no_bf16_peak:
+        peaks["bf16"] = matmul_peak(torch.bfloat16, repeats=4, budget_s=25.0)
+    return peaks
+
+
+def service_env(args: argparse.Namespace) -> dict[str, str]:
+    env = dict(os.environ)
+    if not args.bare_env:
+        env.update(CONTAINER_ENV)
+    if args.torch_threads:
+        env["MULTIGRASP_TORCH_THREADS"] = str(args.torch_threads)
+    env.update(kv.split("=", 1) for kv in args.env)
+    env["MULTIGRASP_REQUEST_TIMEOUT_S"] = "3600"  # paper-size requests are slow; measure, don't 504
+    env.setdefault("MULTIGRASP_LOG_JSON", "true")
+    return env
+
+
+def bench_scene(name: str) -> tuple[list[np.ndarray], list, str]:
+    """The clouds (float32, as the file and a camera give them), poses and a description."""
+    if name == "analytic":
+        clouds, poses = two_camera_scene()
+        label = "multigrasp.testing.scenes analytic ray-cast, 2 × 640×480"
+    else:
+        clouds, poses = load_scene(SCENE)
+        label = str(SCENE.relative_to(ROOT))
+    return [np.asarray(c, dtype=np.float32) for c in clouds], poses, label
+
+
+def run_service(model: Path, env: dict, tmp: Path, clouds, poses, options, args) -> dict:
+    """Start the service, time the cold request, the sequential ones and the throughput runs."""
+    svc = Service(model, env, tmp / "serve.log")
+    out: dict = {}
     try:
-        model, label = resolve_model(args, tmp)
-        flops, desc = flops_per_crop(model)
-        peaks = {}
-        if not args.no_peak:
-            import torch
-
-            print("measuring the 2048² matmul peaks (2 threads, best of several) …", flush=True)
-            peaks["fp32"] = matmul_peak(torch.float32)
-            if not args.no_bf16_peak:
-                peaks["bf16"] = matmul_peak(torch.bfloat16, repeats=4, budget_s=25.0)
-        env = dict(os.environ)
-        if not args.bare_env:
-            env.update(CONTAINER_ENV)
-        if args.torch_threads:
-            env["MULTIGRASP_TORCH_THREADS"] = str(args.torch_threads)
-        env.update(kv.split("=", 1) for kv in args.env)
-        env["MULTIGRASP_REQUEST_TIMEOUT_S"] = "3600"  # paper-size requests are slow; measure, don't 504
-        env.setdefault("MULTIGRASP_LOG_JSON", "true")
-        if args.scene == "analytic":
-            from multigrasp.testing.scenes import two_camera_scene
-
-            clouds, poses = two_camera_scene()
-            scene_name = "multigrasp.testing.scenes analytic ray-cast, 2 × 640×480"
-        else:
-            clouds, poses = load_scene(SCENE)
-            scene_name = str(SCENE.relative_to(ROOT))
-        clouds = [np.asarray(c, dtype=np.float32) for c in clouds]  # the file's (and a camera's) dtype
-        options = standard_request(args.k, seed=0)
-
-        svc = Service(model, env, tmp / "serve.log")
-        try:
-            ready_s = svc.wait_ready(timeout=1800)
-            with GraspClient(svc.url, timeout=3600) as client:
-                t = time.perf_counter()
-                _, cold_body, _ = one_request(client, clouds, poses, options)
-                cold_ms = (time.perf_counter() - t) * 1e3
-                walls, encs, bodies = [], [], []
-                cpu0 = svc.cpu_s()
-                for _ in tqdm(range(args.requests), desc="requests", unit="req"):
-                    wall, body, enc = one_request(client, clouds, poses, options)
-                    walls.append(wall)
-                    encs.append(enc)
-                    bodies.append(body)
-                cpu_per_request_ms = (svc.cpu_s() - cpu0) / args.requests * 1e3
-            runs = []
-            counts = [int(c) for c in args.clients.split(",") if c.strip()]
-            for n in counts:
-                if n == max(counts):
-                    svc.measure_rss(True)
-                runs.append(throughput(svc.url, clouds, poses, options, n, args.per_client))
-                print(f"  {n} client(s): {runs[-1]['rps']:.2f} req/s", flush=True)
-            svc.measure_rss(False)
-            hwm = svc.hwm_mb()
-            # with no concurrent clients (--clients '') nothing sampled RSS under load: the
-            # kernel's high-water mark over the sequential requests is the peak then
-            rss_load = svc.rss_peak if counts else hwm
-            rss_idle = svc.rss_mb()
-        finally:
-            svc.stop()
-            log_tail = (tmp / "serve.log").read_text(errors="replace")[-2000:]
-
-        # ------------------------------------------------------------------ figures
-        timings = [b["timings_ms"] for b in bodies]
-        stage = {key: float(np.median([t.get(key, 0.0) for t in timings])) for key, _ in STAGES}
-        all_keys = sorted({k for t in timings for k in t})
-        stage_all = {k: float(np.median([t.get(k, 0.0) for t in timings])) for k in all_keys}
-        server_total = float(
-            np.median([t["total"] + t.get("decode", 0) + t.get("serialise", 0) for t in timings])
-        )
-        p50 = pct(walls, 50)
-        crops = [b["counts"].get("cropped_candidates", 0) for b in bodies]
-        score_ms = [t["score"] for t in timings]
-        gflops = [flops * c / (s / 1e3) / 1e9 for c, s in zip(crops, score_ms) if s > 0]
-        score_gflops = float(np.median(gflops)) if gflops else 0.0
-        proposal = [
-            t.get("proposal", t["preprocess"] + t["gen"] + t["filters"] + t["encode"]) for t in timings
-        ]
-        result = {
-            "model": label,
-            "model_path": str(model.relative_to(ROOT)) if model.is_relative_to(ROOT) else model.name,
-            "model_config": desc.get("config"),
-            "model_params": desc.get("params"),
-            "model_bf16": desc.get("bf16"),
-            "n_points": desc.get("n_points"),
-            "p50_ms": p50,
-            "p95_ms": pct(walls, 95),
-            "min_ms": float(np.min(walls)),
-            "service_cpu_ms_per_request": cpu_per_request_ms,
-            "cold_first_request_ms": cold_ms,
-            "cold_first_request_timings_ms": cold_body["timings_ms"],
-            "ready_s": ready_s,
-            "proposal_ms": float(np.median(proposal)),
-            "score_ms": float(np.median(score_ms)),
-            "score_gflops": score_gflops,
-            "peak_bf16_gflops": peaks.get("bf16"),
-            "peak_fp32_gflops": peaks.get("fp32"),
-            "score_fraction_of_bf16_peak": score_gflops / peaks["bf16"] if "bf16" in peaks else None,
-            "score_fraction_of_fp32_peak": score_gflops / peaks["fp32"] if "fp32" in peaks else None,
-            "gflop_per_crop": flops / 1e9,
-            "crops_scored": int(np.median(crops)),
-            "stages_ms": stage,
-            "server_timings_ms": stage_all,
-            "client_encode_ms": float(np.median(encs)),
-            "client_transport_other_ms": p50 - server_total - float(np.median(encs)),
-            "throughput_rps": {str(r["clients"]): r["rps"] for r in runs},
-            "throughput_runs": runs,
-            "rss_mb": rss_load,
-            "rss_idle_after_mb": rss_idle,
-            "rss_hwm_mb": hwm,
-            "counts": bodies[-1]["counts"],
-            "grasps_returned": len(bodies[-1]["grasps"]),
-            "requests": args.requests,
-            "k": args.k,
-            "scene": f"{scene_name} ({sum(len(c) for c in clouds)} points, {len(clouds)} views), "
-            "table plane given, workspace, max_retries 0",
-            "service_env": {
-                k: env[k]
-                for k in sorted(env)
-                if k.startswith(("MULTIGRASP_", "OMP_", "MALLOC_", "NUMBA_")) and "KEY" not in k
-            },
-            "machine": {
-                "cpu": cpu_name(),
-                "cores": os.cpu_count(),
-                "load_avg_before": load_before,
-                "load_avg_after": os.getloadavg(),
-                "torch_threads_service": desc.get("threads"),
-            },
-            "goals": {
-                "p50_ms": 250 if args.config == "compact" else 3000,
-                "proposal_ms": 80,
-                "score_fraction_of_bf16_peak": 0.40,
-                "rss_mb": 1536,
-            },
-        }
-        if "bf16" in peaks and peaks["bf16"] < peaks["fp32"]:
-            result["note"] = (
-                f"bf16 matmul is emulated on this CPU ({peaks['bf16']:.2f} vs fp32 {peaks['fp32']:.0f} GFLOP/s: "
-                "no AMX): the Scorer runs fp32 here, so score_fraction_of_fp32_peak is the meaningful ratio"
-            )
-        if any(r["errors"] for r in runs):
-            result["service_log_tail"] = log_tail
+        out["ready_s"] = svc.wait_ready(timeout=1800)
+        with GraspClient(svc.url, timeout=3600) as client:
+            t = time.perf_counter()
+            _, out["cold_body"], _ = one_request(client, clouds, poses, options)
+            out["cold_ms"] = (time.perf_counter() - t) * 1e3
+            walls, encs, bodies = [], [], []
+            cpu0 = svc.cpu_s()
+            for _ in tqdm(range(args.requests), desc="requests", unit="req"):
+                wall, body, enc = one_request(client, clouds, poses, options)
+                walls.append(wall)
+                encs.append(enc)
+                bodies.append(body)
+            out["cpu_per_request_ms"] = (svc.cpu_s() - cpu0) / args.requests * 1e3
+        out.update(walls=walls, encs=encs, bodies=bodies)
+        runs = []
+        counts = [int(c) for c in args.clients.split(",") if c.strip()]
+        for n in counts:
+            if n == max(counts):
+                svc.measure_rss(True)
+            runs.append(throughput(svc.url, clouds, poses, options, n, args.per_client))
+            print(f"  {n} client(s): {runs[-1]['rps']:.2f} req/s", flush=True)
+        svc.measure_rss(False)
+        out["runs"], out["hwm"] = runs, svc.hwm_mb()
+        # with no concurrent clients (--clients '') nothing sampled RSS under load: the
+        # kernel's high-water mark over the sequential requests is the peak then
+        out["rss_load"] = svc.rss_peak if counts else out["hwm"]
+        out["rss_idle"] = svc.rss_mb()
     finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+        svc.stop()
+        out["log_tail"] = (tmp / "serve.log").read_text(errors="replace")[-2000:]
+    return out
 
-    # --------------------------------------------------------------------- table
+
+def server_figures(bodies: list[dict], flops: float) -> dict:
+    """Medians over the sequential requests' own timings and counts."""
+    timings = [b["timings_ms"] for b in bodies]
+    all_keys = sorted({k for t in timings for k in t})
+    crops = [b["counts"].get("cropped_candidates", 0) for b in bodies]
+    score_ms = [t["score"] for t in timings]
+    gflops = [flops * c / (s / 1e3) / 1e9 for c, s in zip(crops, score_ms) if s > 0]
+    proposal = [t.get("proposal", t["preprocess"] + t["gen"] + t["filters"] + t["encode"]) for t in timings]
+    return {
+        "stages_ms": {key: float(np.median([t.get(key, 0.0) for t in timings])) for key, _ in STAGES},
+        "server_timings_ms": {k: float(np.median([t.get(k, 0.0) for t in timings])) for k in all_keys},
+        "server_total_ms": float(
+            np.median([t["total"] + t.get("decode", 0) + t.get("serialise", 0) for t in timings])
+        ),
+        "proposal_ms": float(np.median(proposal)),
+        "score_ms": float(np.median(score_ms)),
+        "score_gflops": float(np.median(gflops)) if gflops else 0.0,
+        "crops_scored": int(np.median(crops)),
+    }
+
+
+def measure(args: argparse.Namespace, tmp: Path, load_before) -> dict:
+    """Everything the result file holds."""
+    model, label = resolve_model(args, tmp)
+    flops, desc = flops_per_crop(model)
+    peaks = matmul_peaks(args)
+    env = service_env(args)
+    clouds, poses, scene_name = bench_scene(args.scene)
+    run = run_service(model, env, tmp, clouds, poses, standard_request(args.k, seed=0), args)
+    walls, runs = run["walls"], run["runs"]
+    fig = server_figures(run["bodies"], flops)
+    p50 = pct(walls, 50)
+    score_gflops = fig["score_gflops"]
+    result = {
+        "model": label,
+        "model_path": str(model.relative_to(ROOT)) if model.is_relative_to(ROOT) else model.name,
+        "model_config": desc.get("config"),
+        "model_params": desc.get("params"),
+        "model_bf16": desc.get("bf16"),
+        "n_points": desc.get("n_points"),
+        "p50_ms": p50,
+        "p95_ms": pct(walls, 95),
+        "min_ms": float(np.min(walls)),
+        "service_cpu_ms_per_request": run["cpu_per_request_ms"],
+        "cold_first_request_ms": run["cold_ms"],
+        "cold_first_request_timings_ms": run["cold_body"]["timings_ms"],
+        "ready_s": run["ready_s"],
+        "proposal_ms": fig["proposal_ms"],
+        "score_ms": fig["score_ms"],
+        "score_gflops": score_gflops,
+        "peak_bf16_gflops": peaks.get("bf16"),
+        "peak_fp32_gflops": peaks.get("fp32"),
+        "score_fraction_of_bf16_peak": score_gflops / peaks["bf16"] if "bf16" in peaks else None,
+        "score_fraction_of_fp32_peak": score_gflops / peaks["fp32"] if "fp32" in peaks else None,
+        "gflop_per_crop": flops / 1e9,
+        "crops_scored": fig["crops_scored"],
+        "stages_ms": fig["stages_ms"],
+        "server_timings_ms": fig["server_timings_ms"],
+        "client_encode_ms": float(np.median(run["encs"])),
+        "client_transport_other_ms": p50 - fig["server_total_ms"] - float(np.median(run["encs"])),
+        "throughput_rps": {str(r["clients"]): r["rps"] for r in runs},
+        "throughput_runs": runs,
+        "rss_mb": run["rss_load"],
+        "rss_idle_after_mb": run["rss_idle"],
+        "rss_hwm_mb": run["hwm"],
+        "counts": run["bodies"][-1]["counts"],
+        "grasps_returned": len(run["bodies"][-1]["grasps"]),
+        "requests": args.requests,
+        "k": args.k,
+        "scene": f"{scene_name} ({sum(len(c) for c in clouds)} points, {len(clouds)} views), "
+        "table plane given, workspace, max_retries 0",
+        "service_env": {
+            k: env[k]
+            for k in sorted(env)
+            if k.startswith(("MULTIGRASP_", "OMP_", "MALLOC_", "NUMBA_")) and "KEY" not in k
+        },
+        "machine": {
+            "cpu": cpu_name(),
+            "cores": os.cpu_count(),
+            "load_avg_before": load_before,
+            "load_avg_after": os.getloadavg(),
+            "torch_threads_service": desc.get("threads"),
+        },
+        "goals": {
+            "p50_ms": 250 if args.config == "compact" else 3000,
+            "proposal_ms": 80,
+            "score_fraction_of_bf16_peak": 0.40,
+            "rss_mb": 1536,
+        },
+    }
+    if "bf16" in peaks and peaks["bf16"] < peaks["fp32"]:
+        result["note"] = (
+            f"bf16 matmul is emulated on this CPU ({peaks['bf16']:.2f} vs fp32 {peaks['fp32']:.0f} GFLOP/s: "
+            "no AMX): the Scorer runs fp32 here, so score_fraction_of_fp32_peak is the meaningful ratio"
+        )
+    if any(r["errors"] for r in runs):
+        result["service_log_tail"] = run["log_tail"]
+    return result
+
+
+def print_table(result: dict) -> None:
+    m, g = result["machine"], result["goals"]
+    p50, flops = result["p50_ms"], result["gflop_per_crop"] * 1e9
     print(
-        f"\nmodel: {label}  ({result['model_config']}, {result['model_params']:,} params, "
+        f"\nmodel: {result['model']}  ({result['model_config']}, {result['model_params']:,} params, "
         f"{result['n_points']} pts/crop, bf16 {result['model_bf16']})"
     )
     print(
-        f"machine: {result['machine']['cpu']}, {os.cpu_count()} cores, load average "
-        f"{load_before[0]:.1f} → {result['machine']['load_avg_after'][0]:.1f} (shared host: read ratios)"
+        f"machine: {m['cpu']}, {m['cores']} cores, load average "
+        f"{m['load_avg_before'][0]:.1f} → {m['load_avg_after'][0]:.1f} (shared host: read ratios)"
     )
-    print(f"ready after {ready_s:.1f} s; first request {cold_ms:.0f} ms\n")
+    print(f"ready after {result['ready_s']:.1f} s; first request {result['cold_first_request_ms']:.0f} ms\n")
     print("| stage | median ms |\n|---|---|")
     for key, name in STAGES:
-        print(f"| {name} | {stage[key]:.1f} |")
+        print(f"| {name} | {result['stages_ms'][key]:.1f} |")
     print(f"| client: encode upload (.npy multipart) | {result['client_encode_ms']:.1f} |")
     print(f"| client: transport, HTTP, parse (rest of wall) | {result['client_transport_other_ms']:.1f} |")
     print(f"| **end to end p50 / p95** | **{p50:.0f} / {result['p95_ms']:.0f}** |")
     print(
-        f"| service CPU per request (all threads; not stretched by other load) | {cpu_per_request_ms:.0f} |\n"
+        "| service CPU per request (all threads; not stretched by other load) | "
+        f"{result['service_cpu_ms_per_request']:.0f} |\n"
     )
-    g = result["goals"]
     rows = [
         ("p50 end to end", f"{p50:.0f} ms", f"≤ {g['p50_ms']} ms"),
         ("proposal (preprocess → TF)", f"{result['proposal_ms']:.0f} ms", "≤ 80 ms"),
@@ -494,19 +525,22 @@ def main() -> int:
             "score",
             (
                 f"{result['score_ms']:.0f} ms for {result['crops_scored']} crops, "
-                f"{score_gflops:.1f} GFLOP/s ({flops / 1e6:.0f} MFLOP/crop)"
+                f"{result['score_gflops']:.1f} GFLOP/s ({flops / 1e6:.0f} MFLOP/crop)"
             ),
             "",
         ),
     ]
-    if peaks:
-        parts = [f"{result['score_fraction_of_fp32_peak']:.0%} of fp32 {peaks['fp32']:.0f} GFLOP/s"]
-        if "bf16" in peaks:
+    if result["peak_fp32_gflops"] is not None:
+        parts = [
+            f"{result['score_fraction_of_fp32_peak']:.0%} of fp32 {result['peak_fp32_gflops']:.0f} GFLOP/s"
+        ]
+        if result["peak_bf16_gflops"] is not None:
             parts.insert(
-                0, f"{result['score_fraction_of_bf16_peak']:.0%} of bf16 {peaks['bf16']:.2f} GFLOP/s"
+                0,
+                f"{result['score_fraction_of_bf16_peak']:.0%} of bf16 {result['peak_bf16_gflops']:.2f} GFLOP/s",
             )
         rows.append(("score / 2048² matmul peak", ", ".join(parts), "≥ 40 % of bf16"))
-    for r in runs:
+    for r in result["throughput_runs"]:
         rows.append(
             (
                 f"throughput, {r['clients']} client(s)",
@@ -514,10 +548,28 @@ def main() -> int:
                 "",
             )
         )
-    rows.append(("peak RSS under load", f"{rss_load:.0f} MB (VmHWM {hwm:.0f} MB)", "≤ 1536 MB"))
+    rows.append(
+        (
+            "peak RSS under load",
+            f"{result['rss_mb']:.0f} MB (VmHWM {result['rss_hwm_mb']:.0f} MB)",
+            "≤ 1536 MB",
+        )
+    )
     print("| figure | measured | goal |\n|---|---|---|")
     for row in rows:
         print("| " + " | ".join(row) + " |")
+
+
+def main() -> int:
+    args = parse_args()
+    out_path = result_path(args)
+    load_before = os.getloadavg()
+    tmp = Path(tempfile.mkdtemp(prefix="multigrasp-latency-"))
+    try:
+        result = measure(args, tmp, load_before)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print_table(result)
     if out_path is not None:
         out_path.parent.mkdir(parents=True, exist_ok=True)
         out_path.write_text(json.dumps(result, indent=1) + "\n")

@@ -20,6 +20,18 @@ held full by 10 uploads that never finish (nothing is computed), 40 connections 
     python bench/load.py --tag after --tiny-model /tmp/tiny.pt
     python bench/load.py --tag before --src ../before --tiny-model /tmp/tiny.pt   # an older checkout
 
+``--raw`` runs, beside wrk, Python clients as a robot program writes them: plain
+``httpx.Client`` posts that read whatever comes back (a 503 with its ``Retry-After``, or a
+connection reset while still uploading) next to the SDK (``GraspClient``, which retries), at
+3× and 8× the bound for a few seconds each: served/s, readable 503s and resets per run
+(``raw_clients.TAG``). ``--memory`` sends the memory-amplification requests (N all-zero 16-bit
+1414×1414 PNGs, a few KiB each, as multipart and as JSON) and records the server's peak RSS
+before and after each (``/proc/PID/status`` VmHWM, reset between cases through
+``/proc/PID/clear_refs``) under ``memory_amplification.TAG``.
+
+    python bench/load.py --raw --memory --models default --levels ''                 # this checkout
+    python bench/load.py --raw --memory --models default --levels '' --tag base --src /work/base
+
 Needs ``wrk`` (``apt-get install -y wrk``; ``make system`` installs it). Writes
 ``bench/results/load.json``: ``runs.TAG.models.MODEL.MODE.levels["0.5x"|"1x"|"2x"|"4x"]`` with
 clients, goodput_rps (200s per second), shed_rps, admitted_p50_ms / admitted_p99_ms (the 200s
@@ -43,6 +55,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import httpx
 import numpy as np
@@ -295,6 +308,171 @@ def bench_model(
         srv.stop()
 
 
+def raw_run(url: str, body: bytes, ctype: str, clients: int, seconds: float, sdk: bool) -> dict:
+    """``clients`` closed-loop threads posting ``body`` for ``seconds``: plain httpx clients
+    (each answer read as it comes: 200, a readable 503 with Retry-After, or a reset), or with
+    ``sdk`` the SDK's own request loop (retries with backoff, honouring Retry-After)."""
+    import threading
+    from collections import Counter
+
+    from multigrasp_client import GraspClient
+
+    counts: Counter[str] = Counter()
+    lock = threading.Lock()
+    end = time.monotonic() + seconds
+
+    def note(key: str) -> None:
+        with lock:
+            counts[key] += 1
+
+    def plain() -> None:
+        with httpx.Client(timeout=120) as http:
+            while time.monotonic() < end:
+                try:
+                    r = http.post(f"{url}/grasps", content=body, headers={"content-type": ctype})
+                except (httpx.ReadError, httpx.WriteError, httpx.RemoteProtocolError):
+                    note("resets")
+                    continue
+                except httpx.HTTPError:
+                    note("other_errors")
+                    continue
+                if r.status_code == 503:
+                    note("readable_503" if "retry-after" in r.headers else "503_without_retry_after")
+                else:
+                    note("served" if r.status_code == 200 else f"status_{r.status_code}")
+
+    def with_sdk() -> None:
+        with GraspClient(url, timeout=120, retries=8) as client:
+            while time.monotonic() < end:
+                try:
+                    client._send("POST", "/grasps", content=body, headers={"content-type": ctype})
+                    note("served")
+                except Exception:  # noqa: BLE001 - what the SDK raised after its retries: counted
+                    note("sdk_gave_up")
+
+    t0 = time.monotonic()
+    threads = [threading.Thread(target=with_sdk if sdk else plain, daemon=True) for _ in range(clients)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    wall = time.monotonic() - t0
+    out = {"client": "sdk" if sdk else "httpx", "clients": clients, "seconds": round(wall, 1), **counts}
+    out["served_per_s"] = round(counts["served"] / wall, 2)
+    if not sdk:
+        answered = counts["readable_503"] + counts["resets"]
+        out["readable_503_share"] = round(counts["readable_503"] / answered, 3) if answered else None
+    return out
+
+
+def raw_clients(
+    model: Path, levels: list[float], seconds: float, k: int, tmp: Path, src: Path | None
+) -> dict:
+    """Plain httpx clients and the SDK at each multiple of the bound, one server for all."""
+    body, ctype = prepared_body(k)
+    srv = _server(model, tmp / "serve-raw.log", src)
+    try:
+        srv.wait_ready()
+        httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
+        runs = {}
+        for x in levels:
+            n = max(1, round(x * (CONCURRENCY + MAX_QUEUE)))
+            for sdk in (False, True):
+                cpu0 = proc_cpu_s(srv.proc.pid)
+                r = raw_run(srv.url, body, ctype, n, seconds, sdk)
+                r["server_cpu_s_per_s"] = round((proc_cpu_s(srv.proc.pid) - cpu0) / r["seconds"], 2)
+                runs[f"{x:g}x/{r['client']}"] = r
+                print(f"raw {x:g}x {r}", flush=True)
+                time.sleep(3)
+        return {"body_bytes": len(body), "runs": runs}
+    finally:
+        srv.stop()
+
+
+def _server(model: Path, log: Path, src: Path | None, env: dict[str, str] | None = None) -> Any:
+    from multigrasp.sim.clearing.servers import LocalServer
+
+    base = {
+        "MULTIGRASP_CONCURRENCY": str(CONCURRENCY),
+        "MULTIGRASP_MAX_QUEUE": str(MAX_QUEUE),
+        "MULTIGRASP_RETRY_AFTER_S": "1",
+        "MULTIGRASP_LOG_LEVEL": "warning",
+        "MULTIGRASP_REQUEST_TIMEOUT_S": "600",
+        "MULTIGRASP_TORCH_THREADS": "1",
+    }
+    if src is not None:
+        base["PYTHONPATH"] = os.pathsep.join([str(src / "service"), str(src / "client")])
+    return LocalServer(model, log, threads=1, extra_env={**base, **(env or {})}, cwd=src or ROOT)
+
+
+def zero_png(side: int = 1414) -> bytes:
+    """An all-zero 16-bit grayscale PNG: ≈ 4 KiB that decode to side² pixels."""
+    import io
+
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(np.zeros((side, side), np.uint16)).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def amplification_bodies(n: int, encoding: str) -> tuple[bytes, str]:
+    """``n`` all-zero 1414×1414 depth PNGs in one request (multipart or JSON)."""
+    import base64
+
+    png = zero_png()
+    entry = {"intrinsics": {"fx": 1000.0, "fy": 1000.0, "cx": 707.0, "cy": 707.0}}
+    if encoding == "json":
+        data = base64.b64encode(png).decode()
+        body = json.dumps({"clouds": [{**entry, "depth": {"data": data}} for _ in range(n)]}).encode()
+        return body, "application/json"
+    files = [("request", ("request.json", json.dumps({"clouds": [entry] * n}), "application/json"))]
+    files += [("depth", (f"d{i}.png", png, "image/png")) for i in range(n)]
+    req = httpx.Request("POST", "http://127.0.0.1/grasps", files=files)
+    return req.read(), req.headers["content-type"]
+
+
+def _status_kib(pid: int, key: str) -> int:
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith(key + ":"):
+            return int(line.split()[1])
+    return -1
+
+
+def memory_amplification(model: Path, tmp: Path, src: Path | None, cases: list[tuple[int, str]]) -> dict:
+    """Peak RSS (VmHWM, reset before each case) and RSS after each amplification request."""
+    srv = _server(model, tmp / "serve-mem.log", src)
+    try:
+        srv.wait_ready()
+        pid = srv.proc.pid
+        rows = {}
+        for n, encoding in cases:
+            body, ctype = amplification_bodies(n, encoding)
+            time.sleep(0.5)
+            Path(f"/proc/{pid}/clear_refs").write_text("5")  # VmHWM := VmRSS
+            rss0 = _status_kib(pid, "VmRSS")
+            t0 = time.monotonic()
+            r = httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=600)
+            rows[f"{n}x{encoding}"] = {
+                "images": n,
+                "encoding": encoding,
+                "body_kib": round(len(body) / 1024, 1),
+                "status": r.status_code,
+                "answer": r.json().get("error", {}).get("message", "")[:160]
+                if r.status_code != 200
+                else "200",
+                "seconds": round(time.monotonic() - t0, 2),
+                "rss_before_mib": round(rss0 / 1024, 1),
+                "peak_rss_mib": round(_status_kib(pid, "VmHWM") / 1024, 1),
+                "peak_growth_mib": round((_status_kib(pid, "VmHWM") - rss0) / 1024, 1),
+                "rss_after_mib": round(_status_kib(pid, "VmRSS") / 1024, 1),
+            }
+            print(f"memory {n}x{encoding}: {rows[f'{n}x{encoding}']}", flush=True)
+        return rows
+    finally:
+        srv.stop()
+
+
 def verdict(rows: dict[str, dict]) -> dict:
     """The issue's target: goodput at 2× and 4× ≥ 90 % of that at the bound, admitted p50
     within 20 % of its value there."""
@@ -358,7 +536,13 @@ def main() -> int:
         "--tag", default="current", help="the key under `runs` in the results (e.g. before, after)"
     )
     ap.add_argument("--out", type=Path, default=RESULTS)
+    ap.add_argument("--raw", action="store_true", help="also the plain-httpx and SDK client runs")
+    ap.add_argument("--raw-levels", default="3,8", help="multiples of the bound for --raw")
+    ap.add_argument("--raw-seconds", type=float, default=10.0, help="per --raw run")
+    ap.add_argument("--memory", action="store_true", help="also the memory-amplification requests")
     args = ap.parse_args()
+    if not args.levels:  # only the --raw / --memory parts
+        return extras_only(args)
     if not shutil.which("wrk"):
         print("wrk not found: apt-get install -y wrk", file=sys.stderr)
         return 2
@@ -452,6 +636,38 @@ def main() -> int:
     for name, m in result["models"].items():
         for mode in modes:
             print(f"{name}/{mode}: {m[mode]['verdict']}")
+    return 0
+
+
+MEMORY_CASES = [(8, "multipart"), (32, "multipart"), (64, "json")]
+
+
+def extras_only(args: argparse.Namespace) -> int:
+    """``--levels ''``: the raw-client and memory runs alone, merged into the results file."""
+    src = args.src.resolve() if args.src else None
+    model = ROOT / "models" / "default.pt" if args.models in ("default", "") else Path(args.models)
+    doc = json.loads(args.out.read_text()) if args.out.exists() else {"runs": {}}
+    machine = {"cpu": cpu_name(), "cpus": os.cpu_count(), "load_average_1m": round(os.getloadavg()[0], 2)}
+    code = subprocess.run(
+        ["git", "rev-parse", "--short", "HEAD"], cwd=src or ROOT, capture_output=True, text=True, check=False
+    ).stdout.strip()
+    what = {
+        "code": code,
+        "src": str(src or ROOT),
+        "when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+        "machine": machine,
+    }
+    with tempfile.TemporaryDirectory(prefix="mg-load-") as td:
+        tmp = Path(td)
+        if args.memory:
+            rows = memory_amplification(model, tmp, src, MEMORY_CASES)
+            doc.setdefault("memory_amplification", {})[args.tag] = {**what, "cases": rows}
+        if args.raw:
+            levels = [float(x) for x in args.raw_levels.split(",")]
+            res = raw_clients(model, levels, args.raw_seconds, args.k, tmp, src)
+            doc.setdefault("raw_clients", {})[args.tag] = {**what, **res}
+    args.out.write_text(json.dumps(doc, indent=1) + "\n")
+    print(f"wrote {args.out} ({args.tag})")
     return 0
 
 

@@ -20,6 +20,7 @@ import json
 import time
 from collections.abc import Mapping, Sequence
 from typing import Any, Self
+from urllib.parse import quote
 
 import httpx
 import numpy as np
@@ -360,7 +361,8 @@ def outcome_request(
         entry["cause"] = cause
     if note is not None:
         entry["note"] = note
-    return f"/grasps/{key}/outcomes", {"outcomes": [entry]}
+    # the id is a path segment: quoted, so "/", "?", "#" or ".." in it cannot reach another route
+    return f"/grasps/{quote(str(key), safe='')}/outcomes", {"outcomes": [entry]}
 
 
 class _Base:

@@ -27,35 +27,70 @@ def _get(obj: Any, key: str, default: Any = None) -> Any:
     return getattr(obj, key, default)
 
 
-def intrinsics_json(intrinsics: Any) -> dict[str, Any]:
-    """``{fx, fy, cx, cy[, width, height]}``, a dict with ``K``/``k`` (CameraInfo), a ROS
-    ``CameraInfo`` message (its ``k``/``K``, ``width``, ``height``), or a 3×3 / 9-number K."""
-    if isinstance(intrinsics, Mapping) and any(k in intrinsics for k in ("fx", "K", "k")):
-        out = {}
-        for key, value in intrinsics.items():
-            if key in ("K", "k"):
-                out["K"] = [float(v) for v in np.asarray(value, dtype=np.float64).reshape(-1)]
-            elif key in ("width", "height"):
-                out[key] = int(value)
-            else:
-                out[key] = float(value)
-        return out
+def _numbers(value: Any, what: str) -> list[float]:
+    """A flat list of finite floats, refusing strings and booleans as the service does."""
+    flat = np.ravel(np.asarray(value, dtype=object))
+    if any(isinstance(v, (bool, np.bool_, str, bytes)) for v in flat):
+        raise ValueError(f"intrinsics: {what} must be numbers, not strings or booleans")
+    out = np.asarray(flat, dtype=np.float64)
+    if not np.all(np.isfinite(out)):
+        raise ValueError(f"intrinsics: {what} must be finite numbers")
+    return out.tolist()
+
+
+def _camera_info(intrinsics: Any) -> dict[str, Any] | None:
+    """``K`` (+ width, height) of a CameraInfo message or dict (ROS 1 ``K``/``D``, ROS 2
+    ``k``/``d``); a non-zero ``D`` is refused here as the service refuses it: the image is
+    not rectified and no distortion model is applied."""
     k = _get(intrinsics, "k", None)
     if k is None:
         k = _get(intrinsics, "K", None)
-    if k is not None:  # a CameraInfo message (ROS 2 ``k``, ROS 1 ``K``)
-        out = {"K": [float(v) for v in np.asarray(k, dtype=np.float64).reshape(-1)]}
-        for key in ("width", "height"):
-            v = _get(intrinsics, key)
-            if v:
-                out[key] = int(v)
+    if k is None:
+        return None
+    d = _get(intrinsics, "d", None)
+    if d is None:
+        d = _get(intrinsics, "D", None)
+    if d is not None and len(np.ravel(np.asarray(d, dtype=object))) and any(_numbers(d, "D")):
+        raise ValueError(
+            "intrinsics: D is not all zeros: this CameraInfo describes an unrectified image; send the rectified "
+            "depth image (image_rect / aligned_depth_to_color) with its CameraInfo"
+        )
+    out: dict[str, Any] = {"K": _numbers(k, "K")}
+    for key in ("width", "height"):
+        v = _get(intrinsics, key)
+        if v:
+            out[key] = int(v)
+    return out
+
+
+def intrinsics_json(intrinsics: Any) -> dict[str, Any]:
+    """The service's ``Intrinsics`` body — ``{fx, fy, cx, cy[, skew]}`` or ``{K}``, with
+    ``width``/``height`` — from ``{fx, fy, cx, cy[, width, height]}``, a dict or ROS 1 / ROS 2
+    ``CameraInfo`` message with ``K``/``k`` (its other fields are not sent), or a 3×3 / 9-number K.
+    Types are checked as the service checks them, so a bad value fails before the upload."""
+    if isinstance(intrinsics, Mapping) and "fx" in intrinsics:
+        out: dict[str, Any] = {}
+        for key, value in intrinsics.items():
+            if key in ("width", "height"):
+                if isinstance(value, bool) or int(value) != value:
+                    raise ValueError(f"intrinsics: {key} must be a whole number of pixels")
+                out[key] = int(value)
+            elif key in ("fx", "fy", "cx", "cy", "skew"):
+                out[key] = _numbers(value, key)[0]
+            else:
+                raise ValueError(
+                    f"intrinsics: unknown key {key!r}; give fx, fy, cx, cy, width, height (or K)"
+                )
         return out
-    arr = np.asarray(intrinsics, dtype=np.float64).reshape(-1)
-    if arr.shape != (9,):
+    info = _camera_info(intrinsics)
+    if info is not None:
+        return info
+    arr = _numbers(intrinsics, "K")
+    if len(arr) != 9:
         raise ValueError(
             "intrinsics: give {fx, fy, cx, cy, width, height}, a CameraInfo, or the 9 numbers of K"
         )
-    return {"K": arr.tolist()}
+    return {"K": arr}
 
 
 @dataclass(frozen=True)

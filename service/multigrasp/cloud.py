@@ -39,6 +39,9 @@ TABLE_OFF_PLANE_M = 0.015  # "off the plane": beyond sensor noise (so table nois
 INVALID_WARN_FRACTION = 0.5  # warn when more than half of a cloud's points are invalid
 OCCUPANCY_M = 0.01  # the table rule and the table's extent count 1 cm cells, not points
 OCCUPANCY_SAMPLE = 200_000  # occupancy reads at most this many points (a 3 mm voxel cloud: all)
+TABLE_PLANES = 3  # table="auto" tries this many planes, largest first (see _find_table)
+PARALLEL_COS = 0.985  # a plane above the table within 10° of parallel could be the real support…
+UPPER_SHARE = 0.5  # …if it has at least half the table's area
 AUTO_WORKSPACE_MARGIN_M = 0.02  # grasps reach this far past the table's inliers (its edge, a lip)
 
 
@@ -200,8 +203,12 @@ def _as_cloud(cloud, index: int) -> np.ndarray:
         np.issubdtype(arr.dtype, np.floating) or np.issubdtype(arr.dtype, np.integer)
     ):
         raise InputError(f"has dtype {arr.dtype}; give an N×3 float array (metres)", name)
+    if arr.ndim == 3 and arr.shape[2] == 3:  # an organised H×W×3 cloud: its rows, in pixel order
+        arr = arr.reshape(-1, 3)
     if arr.ndim != 2 or arr.shape[1] != 3:
-        raise InputError(f"has shape {arr.shape}; give an N×3 array of x, y, z in metres", name)
+        raise InputError(
+            f"has shape {arr.shape}; give an N×3 (or organised H×W×3) array of x, y, z in metres", name
+        )
     if len(arr) == 0:
         raise InputError("is empty; every camera needs at least some points", name)
     # float32 (what depth cameras give) stays float32: the compiled pass reads either
@@ -411,7 +418,14 @@ def accept_table(
     on the same side, else (a cloud in some world frame sent with the identity pose) the side
     most off-plane cells are on. ``seed`` is unused (kept for callers: the rule is not sampled)."""
     del seed
-    occ = occupancy(points)
+    plane, why, _ = _judge_table(occupancy(points), plane, cam_pos, threshold)
+    return plane, why
+
+
+def _judge_table(
+    occ: np.ndarray, plane: np.ndarray, cam_pos: np.ndarray, threshold: float
+) -> tuple[np.ndarray | None, str | None, np.ndarray]:
+    """:func:`accept_table` on a cloud's occupancy ``occ``; also returns the plane's inlier cells."""
     d = occ @ plane[:3] + plane[3]
     cam_d = cam_pos @ plane[:3] + plane[3]
     off_m = TABLE_OFF_PLANE_M
@@ -422,7 +436,7 @@ def accept_table(
     what = f"the largest plane {_fmt_plane(plane)} (RANSAC) is not taken for a table"
     keep = "all points kept (send table: null if there is none, or the plane if you know it)"
     if len(flat) < 3:
-        return None, f"{what}: it holds fewer than 3 points; {keep}"
+        return None, f"{what}: it holds fewer than 3 points; {keep}", occ[on]
     lo_t, hi_t = np.percentile(flat, 1, axis=0), np.percentile(flat, 99, axis=0)
     over = np.all((flat_all >= lo_t) & (flat_all <= hi_t), axis=1)
     by_camera = bool(np.all(cam_d > off_m) or np.all(cam_d < -off_m))
@@ -431,28 +445,40 @@ def accept_table(
     above, below = over & (d > off_m), over & (d < -off_m)
     extent = np.percentile(flat, 98, axis=0) - np.percentile(flat, 2, axis=0)
     if extent.min() < TABLE_MIN_EXTENT_M:
-        return None, (
-            f"{what}: it spans only {extent[0]:.2f} × {extent[1]:.2f} m, less than a table "
-            f"({TABLE_MIN_EXTENT_M:.1f} m both ways) — the face of an object?; {keep}"
+        return (
+            None,
+            (
+                f"{what}: it spans only {extent[0]:.2f} × {extent[1]:.2f} m, less than a table "
+                f"({TABLE_MIN_EXTENT_M:.1f} m both ways) — the face of an object?; {keep}"
+            ),
+            occ[on],
         )
     off = above | below
     if off.any():
         far = float(below.sum() / off.sum())
         if far > TABLE_MAX_FAR_SIDE:
             side = " from the cameras" if by_camera else ""
-            return None, (
-                f"{what}: {far:.0%} of what lies over it is on its far side{side} — it would cut through an "
-                f"object (or the camera pose is wrong); {keep}"
+            return (
+                None,
+                (
+                    f"{what}: {far:.0%} of what lies over it is on its far side{side} — it would cut through an "
+                    f"object (or the camera pose is wrong); {keep}"
+                ),
+                occ[on],
             )
         foot = flat_all[off]
         lo, hi = np.percentile(foot, 1, axis=0), np.percentile(foot, 99, axis=0)
         outside = 1.0 - float(np.all((flat >= lo) & (flat <= hi), axis=1).mean())
         if outside < TABLE_MIN_OUTSIDE:
-            return None, (
-                f"{what}: only {outside:.0%} of it lies outside the footprint of what stands on it (a table shows "
-                f"around the objects) — the face of an object?; {keep}"
+            return (
+                None,
+                (
+                    f"{what}: only {outside:.0%} of it lies outside the footprint of what stands on it (a table shows "
+                    f"around the objects) — the face of an object?; {keep}"
+                ),
+                occ[on],
             )
-    return plane, None
+    return plane, None, occ[on]
 
 
 def assemble(
@@ -495,10 +521,11 @@ def assemble(
     cam_pos = np.array([p[:3, 3] for p in poses])
     box = _as_workspace(workspace) if workspace is not None else None
     auto, plane = _table_option(table, cam_pos)
+    table_cells = None  # the table's occupancy, where finding it measured it
     world, cam_index, mask, counts = _to_world(arrays, grids, poses, mask_arrays, voxel_size, warnings)
     t1 = time.perf_counter()
     if auto:  # on the whole cloud: a tight workspace never hides the table
-        plane = _find_table(world, cam_pos, table_threshold, seed, warnings)
+        plane, table_cells = _find_table(world, cam_pos, table_threshold, seed, warnings)
     keep, inlier, counts["after_workspace"] = _split(
         world, plane if plane is not None else np.zeros(4), table_threshold, plane is not None, box
     )
@@ -515,7 +542,8 @@ def assemble(
     t3 = time.perf_counter()
     graspable = None
     if auto_workspace and box is None and plane is not None and table_pts is not None and len(world):
-        graspable = _table_extent_mask(world, table_pts, plane)
+        cells = occupancy(table_pts) if table_cells is None else table_cells
+        graspable = _table_extent_mask(world, cells, plane)
         _report_extent(graspable, counts, warnings)
     t3b = time.perf_counter()
     scene = SceneCloud(
@@ -721,27 +749,58 @@ def _split(
 
 def _find_table(
     world: np.ndarray, cam_pos: np.ndarray, table_threshold: float, seed: int, warnings: list
-) -> np.ndarray | None:
-    """For table="auto": RANSAC's plane if it looks like a table (:func:`accept_table`), else
-    None and a ``table_not_found`` warning."""
+) -> tuple[np.ndarray | None, np.ndarray | None]:
+    """For table="auto": (the support plane, its inlier cells), else (None, None) and a
+    ``table_not_found`` warning saying why the largest plane was refused.
+
+    The largest plane is not always the table: past a table's edges the cameras see the floor,
+    which in a voxelised (even-density) cloud can hold more points. So up to ``TABLE_PLANES``
+    planes are tried, each RANSAC's best on what the planes before left: a refused one
+    (:func:`accept_table`) makes way for the next, and an accepted one for a parallel plane
+    above it that is also accepted (the table above the floor: objects stand on the top one)."""
     if len(world) < 3:
         raise InputError("too few valid points to find a table in; give the plane or table=None", "table")
-    fitted = fit_table_ransac(world, seed=seed, threshold=min(0.005, table_threshold))
-    plane, why = accept_table(world, fitted, cam_pos, table_threshold, seed)
-    if plane is None:
-        warnings.append({"code": "table_not_found", "message": why})
-    return plane
+    occ = occupancy(world)
+    rest = world
+    best: tuple[np.ndarray, np.ndarray] | None = None
+    first_why = None
+    for attempt in range(TABLE_PLANES):
+        if len(rest) < 3:
+            break
+        fitted = fit_table_ransac(rest, seed=seed + attempt, threshold=min(0.005, table_threshold))
+        plane, why, cells = _judge_table(occ, fitted, cam_pos, table_threshold)
+        first_why = first_why or why
+        if plane is not None and (best is None or _supports_instead(plane, cells, best)):
+            best = (plane, cells)
+        d = rest @ fitted[:3] + fitted[3]
+        if best is not None:  # look only above the accepted plane from now on
+            d_best = rest @ best[0][:3] + best[0][3]
+            rest = rest[(np.abs(d) > table_threshold) & (d_best > table_threshold)]
+        else:
+            rest = rest[np.abs(d) > table_threshold]
+    if best is None:
+        warnings.append({"code": "table_not_found", "message": first_why})
+        return None, None
+    return best
 
 
-def _table_cells(table_points: np.ndarray, basis: np.ndarray) -> np.ndarray:
-    """In-plane centres (m×2) of the table's occupied cells that belong to the table itself:
+def _supports_instead(plane: np.ndarray, cells: np.ndarray, best: tuple[np.ndarray, np.ndarray]) -> bool:
+    """Whether an accepted plane above the accepted ``best`` is the real support: parallel to it
+    and with at least ``UPPER_SHARE`` of its area (the table over the floor — not a mounting
+    plate or a large box standing beside or on the table)."""
+    return abs(plane[:3] @ best[0][:3]) > PARALLEL_COS and len(cells) >= UPPER_SHARE * len(best[1])
+
+
+def _table_cells(occ: np.ndarray, basis: np.ndarray) -> np.ndarray:
+    """In-plane centres (m×2) of the table's occupied cells (``occ``: its inliers' occupancy)
+    that belong to the table itself:
     the largest connected region of its occupancy after a morphological opening, which drops
     the thin strips of inlier-height points that are not table — flying pixels where a ray
     from an object's edge to the floor behind it crosses the table's height."""
     from scipy import ndimage
 
-    flat = occupancy(table_points) @ basis
-    q = np.floor(flat / OCCUPANCY_M).astype(np.int64)
+    flat = occ @ basis
+    q = np.floor(flat / (2 * OCCUPANCY_M)).astype(np.int64)  # 2 cells a side: no gaps between cell centroids
     q -= q.min(axis=0)
     image = np.zeros(q.max(axis=0) + 1, bool)
     image[q[:, 0], q[:, 1]] = True
@@ -754,14 +813,15 @@ def _table_cells(table_points: np.ndarray, basis: np.ndarray) -> np.ndarray:
     return flat[biggest]
 
 
-def _table_extent_mask(points: np.ndarray, table_points: np.ndarray, plane: np.ndarray) -> np.ndarray:
-    """Which points lie over the table: inside the convex hull of its cells
+def _table_extent_mask(points: np.ndarray, table_occ: np.ndarray, plane: np.ndarray) -> np.ndarray:
+    """Which points lie over the table: inside the convex hull of its cells (``table_occ``: the
+    occupancy of its inliers)
     (:func:`_table_cells`, projected into the plane) grown by ``AUTO_WORKSPACE_MARGIN_M``. On
     1 cm cells, so its cost does not grow with the frame."""
     from scipy.spatial import ConvexHull, QhullError
 
     basis = _plane_basis(plane[:3])
-    cells = _table_cells(table_points, basis)
+    cells = _table_cells(table_occ, basis)
     if len(cells) < 3:
         return np.ones(len(points), bool)
     try:

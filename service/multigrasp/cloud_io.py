@@ -491,6 +491,7 @@ def load_scene(path: str | Path) -> tuple[list[np.ndarray], list[np.ndarray]]:
 __all__ = [
     "check_count",
     "check_npy",
+    "declared_points",
     "load_scene",
     "read_npy_bytes",
     "read_npz_bytes",
@@ -500,3 +501,19 @@ __all__ = [
     "write_pcd",
     "write_ply",
 ]
+
+
+def declared_points(data: bytes, filename: str) -> int:
+    """The points a cloud file's header declares (0 when it cannot be read: the decoder then
+    reports why), read without decoding: what a whole request will cost is known up front."""
+    name = filename.lower()
+    try:
+        if name.endswith(".ply"):
+            return _ply_header(data, "cloud")[2]
+        if name.endswith(".pcd"):
+            return _pcd_layout(_pcd_header(data, "cloud")[0], "cloud")[3]
+        shape, _, _ = npy_header(data)
+    except Exception:  # noqa: BLE001 - unreadable headers are the decoder's to report
+        return 0
+    elements = int(np.prod(shape, dtype=object)) if shape else 1
+    return elements // 3 if shape and shape[-1] == 3 else elements

@@ -323,6 +323,19 @@ def png_header(data: bytes, field: str = "depth") -> tuple[int, int, int, int]:
     return width, height, bit_depth, colour
 
 
+def declared_pixels(data: bytes) -> int:
+    """The pixels a PNG or ``.npy`` depth image's header declares (0 when it cannot be read:
+    the decoder then reports why), read without decoding."""
+    try:
+        if data.startswith(PNG_MAGIC):
+            w, h, _, _ = png_header(data)
+            return w * h
+        shape, _, _ = npy_header(data)
+    except Exception:  # noqa: BLE001 - unreadable headers are the decoder's to report
+        return 0
+    return int(np.prod(shape, dtype=object)) if shape else 1
+
+
 def _read_png(data: bytes, field: str, max_pixels: int | None, max_bytes: int | None) -> np.ndarray:
     from PIL import Image, PngImagePlugin
 
@@ -481,6 +494,7 @@ __all__ = [
     "as_depth",
     "backproject",
     "check_size",
+    "declared_pixels",
     "default_scale",
     "parse_intrinsics",
     "png_header",

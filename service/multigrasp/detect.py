@@ -276,7 +276,16 @@ def _propose_once(
     if labels is not None:
         timings["segment_filter_ms"] = (t2 - ts) * 1e3
     return Proposal(
-        scene, cands, feas, mask, crops[valid], crop_index, timings, counts, segment_labels=labels, placement=placed
+        scene,
+        cands,
+        feas,
+        mask,
+        crops[valid],
+        crop_index,
+        timings,
+        counts,
+        segment_labels=labels,
+        placement=placed,
     )
 
 
@@ -379,6 +388,26 @@ def propose(
     return _finish(sc, prop, options, spec)
 
 
+def _per_pose(prop: Proposal, scores: np.ndarray, feasible: np.ndarray) -> Callable[[int], tuple]:
+    """row → (n probabilities, n feasible) of the row's *pose*: the finger placement may split
+    one sampled point and frame into rows (one per back-off), each scoring its own types, so a
+    distinct grasp collects its pose's types from all of them (its own row's first)."""
+    ci = prop.crop_index
+    cands = prop.candidates
+    keys = np.c_[cands.point_index[ci], cands.rotations[ci].reshape(len(ci), 9)]
+    _, group = np.unique(keys, axis=0, return_inverse=True)
+    group = group.reshape(-1)
+
+    def of(row: int) -> tuple[np.ndarray, np.ndarray]:
+        probs, feas = scores[row].copy(), feasible[row].copy()
+        for other in np.flatnonzero(group == group[row]):
+            take = feasible[other] & ~feas
+            probs[take], feas[take] = scores[other][take], True
+        return probs, feas
+
+    return of
+
+
 def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectOptions) -> list[Grasp]:
     """At most ``top_k`` grasps, best first, each ≥ ``min_probability``: with ``ranking``
     "distinct" (the default) the best type of each pose, no two poses the same grasp under
@@ -394,15 +423,17 @@ def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectO
     ci = prop.crop_index
     pairs = ranking_mod.select(
         s,
-        prop.candidates.positions[ci],
+        prop.candidates.sampled_points[ci],  # a placement's rows of one sampled point: one pose
         prop.candidates.rotations[ci],
         int(options.top_k),
         options.ranking,
         options.suppression,
     )
     tool = options.tool_frame if options.tool_frame is not None else getattr(spec, "tool_frame", None)
+    per_pose = _per_pose(prop, scores, feasible) if options.ranking == "distinct" else None
     grasps = []
     for row, t in pairs:
+        probs, feas = (scores[row], feasible[row]) if per_pose is None else per_pose(row)
         c, r = prop.candidates.positions[ci[row]], prop.candidates.rotations[ci[row]]
         # the frame carries the placement: its nominal palm pose is the placed one
         palm, pre = spec.palm_pose(c, r, t), spec.pregrasp_pose(c, r, t)
@@ -414,11 +445,11 @@ def rank(prop: Proposal, scores: np.ndarray, spec: GripperSpec, options: DetectO
                 type_index=t,
                 type_name=spec.type_names[t],
                 probability=float(scores[row, t]),
-                probabilities=scores[row].copy(),
+                probabilities=probs.copy(),
                 palm_pose=palm,
                 pregrasp_pose=pre,
                 candidate_index=int(ci[row]),
-                feasible=feasible[row].copy(),
+                feasible=feas.copy(),
                 tool_pose=palm if tool is None else palm @ tool,
                 tool_pregrasp_pose=pre if tool is None else pre @ tool,
                 backoff=back,

@@ -550,15 +550,15 @@ def scene_collision_pybullet(
         world = {}
         for i in range(n):
             for closing in (False, True):
-                centers, axes, halves = _world_boxes(spec, i, candidates.positions, candidates.rotations, closing)
+                centers, axes, halves = _world_boxes(
+                    spec, i, candidates.positions, candidates.rotations, closing
+                )
                 quats = Rotation.from_matrix(axes.reshape(-1, 3, 3)).as_quat().reshape(k, -1, 4)
                 keys = [tuple(np.round(h, 9)) for h in halves]
                 world[i, closing] = (centers, quats.tolist(), keys)
         # every (candidate, type, step) placement of the open hand, and the closing hand at
         # the palm pose (step None), a batch at a time
-        jobs = [
-            (c, i, s) for c in range(k) for i in range(n) for s in (*range(len(steps)), None)
-        ]
+        jobs = [(c, i, s) for c in range(k) for i in range(n) for s in (*range(len(steps)), None)]
         parked: set[int] = set()
         for start in range(0, len(jobs), batch):
             chunk = jobs[start : start + batch]

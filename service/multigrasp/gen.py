@@ -22,6 +22,13 @@ from multigrasp.errors import InputError
 FRAME_RADIUS = 0.02  # GPD's default normals/frame radius range is 0.01–0.03 m
 MAX_FRAME_NEIGHBOURS = 48
 
+# Where candidates are sampled (see _sample_weights): every eligible point may be drawn, but
+# points where the hand cannot fit are drawn less often.
+LOW_M = (0.03, 0.05)  # below 3 cm over the table the open hand meets it for every type; full weight from 5 cm
+LOW_WEIGHT = 0.05  # the weight at the bottom of that band (flat objects still get the odd candidate)
+SPARSE_POINTS = 4  # fewer points than this in a point's 1 cm cell: a flying pixel or a silhouette fringe
+SPARSE_WEIGHT = 0.25
+
 
 @dataclass(frozen=True)
 class Candidates:
@@ -68,6 +75,34 @@ def _eligible(scene: SceneCloud, target_box, target_mask) -> np.ndarray:
             raise InputError(f"must be a bool array over the {len(scene.points)} scene points", "target.mask")
         ok &= mask
     return np.flatnonzero(ok)
+
+
+def _sample_weights(scene: SceneCloud, pool: np.ndarray) -> np.ndarray | None:
+    """Sampling probabilities over ``pool`` that favour points where a grasp can succeed:
+
+    * **height over the table** — a point less than ``LOW_M[0]`` above the table plane is a
+      candidate the open hand cannot reach without meeting the table, whatever the type (a side
+      grasp's fingers or a top grasp's fingertips go below the plane): weight ``LOW_WEIGHT``,
+      rising linearly to 1 at ``LOW_M[1]``;
+    * **support** — a point with fewer than ``SPARSE_POINTS`` points in its 1 cm cell (the
+      neighbour grid's) is a flying pixel, a silhouette fringe or noise, whose frame is
+      ill-defined: weight × ``SPARSE_WEIGHT``.
+
+    None (uniform) when neither applies."""
+    pts = scene.points[pool]
+    w = np.ones(len(pool))
+    if scene.table_plane is not None:
+        h = pts @ scene.table_plane[:3] + scene.table_plane[3]
+        lo, hi = LOW_M
+        w *= LOW_WEIGHT + (1.0 - LOW_WEIGHT) * np.clip((h - lo) / (hi - lo), 0.0, 1.0)
+    if len(scene.points):
+        _, starts, dims, lo_corner, cell, _ = scene._normal_grid()
+        q = np.floor((pts - lo_corner) / cell).astype(np.int64)
+        key = (q[:, 0] * dims[1] + q[:, 1]) * dims[2] + q[:, 2]
+        w *= np.where(starts[key + 1] - starts[key] < SPARSE_POINTS, SPARSE_WEIGHT, 1.0)
+    if np.all(w == w[0]):
+        return None
+    return w / w.sum()
 
 
 def local_frames(
@@ -117,10 +152,13 @@ def generate(
     target_mask=None,
     radius: float = FRAME_RADIUS,
     timings: dict | None = None,
+    weighted: bool = True,
 ) -> Candidates:
     """k candidates in all: k/2 seeded sample points, each with its frame and the frame
     turned 90° about the approach. Sampling is without replacement while enough points
-    exist. An empty (or fully masked-out) scene gives zero candidates, not an error."""
+    exist, ``weighted`` toward the points where the hand can fit (:func:`_sample_weights`;
+    False: uniform over the eligible points, the paper's GEN). An empty (or fully masked-out)
+    scene gives zero candidates, not an error."""
     if not isinstance(k, (int, np.integer)) or k < 2:
         raise InputError("number of candidates must be an integer ≥ 2", "num_candidates")
     if target_mask is None and scene.target_mask is not None:
@@ -130,7 +168,8 @@ def generate(
         return Candidates(np.zeros((0, 3)), np.zeros((0, 3, 3)), np.zeros(0, dtype=np.int64))
     half = (int(k) + 1) // 2
     rng = np.random.default_rng(seed)
-    picked = pool[rng.choice(len(pool), size=half, replace=half > len(pool))]
+    weights = _sample_weights(scene, pool) if weighted else None
+    picked = pool[rng.choice(len(pool), size=half, replace=half > len(pool), p=weights)]
     frames = local_frames(scene, picked, radius, timings)
     turned = np.stack([frames[:, :, 1], -frames[:, :, 0], frames[:, :, 2]], axis=2)  # +90° about z
     rotations = np.stack([frames, turned], axis=1).reshape(-1, 3, 3)[:k]

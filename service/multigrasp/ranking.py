@@ -5,18 +5,21 @@ feasible (candidate, type) pair, so the top of the list is often one pose in sev
 types. A robot whose first grasp fails wants its next options to be *different* grasps. So
 the default ranking (``distinct``) returns distinct poses:
 
-1. **Best type per pose.** Each candidate (c, R) keeps only its best feasible type (allowed by
+1. **Best type per pose.** Each candidate row keeps only its best feasible type (allowed by
    ``grasp_types``, at least ``min_probability``). The other types' probabilities, and which of
    them were feasible, travel with the grasp (``probabilities``, ``feasible``), so a caller that
-   cannot execute the best type (arm reach, a mode change it cannot make) still has them.
+   cannot execute the best type (arm reach, a mode change it cannot make) still has them. Rows
+   the finger placement split one pose into (one per back-off) are one pose: step 2 drops all
+   but the best, and ``detect.rank`` gathers the pose's types from all of them.
 2. **Suppression.** Going down the list, a pose is dropped when an already kept pose is the
    same grasp: candidate points within ``radius`` *and* hand frames within ``angle_deg``.
 
 What "the same grasp" means (the rule :mod:`multigrasp.history` uses for repeats):
 
-* **Distance** between candidate points c, the point on the object the hand centres on — not
-  the palm, which sits a type-dependent d behind c (a power and a fingertip grasp at one c
-  have palms 3 cm apart and are still one spot on the object).
+* **Distance** between the sampled points, the point on the object the hand centres on (the
+  response's ``contact_point``) — not the palm, which sits a type-dependent d behind it (a power
+  and a fingertip grasp at one point have palms 3 cm apart and are still one spot on the
+  object), nor the frame the finger placement moved back along the approach.
 * **Angle** of the rotation between the two hand frames (columns closing, axis, approach),
   counting a 180° turn about the approach as the same frame: GEN's closing direction is an
   eigenvector whose sign is the solver's (``gen.local_frames``). The 90°-turned sibling GEN

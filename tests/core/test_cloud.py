@@ -368,3 +368,100 @@ def test_normals_face_the_camera_and_match_the_oracle():
     # a lone pair of points has no surface: its normal is undefined (zero), not invented
     pair = assemble([np.array([[0.0, 0, 1], [0.001, 0, 1]])], [np.eye(4)], voxel_size=0)
     assert not pair.normals_at(np.arange(2)).any()
+
+
+# ---- the table on the whole cloud, its inliers, its extent -------------------------------------
+@pytest.fixture(scope="module")
+def frame():
+    """A 640×480 frame of a cluttered table with a robot's mounting plate beside it, the floor
+    below, and a real sensor's noise, holes and flying pixels."""
+    from multigrasp.testing.scenes import VGA, render_frame
+
+    return render_frame(VGA, seed=0)
+
+
+def _world(frame) -> np.ndarray:
+    pts = frame.points().astype(np.float64)
+    return pts @ frame.pose[:3, :3].T + frame.pose[:3, 3]
+
+
+def test_a_tight_workspace_never_hides_the_table(frame):
+    """The table is found on the whole cloud, so a workspace around one object keeps it:
+    the table is cut and its plane is known (approaches from below are refused)."""
+    obj = frame.objects[0]
+    centre = np.asarray(obj.center if hasattr(obj, "center") else (*obj.center_xy, 0.0))
+    ws = (centre - [0.06, 0.06, 0.02], centre + [0.06, 0.06, 0.2])
+    scene = assemble([frame.points()], [frame.pose], table="auto", workspace=ws)
+    assert scene.table_plane is not None and not [w for w in scene.warnings if w["code"] == "table_not_found"]
+    assert np.allclose(scene.table_plane, [0, 0, 1, 0], atol=3e-3)
+    assert scene.points[:, 2].min() > TABLE_THRESHOLD_M - 1e-9
+    assert np.all((scene.points >= ws[0]) & (scene.points <= ws[1]))
+    assert scene.counts["after_table"] < scene.counts["after_workspace"]
+
+
+@pytest.mark.parametrize("voxel", [0.002, 0.003, 0.005, 0.008])
+def test_the_table_rule_answers_the_same_for_a_frame_and_its_voxelised_copy(frame, voxel):
+    """The rule counts 1 cm cells, not points: the table is accepted and an object alone
+    refused, on the raw frame and on its voxelised copy alike; and
+    table="auto" finds the table on both (the floor, the largest plane of an even-density
+    copy, makes way for the table above it)."""
+    from multigrasp.cloud import accept_table, fit_table_ransac
+
+    world = _world(frame)
+    cams = frame.pose[:3, 3][None]
+    (vox,) = voxel_downsample(world, voxel)
+    table = fit_table_ransac(world[np.abs(world[:, 2]) < 0.02])
+    for pts in (world, vox):
+        plane, why = accept_table(pts, table, cams)
+        assert why is None and np.allclose(plane, [0, 0, 1, 0], atol=3e-3)
+    obj = world[(world[:, 2] > 0.01) & (world[:, 1] < 0.26)]
+    (obj_vox,) = voxel_downsample(obj, voxel)
+    for pts in (obj, obj_vox):
+        assert accept_table(pts, fit_table_ransac(pts, seed=0), cams)[0] is None
+    raw = frame.points().astype(np.float64)
+    for pts in (raw, voxel_downsample(raw, voxel)[0]):  # as sent: camera frame, voxelised by the robot
+        scene = assemble([pts], [frame.pose], table="auto", voxel_size=0.0)
+        assert np.allclose(scene.table_plane, [0, 0, 1, 0], atol=3e-3), voxel
+
+
+def test_table_points_are_the_support_planes_inliers_voxelised(frame):
+    for table in ("auto", (0.0, 0.0, 1.0, 0.0)):
+        scene = assemble([frame.points()], [frame.pose], table=table, voxel_size=0.004)
+        tp = scene.table_points
+        plane = scene.table_plane
+        assert len(tp) > 1000 and np.abs(tp @ plane[:3] + plane[3]).max() <= TABLE_THRESHOLD_M + 1e-9
+        world = _world(frame)
+        inliers = world[np.abs(world @ plane[:3] + plane[3]) <= TABLE_THRESHOLD_M]
+        assert len(tp) == pytest.approx(len(voxel_downsample(inliers, 0.004)[0]), rel=0.01) < len(inliers) / 2
+        assert not np.isin(tp[:, 2], scene.points[:, 2]).all()  # kept aside, not in the scene
+    none = assemble([frame.points()], [frame.pose], table=None)
+    assert none.table_points.shape == (0, 3) and none.graspable is None
+
+
+def test_a_point_beside_the_table_is_never_a_contact_point_under_the_auto_workspace(frame):
+    from multigrasp.detect import DetectOptions, propose
+
+    (x0, _), (x1, y1) = frame.table_xy
+    margin = 0.03  # the extent's margin and half a cell
+    for seed in (0, 1, 2):
+        prop = propose(
+            [frame.points()], [frame.pose], DetectOptions(seed=seed, num_candidates=400, max_retries=0)
+        )
+        scene = prop.scene
+        beside = scene.points[:, 1] > y1 + margin
+        assert beside.sum() > 1000 and not scene.graspable[beside].any()  # the plate is in the cloud…
+        assert scene.counts["outside_table_extent"] >= beside.sum()
+        assert "outside_table_extent" in [w["code"] for w in scene.warnings]
+        c = prop.candidates.positions
+        assert len(c) and np.all((c[:, 0] > x0 - margin) & (c[:, 0] < x1 + margin) & (c[:, 1] < y1 + margin))
+    # off: the plate is grasped again
+    off = propose(
+        [frame.points()],
+        [frame.pose],
+        DetectOptions(seed=0, num_candidates=400, max_retries=0, auto_workspace=False),
+    )
+    assert off.scene.graspable is None and (off.candidates.positions[:, 1] > y1 + margin).any()
+    # a given workspace is the caller's extent: the table's is not applied
+    ws = ((-1.0, -1.0, -0.1), (1.0, 1.0, 0.5))
+    given = assemble([frame.points()], [frame.pose], table="auto", workspace=ws)
+    assert given.graspable is None and "outside_table_extent" not in given.counts

@@ -135,7 +135,9 @@ def test_target_mask_and_box_select_one_object():
     prop = propose(
         clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_mask=masks), SPEC
     )
-    assert np.all(np.linalg.norm(prop.candidates.sampled_points - sphere.center, axis=1) < sphere.radius + 0.005)
+    assert np.all(
+        np.linalg.norm(prop.candidates.sampled_points - sphere.center, axis=1) < sphere.radius + 0.005
+    )
     box = ((0.15, -0.1, 0.0), (0.3, 0.1, 0.1))
     prop = propose(clouds, poses, DetectOptions(num_candidates=40, table=TABLE_PLANE, target_box=box), SPEC)
     assert np.all(prop.candidates.sampled_points[:, 0] > 0.15)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import oracles
 from helpers.scenes import views
@@ -105,3 +107,33 @@ def test_crop_resample_matches_its_oracle_on_random_inputs():
     assert (inside == 0).any() and ((0 < inside) & (inside < 128)).any() and (inside > 128).any()
     assert np.array_equal(valid, inside > 0)
     assert np.all((crops[valid] > CROP_BOX[0]) & (crops[valid] < CROP_BOX[1]))
+
+
+def test_the_crop_holds_the_table_when_the_table_is_known_and_the_model_asks_for_it(tmp_path):
+    from multigrasp.detect import DetectOptions, crop_points, propose
+    from multigrasp.gripper import load_gripper
+    from multigrasp.network import build_model, load_model, resolve_config, save_model
+
+    spec = load_gripper()
+    clouds, poses = views(DEFAULT_OBJECTS, [(0.4, -0.6, 0.6), (-0.4, -0.6, 0.6)])
+    opts = {"num_candidates": 60, "table": TABLE_PLANE, "max_retries": 0}
+    free = propose(clouds, poses, DetectOptions(**opts), spec)
+    table = propose(clouds, poses, DetectOptions(**opts, table_in_crop=True), spec)
+    assert len(table.scene.table_points) > 100  # the plane's inliers, kept aside by assembly
+    assert np.array_equal(free.crop_index, table.crop_index)  # same candidates, other crops
+
+    def on_table(prop) -> float:  # share of crop points within 2 mm of the table plane
+        c = prop.candidates.positions[prop.crop_index]
+        r = prop.candidates.rotations[prop.crop_index]
+        world = c[:, None] + np.einsum("kij,knj->kni", r, prop.crops.astype(np.float64))
+        return float((np.abs(world @ TABLE_PLANE[:3] + TABLE_PLANE[3]) < 0.002).mean())
+
+    assert on_table(free) == 0.0 and on_table(table) > 0.05
+    assert len(crop_points(free.scene, False)) == len(free.scene.points)
+    # the property is the model's: recorded in its config, False for the table-free default
+    for flag in (False, True):
+        path = tmp_path / f"m{flag}.pt"
+        config = replace(resolve_config("compact"), table_in_crop=flag)
+        model = build_model(config, spec.n_types)
+        save_model(path, model, type_names=spec.type_names, gripper_name=spec.name, gripper_hash=spec.hash)
+        assert load_model(path, spec).card["config"]["table_in_crop"] is flag

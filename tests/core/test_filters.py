@@ -195,3 +195,29 @@ def test_bad_obstacles_are_input_errors(obstacles):
     with pytest.raises(InputError) as err:
         as_obstacles(obstacles)
     assert err.value.field.startswith("obstacles[0]")
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_the_closing_sweep_at_the_palm_agrees_with_pybullet_on_random_poses(seed):
+    """Random poses whose hands end near the table and a box: the whole closing hand at the
+    palm pose, analytic against PyBullet, exactly; and the close rejects poses the open hand
+    alone would pass (its fingertips dip 1.2 cm deeper mid-stroke)."""
+    rng = np.random.default_rng(seed)
+    k = 40
+    rot = Rotation.random(k, random_state=seed + 10).as_matrix()
+    rot[:, :, 2] *= np.where(rot[:, 2, 2] > 0, -1.0, 1.0)[:, None]  # approach from above
+    rot[:, :, 1] = np.cross(rot[:, :, 2], rot[:, :, 0])
+    types = rng.integers(0, N, k)
+    reach = np.array([_max_reach(t) for t in types])
+    pos = np.c_[rng.uniform(-0.1, 0.1, (k, 2)), reach * -rot[:, 2, 2] + rng.uniform(-0.01, 0.015, k)]
+    cands = Candidates(pos, rot, np.zeros(k, np.int64))
+    box = [{"type": "box", "center": [0.12, 0.0, 0.05], "half_extents": [0.02, 0.2, 0.05]}]
+    ref = scene_collision(cands, SPEC, TABLE_PLANE, box, method="pybullet", approach_step=0.01)
+    fast = scene_collision(cands, SPEC, TABLE_PLANE, box, method="analytic")
+    assert np.array_equal(ref[0], fast[0])
+    assert ref[0].any() and not ref[0].all()
+    # the open hand at the palm pose alone (the old check) passes some of what the close rejects
+    open_hit = np.stack([SPEC.collision_boxes(i).corners().reshape(-1, 3) for i in range(N)])
+    lowest = (pos[:, None, None] + np.einsum("kij,nmj->knmi", rot, open_hit))[..., 2].min(axis=2)
+    table_only = scene_collision(cands, SPEC, TABLE_PLANE, method="analytic")[0]
+    assert (table_only & (lowest > 0.001)).any()

@@ -95,3 +95,26 @@ def test_bad_target_box_is_an_input_error():
     assert err.value.field == "target.box"
     with pytest.raises(InputError):
         generate(scene, 10, target_mask=np.ones(3, bool))
+
+
+def test_candidates_are_drawn_where_the_hand_fits_and_stay_seeded():
+    """Weighted sampling draws few candidates from the band just above the table (where the
+    open hand meets it for every type) and from sparse fringes, and the same seed still gives
+    the same candidates."""
+    from multigrasp.testing.scenes import VGA, render_frame
+
+    frame = render_frame(VGA, seed=1)
+    scene = assemble([frame.points()], [frame.pose], table="auto")
+    low = lambda c: float(np.mean(c.positions[:, 2] < 0.03))
+    uniform = generate(scene, 2000, seed=0, weighted=False)
+    weighted = generate(scene, 2000, seed=0)
+    assert low(uniform) > 0.15 and low(weighted) < low(uniform) / 4
+    again = generate(scene, 2000, seed=0)
+    np.testing.assert_array_equal(weighted.point_index, again.point_index)
+    np.testing.assert_array_equal(weighted.rotations, again.rotations)
+    assert not np.array_equal(weighted.point_index, generate(scene, 2000, seed=1).point_index)
+    # no table: nothing to weigh by height
+    flat = assemble(
+        [frame.points()], [frame.pose], table=None, workspace=((-0.2, -0.2, 0.01), (0.2, 0.2, 0.3))
+    )
+    assert np.mean(generate(flat, 400, seed=0).positions[:, 2] < 0.03) > 0

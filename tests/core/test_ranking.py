@@ -174,12 +174,24 @@ def test_detect_returns_distinct_poses_by_default_and_per_type_restores_the_pair
     best = {}
     for g in per_type.grasps:
         best.setdefault(g.candidate_index, g)
+    rows = list(prop.crop_index)
     for g in d:
         assert best[g.candidate_index].type_index == g.type_index
         assert best[g.candidate_index].probability == g.probability
-        feasible = [t for t in range(SPEC.n_types) if prop.mask[g.candidate_index, t]]
+        # the pose's types: of its own row and of the rows the finger placement split it into
+        same = [
+            i
+            for i in rows
+            if prop.candidates.point_index[i] == prop.candidates.point_index[g.candidate_index]
+            and np.array_equal(prop.candidates.rotations[i], g.rotation)
+        ]
+        feasible = [t for t in range(SPEC.n_types) if prop.mask[same, t].any()]
         assert np.flatnonzero(g.feasible).tolist() == feasible and g.type_index in feasible
-        np.testing.assert_array_equal(g.probabilities, scores[list(prop.crop_index).index(g.candidate_index)])
+        own = scores[rows.index(g.candidate_index)]
+        for t in range(SPEC.n_types):
+            where = [i for i in same if prop.mask[i, t]]
+            want = own[t] if prop.mask[g.candidate_index, t] or not where else scores[rows.index(where[0]), t]
+            assert g.probabilities[t] == want
     # the top_k prefix of the full distinct list
     assert [g.candidate_index for g in _detect().grasps] == [g.candidate_index for g in d[:10]]
 
@@ -260,6 +272,10 @@ def _post(server, body: dict) -> dict:
     return r.json()
 
 
+def _pose_key(g: dict) -> tuple:
+    return tuple(g["contact_point"] + g["closing"] + g["axis"] + g["approach"])
+
+
 def _frames(grasps: list[dict]) -> tuple[np.ndarray, np.ndarray]:
     pos = np.array([g["contact_point"] for g in grasps]).reshape(-1, 3)
     rot = np.array([np.c_[g["closing"], g["axis"], g["approach"]] for g in grasps]).reshape(-1, 3, 3)
@@ -272,9 +288,9 @@ def test_over_http_distinct_is_the_suppressed_best_type_of_each_pose_of_the_per_
     assert len({g["candidate_index"] for g in distinct}) == len(distinct) > 5
     assert pose_conflicts(*_frames(distinct), Suppression()) == 0
     # from the per-type list: each pose's best type, best first (ties: candidate order), then greedy suppression
-    by_pose: dict[int, list[dict]] = {}
+    by_pose: dict[tuple, list[dict]] = {}  # a sampled point and frame (the placement may split it into rows)
     for g in per_type:
-        by_pose.setdefault(g["candidate_index"], []).append(g)
+        by_pose.setdefault(_pose_key(g), []).append(g)
     assert len(by_pose) < len(per_type)  # the per-type list repeats poses
     best = sorted((v[0] for v in by_pose.values()), key=lambda g: (-g["probability"], g["candidate_index"]))
     kept = suppress(*_frames(best), np.arange(len(best)), Suppression(), len(best))
@@ -282,7 +298,7 @@ def test_over_http_distinct_is_the_suppressed_best_type_of_each_pose_of_the_per_
         (best[i]["candidate_index"], best[i]["type"]) for i in kept
     ]
     for g in distinct:  # every type's probability at the pose, the feasible ones named, best first
-        same = by_pose[g["candidate_index"]]
+        same = by_pose[_pose_key(g)]
         assert g["feasible_types"] == [x["type"] for x in same] and g["feasible_types"][0] == g["type"]
         assert set(g["probabilities"]) == set(SPEC.type_names)
         for x in same:
@@ -402,3 +418,27 @@ def test_the_detect_verb_prints_alternatives_and_the_tcp_and_frames_its_plot(ser
     assert per_type.returncode == 0, per_type.stderr
     pairs = json.loads((tmp_path / "p.json").read_text())["grasps"]
     assert len({p["candidate_index"] for p in pairs}) < len(pairs)
+
+
+def test_the_client_readmes_robot_example_runs_against_the_live_service(server, capsys, monkeypatch):
+    """client/README.md's second snippet (top-down, a TCP), after its first (the scene), verbatim
+    but for the URL."""
+    import re
+
+    from helpers.paths import ROOT
+
+    text = (ROOT / "client" / "README.md").read_text()
+    first, robot = re.findall(r"```python\n(.*?)```", text, re.DOTALL)[:2]
+    namespace: dict = {}
+    monkeypatch.chdir(ROOT)
+    for code in (first, robot):
+        capsys.readouterr()
+        code = code.replace("http://127.0.0.1:8000", server.url)
+        exec(compile(code, "client/README.md", "exec"), namespace)  # noqa: S102 — our own README
+    result, tcp = namespace["result"], namespace["tcp"]
+    assert 0 < len(result) <= 5
+    for g in result:
+        assert g.approach @ [0, 0, -1] >= np.cos(np.radians(30.0)) - 1e-9
+        np.testing.assert_array_equal(g.tool_matrix, g.matrix @ tcp)
+    printed = capsys.readouterr().out.splitlines()
+    assert len(printed) == len(result) and printed[0].startswith(result[0].type)

@@ -103,6 +103,18 @@ class Balancer:
         )
         return {name: float(v) == 1.0 for name, v in found}
 
+    def counter(self, name: str) -> float:
+        """A backend counter of the ``replicas`` backend from HAProxy's exporter."""
+        from prometheus_client.parser import text_string_to_metric_families
+
+        text = httpx.get(f"http://127.0.0.1:{self.stats_port}/metrics", timeout=5).text
+        return sum(
+            s.value
+            for fam in text_string_to_metric_families(text)
+            for s in fam.samples
+            if s.name == name and s.labels.get("proxy") == "replicas"
+        )
+
     def wait_up(self, names: set[str], timeout: float = 120) -> None:
         deadline = time.monotonic() + timeout
         while True:
@@ -318,6 +330,9 @@ def test_killing_a_replica_loses_no_acknowledged_outcome(fleet, scene):
 
     victim_name = "r1"
     victim = fleet["replicas"][victim_name]
+    victim_before = len(reported(victim))
+    retries_before = balancer.counter("haproxy_backend_retry_warnings_total")
+    redispatches_before = balancer.counter("haproxy_backend_redispatch_warnings_total")
     with cf.ThreadPoolExecutor(3) as pool:
         jobs = [pool.submit(robot, todo[i::3]) for i in range(3)]
         assert started.wait(300), "the robots did not get going"
@@ -327,6 +342,8 @@ def test_killing_a_replica_loses_no_acknowledged_outcome(fleet, scene):
         for j in jobs:
             j.result(600)
     assert len(acked) == len(todo) and in_flight < len(todo)
+    victim_acked = len(reported(victim)) - victim_before
+    assert victim_acked > 0  # the killed replica had taken a share of the reports
     rows = stored(db)
     new = [row for row in rows if row not in before]
     assert sorted(new) == sorted(acked) and len(set(rows)) == len(rows)  # every ack stored, once
@@ -349,6 +366,10 @@ def test_killing_a_replica_loses_no_acknowledged_outcome(fleet, scene):
         "robots": 3,
         "reports": len(todo),
         "acknowledged_before_the_kill": in_flight,
+        "acknowledged_by_the_killed_replica": victim_acked,
+        "balancer_retries": balancer.counter("haproxy_backend_retry_warnings_total") - retries_before,
+        "balancer_redispatches": balancer.counter("haproxy_backend_redispatch_warnings_total")
+        - redispatches_before,
         "acknowledged": len(acked),
         "stored": len(new),
         "lost": len(set(acked) - set(new)),

@@ -136,7 +136,7 @@ def test_point_limit_is_413():
         decode_request(ctype, body, max_points=799)
     # the cloud that would take the request over the limit is named, and it is not decoded
     assert info.value.status == 413 and info.value.field == "cloud[1]"
-    assert "at most 299 more points" in info.value.message
+    assert "declare 800 points" in info.value.message
 
 
 def test_multipart_needs_one_file_per_cloud():

@@ -9,6 +9,7 @@ import concurrent.futures as cf
 import json
 import re
 import subprocess
+import threading
 import time
 
 import httpx
@@ -125,6 +126,74 @@ def test_report_outcomes_through_the_sdk_and_http(keyed, scene):
     assert samples(metrics, "multigrasp_outcome_store_up") == {(): 1.0}
     log = keyed.log_path.read_text()
     assert '"level": "error"' not in log and "internal error" not in log
+
+
+BAD_BODIES = {
+    "deep list": b"[" * 1000,
+    "deep object": b'{"a":' * 1000,
+    "deep but valid JSON": b"[" * 900 + b"]" * 900,
+    "deep inside an outcome": b'{"outcomes": [{"grasp_id": 0, "success": true, "note": '
+    + b"[" * 990
+    + b"]" * 990
+    + b"}]}",
+    "bad UTF-8": b'{"grasp_id": 0, "success": true, "note": "\xff\xfe"}',
+    "lone surrogate": b'{"grasp_id": 0, "success": true, "note": "\\ud800"}',
+    "huge number": b'{"grasp_id": 1e999999, "success": true}',
+    "NaN": b'{"grasp_id": NaN, "success": true}',
+    "a number": b"7",
+    "a string": b'"outcomes"',
+    "null": b"null",
+    "empty": b"",
+    "binary": bytes(range(256)),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD_BODIES))
+def test_unparseable_reports_are_4xx_with_the_request_id(keyed, name):
+    """Any body, however malformed or deeply nested, is a 4xx naming the body or field, with the
+    X-Request-ID header, on a connection that stays usable, for any request id."""
+    auth = {"Authorization": f"Bearer {KEY}", "Content-Type": "application/json"}
+    with httpx.Client(base_url=keyed.url, headers=auth, timeout=30) as http:
+        r = http.post(f"/grasps/{'ab' * 16}/outcomes", content=BAD_BODIES[name])
+        assert 400 <= r.status_code < 500, (name, r.status_code, r.text[:300])
+        assert r.headers.get("x-request-id"), name
+        assert r.json()["error"]["field"], r.text
+        assert http.get("/healthz").status_code == 200  # the same connection still answers
+
+
+def test_the_outcome_pool_size_is_honoured(tmp_path):
+    """``MULTIGRASP_OUTCOMES_THREADS`` bounds the database work of the outcome routes: a burst
+    of calls never runs more than that many at once, on threads of its own."""
+    from multigrasp.outcomes.service import OutcomeService
+    from multigrasp.outcomes.settings import OutcomeSettings
+    from prometheus_client import CollectorRegistry
+
+    svc = OutcomeService(
+        OutcomeSettings(outcomes=True, data_dir=tmp_path, outcomes_threads=3),
+        tmp_path / "none.pt",
+        CollectorRegistry(),
+    )
+    running, peak, names = [0], [0], set()
+    gate = threading.Lock()
+
+    def work() -> None:
+        with gate:
+            running[0] += 1
+            peak[0] = max(peak[0], running[0])
+            names.add(threading.current_thread().name)
+        time.sleep(0.05)
+        with gate:
+            running[0] -= 1
+
+    async def burst() -> None:
+        await asyncio.gather(*(svc.call(work) for _ in range(12)))
+
+    try:
+        asyncio.run(burst())
+    finally:
+        svc.close()
+    assert peak[0] == 3 and len(names) == 3
+    assert all(n.startswith("multigrasp-outcomes-io") for n in names)
 
 
 def test_acknowledged_outcomes_survive_kill_9(model_path, tmp_path, scene):

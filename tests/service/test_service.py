@@ -122,8 +122,11 @@ def test_grasps_ranked_by_probability_and_well_formed(baseline):
         np.testing.assert_allclose(rot[:, 0], g["closing"], atol=1e-6)
         np.testing.assert_allclose(rot[:, 1], g["axis"], atol=1e-6)
         np.testing.assert_allclose(rot[:, 2], g["approach"], atol=1e-6)
-        # palm centre = c − d·approach; pre-grasp further back along −approach
-        d = SPEC.palm_offsets[g["type_index"]]
+        # palm centre = c − d·approach, d the type's offset plus the placement's back-off;
+        # pre-grasp further back along −approach
+        d = g["palm_offset"]
+        nominal = SPEC.palm_offsets[g["type_index"]]
+        assert nominal - 1e-9 <= d <= nominal + 0.04 + 1e-9
         c, z = np.array(g["contact_point"]), np.array(g["approach"])
         np.testing.assert_allclose(m[:3, 3], c - d * z, atol=1e-6)
         np.testing.assert_allclose(g["pose"]["position"], m[:3, 3], atol=1e-9)

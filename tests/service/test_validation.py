@@ -680,7 +680,7 @@ CASES = [
     ("json-empty-clouds", lambda s: {"json": {"clouds": []}}, 422, "clouds", None),
     ("json-unknown-field", lambda s: as_json(s, candidates=10), 422, "candidates", None),
     ("too-many-clouds", _too_many_clouds, 413, "clouds", "too_large"),
-    ("too-many-points", _too_many_points, 413, "clouds", "too_large"),
+    ("too-many-points", _too_many_points, 413, "clouds[0].points", "too_large"),
     # --- camera poses ------------------------------------------------------------------------------
     ("pose-missing-more-clouds-than-poses", _no_pose, 422, "clouds[1].camera_pose", None),
     ("pose-scaled-rotation", _scaled, 422, "clouds[0].camera_pose", None),
@@ -778,6 +778,183 @@ CASES = [
         None,
     ),
 ]
+
+
+# ---------------------------------------------------------- strict types and likely causes
+INTR = {"fx": 500.0, "fy": 500.0, "cx": 31.5, "cy": 23.5}
+
+
+def _depth_png(mm: np.ndarray) -> bytes:
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(np.asarray(mm, np.uint16)).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def _depth(entry_extra: dict, image: bytes | None = None) -> dict:
+    """One JSON depth cloud: a 64×48 image at 0.6 m (or ``image``) + ``entry_extra``."""
+    data = image if image is not None else _depth_png(np.full((48, 64), 600))
+    entry = {"depth": {"data": base64.b64encode(data).decode()}, "intrinsics": dict(INTR), **entry_extra}
+    return {"json": {"clouds": [entry], **SMALL}}
+
+
+def _pc2(
+    small, extra: dict | None = None, field_extra: dict | None = None, big_endian_data: bool = False
+) -> dict:
+    pts = np.asarray(small["clouds"][0], ">f4" if big_endian_data else "<f4")
+    fields = [
+        {"name": a, "offset": 4 * j, "datatype": 7, "count": 1, **(field_extra or {})}
+        for j, a in enumerate("xyz")
+    ]
+    layout = {"height": 1, "width": len(pts), "point_step": 12, "fields": fields, "is_bigendian": False}
+    layout = {**layout, **(extra or {}), "data": base64.b64encode(pts.tobytes()).decode()}
+    return {
+        "json": {
+            "clouds": [{"pointcloud2": layout, "camera_pose": np.asarray(small["poses"][0]).tolist()}],
+            **SMALL,
+        }
+    }
+
+
+def _camera_info(d: list[float]) -> dict:
+    """A whole ROS 2 CameraInfo as rosbridge sends it."""
+    return {
+        "header": {"stamp": {"sec": 1, "nanosec": 2}, "frame_id": "camera_depth_optical_frame"},
+        "height": 48,
+        "width": 64,
+        "distortion_model": "plumb_bob",
+        "d": d,
+        "k": [500.0, 0.0, 31.5, 0.0, 500.0, 23.5, 0.0, 0.0, 1.0],
+        "r": [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0],
+        "p": [500.0, 0.0, 31.5, 0.0, 0.0, 500.0, 23.5, 0.0, 0.0, 0.0, 1.0, 0.0],
+        "binning_x": 0,
+        "binning_y": 0,
+        "roi": {"x_offset": 0, "y_offset": 0, "height": 0, "width": 0, "do_rectify": False},
+    }
+
+
+STRICT_CASES = [
+    (
+        "pc2-bigendian-string",
+        lambda s: _pc2(s, {"is_bigendian": "false"}),
+        422,
+        "clouds[0].pointcloud2.is_bigendian",
+        None,
+    ),
+    (
+        "pc2-wrong-endianness",
+        lambda s: _pc2(s, big_endian_data=True),
+        422,
+        "clouds[0].pointcloud2.is_bigendian",
+        None,
+    ),
+    (
+        "pc2-count-2^63",
+        lambda s: _pc2(s, field_extra={"count": 2**63}),
+        422,
+        "clouds[0].pointcloud2.fields[0].count",
+        None,
+    ),
+    (
+        "pc2-point-step-2^40",
+        lambda s: _pc2(s, {"point_step": 2**40}),
+        422,
+        "clouds[0].pointcloud2.point_step",
+        None,
+    ),
+    ("pc2-width-string", lambda s: _pc2(s, {"width": "5"}), 422, "clouds[0].pointcloud2.width", None),
+    (
+        "pc2-declares-more-than-the-limit",
+        lambda s: _pc2(s, {"height": 1000, "width": 1000}),
+        413,
+        "clouds[0].pointcloud2",
+        "too_large",
+    ),
+    (
+        "K-as-strings",
+        lambda s: _depth({"intrinsics": {"K": [str(v) for v in [500, 0, 31.5, 0, 500, 23.5, 0, 0, 1]]}}),
+        422,
+        "clouds[0].intrinsics.K[0]",
+        None,
+    ),
+    (
+        "fx-boolean",
+        lambda s: _depth({"intrinsics": {**INTR, "fx": True}}),
+        422,
+        "clouds[0].intrinsics.fx",
+        None,
+    ),
+    (
+        "camera-info-distorted",
+        lambda s: _depth({"intrinsics": _camera_info([0.1, -0.2, 0.0, 0.0, 0.0])}),
+        422,
+        "clouds[0].intrinsics.d",
+        None,
+    ),
+    (
+        "depth-scale-1e30",
+        lambda s: _depth({"depth_scale": 1e30}),
+        422,
+        "clouds[0].depth_scale",
+        "wrong_units",
+    ),
+    ("depth-scale-string", lambda s: _depth({"depth_scale": "0.001"}), 422, "clouds[0].depth_scale", None),
+    (
+        "depth-uint64",
+        lambda s: _depth({}, npy(np.full((48, 64), 600, np.uint64))),
+        422,
+        "clouds[0].depth",
+        None,
+    ),
+    ("cx-1e9", lambda s: _depth({"intrinsics": {**INTR, "cx": 1e9}}), 422, "clouds[0].intrinsics.cx", None),
+    (
+        "fx-1e-300",
+        lambda s: _depth({"intrinsics": {**INTR, "fx": 1e-300}}),
+        422,
+        "clouds[0].intrinsics.fx",
+        None,
+    ),
+    (
+        "depth-1x1",
+        lambda s: _depth({"intrinsics": {**INTR, "cx": 0.0, "cy": 0.0}}, _depth_png(np.full((1, 1), 600))),
+        422,
+        "clouds[0].depth",
+        None,
+    ),
+    ("num-candidates-bool", lambda s: as_json(s, num_candidates=True), 422, "num_candidates", None),
+    ("num-candidates-float", lambda s: as_json(s, num_candidates=40.0), 422, "num_candidates", None),
+    ("seed-string", lambda s: as_json(s, seed="1"), 422, "seed", None),
+    (
+        "mask-ints",
+        lambda s: as_json(s, target={"mask": [[1] * len(c) for c in s["clouds"]]}),
+        422,
+        "target.mask[0][0]",
+        None,
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("builder", "status", "field", "code"), [c[1:] for c in STRICT_CASES], ids=[c[0] for c in STRICT_CASES]
+)
+def test_strict_types_and_likely_causes_are_field_named(server, small, openapi, builder, status, field, code):
+    """Booleans are booleans, numbers numbers; a wrong byte order, depth scale, principal point or
+    focal length is named as such (never "divide by 1000"), and no message shows a Python repr."""
+    r = post(server, builder(small))
+    err = check_error(openapi, r, status, field, code)
+    message = err["message"]
+    assert "0x" not in message and "object at" not in message and "millimetres?" not in message, err
+
+
+def test_a_whole_camera_info_is_accepted(server, small):
+    """A ROS 2 CameraInfo with D all zeros (a rectified stream), P, R, roi and header: K is used."""
+    rng = np.random.default_rng(0)
+    mm = np.full((48, 64), 600) + rng.integers(0, 30, (48, 64))
+    r = post(server, _depth({"intrinsics": _camera_info([0.0] * 5)}, _depth_png(mm)))
+    assert r.status_code in (200, 422), r.text
+    if r.status_code == 422:  # a 64×48 patch may hold nothing graspable; the intrinsics passed
+        assert not r.json()["error"]["field"].startswith("clouds[0].intrinsics"), r.text
 
 
 @pytest.mark.parametrize(

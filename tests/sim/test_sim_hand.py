@@ -338,3 +338,51 @@ def test_spec_without_actuation_is_a_clear_error(tmp_path):
             Hand.spawn(world.p, spec)
     finally:
         world.close()
+
+
+def test_version_3_adds_the_linkage_and_version_2_stays_the_hand_the_models_know():
+    """The shipped models refuse a gripper of another hash, so the linkage goes into a new
+    spec file; the default spec must stay byte for byte the one they were trained for."""
+    import json
+
+    from helpers.paths import ROOT
+
+    v3 = load_gripper("robotiq_3f_v3")
+    card = json.loads((ROOT / "models" / "default.json").read_text())
+    assert SPEC.hash == card["gripper_hash"] != v3.hash
+    assert SPEC.distal_coupling is None and v3.distal_coupling == pytest.approx(148 / 140, abs=1e-4)
+    # the linkage's stop: 66.2° of the ROS joint_1 (0.0495 rad at open) [J]
+    ros = np.degrees(v3.coupled_stop() - v3.open_joints[0] + 0.0495)
+    assert abs(ros - 70 / 148 * 140) < 1.0
+    assert v3.stroke_limit("basic") == v3.coupled_stop()
+    q = v3.free_close(v3.coupled_stop())
+    assert abs(np.degrees(q.sum()) - -3.8) < 1.0  # the pads lean out at the end of the swing
+    # everything else is version 2's
+    for name in ("palm_size", "link_lengths", "open_joints", "joint_limits", "palm_offsets"):
+        np.testing.assert_array_equal(getattr(v3, name), getattr(SPEC, name))
+    assert v3.modes == SPEC.modes and v3.type_names == SPEC.type_names
+
+
+def test_datagen_makes_version_3_data_under_its_own_hash_and_refuses_to_mix(tmp_path):
+    from multigrasp.errors import InputError
+    from multigrasp.shards import list_shards, load_shard
+    from multigrasp.sim.datagen import DatagenConfig, run
+
+    tiny = {
+        "seed": 3,
+        "shards": 1,
+        "candidates_per_shard": 2,
+        "max_samples_per_shard": 2,
+        "k": 40,
+        "max_kept": 2,
+    }
+    run(
+        DatagenConfig(out=str(tmp_path), gripper="robotiq_3f_v3", **tiny),
+        workers=0,
+        progress=False,
+        log=lambda m: None,
+    )
+    meta = load_shard(list_shards(tmp_path)[0])["meta_dict"]
+    assert (meta["gripper"], meta["gripper_hash"]) == ("robotiq_3f_v3", load_gripper("robotiq_3f_v3").hash)
+    with pytest.raises(InputError, match="gripper"):
+        run(DatagenConfig(out=str(tmp_path), **tiny), workers=0, progress=False, log=lambda m: None)

@@ -69,6 +69,9 @@ class NetConfig:
     weight_dim: int = 32
     xyz_features: bool = True  # first layer's point features are the xyz themselves
     dropout: float = 0.0
+    # crops hold the support plane's points too (SceneCloud.table_points), at training and at
+    # serving time alike; False for every model trained on table-free crops (no key = False)
+    table_in_crop: bool = False
 
     def to_dict(self) -> dict:
         return asdict(self)

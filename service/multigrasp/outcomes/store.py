@@ -271,10 +271,6 @@ class OutcomeStore:
         with self._tx() as conn:
             return MigrationContext.configure(conn).get_current_revision()
 
-    def ping(self) -> None:
-        with self._tx() as conn:
-            conn.execute(sa.text("SELECT 1"))
-
     # ----------------------------------------------------------------------------- writes
     def record(self, records: Sequence[ServedRecord]) -> None:
         """Store served requests (one transaction for the batch)."""

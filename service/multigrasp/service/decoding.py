@@ -119,6 +119,20 @@ class DecodeBudget:
                 field=field,
             )
 
+    def check_declared(self, declared: list[tuple[str, int]]) -> None:
+        """What every cloud's header declares, summed, before any cloud is decoded: a request
+        of N images that each fit the limit but not together is refused without decoding one."""
+        total = 0
+        for field, n in declared:
+            total += n
+            if total > self.points_left:
+                raise TooLarge(
+                    f"the clouds declare {total} points up to this one; the limit is {self.max_points} per request "
+                    "(voxel-downsample on the robot side, send fewer or smaller clouds, or raise "
+                    "MULTIGRASP_MAX_POINTS)",
+                    field=field,
+                )
+
     def take(self, points: np.ndarray, field: str, inflated: int = 0) -> np.ndarray:
         self.check_points(len(points), field)
         self.points_left -= len(points)
@@ -173,7 +187,9 @@ def _too_many_containers(n: int, budget: DecodeBudget, field: str) -> TooLarge:
 def _translate(exc: InputError) -> RequestError:
     """A core decoder's :class:`InputError` as the HTTP error its ``code`` says (413 for
     ``too_large``, 400 for ``decode_error``, else 422)."""
-    kind = {"too_large": TooLarge, "decode_error": DecodeError}.get(exc.code, RequestError)
+    kind = {"too_large": TooLarge, "decode_error": DecodeError}.get(exc.code)
+    if kind is None:
+        return RequestError(exc.message, field=exc.field, code=exc.code)  # e.g. wrong_units
     return kind(exc.message, field=exc.field)
 
 
@@ -320,22 +336,52 @@ def cloud_kind(entry: Any, i: int, inline: bool = True) -> str:
 
 
 def _inline_points(payload: Any, budget: DecodeBudget) -> list[np.ndarray]:
-    """Pop each cloud's data (``points``, ``depth``, ``pointcloud2.data``) out of the payload
-    and decode it to an array."""
-    arrays = []
+    """Pop each cloud's data (``points``, ``depth``, ``pointcloud2.data``) out of the payload,
+    check what all of them declare against the budget, then decode each to an array."""
+    items = []
     for i, cloud in enumerate(_clouds(payload, budget)):
         kind = cloud_kind(cloud, i)
         if kind == "points":
-            field = f"clouds[{i}].points"
-            arrays.append(budget.take(points_from_value(cloud.pop("points"), field, budget), field))
+            items.append((kind, i, cloud.pop("points"), cloud, f"clouds[{i}].points"))
         elif kind == "depth":
             raw = _blob(cloud.pop("depth"), f"clouds[{i}].depth", "a PNG or .npy depth image")
-            arrays.append(depth_points(raw, cloud, i, f"clouds[{i}].depth", budget))
+            items.append((kind, i, raw, cloud, f"clouds[{i}].depth"))
         else:
             layout = cloud["pointcloud2"]
             raw = _blob(layout.pop("data"), f"clouds[{i}].pointcloud2.data", "msg.data", wrapped=False)
-            arrays.append(pointcloud2_points(layout, raw, i, budget))
+            items.append((kind, i, raw, layout, f"clouds[{i}].pointcloud2"))
+    budget.check_declared([(field, _declared(kind, data, holder)) for kind, _, data, holder, field in items])
+    arrays = []
+    for kind, i, data, holder, field in items:
+        if kind == "points":
+            arrays.append(budget.take(points_from_value(data, field, budget), field))
+        elif kind == "depth":
+            arrays.append(depth_points(data, holder, i, field, budget))
+        else:
+            arrays.append(pointcloud2_points(holder, data, i, budget))
     return arrays
+
+
+def _declared(kind: str, data: Any, holder: Any, filename: str = ".npy") -> int:
+    """The points a cloud's data declares, from headers and layouts alone (0 where they cannot
+    be read: its decoder then says why)."""
+    if kind == "depth":
+        return depth.declared_pixels(data)
+    if kind == "pointcloud2":
+        h, w = (holder.get("height"), holder.get("width")) if isinstance(holder, dict) else (None, None)
+        ok = all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in (h, w))
+        return h * w if ok else 0
+    if isinstance(data, list):
+        return len(data)
+    if isinstance(data, dict):
+        shape = data.get("shape")
+        ok = (
+            isinstance(shape, list) and shape and isinstance(shape[0], int) and not isinstance(shape[0], bool)
+        )
+        return max(0, shape[0]) if ok else 0
+    if isinstance(data, bytes):
+        return cloud_io.declared_points(data, filename)
+    return 0
 
 
 def _blob(value: Any, field: str, what: str, wrapped: bool = True) -> bytes:
@@ -514,6 +560,13 @@ def _multipart(
             "request.clouds: send one file per cloud, in order",
             field="cloud",
         )
+    kinds = [_part_kind(entry, part, i) for i, (entry, part) in enumerate(zip(entries, clouds))]
+    budget.check_declared(
+        [
+            (f"{part.name}[{i}]", _declared(kind, part.data, entry.get("pointcloud2"), part.filename or ""))
+            for i, (kind, entry, part) in enumerate(zip(kinds, entries, clouds))
+        ]
+    )
     return payload, [
         _decode_part(entry, part, i, budget) for i, (entry, part) in enumerate(zip(entries, clouds))
     ]

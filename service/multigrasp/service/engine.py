@@ -48,7 +48,9 @@ class Served:
     """One answered ``POST /grasps``, as the engine hands it to every subscriber.
 
     ``response`` is a read-only view of the response so far, with what earlier subscribers
-    returned already merged in (the recent-requests buffer sees the store's ``outcome_id``)."""
+    returned already merged in (the recent-requests buffer sees the store's ``outcome_id``);
+    it is live only during the call (the engine moves ``grasps`` out to serialise them), so a
+    subscriber keeps references to what it needs."""
 
     request_id: str | None
     request: GraspRequest
@@ -253,7 +255,7 @@ class Engine:
     def _options(self, request: GraspRequest) -> DetectOptions:
         """The request as the core's options, checked by the core (unknown types, obstacles,
         segments, history) and then against the model."""
-        table: Any = request.table
+        table: str | tuple[float, float, float, float] | Plane | None = request.table
         if table == "none":
             table = None
         if isinstance(table, Plane):
@@ -276,6 +278,8 @@ class Engine:
             seed=request.seed,
             obstacles=[o.model_dump() for o in request.obstacles] or None,
             n_points=self.scorer.n_points,  # crop only as many points as the model reads
+            # the table's points in the crop only for a model trained that way (its config)
+            table_in_crop=bool(self.scorer.card.get("config", {}).get("table_in_crop", False)),
             segments=self._segments(request),
             history=self._history(request),
             **self._ranking(request),
@@ -411,6 +415,7 @@ class Engine:
                     "tool_pose": poses[4 * rank + 2],
                     "tool_pregrasp": poses[4 * rank + 3],
                     "contact_point": np.asarray(g.position, dtype=np.float64).tolist(),
+                    "palm_offset": float(self.spec.palm_offsets[g.type_index] + getattr(g, "backoff", 0.0)),
                     "approach": rot[:, 2].tolist(),
                     "closing": rot[:, 0].tolist(),
                     "axis": rot[:, 1].tolist(),
@@ -436,7 +441,7 @@ class Engine:
         }
 
 
-def _pose_of(pose: Any) -> Any:
+def _pose_of(pose: PoseIn | list[list[float]] | None) -> np.ndarray | dict[str, Any] | list[list[float]]:
     """A cloud's camera pose as the core takes it; none given: the documented identity."""
     if pose is None:
         return np.eye(4)

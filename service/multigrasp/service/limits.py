@@ -27,6 +27,8 @@ log = logging.getLogger("multigrasp.service.limits")
 
 T = TypeVar("T")
 
+LINGER_BYTES = 16 * 2**20  # shed uploads up to this size are skipped in the parser, not reset
+
 
 class BudgetExceeded(Exception):
     """The request's time budget ran out; ``status``/``code``/``message`` are the answer."""
@@ -86,19 +88,22 @@ class Budget:
 
 class Shedder:
     """Pure ASGI, outside every other layer: a ``POST /grasps`` over the admission bound is
-    answered 503 + ``Retry-After`` from the admission counter alone.
+    answered 503 + ``Retry-After`` from the admission counter alone, before the app sees it.
 
-    Why here and why close the connection: profiled under 4× overload (``bench/load.py``,
-    py-spy), the service's event loop spent its time on the requests it shed — the whole
-    middleware stack and routing for each, and above all uvicorn reading and discarding the
-    rest of every shed upload (3.6 MB for the example scene) to keep the connection alive —
-    CPU taken from the admitted requests. So the answer is sent before the app sees the
-    request and before a byte of the body is read, and ``Connection: close`` lets the server
-    drop the unread body instead of draining it (clients reconnect; the SDK, httpx and wrk
-    read the answer that came while they were still uploading). Shed requests get no access
-    line each — a summary line every ``log_every_s`` instead — but are counted in the
-    metrics as before. Not ready, wrong key and everything else go on to the app, which
-    answers them as always."""
+    Why here: profiled under overload (``bench/load.py``, py-spy), the event loop spent its time
+    on the requests it shed — the middleware stack and routing for each — CPU taken from the
+    admitted requests. So the answer comes from the counter, and shed requests get no access
+    line each (a summary line every ``log_every_s``) but are counted in the metrics.
+
+    Why not simply close: a client still uploading when the answer arrives (httpx, requests,
+    curl without ``Expect``) gets a connection reset instead of the 503 if the server closes
+    with unread body bytes. So when the upload's ``Content-Length`` is at most
+    ``linger_bytes`` the 503 is sent on a kept-alive connection: the HTTP parser skips the rest
+    of the body in place (no copy, no app code) and the client reads the 503 once its upload
+    is done, then may retry on the same connection. A chunked or larger upload, and a client
+    waiting on ``Expect: 100-continue`` (it sends no body after a 503), get ``Connection:
+    close`` at once, as the bounded cost. Not ready, wrong key and everything else go on to
+    the app, which answers them as always."""
 
     def __init__(
         self,
@@ -108,9 +113,10 @@ class Shedder:
         request_id: Callable[[Any], str],
         path: str = "/grasps",
         log_every_s: float = 10.0,
+        linger_bytes: int = LINGER_BYTES,
     ):
         self.app, self.state, self.authorised, self.request_id = app, state, authorised, request_id
-        self.path, self.log_every_s = path, log_every_s
+        self.path, self.log_every_s, self.linger_bytes = path, log_every_s, linger_bytes
         s = state.settings
         self.limit = s.concurrency + s.max_queue
         self.retry_after = str(s.retry_after_s).encode()
@@ -142,20 +148,31 @@ class Shedder:
             + self.message
             + b'","field":null}}'
         )
-        await send(
-            {
-                "type": "http.response.start",
-                "status": 503,
-                "headers": [
-                    (b"content-type", b"application/json"),
-                    (b"content-length", str(len(body)).encode()),
-                    (b"retry-after", self.retry_after),
-                    (b"connection", b"close"),
-                    (b"x-request-id", self.request_id(scope).encode()),
-                ],
-            }
-        )
+        headers = [
+            (b"content-type", b"application/json"),
+            (b"content-length", str(len(body)).encode()),
+            (b"retry-after", self.retry_after),
+            (b"x-request-id", self.request_id(scope).encode()),
+        ]
+        if not self.lingers(scope["headers"]):
+            headers.append((b"connection", b"close"))
+        await send({"type": "http.response.start", "status": 503, "headers": headers})
         await send({"type": "http.response.body", "body": body})
+        self._log_shed()
+
+    def lingers(self, headers: list[tuple[bytes, bytes]]) -> bool:
+        """Whether the shed answer keeps the connection so that the upload is skipped, not
+        reset: a declared body of at most ``linger_bytes`` from a client that is sending it."""
+        length, expect = None, False
+        for k, v in headers:
+            if k == b"content-length":
+                length = v
+            elif k == b"expect":
+                expect = v.lower() == b"100-continue"
+        return not expect and length is not None and length.isdigit() and int(length) <= self.linger_bytes
+
+    def _log_shed(self) -> None:
+        state = self.state
         self.shed_since_log += 1
         now = time.monotonic()
         if now - self.last_log >= self.log_every_s:

@@ -432,13 +432,20 @@ class GraspOut(BaseModel):
         description="the types feasible at this pose (passed the filters, allowed by `grasp_types`), best "
         "first: the alternatives when `type` cannot be executed"
     )
-    pose: PoseOut = Field(description="palm frame at grasp time: c − d·approach")
+    pose: PoseOut = Field(
+        description="palm frame at grasp time: c − palm_offset·approach (the type's d, plus the finger "
+        "placement's back-off where the hand had to stay clear of the table or an obstacle while closing)"
+    )
     pregrasp: PoseOut = Field(description="palm frame before the straight approach")
     tool_pose: PoseOut = Field(
         description="the robot's TCP at grasp time: `pose` · tool_frame (equal to `pose` without a tool frame)"
     )
     tool_pregrasp: PoseOut = Field(description="the TCP at the pre-grasp: `pregrasp` · tool_frame")
     contact_point: list[float] = Field(description="candidate point c")
+    palm_offset: float = Field(
+        description="m from contact_point back to the palm along −approach: the type's nominal d (1.9 cm "
+        "power, 8.22 cm precision) plus the placement's back-off (0 where the nominal hand fits)"
+    )
     approach: list[float] = Field(description="+z of the gripper frame")
     closing: list[float] = Field(description="+x of the gripper frame (thumb → fingers)")
     axis: list[float] = Field(description="+y = approach × closing")

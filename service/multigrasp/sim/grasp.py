@@ -169,7 +169,7 @@ class GraspWorld:
 
     def skip_free_space(self, step: float = 0.02, margin: float = 0.004) -> bool:
         """Advance every finger kinematically along its free-space stage-0 path (j1 turning,
-        j2 straight, j3 keeping the distal link parallel to the approach) to just before the
+        j2 straight, j3 following the linkage, ``GripperSpec.distal_angle``) to just before the
         first finger would touch anything, with the motor's joint velocities.
 
         Used only by the older ``SimParams.fast_150()`` trial. It was meant to be exact
@@ -182,6 +182,7 @@ class GraspWorld:
         h, p = self.hand, self.p
         q_open = self.spec.open_joints
         speed = self.spec.actuation["close_speed"]
+        coupling = self.spec.distal_coupling or 1.0
         lo, hi = float(q_open[0]), self.spec.stroke_limit(self.hand.mode)
         finger_links = [j for js in h.joints for j in js]
         others = [self.obj, self.plane]
@@ -190,7 +191,8 @@ class GraspWorld:
             for js in h.joints:
                 p.resetJointState(h.body, js[0], q1, speed if vel else 0.0)
                 p.resetJointState(h.body, js[1], float(q_open[1]), 0.0)
-                p.resetJointState(h.body, js[2], float(-(q1 + q_open[1])), -speed if vel else 0.0)
+                q3 = self.spec.distal_angle(q1, float(q_open[1]))
+                p.resetJointState(h.body, js[2], float(q3), -coupling * speed if vel else 0.0)
 
         def touches() -> bool:
             for other in others:

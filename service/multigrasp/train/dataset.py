@@ -117,11 +117,21 @@ def data_hash(paths: list[Path]) -> str:
     return h.hexdigest()[:16]
 
 
-def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
+def _crop_shard(path: Path, sample_base: int, n_points: int, table_in_crop: bool = False) -> dict:
     with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["meta"]))
         pts = shard_points(z).astype(np.float64)  # either point layout (multigrasp.shards)
         offs = z["point_offsets"]
+        table = None
+        if table_in_crop:  # the support plane's inliers per sample, as the service keeps them aside
+            if "table_points" not in z.files or "table_offsets" not in z.files:
+                raise InputError(
+                    f"the model's config crops with the table's points (table_in_crop) but shard {path} "
+                    "holds none: make the data with a datagen that stores each sample's support-plane "
+                    "inliers (table_points, table_offsets), or train with table_in_crop off",
+                    field="data",
+                )
+            table = (z["table_points"].astype(np.float64), z["table_offsets"])
         obj = z["object_id"].astype(str)
         pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
         cs, labels = z["cand_sample"].astype(np.int64), z["labels"].astype(np.int8)
@@ -135,6 +145,8 @@ def _crop_shard(path: Path, sample_base: int, n_points: int) -> dict:
     for s in np.unique(cs):
         sel = np.nonzero(cs == s)[0]
         cloud = pts[offs[s] : offs[s + 1]]
+        if table is not None:  # the same points TF crops at serving time (detect.crop_points)
+            cloud = np.concatenate([cloud, table[0][table[1][s] : table[1][s + 1]]])
         # seed per cloud, so a candidate's crop does not depend on which shards are loaded
         got, ok = encode.crop(
             cloud,
@@ -192,6 +204,7 @@ def load_dataset(
     cache_dir: str | Path | None = None,
     progress: bool = True,
     names: list[str] | None = None,
+    table_in_crop: bool = False,
 ) -> CropDataset:
     """Crop every candidate of the shards in ``data`` to ``n_points`` (cached under
     ``cache_dir``, default ``default_cache_dir() / "crop-cache"``). A folder of
@@ -202,7 +215,8 @@ def load_dataset(
     paths = shard_paths(data, names)
     dhash = data_hash(paths)
     cache_dir = Path(cache_dir) if cache_dir else default_cache_dir() / "crop-cache"
-    cache = cache_dir / f"crops-{dhash}-n{n_points}-v{CROP_VERSION}.npz"
+    table_tag = "-table" if table_in_crop else ""
+    cache = cache_dir / f"crops-{dhash}-n{n_points}{table_tag}-v{CROP_VERSION}.npz"
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as z:
             return CropDataset(
@@ -218,7 +232,7 @@ def load_dataset(
             )
     parts, base, types, ghash = [], 0, None, None
     for p in tqdm(paths, desc="cropping shards", unit="shard", disable=not progress):
-        part = _crop_shard(p, base, n_points)
+        part = _crop_shard(p, base, n_points, table_in_crop)
         base += part["n_samples"]
         meta = part["meta"]
         t, g = list(meta.get("type_names", [])), str(meta.get("gripper_hash", ""))

@@ -169,7 +169,10 @@ def evaluate_model_file(
             field="all_shards",
         )
     names = card.get("shards") if Path(data).is_dir() and not all_shards else None
-    ds = load_dataset(data, card["n_points"], cache_dir=cache_dir, progress=False, names=names)
+    table = bool(card.get("config", {}).get("table_in_crop", False))  # crop as the model was trained
+    ds = load_dataset(
+        data, card["n_points"], cache_dir=cache_dir, progress=False, names=names, table_in_crop=table
+    )
     if card["type_names"] != ds.type_names:
         ds = ds.select_types(card["type_names"])
     sp = split_from_card(ds, info)

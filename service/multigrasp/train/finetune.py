@@ -124,7 +124,8 @@ def finetune(opts: FinetuneOptions) -> dict:
         check_card(init, card, spec)
     except ValueError as exc:
         raise InputError(str(exc), field="init") from None
-    ds = load_dataset(opts.data, card["n_points"], progress=opts.progress)
+    table = bool(card.get("config", {}).get("table_in_crop", False))  # crop as the model was trained
+    ds = load_dataset(opts.data, card["n_points"], progress=opts.progress, table_in_crop=table)
     if ds.gripper_hash and ds.gripper_hash != card["gripper_hash"]:
         raise InputError(
             f"the examples in {opts.data} are for gripper hash {ds.gripper_hash}, the model "

@@ -286,7 +286,13 @@ def _network_config(opts: TrainOptions):
 
 def _training_data(opts: TrainOptions, cfg, spec) -> tuple[CropDataset, list[str], Split]:
     """(dataset, grasp types, split): the shards' crops, refused when simulated for another gripper."""
-    ds = load_dataset(opts.data, cfg.n_points, cache_dir=opts.cache_dir, progress=opts.progress)
+    ds = load_dataset(
+        opts.data,
+        cfg.n_points,
+        cache_dir=opts.cache_dir,
+        progress=opts.progress,
+        table_in_crop=cfg.table_in_crop,
+    )
     if ds.gripper_hash and ds.gripper_hash != spec.hash:
         raise InputError(
             f"the shards in {opts.data} were simulated for gripper hash {ds.gripper_hash}, "
