@@ -639,7 +639,7 @@ def main() -> int:
     return 0
 
 
-MEMORY_CASES = [(8, "multipart"), (32, "multipart"), (64, "json")]
+MEMORY_CASES = [(1, "multipart"), (8, "multipart"), (32, "multipart"), (64, "json")]
 
 
 def extras_only(args: argparse.Namespace) -> int:

@@ -45,6 +45,9 @@ class Grasp:
     feasible_types: tuple[str, ...] = ()
     tool_matrix: np.ndarray | None = None
     tool_pregrasp_matrix: np.ndarray | None = None
+    # m from contact_point back to the palm along −approach: the type's offset, plus the
+    # service's finger placement back-off where the close would otherwise touch the table
+    palm_offset: float | None = None
 
     @classmethod
     def from_json(cls, g: dict[str, Any]) -> Grasp:
@@ -67,6 +70,7 @@ class Grasp:
             # a service without tool frames: the TCP is the palm frame
             tool_matrix=_vec(g.get("tool_pose", g["pose"])["matrix"]),
             tool_pregrasp_matrix=_vec(g.get("tool_pregrasp", g["pregrasp"])["matrix"]),
+            palm_offset=float(g["palm_offset"]) if "palm_offset" in g else None,
         )
 
     @property

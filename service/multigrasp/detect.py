@@ -531,6 +531,8 @@ def warm_up(spec: GripperSpec | None = None) -> float:
     cloud, pose = warm_up_scene(side=60, box_points=600)  # small: the kernels, not the heap
     for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # the RANSAC table fit and the fused known-plane pass
         propose([cloud], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec)
+    grid = cloud[: 60 * 60].reshape(60, 60, 3)  # the table's points are a pixel grid: the organised path
+    propose([grid], [pose], DetectOptions(num_candidates=8, max_retries=0), spec)
     return time.perf_counter() - t0
 
 

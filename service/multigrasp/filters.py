@@ -4,12 +4,18 @@
 (b) ``points_between_fingers``: fewer than ``spec.min_points_between_fingers`` points in the
     volume the fingers sweep while closing.
 (c) ``scene_collision``: the table was removed from the cloud, so (a) cannot see it; the
-    gripper's boxes at the palm pose, and swept along the straight approach from the
-    pre-grasp pose, against the known static scene (table plane, declared boxes/meshes).
+    whole closing hand at the palm pose (palm and every pose of the type's closing sweep:
+    the close dips deeper than the open hand), and the open hand swept along the straight
+    approach from the pre-grasp pose, against the known static scene (table plane,
+    declared boxes/meshes).
     Reference: PyBullet ``p.DIRECT`` (batched ``performCollisionDetection``). Fast path: an
     exact analytic test (plane: box corners; boxes and mesh triangles: separating axes of
     the swept box), tested to agree with PyBullet.
 (d) ``approach_ok``: no approach from below the table.
+
+Before them, :mod:`multigrasp.placement` chooses each (candidate, type)'s palm depth so that
+the closing hand clears the table and the obstacles by a margin; ``feasibility`` then runs on
+its rows (``placement=``) and counts over the sampled pairs.
 
 Why a lookup grid for (a)/(b): 400 candidates × thousands of nearby points × 5 types ×
 10 boxes is ~10⁸ box tests. Instead each type's geometry is rasterised once per spec into a
@@ -457,8 +463,8 @@ def scene_collision(
             palm, app = np.maximum(palm, p), np.maximum(app, a)
         if len(tris):
             pos, rot = candidates.positions, candidates.rotations
-            p = mesh_collision.mesh_depth(spec.closing_boxes(i), pos, rot, tris, 0.0, -margin)[0]
-            a = mesh_collision.mesh_depth(spec.collision_boxes(i), pos, rot, tris, sweep, -margin)[1]
+            p = mesh_collision.mesh_depth(spec.closing_boxes(i), pos, rot, tris, 0.0, -margin, margin)[0]
+            a = mesh_collision.mesh_depth(spec.collision_boxes(i), pos, rot, tris, sweep, -margin, margin)[1]
             palm, app = np.maximum(palm, p), np.maximum(app, a)
         at_palm[:, i] = palm > margin
         on_app[:, i] = app > margin

@@ -32,8 +32,10 @@ SPARSE_WEIGHT = 0.25
 
 @dataclass(frozen=True)
 class Candidates:
-    """k candidates: ``positions`` (k×3, world), ``rotations`` (k×3×3, columns = closing x,
-    hand axis y, approach z), ``point_index`` (k, the sampled scene point)."""
+    """k candidates: ``positions`` (k×3, world: the gripper frame's origin, which every type's
+    nominal palm offset is measured from), ``rotations`` (k×3×3, columns = closing x, hand axis
+    y, approach z), ``point_index`` (k, the sampled scene point). GEN puts the frame on the
+    sampled point; the finger placement may move it back (``backoff``, ``sampled_points``)."""
 
     positions: np.ndarray
     rotations: np.ndarray

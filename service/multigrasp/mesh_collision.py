@@ -19,8 +19,9 @@ the reference the tests compare with.
 A mesh is a surface: a box wholly inside a closed mesh does not touch any triangle and is
 not a collision (as in PyBullet's concave triangle meshes).
 
-Cost: one compiled loop over (candidate, box, triangle) with an axis-aligned bounding-box
-rejection first, so only the triangles near a box get the 19-axis test.
+Cost: the triangles are listed in a uniform grid once per call; each placed box visits only
+the cells its bounds touch, rejects triangles by their bounds, and gives the 19-axis test to
+the few that remain, in one compiled loop.
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ from multigrasp import _kernels as _k
 from multigrasp.gripper import Boxes
 
 AXIS_EPS = 1e-9  # a cross product of (near) parallel unit directions defines no axis
+GRID_CELL = 0.02  # m: the triangle grid's cell, about a finger box's size
+GRID_MAX_DIM = 128  # cells per axis at most (a large mesh gets coarser cells)
 
 
 def triangles(meshes) -> np.ndarray:
@@ -41,35 +44,40 @@ def triangles(meshes) -> np.ndarray:
 
 
 @_k._njit()
-def _sat(c, ax, h, v, tri, tn, te, best):  # pragma: no cover - compiled
+def _axis(a, ax, tn, te, v, axis):  # pragma: no cover - compiled
+    """Candidate separating axis ``a`` (0–18, unnormalised) into ``axis``."""
+    if a < 3:
+        axis[0], axis[1], axis[2] = ax[a, 0], ax[a, 1], ax[a, 2]
+        return
+    if a == 3:
+        axis[0], axis[1], axis[2] = tn[0], tn[1], tn[2]
+        return
+    if a < 7:  # v × box edge: faces of the swept hull
+        e0, e1, e2 = ax[a - 4, 0], ax[a - 4, 1], ax[a - 4, 2]
+        f0, f1, f2 = v[0], v[1], v[2]
+    elif a < 16:  # box edge × triangle edge
+        i, j = (a - 7) // 3, (a - 7) % 3
+        f0, f1, f2 = ax[i, 0], ax[i, 1], ax[i, 2]
+        e0, e1, e2 = te[j, 0], te[j, 1], te[j, 2]
+    else:  # v × triangle edge: the swept hull's edges along v
+        e0, e1, e2 = te[a - 16, 0], te[a - 16, 1], te[a - 16, 2]
+        f0, f1, f2 = v[0], v[1], v[2]
+    axis[0] = f1 * e2 - f2 * e1
+    axis[1] = f2 * e0 - f0 * e2
+    axis[2] = f0 * e1 - f1 * e0
+
+
+@_k._njit()
+def _sat(c, ax, h, v, tri, tn, te, best, axis):  # pragma: no cover - compiled
     """Overlap depth of the box (centre c, axis rows ax, half extents h) swept from c − v to
     c and the triangle ``tri`` (normal tn, unit edge rows te); stops early, returning a
-    value ≤ ``best``, once it cannot exceed ``best``."""
+    value ≤ ``best``, once it cannot exceed ``best``. ``axis``: a scratch 3-vector."""
     out = np.inf
-    axis = np.empty(3)
+    swept = v[0] != 0.0 or v[1] != 0.0 or v[2] != 0.0
     for a in range(19):
-        if a < 3:
-            for d in range(3):
-                axis[d] = ax[a, d]
-        elif a == 3:
-            for d in range(3):
-                axis[d] = tn[d]
-        elif a < 7:
-            e = ax[a - 4]
-            axis[0] = v[1] * e[2] - v[2] * e[1]
-            axis[1] = v[2] * e[0] - v[0] * e[2]
-            axis[2] = v[0] * e[1] - v[1] * e[0]
-        elif a < 16:
-            e = ax[(a - 7) // 3]
-            f = te[(a - 7) % 3]
-            axis[0] = e[1] * f[2] - e[2] * f[1]
-            axis[1] = e[2] * f[0] - e[0] * f[2]
-            axis[2] = e[0] * f[1] - e[1] * f[0]
-        else:
-            f = te[a - 16]
-            axis[0] = v[1] * f[2] - v[2] * f[1]
-            axis[1] = v[2] * f[0] - v[0] * f[2]
-            axis[2] = v[0] * f[1] - v[1] * f[0]
+        if not swept and (4 <= a < 7 or a >= 16):
+            continue
+        _axis(a, ax, tn, te, v, axis)
         norm = np.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2])
         if norm <= AXIS_EPS:
             continue
@@ -79,19 +87,51 @@ def _sat(c, ax, h, v, tri, tn, te, best):  # pragma: no cover - compiled
             r += abs(lx * ax[i, 0] + ly * ax[i, 1] + lz * ax[i, 2]) * h[i]
         p = lx * c[0] + ly * c[1] + lz * c[2]
         q = p - (lx * v[0] + ly * v[1] + lz * v[2])
-        a_lo = min(p, q) - r
-        a_hi = max(p, q) + r
         t0 = lx * tri[0, 0] + ly * tri[0, 1] + lz * tri[0, 2]
         t1 = lx * tri[1, 0] + ly * tri[1, 1] + lz * tri[1, 2]
         t2 = lx * tri[2, 0] + ly * tri[2, 1] + lz * tri[2, 2]
-        t_lo = min(t0, min(t1, t2))
-        t_hi = max(t0, max(t1, t2))
-        o = min(a_hi - t_lo, t_hi - a_lo)
+        o = min(max(p, q) + r - min(t0, min(t1, t2)), max(t0, max(t1, t2)) - (min(p, q) - r))
         if o < out:
             out = o
             if out <= best:
                 return out
     return out
+
+
+@_k._njit()
+def _span(t_lo, t_hi, lo, cell, dims, i0, i1):  # pragma: no cover - compiled
+    """The grid cells a triangle's bounds touch, into ``i0``–``i1`` (clipped to the grid)."""
+    for d in range(3):
+        i0[d] = min(max(int((t_lo[d] - lo[d]) / cell), 0), dims[d] - 1)
+        i1[d] = min(max(int((t_hi[d] - lo[d]) / cell), 0), dims[d] - 1)
+
+
+@_k._njit()
+def _grid(t_lo, t_hi, lo, cell, dims):  # pragma: no cover - compiled
+    """Triangles by grid cell (CSR: ``start`` per cell, ``index``): each triangle is listed in
+    every cell its bounding box touches."""
+    n_cells = dims[0] * dims[1] * dims[2]
+    start = np.zeros(n_cells + 1, np.int64)
+    i0, i1 = np.empty(3, np.int64), np.empty(3, np.int64)
+    for j in range(t_lo.shape[0]):
+        _span(t_lo[j], t_hi[j], lo, cell, dims, i0, i1)
+        for x in range(i0[0], i1[0] + 1):
+            for y in range(i0[1], i1[1] + 1):
+                for z in range(i0[2], i1[2] + 1):
+                    start[(x * dims[1] + y) * dims[2] + z + 1] += 1
+    for g in range(n_cells):
+        start[g + 1] += start[g]
+    index = np.empty(start[n_cells], np.int64)
+    fill = start[:-1].copy()
+    for j in range(t_lo.shape[0]):
+        _span(t_lo[j], t_hi[j], lo, cell, dims, i0, i1)
+        for x in range(i0[0], i1[0] + 1):
+            for y in range(i0[1], i1[1] + 1):
+                for z in range(i0[2], i1[2] + 1):
+                    g = (x * dims[1] + y) * dims[2] + z
+                    index[fill[g]] = j
+                    fill[g] += 1
+    return start, index
 
 
 @_k._njit()
@@ -120,32 +160,64 @@ def _place(position, rot, center, box_rot, half, c, ax, ext):  # pragma: no cove
 
 
 @_k._njit()
+def _cells(c, ext, v, pad, lo, cell, dims, i0, i1):  # pragma: no cover - compiled
+    """The grid cells the swept box's bounds touch, into ``i0``–``i1``; False when none."""
+    for d in range(3):
+        a = min(c[d], c[d] - v[d]) - ext[d] - pad
+        b = max(c[d], c[d] - v[d]) + ext[d] + pad
+        i0[d] = max(int(np.floor((a - lo[d]) / cell)), 0)
+        i1[d] = min(int(np.floor((b - lo[d]) / cell)), dims[d] - 1)
+        if i0[d] > i1[d]:
+            return False
+    return True
+
+
+@_k._njit()
 def _depths(
-    positions, rotations, centers, box_rot, halves, sweep, tris, t_lo, t_hi, tn, te, pad
+    positions, rotations, centers, box_rot, halves, sweep, tris, frames, grid, pad, stop
 ):  # pragma: no cover
     """Per candidate: deepest overlap of any of its boxes with any triangle at the palm pose,
-    and over the approach (the box swept by ``sweep`` along the candidate's −z)."""
-    k, m, t = positions.shape[0], centers.shape[0], tris.shape[0]
+    and over the approach (the box swept by ``sweep`` along the candidate's −z); only the
+    triangles listed in the grid cells a box's bounds touch are tested. A candidate's search
+    ends once its answers exceed ``stop`` (they are then lower bounds)."""
+    t_lo, t_hi, tn, te = frames
+    lo, cell, dims, start, index = grid
+    k, m = positions.shape[0], centers.shape[0]
     palm = np.full(k, -np.inf)
     app = np.full(k, -np.inf)
-    zero = np.zeros(3)
-    ext = np.empty(3)
-    c = np.empty(3)
-    v = np.empty(3)
+    seen = np.full(tris.shape[0], -1, np.int64)  # the last (candidate, box) that tested it
+    zero, ext, c, v, axis = np.zeros(3), np.empty(3), np.empty(3), np.empty(3), np.empty(3)
     ax = np.empty((3, 3))
+    i0, i1 = np.empty(3, np.int64), np.empty(3, np.int64)
     for q in range(k):
         rot = rotations[q]
         for d in range(3):
             v[d] = sweep * rot[d, 2]
         for b in range(m):
+            if palm[q] > stop and (app[q] > stop or sweep == 0.0):
+                break
             _place(positions[q], rot, centers[b], box_rot[b], halves[b], c, ax, ext)
-            for j in range(t):
-                near_palm, near_sweep = _near(c, ext, v, t_lo[j], t_hi[j], pad)
-                if not near_sweep:
-                    continue
-                app[q] = max(app[q], _sat(c, ax, halves[b], v, tris[j], tn[j], te[j], app[q]))
-                if near_palm:
-                    palm[q] = max(palm[q], _sat(c, ax, halves[b], zero, tris[j], tn[j], te[j], palm[q]))
+            if not _cells(c, ext, v, pad, lo, cell, dims, i0, i1):
+                continue
+            stamp = q * m + b
+            for x in range(i0[0], i1[0] + 1):
+                for y in range(i0[1], i1[1] + 1):
+                    for z in range(i0[2], i1[2] + 1):
+                        g = (x * dims[1] + y) * dims[2] + z
+                        for s in range(start[g], start[g + 1]):
+                            j = index[s]
+                            if seen[j] == stamp:
+                                continue
+                            seen[j] = stamp
+                            near_palm, near_sweep = _near(c, ext, v, t_lo[j], t_hi[j], pad)
+                            if near_palm:
+                                o = _sat(c, ax, halves[b], zero, tris[j], tn[j], te[j], palm[q], axis)
+                                palm[q] = max(palm[q], o)
+                            if near_sweep and sweep != 0.0:
+                                o = _sat(c, ax, halves[b], v, tris[j], tn[j], te[j], app[q], axis)
+                                app[q] = max(app[q], o)
+        if sweep == 0.0:
+            app[q] = palm[q]
     return palm, app
 
 
@@ -157,7 +229,24 @@ def _triangle_frames(tris: np.ndarray):
     normal = np.cross(edges[:, 0], edges[:, 1])
     norm = np.linalg.norm(normal, axis=-1, keepdims=True)
     normal = np.where(norm > AXIS_EPS, normal / np.where(norm > AXIS_EPS, norm, 1.0), 0.0)
-    return tris.min(axis=1), tris.max(axis=1), np.ascontiguousarray(normal), np.ascontiguousarray(edges)
+    lo, hi = tris.min(axis=1), tris.max(axis=1)
+    return (
+        np.ascontiguousarray(lo),
+        np.ascontiguousarray(hi),
+        np.ascontiguousarray(normal),
+        np.ascontiguousarray(edges),
+    )
+
+
+def _triangle_grid(t_lo: np.ndarray, t_hi: np.ndarray):
+    """A uniform grid over the triangles' bounds: cells of ``GRID_CELL`` (coarser where the
+    meshes span more than ``GRID_MAX_DIM`` cells on an axis), so a box looks only at the
+    triangles near it."""
+    lo, hi = t_lo.min(axis=0), t_hi.max(axis=0)
+    cell = max(GRID_CELL, float((hi - lo).max()) / GRID_MAX_DIM)
+    dims = np.minimum(np.floor((hi - lo) / cell).astype(np.int64) + 1, GRID_MAX_DIM + 1)
+    start, index = _grid(t_lo, t_hi, lo, cell, dims)
+    return lo, cell, dims, start, index
 
 
 def mesh_depth(
@@ -167,16 +256,20 @@ def mesh_depth(
     tris: np.ndarray,
     sweep: float,
     pad: float = 0.0,
+    stop: float = np.inf,
 ) -> tuple[np.ndarray, np.ndarray]:
     """(palm k, approach k) deepest overlap (m, > 0 = penetrating) of ``boxes`` (gripper
     frame) placed at each candidate pose with the triangles ``tris`` (T×3×3, world), at the
     palm pose and over the approach from ``sweep`` back along the candidate's +z. Pairs
     whose bounding boxes are further apart than ``pad`` are −inf: pass ``pad`` ≥ −margin
-    when comparing against a negative margin."""
+    when comparing against a negative margin. With ``stop`` (the margin, when only the
+    comparison matters) a candidate's search ends once both answers exceed it: the values
+    above ``stop`` are then lower bounds, which is all a collision test needs."""
     k = len(positions)
     if k == 0 or len(tris) == 0 or len(boxes) == 0:
         return np.full(k, -np.inf), np.full(k, -np.inf)
     tris = np.ascontiguousarray(tris, np.float64)
+    frames = _triangle_frames(tris)
     return _depths(
         np.ascontiguousarray(positions, np.float64),
         np.ascontiguousarray(rotations, np.float64),
@@ -185,8 +278,10 @@ def mesh_depth(
         np.ascontiguousarray(boxes.half_extents, np.float64),
         float(sweep),
         tris,
-        *_triangle_frames(tris),
+        frames,
+        _triangle_grid(frames[0], frames[1]),
         float(max(pad, 0.0)),
+        float(stop),
     )
 
 

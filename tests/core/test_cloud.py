@@ -432,7 +432,8 @@ def test_table_points_are_the_support_planes_inliers_voxelised(frame):
         assert len(tp) > 1000 and np.abs(tp @ plane[:3] + plane[3]).max() <= TABLE_THRESHOLD_M + 1e-9
         world = _world(frame)
         inliers = world[np.abs(world @ plane[:3] + plane[3]) <= TABLE_THRESHOLD_M]
-        assert len(tp) == pytest.approx(len(voxel_downsample(inliers, 0.004)[0]), rel=0.01) < len(inliers) / 2
+        assert len(tp) == pytest.approx(len(voxel_downsample(inliers, 0.004)[0]), rel=0.01)
+        assert len(tp) < len(inliers) / 2  # voxelised, not the raw frame's inliers
         assert not np.isin(tp[:, 2], scene.points[:, 2]).all()  # kept aside, not in the scene
     none = assemble([frame.points()], [frame.pose], table=None)
     assert none.table_points.shape == (0, 3) and none.graspable is None

@@ -64,18 +64,12 @@ def random_candidates(seed: int, k: int) -> Candidates:
     return Candidates(pos, rot, np.zeros(k, np.int64))
 
 
-def palm_depths(cands: Candidates, meshes: list[dict]) -> np.ndarray:
-    """(k×n) the analytic penetration depth of each type's boxes at the palm pose."""
-    from multigrasp.filters import as_obstacles
-
-    tris = triangles(as_obstacles(meshes).meshes)
-    return np.stack(
-        [
-            mesh_depth(SPEC.collision_boxes(i), cands.positions, cands.rotations, tris, 0.0)[0]
-            for i in range(SPEC.n_types)
-        ],
-        axis=1,
-    )
+def at_first_contact(cands: Candidates, meshes: list[dict], table=None) -> np.ndarray:
+    """(k×n) the pairs whose analytic palm-pose answer changes when the contact margin moves
+    by ± ``CONTACT_TOLERANCE``: the hand is within that distance of first contact."""
+    inner = scene_collision(cands, SPEC, table, meshes, margin=SCENE_MARGIN + CONTACT_TOLERANCE)[0]
+    outer = scene_collision(cands, SPEC, table, meshes, margin=SCENE_MARGIN - CONTACT_TOLERANCE)[0]
+    return inner != outer
 
 
 @pytest.mark.parametrize("seed", [0, 1])
@@ -85,13 +79,13 @@ def test_analytic_mesh_check_agrees_with_pybullet_on_random_poses(seed):
     # PyBullet's convex–triangle contacts carry shape margins (its triangles act a little
     # thicker than they are): within a millimetre of first contact its answer is not exact,
     # elsewhere both agree
-    near = np.abs(palm_depths(cands, meshes) - SCENE_MARGIN) < CONTACT_TOLERANCE
-    assert near.mean() < 0.05
     for table in (None, TABLE_PLANE):
+        near = at_first_contact(cands, meshes, table)
+        assert near.mean() < 0.05
         ref = scene_collision(cands, SPEC, table, meshes, method="pybullet", approach_step=0.005)
         fast = scene_collision(cands, SPEC, table, meshes, method="analytic")
         if table is None:  # both outcomes are exercised by the meshes alone
-            assert ref[0].sum() > 10 and (~ref[0]).sum() > 10 and ref[1].sum() > ref[0].sum()
+            assert min(ref[0].sum(), (~ref[0]).sum(), ref[1].sum(), (~ref[1]).sum()) > 10
         assert np.array_equal(ref[0][~near], fast[0][~near])  # palm pose
         # PyBullet samples the approach every 5 mm, the analytic sweep is continuous: PyBullet
         # lies between the analytic answers with ±3 mm margins, and they agree almost always
@@ -103,11 +97,10 @@ def test_analytic_mesh_check_agrees_with_pybullet_on_random_poses(seed):
 
 def test_palm_depth_agrees_with_pybullet_near_the_surface():
     """Candidates straight down onto a closed mesh box at heights around first contact:
-    PyBullet and the analytic test flip at the same height (to the contact margin)."""
+    PyBullet and the analytic test flip at the same height (to the contact tolerance)."""
     cube = cube_mesh((0.0, 0.0, 0.05), (0.15, 0.15, 0.05))  # wider than the open hand
     reach = SPEC.collision_boxes(0).corners()[..., 2].max()  # fingertips beyond c along +z
-    z = 0.1 + reach + np.linspace(-0.01, 0.01, 41)  # fingertips 1 cm into the lid … 1 cm above it
-    z = z[np.abs(z - 0.1 - reach) > CONTACT_TOLERANCE]  # not at first contact
+    z = 0.1 + reach + np.linspace(-0.02, 0.02, 81)  # fingertips 2 cm into the lid … 2 cm above it
     cands = Candidates(
         np.c_[np.zeros_like(z), np.zeros_like(z), z],
         np.repeat(DOWN[None], len(z), 0),
@@ -115,8 +108,9 @@ def test_palm_depth_agrees_with_pybullet_near_the_surface():
     )
     ref = scene_collision(cands, SPEC, None, [cube], method="pybullet")[0]
     fast = scene_collision(cands, SPEC, None, [cube], method="analytic")[0]
-    assert ref[:, 0].any() and not ref[:, 0].all()
-    assert np.array_equal(ref, fast)
+    near = at_first_contact(cands, [cube])
+    assert ref[:, 0].any() and not ref[:, 0].all() and near.sum() < 0.1 * near.size
+    assert np.array_equal(ref[~near], fast[~near])
 
 
 def test_a_box_wholly_inside_a_closed_mesh_touches_no_triangle():

@@ -51,7 +51,7 @@ pytestmark = pytest.mark.timeout(1200)
 
 def replica_env(db_url: str) -> dict[str, str]:
     """What the compose file gives every replica, as environment variables."""
-    return {"MULTIGRASP_OUTCOMES_URL": db_url, "MULTIGRASP_WORKERS": "1", "MULTIGRASP_MAX_QUEUE": "32"}
+    return {"MULTIGRASP_OUTCOMES_URL": db_url, "MULTIGRASP_WORKERS": "1"}
 
 
 def local_haproxy_cfg(port: int, stats_port: int, servers: list[tuple[str, int]]) -> str:

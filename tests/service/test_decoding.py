@@ -146,3 +146,172 @@ def test_multipart_needs_one_file_per_cloud():
     with pytest.raises(InputError) as info:
         decode_request(ctype, body, max_points=10_000)
     assert info.value.field == "cloud" and "one file per cloud" in info.value.message
+
+
+# ------------------------------------------------------------------ sizes checked from headers
+def _png(arr: np.ndarray) -> bytes:
+    from PIL import Image
+
+    buf = io.BytesIO()
+    Image.fromarray(arr).save(buf, format="PNG")
+    return buf.getvalue()
+
+
+def _png_claiming(width: int, height: int, bits: int = 16, colour: int = 0) -> bytes:
+    """A PNG signature + a valid IHDR declaring this size, and nothing else."""
+    import struct
+    import zlib
+
+    body = b"IHDR" + struct.pack(">IIBBBBB", width, height, bits, colour, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + body + struct.pack(">I", zlib.crc32(body))
+
+
+def _depth_json(images: list[bytes]) -> tuple[str, bytes]:
+    intr = {"fx": 500.0, "fy": 500.0, "cx": 32.0, "cy": 24.0}
+    clouds = [{"depth": {"data": base64.b64encode(d).decode()}, "intrinsics": intr} for d in images]
+    return "application/json", json.dumps({"clouds": clouds}).encode()
+
+
+def test_a_png_bomb_is_413_with_its_real_size_before_decoding():
+    with pytest.raises(TooLarge) as info:
+        decode_request(*_depth_json([_png_claiming(60000, 60000)]), max_points=2_000_000)
+    assert "3600000000 points" in info.value.message and "9223372036854775808" not in info.value.message
+    assert info.value.field == "clouds[0].depth"
+    from multigrasp import depth
+
+    with pytest.raises(depth.TooManyPixels, match="60000×60000"):  # the decoder's own check, alone
+        depth.read_depth_bytes(_png_claiming(60000, 60000), "depth", max_pixels=2_000_000)
+
+
+def test_images_that_fit_alone_but_not_together_are_refused_before_any_is_decoded():
+    png = _png(np.zeros((48, 64), np.uint16))
+    with pytest.raises(TooLarge) as info:
+        decode_request(*_depth_json([png, _png_claiming(64, 48), png]), max_points=2 * 64 * 48)
+    assert info.value.field == "clouds[2].depth" and "declare 9216 points" in info.value.message
+
+
+def test_cloud_count_is_checked_before_decoding():
+    # 9 undecodable images: the count is refused first, so no image is read
+    with pytest.raises(TooLarge) as info:
+        decode_request(*_depth_json([b"not a png"] * 9), max_points=10**6, max_clouds=8)
+    assert info.value.field == "clouds" and "8" in info.value.message
+
+
+@pytest.mark.parametrize(
+    ("data", "words"),
+    [
+        (_png_claiming(64, 48)[:20], "no IHDR"),
+        (_png_claiming(64, 48)[:-1] + b"\x00", "CRC"),
+        (_png_claiming(64, 48), "cannot be decoded"),
+    ],
+    ids=["truncated-ihdr", "bad-crc", "ihdr-only"],
+)
+def test_unreadable_pngs_say_why_without_a_python_repr(data, words):
+    with pytest.raises(DecodeError) as info:
+        decode_request(*_depth_json([data]), max_points=10**6)
+    assert (
+        words in info.value.message and "0x" not in info.value.message and "BytesIO" not in info.value.message
+    )
+
+
+def test_an_8_bit_png_is_refused_from_its_header():
+    with pytest.raises(InputError) as info:
+        decode_request(*_depth_json([_png_claiming(64, 48, bits=8, colour=2)]), max_points=10**6)
+    assert "8-bit RGB" in info.value.message and info.value.field == "clouds[0].depth"
+
+
+def test_pointcloud2_declaring_more_points_than_its_budget_is_413_before_reading():
+    layout = {
+        "height": 100_000,
+        "width": 100_000,
+        "point_step": 12,
+        "fields": [{"name": a, "offset": 4 * j, "datatype": 7} for j, a in enumerate("xyz")],
+        "data": "AAAA",
+    }
+    body = json.dumps({"clouds": [{"pointcloud2": layout}]}).encode()
+    with pytest.raises(TooLarge) as info:
+        decode_request("application/json", body, max_points=10**6)
+    assert info.value.field == "clouds[0].pointcloud2"
+
+
+@pytest.mark.parametrize(
+    ("name", "data", "error"),
+    [
+        ("huge.npy", b"\x93NUMPY\x01\x00" + b"", DecodeError),
+        (
+            "ply.ply",
+            (
+                b"ply\nformat binary_little_endian 1.0\nelement vertex 999999999\nproperty float x\n"
+                b"property float y\nproperty float z\nend_header\n"
+            ),
+            TooLarge,
+        ),
+        (
+            "pcd.pcd",
+            (
+                b"VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 999999999\n"
+                b"HEIGHT 1\nPOINTS 999999999\nDATA binary\n"
+            ),
+            TooLarge,
+        ),
+    ],
+    ids=["npy-truncated-header", "ply-count", "pcd-count"],
+)
+def test_cloud_files_declaring_too_much_are_refused_from_the_header(name, data, error):
+    with pytest.raises(error):
+        read_cloud_bytes(data, name, "", "cloud[0]", True, 1000)
+
+
+def test_npy_declaring_more_than_its_bytes_is_400_and_more_than_the_budget_413():
+    buf = io.BytesIO()
+    np.save(buf, np.zeros((10, 3), np.float32))
+    data = buf.getvalue()
+    with pytest.raises(TooLarge):
+        read_cloud_bytes(data, "c.npy", "", "cloud[0]", True, 9)
+    with pytest.raises(DecodeError, match="truncated or padded"):
+        read_cloud_bytes(data[:-12], "c.npy", "", "cloud[0]", True, 1000)
+
+
+def test_binary_compressed_pcd_may_not_inflate_past_the_budget():
+    # 10 points of 100 000 float channels: a tiny LZF stream would inflate to 4 MB
+    head = (
+        b"VERSION 0.7\nFIELDS x y z f\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 65535\nWIDTH 10\nHEIGHT 1\n"
+        b"POINTS 10\nDATA binary_compressed\n"
+    )
+    raw = 10 * 4 * (3 + 65535)
+    body = np.array([4, raw], "<u4").tobytes() + b"\x00\x00\x00\x00"
+    with pytest.raises(InputError) as info:
+        cloud_io.read_pcd_with_viewpoint(head + body, "cloud", max_points=100, max_bytes=10**6)
+    assert info.value.code == "too_large" and "inflates" in info.value.message
+
+
+def test_json_and_msgpack_containers_are_bounded_by_the_point_limit():
+    from multigrasp.service.decoding import EXTRA_CONTAINERS
+
+    n = 100 + EXTRA_CONTAINERS + 1
+    with pytest.raises(TooLarge):
+        decode_request("application/json", b"[" + b"[]," * n + b"[]]", max_points=100)
+    with pytest.raises(TooLarge):
+        decode_request("application/msgpack", msgpack.packb([[]] * n), max_points=100)
+
+
+def test_deep_msgpack_says_nested_too_deeply():
+    with pytest.raises(DecodeError) as info:
+        decode_request("application/msgpack", b"\x91" * 3000, max_points=100)
+    assert "nested too deeply" in info.value.message
+
+
+def test_strict_layout_types_are_422_on_the_field():
+    pts = np.zeros((4, 3), "<f4")
+    layout = {
+        "height": 1,
+        "width": 4,
+        "point_step": 12,
+        "is_bigendian": "false",
+        "fields": [{"name": a, "offset": 4 * j, "datatype": 7} for j, a in enumerate("xyz")],
+        "data": base64.b64encode(pts.tobytes()).decode(),
+    }
+    body = json.dumps({"clouds": [{"pointcloud2": layout}]}).encode()
+    with pytest.raises(InputError) as info:
+        decode_request("application/json", body, max_points=100)
+    assert info.value.field == "clouds[0].pointcloud2.is_bigendian" and info.value.status == 422

@@ -638,3 +638,38 @@ def test_async_client_sends_depth_and_pointcloud2(server, rendered):
     with GraspClient(server.url) as client:
         want = client.detect_depth(rendered["png"], rendered["intr"], rendered["pose"], **OPTS)
     assert key(depth.raw) == key(pc2.raw) == key(want.raw) and len(want) > 0
+
+
+# ------------------------------------------------- the client mirrors the service's intrinsics
+def test_client_intrinsics_mirror_the_service_model():
+    """What the SDK sends for each intrinsics form is what the service's ``Intrinsics`` model
+    accepts, and what it refuses (strings, booleans, a distorted CameraInfo) fails before the
+    upload with the service's reason."""
+    from multigrasp.depth import parse_intrinsics
+    from multigrasp.service.schemas import Intrinsics
+    from multigrasp_client.inputs import intrinsics_json
+
+    k = [600.0, 0.0, 320.0, 0.0, 600.0, 240.0, 0.0, 0.0, 1.0]
+
+    class Ros1Info:  # attribute access, as a ROS message
+        K, D, width, height = k, [0.0] * 5, 640, 480
+
+    forms = [
+        {"fx": 600, "fy": 600, "cx": 320, "cy": 240, "width": 640, "height": 480},
+        {"K": k, "width": 640},
+        {"k": k, "d": [0.0] * 5, "width": 640, "height": 480, "distortion_model": "plumb_bob"},
+        Ros1Info(),
+        np.array(k).reshape(3, 3),
+    ]
+    for form in forms:
+        sent = intrinsics_json(form)
+        Intrinsics.model_validate(sent)  # the service's schema takes it as it is
+        intr = parse_intrinsics(sent)
+        assert (intr.fx, intr.fy, intr.cx, intr.cy) == (600.0, 600.0, 320.0, 240.0), form
+    for bad, words in [
+        ({"fx": "600", "fy": 600, "cx": 320, "cy": 240}, "numbers"),
+        ({"K": [True] * 9}, "numbers"),
+        ({"k": k, "d": [0.1, 0, 0, 0, 0]}, "not all zeros"),
+    ]:
+        with pytest.raises(ValueError, match=words):
+            intrinsics_json(bad)

@@ -194,11 +194,13 @@ def test_load_below_and_above_the_queue_bound(loaded_server, scene):
     assert rss_end - rss_start < 300, report["rss_mib"]
 
 
-def test_a_full_bound_sheds_at_once_without_reading_the_body(loaded_server):
+def test_a_full_bound_sheds_at_once_and_every_client_reads_the_503(loaded_server):
     """With all 10 admissions held (requests still sending their bodies), every further
-    request is answered 503 ``overloaded`` + Retry-After + ``Connection: close``, counted in
-    the metrics, and the server reads (almost) none of its body: what it reads from its
-    sockets (``/proc/PID/io`` rchar) grows by far less than the bodies it was sent. Then the
+    request is answered 503 ``overloaded`` + Retry-After, counted in the metrics, on a
+    kept-alive connection: the server's parser skips the rest of the upload (what it reads
+    from its sockets, ``/proc/PID/io`` rchar, is the bodies and no more) so a plain client
+    still uploading reads the 503 instead of a reset. A client waiting on ``Expect:
+    100-continue`` gets the 503 and ``Connection: close`` without sending its body. Then the
     held requests, their bodies complete, are all served."""
     srv = loaded_server
     scene = np.load(ROOT / "service" / "multigrasp" / "examples" / "scene.npz")  # a 3.6 MB upload
@@ -224,12 +226,35 @@ def test_a_full_bound_sheds_at_once_without_reading_the_body(loaded_server):
         for _ in range(shed_n):
             r = httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
             assert r.status_code == 503 and r.json()["error"]["code"] == "overloaded", r.text
-            assert r.headers["retry-after"] == "1" and r.headers["connection"] == "close"
+            assert r.headers["retry-after"] == "1" and r.headers.get("connection") != "close"
         read = _rchar(srv.proc.pid) - read0
         assert rejected() - before == shed_n
-        # each shed request costs the server at most its headers and a first chunk of the body
-        assert read < shed_n * len(body) / 4, (read, shed_n * len(body))
+        # each shed request costs the server its upload, skipped in the parser, and nothing more
+        assert read < shed_n * (len(body) + 2**16), (read, shed_n * len(body))
+        assert _expect_continue_answer(srv.url, len(body), ctype) == (503, "close")
         assert hold.release() == [200] * (CONCURRENCY + MAX_QUEUE)
+
+
+def _expect_continue_answer(url: str, length: int, ctype: str) -> tuple[int, str]:
+    """(status, Connection header) answered to a request that waits on ``Expect: 100-continue``
+    and so sends no body before the answer."""
+    import socket
+
+    host, port = url.removeprefix("http://").split(":")
+    with socket.create_connection((host, int(port)), timeout=60) as sock:
+        sock.sendall(
+            f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {ctype}\r\nContent-Length: {length}\r\n"
+            "Expect: 100-continue\r\n\r\n".encode()
+        )
+        data = b""
+        while b"\r\n\r\n" not in data:
+            chunk = sock.recv(65536)
+            if not chunk:
+                break
+            data += chunk
+    head = data.split(b"\r\n\r\n", 1)[0].decode("latin-1").lower().split("\r\n")
+    connection = next((h.split(":", 1)[1].strip() for h in head if h.startswith("connection:")), "")
+    return int(head[0].split()[1]), connection
 
 
 def _rchar(pid: int) -> int:

@@ -409,7 +409,10 @@ def test_static_obstacles_prune_grasps(server, scene, baseline):
     r = post_json(server, json_request(scene, **{**SMALL, "obstacles": [shelf]}))
     assert r.status_code == 200, r.text
     counts = r.json()["counts"]
-    assert counts["after_approach"] == baseline["counts"]["after_approach"]  # same candidates
+    assert counts["generated"] == baseline["counts"]["generated"]  # same candidates
+    # the placement finds no palm depth that keeps some hands clear of the board, the scene
+    # check rejects the approaches through it
+    assert counts["after_placement"] < baseline["counts"]["after_placement"]
     assert counts["after_scene"] < baseline["counts"]["after_scene"]
     bad = {"type": "mesh", "vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "faces": [[0, 1, 7]]}
     r = post_json(server, json_request(scene, **{**SMALL, "obstacles": [bad]}))

@@ -58,7 +58,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     # Subscribers of every answered POST /grasps, called in this order by the engine, which
     # merges what each returns into the response: the store first (it adds `outcome_id`),
     # then the recent list (which shows that id).
-    subscribers = []
+    subscribers: list[Subscriber] = []
     if store.enabled:
         subscribers.append(Subscriber("outcomes", store.on_served, timing="store"))
     if recent is not None:

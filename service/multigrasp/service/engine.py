@@ -27,6 +27,7 @@ from multigrasp.detect import DetectionResult, DetectOptions, detect, warm_up_sc
 from multigrasp.errors import InputError
 from multigrasp.gripper import GripperSpec, load_gripper
 from multigrasp.history import History, from_failures
+from multigrasp.placement import PlacementOptions
 from multigrasp.ranking import ApproachCone, Suppression
 from multigrasp.segments import SegmentOptions
 from multigrasp.service.batching import MicroBatcher
@@ -267,6 +268,7 @@ class Engine:
             workspace=None if request.workspace is None else [request.workspace.min, request.workspace.max],
             table=table,
             voxel_size=request.voxel_size,
+            placement=PlacementOptions(margin=request.placement_margin),
             auto_workspace=request.auto_workspace,
             target_box=None if target is None or target.box is None else [target.box.min, target.box.max],
             target_mask=None

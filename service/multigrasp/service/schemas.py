@@ -252,7 +252,8 @@ class ObstacleBox(_Strict):
 
 
 class ObstacleMesh(_Strict):
-    """A small static triangle mesh (world frame)."""
+    """A small static triangle mesh (world frame): a surface, whose every triangle is tested
+    exactly against the hand's boxes (a box wholly inside a closed mesh touches none)."""
 
     type: Literal["mesh"] = "mesh"
     vertices: Annotated[list[Vec3], Field(min_length=3, max_length=20000)]
@@ -359,6 +360,14 @@ class GraspRequest(_Strict):
     )
     seed: int = Field(0, ge=0, le=2**32 - 1)
     voxel_size: float = Field(0.003, ge=0.0, le=0.05, description="voxel downsampling (m); 0 = off")
+    placement_margin: float = Field(
+        0.002,
+        ge=0.0,
+        le=0.05,
+        description="finger placement: the least clearance (m) of the whole closing hand from the table and "
+        "the obstacles; the palm backs off along the approach (fingertip types up to 4 cm) until it holds, "
+        "and a (candidate, type) no depth clears is rejected (`counts.no_placement`)",
+    )
     auto_workspace: bool = Field(
         True,
         description="with no `workspace` and a table: grasp only over the table's extent (its inliers' hull + "
