@@ -50,6 +50,7 @@ import json
 import os
 import platform
 import shutil
+import socket
 import subprocess
 import sys
 import tempfile
@@ -199,8 +200,6 @@ def shed_cost(
 ) -> dict:
     """Server CPU per shed request, alone: the bound held full by requests still sending their
     bodies (nothing is being computed), 40 wrk connections hammering — every answer a 503."""
-    import socket
-
     from multigrasp.testing.metrics import metric_sum
 
     host, port = url.removeprefix("http://").split(":")
@@ -308,6 +307,12 @@ def bench_model(
         srv.stop()
 
 
+# A robot's client on a real network is still uploading when an early answer comes back; on
+# loopback the kernel's socket buffers swallow a whole 3.6 MB body at once and hide that. A
+# 64 KiB send buffer keeps the client uploading, as the network's bandwidth would.
+SNDBUF = [(socket.SOL_SOCKET, socket.SO_SNDBUF, 64 * 1024)]
+
+
 def raw_run(url: str, body: bytes, ctype: str, clients: int, seconds: float, sdk: bool) -> dict:
     """``clients`` closed-loop threads posting ``body`` for ``seconds``: plain httpx clients
     (each answer read as it comes: 200, a readable 503 with Retry-After, or a reset), or with
@@ -326,7 +331,8 @@ def raw_run(url: str, body: bytes, ctype: str, clients: int, seconds: float, sdk
             counts[key] += 1
 
     def plain() -> None:
-        with httpx.Client(timeout=120) as http:
+        transport = httpx.HTTPTransport(socket_options=SNDBUF)
+        with httpx.Client(timeout=120, transport=transport) as http:
             while time.monotonic() < end:
                 try:
                     r = http.post(f"{url}/grasps", content=body, headers={"content-type": ctype})

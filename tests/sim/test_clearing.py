@@ -174,9 +174,9 @@ def test_a_cached_scene_of_another_generator_version_is_made_again(tmp_path):
 
 
 def test_the_benchmark_tables_are_shipped_with_their_digests_and_used_by_the_runner(tmp_path):
-    """Settling a pile is chaotic: on another CPU the same seed gave another table for 10 of the
-    20 benchmark trials. The 20 tables bench/clear_table.py runs are shipped, each checked
-    against the digest its manifest records, and the runner takes them before its own cache."""
+    """Settling a pile is chaotic: on another CPU the same seed can give another table. The 20
+    tables bench/clear_table.py runs are shipped, each checked against the digest its manifest
+    records, and the runner takes them before its own cache."""
     from multigrasp.sim.clearing.runner import _scene, trial_seed
     from multigrasp.sim.clearing.scene import (
         GENERATOR,

@@ -263,10 +263,10 @@ def _free_close(spec, mode: str, steps: int = 480) -> dict:
 def test_a_free_close_follows_the_linkage_and_curls_in_front_of_the_palm(gripper):
     """The real hand's free close (docs/gripper.md, Under-actuated close): joint_1 turns with
     the distal joint coupled to it until the distal joint reaches its outer limit, then the
-    finger curls at joint_2 to 90°, the distal joint staying at its limit. The simulated one
-    used to let the distal pads lag 3.6° inward, and to curl joint_2 and joint_3 at once the
-    moment the stall detector saw the held joint_2 standing still, so the distal links ended
-    26 mm inside the palm."""
+    finger curls at joint_2 to 90°, the distal joint staying at its limit. Checked: the distal
+    pads do not lag inward behind the linkage, and the stall detector does not take the joint_2
+    held in stage 0 for a blocked one (which curled joint_3 at once and drove the distal links
+    into the palm)."""
     spec = load_gripper(gripper)
     run = _free_close(spec, "basic", steps=720)
     q, stage = run["q"], run["stage"]
@@ -290,8 +290,8 @@ def test_a_free_close_follows_the_linkage_and_curls_in_front_of_the_palm(gripper
 @pytest.mark.parametrize("gripper", ["robotiq_3f", "robotiq_3f_v3"])
 def test_in_pinch_the_fingers_press_on_each_other_instead_of_passing_through(gripper):
     """The hand collides with itself: over a pinch close B and C stay side by side and A's
-    pad stops on theirs (they overlapped by up to 3.9 and 5.1 mm when the URDF loaded without
-    self-collision), and pressing on each other is not a reason to curl."""
+    pad stops on theirs (without self-collision they pass into each other), and pressing on
+    each other is not a reason to curl."""
     spec = load_gripper(gripper)
     run = _free_close(spec, "pincher", steps=360)
     gap = run["gap"]
