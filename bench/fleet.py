@@ -42,10 +42,10 @@ def main() -> int:
         figures = json.loads(report.read_text())
     out = {"cpu": cpu_name(), "load_average": [round(x, 2) for x in os.getloadavg()], **figures}
     RESULTS.write_text(json.dumps(out, indent=2) + "\n")
-    print(f"\n{'':44s}value")
+    print(f"\n{'':50s}value")
     for part in ("spread", "kill"):
         for name, value in figures.get(part, {}).items():
-            print(f"{part + ': ' + name:44s}{value}")
+            print(f"{part + ': ' + name:50s}{value}")
     print(f"\nwritten {RESULTS.relative_to(ROOT)} (CPU {out['cpu']})")
     return 0
 

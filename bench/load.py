@@ -322,7 +322,7 @@ def raw_run(url: str, body: bytes, ctype: str, clients: int, seconds: float, sdk
 
     from multigrasp_client import GraspClient
 
-    counts: Counter[str] = Counter()
+    counts: Counter[str] = Counter({"served": 0} if sdk else {"served": 0, "readable_503": 0, "resets": 0})
     lock = threading.Lock()
     end = time.monotonic() + seconds
 

@@ -14,8 +14,9 @@ with its own shipped model) and from this tree, and every request goes to both b
 so a busy neighbour slows both alike; ratios are base / new.
 
 Per (frame, encoding, service): p50 of the server's stages (``timings_ms``: decode,
-preprocess, gen, filters, encode, score, serialise; ``server_total`` = decode + total +
-serialise) and of the client's wall time; feasible/k (candidates with a feasible type over k;
+preprocess and its steps, gen, filters, encode, score, serialise; ``server_total`` = decode +
+total + serialise), of the client's wall time and of the service's CPU time per request (all
+its threads: the figure a busy neighbour does not stretch); feasible/k (candidates with a feasible type over k;
 ``counts.feasible_candidates`` where the service reports it, else ``cropped_candidates``);
 distinct poses in the top 10 (greedy: a grasp is new when its contact point is ≥ 2 cm or its
 approach ≥ 20° from every one before it); top-10 grasps off the table (contact point outside
@@ -42,6 +43,8 @@ from multigrasp.testing.scenes import HD, VGA, render_frame
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "realframe.json"
 STAGES = ("decode", "preprocess", "gen", "filters", "encode", "score", "serialise")
+# the preprocessing's own steps (cloud.assemble's timings), where the service reports them
+STEPS = ("merge_crop", "table", "voxel", "kdtree", "table_extent")
 ENV = {
     "OMP_WAIT_POLICY": "PASSIVE",
     "MALLOC_MMAP_THRESHOLD_": str(1 << 30),
@@ -83,6 +86,13 @@ class Server:
                 pass
             time.sleep(0.5)
         raise TimeoutError(f"not ready after {timeout} s; see {self.log.name}")
+
+    def cpu_ms(self) -> float:
+        """CPU time the service has used, all threads (ms)."""
+        import psutil
+
+        t = psutil.Process(self.proc.pid).cpu_times()
+        return (t.user + t.system) * 1e3
 
     def stop(self) -> None:
         if self.proc.poll() is None:
@@ -147,10 +157,13 @@ def off_table(grasps: list[dict], table_xy) -> int:
     return sum(not (x0 <= g["contact_point"][0] <= x1 and y0 <= g["contact_point"][1] <= y1) for g in grasps)
 
 
-def summarise(rows: list[tuple[dict, float]], k: int, table_xy) -> dict:
-    """p50 of each stage, feasible/k, distinct and off-table grasps in the top 10 (means over requests)."""
+def summarise(rows: list[tuple[dict, float, float]], k: int, table_xy) -> dict:
+    """p50 of each stage (and of the server's CPU time per request: what a busy neighbour does
+    not stretch), feasible/k, distinct and off-table grasps in the top 10 (means over requests)."""
+    cpu = rows
+    rows = [(r, w) for r, w, _ in rows]
     med = lambda xs: float(statistics.median(xs))
-    out = {s: med([r["timings_ms"].get(s, 0.0) for r, _ in rows]) for s in STAGES}
+    out = {s: med([r["timings_ms"].get(s, 0.0) for r, _ in rows]) for s in STAGES + STEPS}
     out["total"] = med([r["timings_ms"]["total"] for r, _ in rows])
     out["server_total"] = med(
         [
@@ -159,6 +172,8 @@ def summarise(rows: list[tuple[dict, float]], k: int, table_xy) -> dict:
         ]
     )
     out["client_wall"] = med([w for _, w in rows])
+    out["server_cpu"] = med([c for _, _, c in cpu]) if cpu else 0.0
+    out["scored_crops"] = med([r["counts"].get("scored", 0) for r, _ in rows])
     feas = [r["counts"].get("feasible_candidates", r["counts"].get("cropped_candidates", 0)) for r, _ in rows]
     out["feasible_per_k"] = float(np.mean(feas)) / k
     top = [r["grasps"][:10] for r, _ in rows]
@@ -192,13 +207,14 @@ def run(args) -> dict:
                             "top_k": 10,
                         }
                         for sname, s in servers.items():
+                            c0 = s.cpu_ms()
                             body, wall = send(client, s.url, entry, part, data, name, options)
                             if seed >= 0:
-                                got[sname].append((body, wall))
+                                got[sname].append((body, wall, s.cpu_ms() - c0))
                     res = {s: summarise(rows, args.k, frame.table_xy) for s, rows in got.items()}
                     res["ratio_base_over_new"] = {
                         key: res["base"][key] / res["new"][key]
-                        for key in ("server_total", "preprocess", "decode", "client_wall")
+                        for key in ("server_total", "preprocess", "decode", "client_wall", "server_cpu")
                         if res["new"][key] > 0
                     }
                     res["ratio_new_over_base_feasible"] = res["new"]["feasible_per_k"] / max(
@@ -229,6 +245,7 @@ def print_row(fname: str, enc: str, res: dict) -> None:
         f"{fname:9s} {enc:12s} total {b['server_total']:7.1f} → {n['server_total']:6.1f} ms "
         f"(×{b['server_total'] / n['server_total']:.2f})  preprocess {b['preprocess']:6.1f} → {n['preprocess']:5.1f} "
         f"(×{b['preprocess'] / max(n['preprocess'], 1e-9):.2f})  decode {b['decode']:5.1f} → {n['decode']:5.1f}  "
+        f"cpu {b['server_cpu']:6.1f} → {n['server_cpu']:6.1f}  "
         f"feasible/k {b['feasible_per_k']:.3f} → {n['feasible_per_k']:.3f}  distinct/10 {b['distinct_in_top10']:.1f} → "
         f"{n['distinct_in_top10']:.1f}  off-table {b['off_table_in_top10']:.1f} → {n['off_table_in_top10']:.1f}",
         flush=True,

@@ -38,7 +38,7 @@ TABLE_MAX_FAR_SIDE = 0.2  # at most this share of the off-plane points lies on i
 TABLE_OFF_PLANE_M = 0.015  # "off the plane": beyond sensor noise (so table noise cannot widen the footprint)
 INVALID_WARN_FRACTION = 0.5  # warn when more than half of a cloud's points are invalid
 OCCUPANCY_M = 0.01  # the table rule and the table's extent count 1 cm cells, not points
-OCCUPANCY_SAMPLE = 200_000  # occupancy reads at most this many points (a 3 mm voxel cloud: all)
+OCCUPANCY_SAMPLE = 100_000  # occupancy reads at most this many points (a 3 mm voxel cloud: all)
 TABLE_PLANES = 3  # table="auto" tries this many planes, largest first (see _find_table)
 PARALLEL_COS = 0.985  # a plane above the table within 10° of parallel could be the real support…
 UPPER_SHARE = 0.5  # …if it has at least half the table's area
@@ -349,7 +349,7 @@ def fit_table_ransac(
         counts[s : s + 64] = np.count_nonzero(np.abs(d) <= threshold, axis=0)
     best = int(np.argmax(counts))
     plane = np.r_[normals[best], offsets[best]]
-    pts = sub[np.abs(sub @ plane[:3] + plane[3]) <= threshold]
+    pts = sub[np.abs(_along(sub, plane[:3]) + plane[3]) <= threshold]
     if len(pts) >= 3:
         centroid = pts.mean(axis=0)
         _, _, vt = np.linalg.svd(pts - centroid, full_matrices=False)
@@ -365,6 +365,18 @@ def _orient(plane: np.ndarray, cam_pos: np.ndarray) -> np.ndarray:
 
 def _fmt_plane(plane: np.ndarray) -> str:
     return "(" + ", ".join(f"{v:.3f}" for v in plane) + ")"
+
+
+def _along(points: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """``points @ directions`` (N×d by d×K, or by d) as broadcast arithmetic: on a busy machine
+    BLAS's threads made these thin products many times slower than the arithmetic itself."""
+    directions = np.asarray(directions, dtype=np.float64)
+    vec = directions.ndim == 1
+    m = directions[:, None] if vec else directions
+    out = points[:, 0:1] * m[0]
+    for j in range(1, m.shape[0]):
+        out = out + points[:, j : j + 1] * m[j]
+    return out[:, 0] if vec else out
 
 
 def _plane_basis(normal: np.ndarray) -> np.ndarray:
@@ -426,12 +438,12 @@ def _judge_table(
     occ: np.ndarray, plane: np.ndarray, cam_pos: np.ndarray, threshold: float
 ) -> tuple[np.ndarray | None, str | None, np.ndarray]:
     """:func:`accept_table` on a cloud's occupancy ``occ``; also returns the plane's inlier cells."""
-    d = occ @ plane[:3] + plane[3]
+    d = _along(occ, plane[:3]) + plane[3]
     cam_d = cam_pos @ plane[:3] + plane[3]
     off_m = TABLE_OFF_PLANE_M
     on = np.abs(d) <= threshold
     basis = _plane_basis(plane[:3])
-    flat_all = occ @ basis
+    flat_all = _along(occ, basis)
     flat = flat_all[on]
     what = f"the largest plane {_fmt_plane(plane)} (RANSAC) is not taken for a table"
     keep = "all points kept (send table: null if there is none, or the plane if you know it)"
@@ -761,7 +773,7 @@ def _find_table(
     if len(world) < 3:
         raise InputError("too few valid points to find a table in; give the plane or table=None", "table")
     occ = occupancy(world)
-    rest = world
+    rest = world  # the first fit reads the cloud itself; later ones its occupancy (area, not density)
     best: tuple[np.ndarray, np.ndarray] | None = None
     first_why = None
     for attempt in range(TABLE_PLANES):
@@ -772,12 +784,14 @@ def _find_table(
         first_why = first_why or why
         if plane is not None and (best is None or _supports_instead(plane, cells, best)):
             best = (plane, cells)
-        d = rest @ fitted[:3] + fitted[3]
+        d = _along(occ, fitted[:3]) + fitted[3]
+        keep = np.abs(d) > table_threshold
         if best is not None:  # look only above the accepted plane from now on
-            d_best = rest @ best[0][:3] + best[0][3]
-            rest = rest[(np.abs(d) > table_threshold) & (d_best > table_threshold)]
-        else:
-            rest = rest[np.abs(d) > table_threshold]
+            keep &= _along(occ, best[0][:3]) + best[0][3] > table_threshold
+            if keep.sum() < UPPER_SHARE * len(best[1]):  # too little above it to hold a larger support
+                break
+        occ = occ[keep]
+        rest = occ
     if best is None:
         warnings.append({"code": "table_not_found", "message": first_why})
         return None, None
@@ -799,7 +813,7 @@ def _table_cells(occ: np.ndarray, basis: np.ndarray) -> np.ndarray:
     from an object's edge to the floor behind it crosses the table's height."""
     from scipy import ndimage
 
-    flat = occ @ basis
+    flat = _along(occ, basis)
     q = np.floor(flat / (2 * OCCUPANCY_M)).astype(np.int64)  # 2 cells a side: no gaps between cell centroids
     q -= q.min(axis=0)
     image = np.zeros(q.max(axis=0) + 1, bool)
@@ -829,7 +843,7 @@ def _table_extent_mask(points: np.ndarray, table_occ: np.ndarray, plane: np.ndar
     except QhullError:  # a degenerate (collinear) table: no extent to judge by
         return np.ones(len(points), bool)
     eq = hull.equations  # a·p + b ≤ 0 inside; grown by the margin and half a cell
-    dist = (points @ basis) @ eq[:, :2].T + eq[:, 2]
+    dist = _along(_along(points, basis), eq[:, :2].T) + eq[:, 2]
     return np.all(dist <= AUTO_WORKSPACE_MARGIN_M + OCCUPANCY_M / 2, axis=1)
 
 

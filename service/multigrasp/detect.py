@@ -26,7 +26,7 @@ from multigrasp import history as history_mod
 from multigrasp import placement as placement_mod
 from multigrasp import ranking as ranking_mod
 from multigrasp import segments as segments_mod
-from multigrasp.encode import DEFAULT_POINTS, crop
+from multigrasp.encode import DEFAULT_POINTS, crop, crop_points
 from multigrasp.errors import InputError
 from multigrasp.filters import Feasibility, as_obstacles, feasibility
 from multigrasp.gen import Candidates, generate
@@ -189,15 +189,6 @@ class DetectionResult:
     def num_candidates(self) -> int:
         """k of the last round (doubled on each retry)."""
         return len(self.proposal.candidates)
-
-
-def crop_points(scene: cloud_mod.SceneCloud, table_in_crop: bool) -> np.ndarray:
-    """The points TF crops: the scene's, plus the support plane's inliers when the model was
-    trained with the table in its crops (its card's ``table_in_crop``)."""
-    table = getattr(scene, "table_points", None)
-    if not table_in_crop or table is None or not len(table):
-        return scene.points
-    return np.concatenate([scene.points, table])
 
 
 def _feasible_sampled(mask: np.ndarray, placed: placement_mod.Placement | None) -> int:

@@ -165,6 +165,17 @@ def resample(
     return out, valid
 
 
+def crop_points(scene, table_in_crop: bool) -> np.ndarray:
+    """The points TF crops from an assembled scene: its points, plus the support plane's
+    inliers (``scene.table_points``) for a model trained with the table in its crops (its
+    config's ``table_in_crop``), so the network can see where a close would meet the table.
+    Training crops the shards' stored table points the same way (``train.dataset``)."""
+    table = getattr(scene, "table_points", None)
+    if not table_in_crop or table is None or not len(table):
+        return scene.points
+    return np.concatenate([scene.points, table])
+
+
 def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: int = 0, local=None):
     """(crops k×N×3 float32, valid k bool): the cloud in each candidate's gripper frame,
     cropped to :data:`CROP_BOX` (strict inequalities), resampled to N. ``local``: pairs
@@ -195,4 +206,4 @@ def crop(points: np.ndarray, candidates, n_points: int = DEFAULT_POINTS, seed: i
     return resample(local, n_points, seed)
 
 
-__all__ = ["CROP_BOX", "LocalPoints", "crop", "local_points", "resample"]
+__all__ = ["CROP_BOX", "LocalPoints", "crop", "crop_points", "local_points", "resample"]

@@ -94,7 +94,8 @@ def _sample_weights(scene: SceneCloud, pool: np.ndarray) -> np.ndarray | None:
     pts = scene.points[pool]
     w = np.ones(len(pool))
     if scene.table_plane is not None:
-        h = pts @ scene.table_plane[:3] + scene.table_plane[3]
+        n = scene.table_plane
+        h = pts[:, 0] * n[0] + pts[:, 1] * n[1] + pts[:, 2] * n[2] + n[3]  # no BLAS threads: see cloud._along
         lo, hi = LOW_M
         w *= LOW_WEIGHT + (1.0 - LOW_WEIGHT) * np.clip((h - lo) / (hi - lo), 0.0, 1.0)
     if len(scene.points):

@@ -55,6 +55,7 @@ from multigrasp.errors import InputError
 DEFAULT_RADIUS = 0.02  # m, between candidate points
 DEFAULT_ANGLE_DEG = 20.0  # between hand frames, modulo the 180° turn about the approach
 RANKINGS = ("distinct", "per_type")
+MAX_TOOL_OFFSET = 2.0  # m: a TCP farther from the palm than this is a unit mistake (mm for m)
 
 
 @dataclass(frozen=True)
@@ -114,7 +115,15 @@ def as_tool_frame(value: object, field: str = "tool_frame") -> np.ndarray:
     → a validated 4×4 rigid matrix; None → the identity (the TCP is the palm frame)."""
     if value is None:
         return np.eye(4)
-    return as_pose(value, field, frame="palm→tool")
+    m = as_pose(value, field, frame="palm→tool")
+    far = float(np.max(np.abs(m[:3, 3])))
+    if not far <= MAX_TOOL_OFFSET:
+        pose_form = isinstance(value, dict) or (isinstance(value, (tuple, list)) and len(value) == 2)
+        raise InputError(
+            f"the TCP lies {far:.3g} m from the palm along an axis; give metres, at most {MAX_TOOL_OFFSET} m",
+            f"{field}.position" if pose_form else field,
+        )
+    return m
 
 
 def frame_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -197,6 +206,7 @@ def pose_conflicts(positions: np.ndarray, rotations: np.ndarray, rule: Suppressi
 __all__ = [
     "DEFAULT_ANGLE_DEG",
     "DEFAULT_RADIUS",
+    "MAX_TOOL_OFFSET",
     "RANKINGS",
     "ApproachCone",
     "Suppression",

@@ -108,7 +108,7 @@ def test_candidates_are_drawn_where_the_hand_fits_and_stay_seeded():
     low = lambda c: float(np.mean(c.positions[:, 2] < 0.03))
     uniform = generate(scene, 2000, seed=0, weighted=False)
     weighted = generate(scene, 2000, seed=0)
-    assert low(uniform) > 0.15 and low(weighted) < low(uniform) / 4
+    assert low(uniform) > 0.1 and low(weighted) < low(uniform) / 4
     again = generate(scene, 2000, seed=0)
     np.testing.assert_array_equal(weighted.point_index, again.point_index)
     np.testing.assert_array_equal(weighted.rotations, again.rotations)

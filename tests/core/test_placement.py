@@ -128,3 +128,29 @@ def test_placement_options_are_checked():
     with pytest.raises(InputError) as err:
         DetectOptions(placement="deep").validated(SPEC)
     assert err.value.field == "placement"
+
+
+def test_a_mesh_obstacle_places_the_hand_as_the_same_box_does():
+    """A box declared as a box and as its 12-triangle surface: the same back-offs (the
+    triangle path of the separating-axis intervals against the box path)."""
+    rng = np.random.default_rng(3)
+    k = 40
+    rot = Rotation.random(k, random_state=7).as_matrix()
+    rot[:, :, 2] *= np.where(rot[:, 2, 2] > 0, -1.0, 1.0)[:, None]
+    rot[:, :, 1] = np.cross(rot[:, :, 2], rot[:, :, 0])
+    cands = Candidates(rng.uniform([-0.1, -0.1, 0.0], [0.1, 0.1, 0.08], (k, 3)), rot, np.zeros(k, np.int64))
+    c, h = np.array([0.09, 0.0, 0.1]), np.array([0.02, 0.15, 0.1])
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
+    verts = c + signs * h
+    faces = [[0, 1, 3], [0, 3, 2], [4, 6, 7], [4, 7, 5], [0, 4, 5], [0, 5, 1]]
+    faces += [[2, 3, 7], [2, 7, 6], [0, 2, 6], [0, 6, 4], [1, 5, 7], [1, 7, 3]]
+    box = [{"type": "box", "center": c.tolist(), "half_extents": h.tolist()}]
+    mesh = [{"type": "mesh", "vertices": verts, "faces": faces}]
+    a = backoffs(cands, SPEC, TABLE_PLANE, box)
+    b = backoffs(cands, SPEC, TABLE_PLANE, mesh)
+    free = backoffs(cands, SPEC, TABLE_PLANE)
+    assert np.array_equal(np.isnan(a), np.isnan(b))
+    assert np.allclose(a[~np.isnan(a)], b[~np.isnan(b)])
+    assert not np.array_equal(np.isnan(a), np.isnan(free)) or not np.allclose(
+        np.nan_to_num(a), np.nan_to_num(free)
+    )

@@ -141,6 +141,7 @@ def test_the_approach_cone_holds_exactly_the_frames_inside_it():
         ({"approach": ApproachCone(np.array([0.0, 0, -1]), -1.0)}, "approach.max_angle_deg"),
         ({"tool_frame": np.diag([2.0, 1, 1, 1])}, "tool_frame"),
         ({"tool_frame": ([0, 0, 0.1], [0, 0, 0, 0])}, "tool_frame.quaternion"),
+        ({"tool_frame": ([0, 0, 150.0], [0, 0, 0, 1])}, "tool_frame.position"),  # millimetres sent as metres
     ],
 )
 def test_bad_ranking_options_name_the_field(options, field):
@@ -343,6 +344,7 @@ def test_over_http_the_cone_and_the_tool_frame(server, scene):
         ({"approach": {"max_angle_deg": 30}}, "approach.direction"),
         ({"tool_frame": [[2, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]}, "tool_frame"),
         ({"tool_frame": {"position": [0, 0, 0.1], "quaternion": [0, 0, 0, 0]}}, "tool_frame.quaternion"),
+        ({"tool_frame": {"position": [0, 0, 1e308], "quaternion": [0, 0, 0, 1]}}, "tool_frame.position"),
     ],
 )
 def test_over_http_bad_ranking_options_are_a_422_naming_the_field(server, scene, extra, field):

@@ -90,7 +90,9 @@ def key(body: dict) -> list[tuple]:
 
 
 def same_counts(a: dict, b: dict) -> None:
-    skip = {"points_received", "invalid_points"}
+    # organised_clouds: which path read the cloud; at this camera's pixel pitch the pixel-grid
+    # path keeps every pixel (3 mm voxels), so both give the same points and the same grasps
+    skip = {"points_received", "invalid_points", "organised_clouds"}
     assert {k: v for k, v in a.items() if k not in skip} == {k: v for k, v in b.items() if k not in skip}
 
 
@@ -183,23 +185,12 @@ def test_the_same_scene_in_every_encoding_gives_the_same_grasps(server, rendered
         r = post(server, **kw)
         assert r.status_code == 200, (name, r.text[:400])
         results[name] = r.json()
-    # what carries its pixel grid takes the organised path (the depth image's grasps); a flat
-    # list of points takes the unorganised one (the flat .npy's grasps): each group agrees exactly
-    flat = results["sdk-flat-npy-with-nan"]
-    unorganised = {
-        "json-lists-valid-only",
-        "json-base64-with-nan",
-        "multipart-pcd-with-nan",
-        "multipart-ply-with-nan",
-    }
     for name, body in results.items():
-        want_body = flat if name in unorganised else base.raw
-        assert key(body) == key(want_body), name
-        for g, want in zip(body["grasps"], want_body["grasps"]):
+        assert key(body) == key(base.raw), name
+        for g, want in zip(body["grasps"], base.raw["grasps"]):
             np.testing.assert_allclose(g["pose"]["matrix"], want["pose"]["matrix"], atol=1e-9, err_msg=name)
-        same_counts(body["counts"], want_body["counts"])
+        same_counts(body["counts"], base.counts)
         assert body["checks"] == base.raw["checks"], name
-        assert ("organised_clouds" in body["counts"]) == (name not in unorganised and body is not flat), name
     # every encoding that carries the holes counts the same invalid points
     for name in (
         "sdk-flat-npy-with-nan",

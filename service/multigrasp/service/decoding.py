@@ -373,12 +373,13 @@ def _declared(kind: str, data: Any, holder: Any, filename: str = ".npy") -> int:
         return h * w if ok else 0
     if isinstance(data, list):
         return len(data)
-    if isinstance(data, dict):
-        shape = data.get("shape")
+    if isinstance(data, dict):  # {data, shape, dtype}: no more rows than its bytes can hold
+        shape, raw = data.get("shape"), data.get("data")
         ok = (
             isinstance(shape, list) and shape and isinstance(shape[0], int) and not isinstance(shape[0], bool)
         )
-        return max(0, shape[0]) if ok else 0
+        size = len(raw) * 3 // 4 if isinstance(raw, (str, bytes, bytearray)) else 0
+        return min(max(0, shape[0]), size // 4) if ok else 0
     if isinstance(data, bytes):
         return cloud_io.declared_points(data, filename)
     return 0

@@ -27,8 +27,6 @@ log = logging.getLogger("multigrasp.service.limits")
 
 T = TypeVar("T")
 
-LINGER_BYTES = 16 * 2**20  # shed uploads up to this size are skipped in the parser, not reset
-
 
 class BudgetExceeded(Exception):
     """The request's time budget ran out; ``status``/``code``/``message`` are the answer."""
@@ -98,7 +96,7 @@ class Shedder:
     Why not simply close: a client still uploading when the answer arrives (httpx, requests,
     curl without ``Expect``) gets a connection reset instead of the 503 if the server closes
     with unread body bytes. So when the upload's ``Content-Length`` is at most
-    ``linger_bytes`` the 503 is sent on a kept-alive connection: the HTTP parser skips the rest
+    ``shed_linger_bytes`` the 503 is sent on a kept-alive connection: the HTTP parser skips the rest
     of the body in place (no copy, no app code) and the client reads the 503 once its upload
     is done, then may retry on the same connection. A chunked or larger upload, and a client
     waiting on ``Expect: 100-continue`` (it sends no body after a 503), get ``Connection:
@@ -113,11 +111,11 @@ class Shedder:
         request_id: Callable[[Any], str],
         path: str = "/grasps",
         log_every_s: float = 10.0,
-        linger_bytes: int = LINGER_BYTES,
     ):
         self.app, self.state, self.authorised, self.request_id = app, state, authorised, request_id
-        self.path, self.log_every_s, self.linger_bytes = path, log_every_s, linger_bytes
+        self.path, self.log_every_s = path, log_every_s
         s = state.settings
+        self.linger_bytes = s.shed_linger_bytes
         self.limit = s.concurrency + s.max_queue
         self.retry_after = str(s.retry_after_s).encode()
         self.message = (
@@ -162,7 +160,7 @@ class Shedder:
 
     def lingers(self, headers: list[tuple[bytes, bytes]]) -> bool:
         """Whether the shed answer keeps the connection so that the upload is skipped, not
-        reset: a declared body of at most ``linger_bytes`` from a client that is sending it."""
+        reset: a declared body of at most ``shed_linger_bytes`` from a client that is sending it."""
         length, expect = None, False
         for k, v in headers:
             if k == b"content-length":

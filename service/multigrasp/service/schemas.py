@@ -405,7 +405,7 @@ class GraspRequest(_Strict):
     )
     tool_frame: PoseIn | Matrix4 | None = Field(
         None,
-        description="the robot's TCP in the palm frame (palm→tool: position + quaternion xyzw, or a 4×4), so "
+        description="the robot's TCP in the palm frame (palm→tool: position + quaternion xyzw, or a 4×4; at most 2 m), so "
         "each grasp's `tool_pose` = `pose` · tool_frame is what the arm is commanded to; default: the gripper "
         "spec's, else the palm frame itself",
         examples=[{"position": [0.0, 0.0, -0.05], "quaternion": [0.0, 0.0, 0.0, 1.0]}],

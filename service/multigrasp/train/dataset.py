@@ -145,7 +145,7 @@ def _crop_shard(path: Path, sample_base: int, n_points: int, table_in_crop: bool
     for s in np.unique(cs):
         sel = np.nonzero(cs == s)[0]
         cloud = pts[offs[s] : offs[s + 1]]
-        if table is not None:  # the same points TF crops at serving time (detect.crop_points)
+        if table is not None:  # the same points TF crops at serving time (encode.crop_points)
             cloud = np.concatenate([cloud, table[0][table[1][s] : table[1][s + 1]]])
         # seed per cloud, so a candidate's crop does not depend on which shards are loaded
         got, ok = encode.crop(
