@@ -368,8 +368,8 @@ def _fmt_plane(plane: np.ndarray) -> str:
 
 
 def _along(points: np.ndarray, directions: np.ndarray) -> np.ndarray:
-    """``points @ directions`` (N×d by d×K, or by d) as broadcast arithmetic: on a busy machine
-    BLAS's threads made these thin products many times slower than the arithmetic itself."""
+    """``points @ directions`` (N×d by d×K, or by d) as broadcast arithmetic: BLAS's threads
+    contend for the cores of a busy machine on such thin products; plain arithmetic does not."""
     directions = np.asarray(directions, dtype=np.float64)
     vec = directions.ndim == 1
     m = directions[:, None] if vec else directions
@@ -520,7 +520,7 @@ def assemble(
 
     Organised clouds (a :class:`multigrasp.organised.GridCloud`, or an H×W×3 array) take the
     pixel-grid fast path (:func:`multigrasp.organised.lattice`): only a lattice of pixels no
-    coarser than the voxel grid is transformed; the others keep today's path.
+    coarser than the voxel grid is transformed; the others take the unorganised path (every valid row).
     """
     t0 = time.perf_counter()
     clouds, camera_poses = _as_inputs(clouds, camera_poses, masks)
@@ -541,6 +541,12 @@ def assemble(
     keep, inlier, counts["after_workspace"] = _split(
         world, plane if plane is not None else np.zeros(4), table_threshold, plane is not None, box
     )
+    if auto and box is not None and counts["after_workspace"] < 3:
+        raise InputError(
+            f"holds {counts['after_workspace']} of the {len(world)} valid points: nothing to grasp (is it in "
+            "the world frame the camera poses give, in metres?)",
+            "workspace",
+        )
     table_pts = (
         _voxelise(world[inlier], cam_index[inlier], None, voxel_size)[0] if plane is not None else None
     )

@@ -2,7 +2,9 @@
 
 ``propose`` runs stages 1–5 (assembly, GEN, filters, TF) and needs no network;
 ``detect`` adds EVAL through a ``scorer`` callable — crops (k×N×3 float32) → k×n
-probabilities — so this module never imports torch. Ranking takes the max entries of S
+probabilities — so this module never imports torch. Ranking
+(:mod:`multigrasp.ranking`) returns distinct poses by default — the best feasible type of
+each, no two the same grasp — or, with ``ranking="per_type"``, the paper's max entries of S
 over feasible (candidate, type) pairs. When nothing is feasible, or nothing scores above
 ``min_probability``, it regenerates up to ``max_retries`` more times, doubling k, as the
 paper's real-robot run does (one loop: ``_rounds``).

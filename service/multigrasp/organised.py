@@ -1,7 +1,7 @@
 """The organised-input fast path: clouds whose pixel grid is known (depth images, organised clouds).
 
-Why: a 1280×720 depth frame is 921 600 points, ten times more than a 3 mm voxel grid of the
-scene keeps. Today's path transforms, validates and buckets every one of them. On the pixel
+Why: a 1280×720 depth frame holds many times more points than a 3 mm voxel grid of the scene
+keeps, and the unorganised path transforms, validates and buckets every one of them. On the pixel
 grid the same result is cheaper: neighbouring pixels are neighbouring points, so a lattice of
 every s-th pixel in both directions, with s chosen so the lattice stays finer than the voxel
 size, keeps what the voxel grid would keep; the rest of the frame is read once, to count its

@@ -1,9 +1,9 @@
 """Finger placement along the approach: how far behind its sampled point each grasp's palm sits.
 
 Why: the candidate point is the observed surface, and at the paper's fixed palm offset the
-fingers of every type reach a fixed distance past it (3 cm open, 4.3 cm at the deepest of a
-fingertip close). On an object lower than that the hand meets the table, so every grasp of a
-flat object was either rejected or jammed its fingertips on the table while closing. GPD
+fingers of every type reach a fixed distance past it — further at the deepest of the close than
+open. On an object lower than that the hand meets the table: a fixed offset either rejects
+every grasp of a flat object or lets its fingertips jam on the table while closing. GPD
 searches the hand's depth along the approach instead of using one offset; this module does the
 same against the known scene: per (candidate, type) it takes the deepest palm position, no
 deeper than the type's nominal offset (the pose the labels were simulated at), at which the

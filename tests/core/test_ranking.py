@@ -420,6 +420,11 @@ def test_the_detect_verb_prints_alternatives_and_the_tcp_and_frames_its_plot(ser
     assert per_type.returncode == 0, per_type.stderr
     pairs = json.loads((tmp_path / "p.json").read_text())["grasps"]
     assert len({p["candidate_index"] for p in pairs}) < len(pairs)
+    wide = run_cli(*args, "--distinct", "0.05", "60", "--top-k", "10000", "--out", str(tmp_path / "w.json"))
+    assert wide.returncode == 0, wide.stderr
+    spread = json.loads((tmp_path / "w.json").read_text())["grasps"]
+    assert spread and pose_conflicts(*_frames(spread), Suppression(0.05, 60.0)) == 0
+    assert pose_conflicts(*_frames(pairs), Suppression(0.05, 60.0)) > 0  # the rule had poses to drop
 
 
 def test_the_client_readmes_robot_example_runs_against_the_live_service(server, capsys, monkeypatch):

@@ -103,7 +103,7 @@ def test_ply_and_pcd_files(tmp_path):
         ("application/json", b'{"clouds": []}', InputError, "clouds"),
         (
             "application/json",
-            b'{"clouds": [{"points": [[1, 2]], "camera_pose": []}]}',
+            b'{"clouds": [{"points": [[1, 2]]}]}',
             InputError,
             "clouds[0].points",
         ),

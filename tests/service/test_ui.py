@@ -232,6 +232,42 @@ def test_toggling_a_type_hides_its_grippers(ui_server, browser):
     assert int(view.get_attribute("data-grippers")) == total
 
 
+def test_the_page_asks_for_per_type_or_top_down_lists_and_shows_each_poses_alternatives(ui_server, browser):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support.ui import Select
+
+    open_page(browser, ui_server)
+    try:
+        Select(by_id(browser, "opt-ranking")).select_by_value("per_type")
+        rid = show_example(browser, top_k=30)
+        pairs = httpx.get(f"{ui_server.url}/requests/recent/{rid}", headers=auth()).json()["grasps"]
+        assert len({g["candidate_index"] for g in pairs}) < len(pairs)  # every (pose, type): poses repeat
+        Select(by_id(browser, "opt-ranking")).select_by_value("distinct")
+        by_id(browser, "opt-topdown").click()
+        rid = show_example(browser, top_k=10)
+    finally:  # the next test's page starts from the defaults
+        Select(by_id(browser, "opt-ranking")).select_by_value("distinct")
+        if by_id(browser, "opt-topdown").is_selected():
+            by_id(browser, "opt-topdown").click()
+    grasps = httpx.get(f"{ui_server.url}/requests/recent/{rid}", headers=auth()).json()["grasps"]
+    assert grasps and len({g["candidate_index"] for g in grasps}) == len(grasps)
+    assert all(np.dot(g["approach"], [0, 0, -1]) >= np.cos(np.radians(30.0)) - 1e-9 for g in grasps)
+    cells = [
+        r.find_element(By.CSS_SELECTOR, "td.alternatives").text for r in css(browser, "#grasps tbody tr")
+    ]
+    assert cells == [
+        " · ".join(f"{t} {g['probabilities'][t]:.2f}" for t in g["feasible_types"] if t != g["type"])
+        for g in grasps
+    ]
+    click(browser, '#grasps tbody tr[data-grasp-id="0"]')
+    text = by_id(browser, "selected").text
+    assert "tool (TCP)" in text
+    for t, p in grasps[0]["probabilities"].items():
+        mark = "" if t in grasps[0]["feasible_types"] else " (infeasible)"
+        assert f"{t} {p:.3f}{mark}" in text
+    assert severe(browser) == []
+
+
 def test_a_request_made_through_the_sdk_appears_in_the_recent_list(ui_server, browser, scene):
     from multigrasp_client import GraspClient
 

@@ -451,3 +451,21 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
         str(shard),
     )
     assert res.returncode == 2 and "type_names" in res.stderr and not (tmp_path / "bad.pt").exists()
+
+
+def test_the_default_crop_cache_is_where_the_user_says(shard, tmp_path, monkeypatch):
+    """Without ``cache_dir`` the crops are cached under ``$MULTIGRASP_CACHE_DIR`` (else the XDG
+    user cache), never beside the data or in the checkout."""
+    data = tmp_path / "data"
+    data.mkdir()
+    (data / shard.name).write_bytes(shard.read_bytes())
+    monkeypatch.setenv("MULTIGRASP_CACHE_DIR", str(tmp_path / "cache"))
+    load_dataset(data, 256, progress=False)
+    assert len(list((tmp_path / "cache" / "crop-cache").glob("crops-*.npz"))) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cache", "data"]
+    assert [p.name for p in data.iterdir()] == [shard.name]
+    monkeypatch.delenv("MULTIGRASP_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    from multigrasp.train.dataset import default_cache_dir
+
+    assert default_cache_dir() == tmp_path / "xdg" / "multigrasp"

@@ -57,7 +57,8 @@ from pydantic import BaseModel, TypeAdapter, ValidationError
 
 from multigrasp import cloud_io, depth, organised, pointcloud2
 from multigrasp.errors import InputError
-from multigrasp.service.schemas import DepthScale, Intrinsics, PointCloud2In
+from multigrasp.service.errors import validation_message
+from multigrasp.service.schemas import DepthScale, GraspRequest, Intrinsics, PointCloud2In
 
 JSON_TYPES = ("application/json",)
 MSGPACK_TYPES = ("application/msgpack", "application/x-msgpack", "application/vnd.msgpack")
@@ -201,11 +202,9 @@ def _validated(adapter: type[BaseModel] | TypeAdapter, value: Any, field: str) -
             return adapter.validate_python(value)
         return adapter.model_validate(value)
     except ValidationError as exc:
-        first = exc.errors()[0]
-        path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in first.get("loc", ()))
-        raise RequestError(
-            str(first.get("msg", "invalid value")).removeprefix("Value error, "), field + path
-        ) from None
+        message, path = validation_message(exc)
+        where = (field or "body") if path == "body" else f"{field}.{path}".lstrip(".").replace(".[", "[")
+        raise RequestError(message, where) from None
 
 
 _DEPTH_SCALE = TypeAdapter(DepthScale)
@@ -350,6 +349,9 @@ def _inline_points(payload: Any, budget: DecodeBudget) -> list[np.ndarray]:
             layout = cloud["pointcloud2"]
             raw = _blob(layout.pop("data"), f"clouds[{i}].pointcloud2.data", "msg.data", wrapped=False)
             items.append((kind, i, raw, layout, f"clouds[{i}].pointcloud2"))
+    _validated(GraspRequest, payload, "")  # the options, data popped: a 422 comes before any 413
+    for kind, i, _, holder, _ in items:  # the schema's verdict on each layout comes before any size
+        _check_description(kind, holder, i)
     budget.check_declared([(field, _declared(kind, data, holder)) for kind, _, data, holder, field in items])
     arrays = []
     for kind, i, data, holder, field in items:
@@ -362,17 +364,28 @@ def _inline_points(payload: Any, budget: DecodeBudget) -> list[np.ndarray]:
     return arrays
 
 
+def _check_description(kind: str, holder: Any, i: int) -> None:
+    """What describes a cloud's data (a depth image's intrinsics and depth_scale, a
+    PointCloud2's layout) through the request schema's models: a 422 naming the field."""
+    if kind == "depth":
+        _validated(Intrinsics, holder.get("intrinsics"), f"clouds[{i}].intrinsics")
+        if holder.get("depth_scale") is not None:
+            _validated(_DEPTH_SCALE, holder["depth_scale"], f"clouds[{i}].depth_scale")
+    elif kind == "pointcloud2":
+        layout = {k: v for k, v in holder.items() if k != "data"} if isinstance(holder, dict) else holder
+        _validated(PointCloud2In, layout, f"clouds[{i}].pointcloud2")
+
+
 def _declared(kind: str, data: Any, holder: Any, filename: str = ".npy") -> int:
     """The points a cloud's data declares, from headers and layouts alone (0 where they cannot
-    be read: its decoder then says why)."""
+    be read: its decoder then says why; 0 for nested lists, already parsed and checked as each
+    is converted)."""
     if kind == "depth":
         return depth.declared_pixels(data)
     if kind == "pointcloud2":
         h, w = (holder.get("height"), holder.get("width")) if isinstance(holder, dict) else (None, None)
         ok = all(isinstance(v, int) and not isinstance(v, bool) and v > 0 for v in (h, w))
         return h * w if ok else 0
-    if isinstance(data, list):
-        return len(data)
     if isinstance(data, dict):  # {data, shape, dtype}: no more rows than its bytes can hold
         shape, raw = data.get("shape"), data.get("data")
         ok = (
@@ -412,10 +425,8 @@ def depth_points(
     Unreadable bytes are 400, a wrong image or intrinsics 422, an image over the budget 413."""
     budget = _as_budget(budget)
     where = f"clouds[{i}]"
-    _validated(Intrinsics, entry.get("intrinsics"), f"{where}.intrinsics")
+    _check_description("depth", entry, i)
     scale = entry.get("depth_scale")
-    if scale is not None:
-        scale = _validated(_DEPTH_SCALE, scale, f"{where}.depth_scale")
     try:
         intr = depth.parse_intrinsics(entry.get("intrinsics"), f"{where}.intrinsics")
         image = depth.read_depth_bytes(raw, field, budget.points_left, budget.bytes_left)
@@ -436,11 +447,7 @@ def pointcloud2_points(layout: Any, raw: bytes, i: int, budget: DecodeBudget | i
     layout passes the request schema's model first (strict types, limits)."""
     budget = _as_budget(budget)
     field = f"clouds[{i}].pointcloud2"
-    _validated(
-        PointCloud2In,
-        {k: v for k, v in layout.items() if k != "data"} if isinstance(layout, dict) else layout,
-        field,
-    )
+    _check_description("pointcloud2", layout, i)
     try:
         points = pointcloud2.read_pointcloud2(layout, raw, field, budget.points_left)
     except InputError as exc:
@@ -463,15 +470,13 @@ def _as_budget(budget: DecodeBudget | int | None) -> DecodeBudget:
 
 
 def points_from_value(value: Any, field: str, budget: DecodeBudget | None = None) -> np.ndarray:
-    """Nested lists or an encoded array → N×3 float64 (the row count checked against the
-    budget before the array is made)."""
+    """Nested lists or an encoded array → N×3 float64 (an encoded array's rows checked against
+    the budget before its float64 copy is made)."""
     if isinstance(value, dict):
         return _encoded_array(value, field, budget)
     if not isinstance(value, list):
         raise InputError("points must be a list of [x, y, z] or {data, shape, dtype}", field=field)
-    if budget is not None:
-        budget.check_points(len(value), field)
-    try:
+    try:  # the parsed lists already hold ≥ 6× these bytes: converting first costs no new bound
         arr = np.asarray(value, dtype=np.float64)
     except (ValueError, TypeError):
         raise InputError(
@@ -479,7 +484,7 @@ def points_from_value(value: Any, field: str, budget: DecodeBudget | None = None
         ) from None
     if arr.ndim == 1 and arr.size == 0:
         arr = arr.reshape(0, 3)
-    return check_points(arr, field)
+    return check_points(arr, field)  # the caller takes the rows from the budget
 
 
 def _encoded_array(value: dict[str, Any], field: str, budget: DecodeBudget | None = None) -> np.ndarray:
@@ -562,6 +567,9 @@ def _multipart(
             field="cloud",
         )
     kinds = [_part_kind(entry, part, i) for i, (entry, part) in enumerate(zip(entries, clouds))]
+    _validated(GraspRequest, payload, "")  # the options (the data is in the parts): 422 before any 413
+    for i, (kind, entry) in enumerate(zip(kinds, entries)):
+        _check_description(kind, entry.get("pointcloud2") if kind == "pointcloud2" else entry, i)
     budget.check_declared(
         [
             (f"{part.name}[{i}]", _declared(kind, part.data, entry.get("pointcloud2"), part.filename or ""))

@@ -396,12 +396,20 @@ class Engine:
         grasps = []
         # palm, pre-grasp and the TCP's two poses of all grasps in one conversion (see _poses_json)
         poses = _poses_json(
-            [(g.palm_pose, g.pregrasp_pose, g.tool_pose, g.tool_pregrasp_pose) for g in result.grasps]
+            [
+                (
+                    g.palm_pose,
+                    g.pregrasp_pose,
+                    _or(g.tool_pose, g.palm_pose),
+                    _or(g.tool_pregrasp_pose, g.pregrasp_pose),
+                )
+                for g in result.grasps
+            ]
         )
         for rank, g in enumerate(result.grasps):
             rot = np.asarray(g.rotation, dtype=np.float64)
             probs = np.asarray(g.probabilities)
-            feasible = np.flatnonzero(g.feasible)
+            feasible = np.flatnonzero(g.feasible) if g.feasible is not None else np.array([g.type_index])
             grasps.append(
                 {
                     "id": rank,
@@ -470,6 +478,11 @@ def _camera_entries(side: int) -> list[dict[str, Any]]:
         },
         {"pointcloud2": {**layout, "data": points}},
     ]
+
+
+def _or(value: Any, default: Any) -> Any:
+    """``value`` unless it is None (a grasp made without a tool frame: the palm's poses)."""
+    return default if value is None else value
 
 
 def _kind_field(field: str | None, request: GraspRequest) -> str | None:

@@ -93,9 +93,15 @@ def _validation_field(loc: tuple[Any, ...]) -> tuple[str, bool]:
 
 
 def validation_error(exc: ValidationError | RequestValidationError) -> JSONResponse:
+    msg, field = validation_message(exc)
+    return error_response(422, "invalid_input", msg, field)
+
+
+def validation_message(exc: ValidationError | RequestValidationError) -> tuple[str, str]:
+    """(message, dotted field) of a validation failure, as every 422 states it."""
     errors = exc.errors()
     if not errors:
-        return error_response(422, "invalid_input", "invalid request", "body")
+        return "invalid request", "body"
     field, branch = _validation_field(tuple(errors[0].get("loc", ())))
     same = [e for e in errors if _validation_field(tuple(e.get("loc", ())))[0] == field]
     if branch and len(same) > 1:
@@ -108,7 +114,7 @@ def validation_error(exc: ValidationError | RequestValidationError) -> JSONRespo
         msg = str(errors[0].get("msg", "invalid value")).removeprefix("Value error, ")
     others = len(errors) - len(same)
     more = f" (and {others} more problems)" if others > 0 else ""
-    return error_response(422, "invalid_input", f"{msg}{more}", field)
+    return f"{msg}{more}", field
 
 
 _HTTP_CODES = {404: "not_found", 405: "method_not_allowed", 401: "unauthorized", 503: "unavailable"}

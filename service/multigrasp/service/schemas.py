@@ -493,7 +493,9 @@ class GraspResponse(BaseModel):
     grasps: list[GraspOut]
     counts: dict[str, int] = Field(
         description="points and candidates surviving each stage; points_received, invalid_points (NaN, inf, "
-        "zero depth: dropped), points_in (the valid ones), after_workspace, after_table, …"
+        "zero depth: dropped), points_in (the valid ones), after_workspace, after_table, after_voxel, "
+        "outside_table_extent (points the auto workspace leaves ungrasped), organised_clouds (clouds read on "
+        "their pixel grid), …"
     )
     timings_ms: dict[str, float]
     rounds: int = Field(description="detection rounds run (1 + retries used)")
