@@ -785,7 +785,12 @@ def _find_table(
     for attempt in range(TABLE_PLANES):
         if len(rest) < 3:
             break
-        fitted = fit_table_ransac(rest, seed=seed + attempt, threshold=min(0.005, table_threshold))
+        try:
+            fitted = fit_table_ransac(rest, seed=seed + attempt, threshold=min(0.005, table_threshold))
+        except InputError:
+            if attempt == 0:
+                raise
+            break  # what the planes before left is a line or a point: no further plane
         plane, why, cells = _judge_table(occ, fitted, cam_pos, table_threshold)
         first_why = first_why or why
         if plane is not None and (best is None or _supports_instead(plane, cells, best)):
@@ -840,6 +845,8 @@ def _table_extent_mask(points: np.ndarray, table_occ: np.ndarray, plane: np.ndar
     1 cm cells, so its cost does not grow with the frame."""
     from scipy.spatial import ConvexHull, QhullError
 
+    if len(table_occ) < 3:  # no table seen (a given plane out of view): nothing to judge by
+        return np.ones(len(points), bool)
     basis = _plane_basis(plane[:3])
     cells = _table_cells(table_occ, basis)
     if len(cells) < 3:

@@ -495,9 +495,7 @@ def detect(
     return DetectionResult(grasps, prop, timings, counts)
 
 
-def warm_up_scene(
-    side: int = 300, box_points: int = 20_000, seed: int = 0
-) -> tuple[np.ndarray, np.ndarray]:
+def warm_up_scene(side: int = 300, box_points: int = 20_000, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
     """The one synthetic warm-up scene: a ``side``² grid of a 40 cm table at z = 0 and a
     6 × 8 × 10 cm box's surface on it, seen by a camera 70 cm above looking down. Returns
     (points in the camera frame, the camera→world pose)."""

@@ -245,7 +245,7 @@ def test_over_limits_are_413(server, scene):
     r = httpx.post(
         f"{server.url}/grasps", timeout=60, **multipart({"clouds": [big], "poses": [np.eye(4)]}, {})
     )
-    assert r.status_code == 413 and error_of(r)["field"] == "clouds"
+    assert r.status_code == 413 and error_of(r)["field"] == "cloud[0]"  # the cloud that goes over
     r = httpx.post(
         f"{server.url}/grasps",
         content=b"x" * (17 * 2**20),  # over MULTIGRASP_MAX_BODY_BYTES=16 MiB
@@ -323,8 +323,9 @@ def test_readyz_is_false_before_the_model_loads(model_path):
 # --------------------------------------------------------------- overload and access
 def test_overload_answers_503_with_retry_after(guarded, scene):
     """The one-slot, no-queue service with its slot held (deterministically, by a request
-    still sending its body): every further request is shed at once with 503 + Retry-After
-    and ``Connection: close``; the held request, once its body arrives, is served."""
+    still sending its body): every further request is shed at once with 503 + Retry-After on
+    a kept-alive connection (its upload is skipped, so the client reads the answer); the held
+    request, once its body arrives, is served."""
     body = json_request(scene, num_candidates=200, seed=1)
     auth = {"Authorization": "Bearer " + GUARD_KEY}
     raw = json.dumps(body).encode()
@@ -334,7 +335,7 @@ def test_overload_answers_503_with_retry_after(guarded, scene):
             r = httpx.post(f"{guarded.url}/grasps", json=body, headers=auth, timeout=120)
             assert r.status_code == 503, r.text
             assert r.headers["retry-after"] == "2" and error_of(r)["code"] == "overloaded"
-            assert r.headers["connection"] == "close" and r.headers["x-request-id"]
+            assert r.headers.get("connection") != "close" and r.headers["x-request-id"]
         # a wrong key is still told so under overload, not 503
         assert httpx.post(f"{guarded.url}/grasps", json=body, timeout=120).status_code == 401
         assert hold.release() == [200]

@@ -37,6 +37,9 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
+import sqlalchemy as sa
+from prometheus_client import Counter, Gauge, Histogram
+from scipy.spatial.transform import Rotation
 
 from multigrasp.outcomes.settings import OutcomeSettings
 from multigrasp.outcomes.store import (
@@ -89,8 +92,6 @@ class OutcomeMetrics:
     """The outcome series, on the service's registry (summed over workers like the rest)."""
 
     def __init__(self, registry) -> None:
-        from prometheus_client import Counter, Gauge, Histogram
-
         self.outcomes = Counter(
             "multigrasp_grasp_outcomes_total",
             "outcomes reported, by grasp type",
@@ -339,8 +340,6 @@ class OutcomeService:
                 self._done(batch, "dropped")
 
     def _write(self, batch: list[_Job]) -> None:
-        import sqlalchemy as sa
-
         records = []
         for job in batch:
             if job.record is None:
@@ -490,8 +489,6 @@ def _compact_pose(grasp: dict) -> dict:
 
 
 def _pose_matrix(pose: dict) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
     m = np.eye(4)
     m[:3, :3] = Rotation.from_quat(pose["quaternion"]).as_matrix()
     m[:3, 3] = pose["position"]

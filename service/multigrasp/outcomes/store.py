@@ -26,6 +26,9 @@ from pathlib import Path
 from typing import Any
 
 import sqlalchemy as sa
+from alembic import command
+from alembic.config import Config
+from alembic.runtime.migration import MigrationContext
 from sqlalchemy import event
 from sqlalchemy.engine import Connection, Engine, make_url
 
@@ -226,8 +229,6 @@ class OutcomeStore:
 
     # ------------------------------------------------------------------------- migrations
     def _alembic_config(self, conn: Connection):
-        from alembic.config import Config
-
         cfg = Config()
         cfg.set_main_option("script_location", str(MIGRATIONS))
         cfg.attributes["connection"] = conn
@@ -250,8 +251,6 @@ class OutcomeStore:
 
     def migrate(self, revision: str = "head") -> str:
         """Bring the schema to ``revision`` (an empty database included); returns the revision."""
-        from alembic import command
-
         with self._migration_lock(), self._tx() as conn:
             if self.dialect == "postgresql":
                 conn.exec_driver_sql("SELECT pg_advisory_xact_lock(7244107157)")  # 'mgrasp' in hex-ish
@@ -259,15 +258,11 @@ class OutcomeStore:
         return self.revision() or ""
 
     def downgrade(self, revision: str) -> str:
-        from alembic import command
-
         with self._migration_lock(), self._tx() as conn:
             command.downgrade(self._alembic_config(conn), revision)
         return self.revision() or ""
 
     def revision(self) -> str | None:
-        from alembic.runtime.migration import MigrationContext
-
         with self._tx() as conn:
             return MigrationContext.configure(conn).get_current_revision()
 

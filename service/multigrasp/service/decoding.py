@@ -30,7 +30,9 @@ parsing in memory is safe, nothing is spooled to disk (request data never touche
 and the decoders can be property-tested without a server.
 
 Memory is bounded by the limits, not by what a body declares (:class:`DecodeBudget`): the
-cloud count is checked before any cloud is decoded, and every decoder compares the sizes its
+options (data popped) pass the request schema first, so a wrong field is a 422 before any size
+is judged; then the cloud count and the sizes all clouds declare are checked before any cloud
+is decoded, and every decoder compares the sizes its
 header declares (PNG IHDR width × height and bit depth, PointCloud2 height × width, ``.npy``,
 PLY and PCD headers, a ``binary_compressed`` PCD's raw size) with what is *left* of the
 request's budget — ``max_points`` points over all clouds, ``INFLATE_BYTES_PER_POINT`` ×
@@ -272,7 +274,6 @@ def _clouds(payload: Any, budget: DecodeBudget) -> list[Any]:
     clouds = payload.get("clouds")
     if not isinstance(clouds, list) or not clouds:
         raise InputError("`clouds` must be a non-empty list of {points, camera_pose}", field="clouds")
-    budget.check_clouds(len(clouds))
     return clouds
 
 
@@ -350,6 +351,7 @@ def _inline_points(payload: Any, budget: DecodeBudget) -> list[np.ndarray]:
             raw = _blob(layout.pop("data"), f"clouds[{i}].pointcloud2.data", "msg.data", wrapped=False)
             items.append((kind, i, raw, layout, f"clouds[{i}].pointcloud2"))
     _validated(GraspRequest, payload, "")  # the options, data popped: a 422 comes before any 413
+    budget.check_clouds(len(payload["clouds"]))  # before any cloud is decoded
     for kind, i, _, holder, _ in items:  # the schema's verdict on each layout comes before any size
         _check_description(kind, holder, i)
     budget.check_declared([(field, _declared(kind, data, holder)) for kind, _, data, holder, field in items])
@@ -568,6 +570,7 @@ def _multipart(
         )
     kinds = [_part_kind(entry, part, i) for i, (entry, part) in enumerate(zip(entries, clouds))]
     _validated(GraspRequest, payload, "")  # the options (the data is in the parts): 422 before any 413
+    budget.check_clouds(len(payload["clouds"]))  # before any cloud is decoded
     for i, (kind, entry) in enumerate(zip(kinds, entries)):
         _check_description(kind, entry.get("pointcloud2") if kind == "pointcloud2" else entry, i)
     budget.check_declared(

@@ -32,7 +32,7 @@ from multigrasp.ranking import ApproachCone, Suppression
 from multigrasp.segments import SegmentOptions
 from multigrasp.service.batching import MicroBatcher
 from multigrasp.service.checks import check_target_hit
-from multigrasp.service.decoding import TooLarge, decode_request
+from multigrasp.service.decoding import decode_request
 from multigrasp.service.metrics import Metrics
 from multigrasp.service.schemas import GraspRequest, Plane, PoseIn
 from multigrasp.service.settings import Settings
@@ -218,12 +218,10 @@ class Engine:
         return ('{"grasps":' + grasps + "," + rest[1:]).encode()
 
     def _check_limits(self, request: GraspRequest) -> None:
-        """This service's limits (``MULTIGRASP_MAX_CLOUDS``, ``_MAX_CANDIDATES``) and what a
-        request must say consistently about its frames; the options' meaning is the core's
-        to check (``DetectOptions.validated``)."""
+        """This service's candidate limit (``MULTIGRASP_MAX_CANDIDATES``) and what a request
+        must say consistently about its frames. The cloud count is the decoder's to check
+        (before it decodes a cloud), the options' meaning the core's (``DetectOptions.validated``)."""
         s = self.settings
-        if len(request.clouds) > s.max_clouds:
-            raise TooLarge(f"{len(request.clouds)} clouds; the limit is {s.max_clouds}", field="clouds")
         if request.num_candidates > s.max_candidates:
             raise InputError(
                 f"{request.num_candidates} candidates asked; the limit is {s.max_candidates} "

@@ -69,9 +69,10 @@ def internal_error() -> JSONResponse:
 
 def _is_branch_label(part: Any) -> bool:
     """pydantic names union branches in ``loc`` (``PoseIn``, ``list[...]``, ``function-after[…]``);
-    they are not fields of the request (all of which are lower_case)."""
+    they are not fields of the request (all of which are lower_case, but for CameraInfo's
+    one-letter matrices K, D, R, P)."""
     text = str(part)
-    return bool(text) and (text[0].isupper() or "[" in text or "-" in text)
+    return len(text) > 1 and (text[0].isupper() or "[" in text or "-" in text)
 
 
 def _validation_field(loc: tuple[Any, ...]) -> tuple[str, bool]:

@@ -15,19 +15,17 @@ import numpy as np
 
 from multigrasp.atomic import write_json, write_text
 from multigrasp.errors import InputError
-from multigrasp.shards import list_shards, load_shard
+from multigrasp.shards import list_shards, load_shard, off_support_samples
 
 
 def dataset_card(shard_dir: str | Path) -> dict:
     """Figures over every shard in ``shard_dir`` (each validated; a bad one is an error
     naming the file)."""
-    from multigrasp.sim.objects import load_split
+    from multigrasp.sim.objects import SIZE_CLASSES, get_model, load_split  # the [sim] extra's data
 
     paths = list(list_shards(Path(shard_dir)).values())
     if not paths:
         raise InputError(f"no shards (shard-*.npz) in {shard_dir}", field="shards")
-    from multigrasp.shards import off_support_samples
-    from multigrasp.sim.objects import SIZE_CLASSES, get_model
 
     labels, collided, oids, n_samples, attempts, metas = [], [], [], 0, 0, []
     off_samples, off_cands, off_shards, sizes = 0, [], 0, []
@@ -255,7 +253,7 @@ Heaviest test cylinder held ({res["setup"]}; `bench/hand_strength.py`, whatever 
 
 
 def _trial_note(card: dict) -> str:
-    from multigrasp.sim.world import TRIALS
+    from multigrasp.sim.world import TRIALS  # PyBullet
 
     names = [name for name, make in TRIALS.items() if make().as_dict() == card.get("sim")]
     note = f", trial `{names[0]}` (`multigrasp.sim.world.TRIALS`)" if names else ""
@@ -284,7 +282,7 @@ since hold none. Regenerating those shards (delete them and rerun the command be
 
 def _command(card: dict, shard_dir) -> str:
     c = card.get("config", {})
-    from multigrasp.sim.world import TRIALS
+    from multigrasp.sim.world import TRIALS  # PyBullet
 
     flags = [f"--seed {card['seed']}"]
     trial = [name for name, make in TRIALS.items() if make().as_dict() == card.get("sim")]

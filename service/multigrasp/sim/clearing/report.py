@@ -21,6 +21,7 @@ from collections import Counter
 from pathlib import Path
 
 import numpy as np
+from scipy.stats import bootstrap
 
 from multigrasp.atomic import write_text
 from multigrasp.intervals import wilson
@@ -61,8 +62,6 @@ def bootstrap_mean_ci(values, level: float = 0.95, seed: int = BOOTSTRAP_SEED) -
         return None
     if len(x) == 1 or np.all(x == x[0]):
         return [float(x[0]), float(x[0])]
-    from scipy.stats import bootstrap
-
     res = bootstrap(
         (x,),
         np.mean,
@@ -231,7 +230,7 @@ def scene_check(results: list[dict]) -> dict:
     """Did every system of each trial start from the same table? The comparison between
     systems is paired by trial, so a trial whose systems saw different scenes (a scene cache
     made by other code) would quietly compare unlike with unlike."""
-    from multigrasp.sim.clearing.scene import scene_digest
+    from multigrasp.sim.clearing.scene import scene_digest  # PyBullet: the readers start without it
 
     by_trial: dict[tuple[int, int], dict[str, str]] = {}
     for r in results:
@@ -323,13 +322,13 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
 def trial_png(path: Path, rgb: np.ndarray, pose: np.ndarray, result: dict, spec) -> Path:
     """The initial scene from above with every executed grasp: a dot at its candidate point,
     an arrow along its approach, its attempt number and type, coloured by outcome."""
-    import matplotlib
+    import matplotlib  # heavy, for the figures only
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
 
-    from multigrasp.sim.clearing.cameras import project
+    from multigrasp.sim.clearing.cameras import project  # PyBullet
 
     fig, ax = plt.subplots(figsize=(8, 6.4), dpi=100)
     ax.imshow(rgb)

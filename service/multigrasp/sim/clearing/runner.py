@@ -39,6 +39,7 @@ from pathlib import Path
 
 import numpy as np
 from multigrasp_client import GraspClient, GraspServiceError, InvalidRequest
+from tqdm import tqdm
 
 from multigrasp.atomic import write_json
 from multigrasp.errors import InputError
@@ -275,7 +276,7 @@ class TrialRecord(_Record):
     seconds: float
 
     def __post_init__(self) -> None:
-        from multigrasp.sim.clearing.scene import scene_digest
+        from multigrasp.sim.clearing.scene import scene_digest  # PyBullet
 
         self.scene_digest = scene_digest(self.scene)
         log = self.attempt_log
@@ -520,7 +521,7 @@ def _scene(out: Path, seed: int, n_large: int, n_pile: int, split: str = "test")
     shipped benchmark table (``scene.shipped_scene``, the same on every CPU) comes first. A
     file another version of ``make_scene`` wrote is made again: a resumed run must not mix
     tables made by two versions of the code."""
-    from multigrasp.sim.clearing.scene import (
+    from multigrasp.sim.clearing.scene import (  # PyBullet
         GENERATOR,
         ClearingScene,
         make_scene,
@@ -558,7 +559,7 @@ def load_done(cfg: ClearConfig, models: dict[str, str] | None = None) -> dict[tu
     """Trials already finished with this configuration, on scenes of today's generator (the
     shipped table where there is one) and, given ``models`` (system → model id), with the same
     model (the resume)."""
-    from multigrasp.sim.clearing.scene import GENERATOR, scene_generator, shipped_digest
+    from multigrasp.sim.clearing.scene import GENERATOR, scene_generator, shipped_digest  # PyBullet
 
     done = {}
     for system in cfg.systems:
@@ -610,8 +611,6 @@ def run_meta(cfg: ClearConfig, seeds: list[int]) -> dict:
 
 def run(cfg: ClearConfig, progress: bool = True, log=print) -> list[dict]:
     """Every (system, trial) not already done, ``cfg.workers`` at a time; all results."""
-    from tqdm import tqdm
-
     cfg.validate()
     Path(cfg.out).mkdir(parents=True, exist_ok=True)
     done = load_done(cfg, service_models(cfg))
