@@ -70,8 +70,8 @@ def matmul_flops(scorer: Scorer, crops: np.ndarray) -> float:
 
 
 def stage_split(scorer: Scorer, crops: np.ndarray) -> dict[str, float]:
-    """ms per part of one ``score`` call: neighbourhood search + density (``_group_knn`` /
-    ``_group_serial``), the linear layers (GEMMs: ``LinearBN``), the weighted sum (bmm), and
+    """ms per part of one ``score`` call: neighbourhood search + density (``group_knn`` /
+    ``group_serial``), the linear layers (GEMMs: ``LinearBN``), the weighted sum (bmm), and
     the rest (gathers, centre subtraction, ReLU, density scale, head glue). Measured by
     wrapping those methods for one extra call, so it shows what holds the stage back."""
     from multigrasp.network import pointconv as pc
@@ -92,10 +92,10 @@ def stage_split(scorer: Scorer, crops: np.ndarray) -> dict[str, float]:
 
         setattr(owner, name, timed)
 
-    wrap(pc.PointConv, "_group_knn", "grouping")
-    wrap(pc.PointConv, "_group_serial", "grouping")
+    wrap(pc.PointConv, "group_knn", "grouping")
+    wrap(pc.PointConv, "group_serial", "grouping")
     wrap(pc.LinearBN, "forward", "linear (GEMM)")
-    wrap(pc.PointConv, "_weighted_sum", "weighted sum (bmm)")
+    wrap(pc.PointConv, "weighted_sum", "weighted sum (bmm)")
     try:
         t = time.perf_counter()
         scorer.score(crops)

@@ -9,11 +9,24 @@ from multigrasp.sim.grasp import DROPPED, HELD, GraspWorld
 from multigrasp.sim.hand import Hand
 from multigrasp.sim.objects import make_instance, spawn
 from multigrasp.sim.world import SimParams, settle
+from scipy.spatial.transform import Rotation
 
 SPEC = load_gripper()
 # Side grasp of an upright cylinder: approach along world +x, closing along world y,
 # hand axis (y of the gripper frame) vertical.
 SIDE = np.stack([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]], axis=1)
+
+
+def _link_poses(hand: Hand) -> dict[int, np.ndarray]:
+    """World 4×4 pose of every link frame of the simulated hand (−1 = palm)."""
+    out = {-1: hand.base_pose()}
+    states = hand.p.getLinkStates(hand.body, list(range(hand.p.getNumJoints(hand.body))))
+    for j, st in enumerate(states):
+        m = np.eye(4)
+        m[:3, :3] = Rotation.from_quat(st[5]).as_matrix()
+        m[:3, 3] = st[4]
+        out[j] = m
+    return out
 
 
 def _world_with_cylinder(mass: float) -> tuple[GraspWorld, np.ndarray]:
@@ -35,7 +48,7 @@ def test_hand_links_follow_the_spec_in_every_mode():
         world.hand.teleport(pose)
         for mode in SPEC.modes:
             world.hand.open(mode)
-            links = world.hand.link_poses()
+            links = _link_poses(world.hand)
             for f, finger in enumerate(SPEC.fingers):
                 for k, (start, direction) in enumerate(SPEC.finger_link_poses(finger, mode)):
                     m = links[world.hand.joints[f][k]]
@@ -133,7 +146,6 @@ def test_pincher_lifts_a_thin_part_with_its_fingertips_only():
 def test_simulated_links_match_the_filters_boxes_in_every_mode():
     """PyBullet's link AABBs equal the AABBs of the spec's boxes (≤ 2 mm), open, per mode:
     the filters and the simulator share one geometry."""
-    from scipy.spatial.transform import Rotation
 
     world = GraspWorld(SPEC, SimParams.fast(), render=False)
     try:
@@ -160,7 +172,6 @@ def test_simulated_links_match_the_filters_boxes_in_every_mode():
 
 
 def test_simulated_scissor_is_a_tilt_at_the_documented_pivot():
-    from scipy.spatial.transform import Rotation
 
     world = GraspWorld(SPEC, SimParams.fast(), render=False)
     try:
@@ -199,7 +210,7 @@ def test_simulated_pinch_closes_to_its_pads_meeting_on_air():
             closer.step(touching)
             p.stepSimulation()
             if k % 10 == 0:
-                links = h.link_poses()
+                links = _link_poses(h)
                 tips = [links[js[-1]] @ np.array([0, 0, SPEC.link_lengths[-1], 1.0]) for js in h.joints]
                 local = [np.linalg.solve(links[-1], t)[:3] for t in tips]
                 gaps.append(local[1][0] - local[0][0] - SPEC.link_thickness)
@@ -246,7 +257,7 @@ def _free_close(spec, mode: str, steps: int = 480) -> dict:
                 default=0.01,
             )
             out["gap"].append(gap)
-            links = h.link_poses()
+            links = _link_poses(h)
             inv = np.linalg.inv(links[-1])
             deepest = 0.0
             for js in h.joints:

@@ -119,7 +119,7 @@ def test_fps_knn_matches_its_oracle_and_the_torch_grouping(seed):
     torch.manual_seed(seed)
     xyz = torch.rand(3, 300, 3) * 0.1
     layer = PointConv(0, [8, 16], k=24, sigma=0.02, npoint=64, radius=0.04)
-    centres, nbr, density = layer._group_knn(xyz)
+    centres, nbr, density = layer.group_knn(xyz)
     ref_c, ref_n = oracles.fps_knn(square_distance(xyz, xyz).numpy(), 64, 24)
     assert np.array_equal(centres.numpy(), ref_c)
     assert np.array_equal(np.sort(nbr.numpy(), -1), np.sort(ref_n, -1))

@@ -264,7 +264,10 @@ class PointConv(nn.Module):
         self._dtab = self._ftab = None  # density tables follow the (re)fused weights
         return super().train(mode)
 
-    def _group_knn(self, xyz: torch.Tensor):
+    def group_knn(self, xyz: torch.Tensor):
+        """Centres, their k nearest neighbours and every point's density (B×M, B×M×K, B×N).
+        Public, like ``group_serial`` and ``weighted_sum``: these are the layer's stages that
+        ``bench/score.py`` times one by one."""
         bsz, n, _ = xyz.shape
         k = min(self.k, n)
         # the torch ops for autograd, other devices and dtypes, and m ≥ n
@@ -307,7 +310,8 @@ class PointConv(nn.Module):
         del rows
         return centres, nbr, self._density(sq)
 
-    def _group_serial(self, xyz: torch.Tensor):
+    def group_serial(self, xyz: torch.Tensor):
+        """The same outputs as ``group_knn`` from fixed windows of the serialised crop."""
         bsz, n, _ = xyz.shape
         centres, windows, _ = serial_windows(n, self.stride, self.k, xyz.device)
         density = serial_density(xyz, max(1, self.k // 4), self.sigma)
@@ -317,13 +321,13 @@ class PointConv(nn.Module):
         if self._fused_ready():
             return self._forward_fused(xyz, feats)
         if self.grouping == "knn":
-            centres, nbr, density = self._group_knn(xyz)
+            centres, nbr, density = self.group_knn(xyz)
             new_xyz = batched_gather(xyz, centres)
             g_xyz = batched_gather(xyz, nbr)
             g_dens = batched_gather(density.unsqueeze(-1), nbr)
             g_feat = batched_gather(feats, nbr) if feats is not None else None
         else:
-            centres, nbr, density = self._group_serial(xyz)
+            centres, nbr, density = self.group_serial(xyz)
             c0, w0 = centres[0], nbr[0].reshape(-1)
             m, k = nbr.shape[1:]
             new_xyz = xyz.index_select(1, c0)
@@ -344,10 +348,10 @@ class PointConv(nn.Module):
         scale = torch.sigmoid(self.density_out(self.density_in(scale)))
         x = x * scale
         w = self.weightnet(rel)  # (B×M×K×W)
-        y = self.out(self._weighted_sum(x, w))
+        y = self.out(self.weighted_sum(x, w))
         return new_xyz, y
 
-    def _weighted_sum(self, x: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
+    def weighted_sum(self, x: torch.Tensor, w: torch.Tensor) -> torch.Tensor:
         """Σ_k w_k ⊗ x_k per centre → (B×M×W·C): one bmm of (W×K)@(K×C) per centre. W-major
         (not C-major as in the authors' code — a fixed permutation of the next layer's
         weights) because that orientation runs about 2× faster for these tiny matrices."""
@@ -375,14 +379,14 @@ class PointConv(nn.Module):
         pts = xyz if (feats is None or feats is xyz) else torch.cat([xyz, feats], dim=-1)
         per_point = torch.matmul(pts, wp)  # B×N×(h+W)
         if self.grouping == "knn":
-            centres, nbr, density = self._group_knn(xyz)
+            centres, nbr, density = self.group_knn(xyz)
             new_xyz = batched_gather(xyz, centres)
             compiled = per_point.device.type == "cpu" and per_point.dtype == torch.float32  # else torch ops
             # B×M×K×(h+W), gathered later together with the centre subtraction and ReLU
             g = None if compiled else batched_gather(per_point, nbr)
             g_dens = batched_gather(density.unsqueeze(-1), nbr).squeeze(-1)
         else:
-            centres, nbr, density = self._group_serial(xyz)
+            centres, nbr, density = self.group_serial(xyz)
             c0, w0 = centres[0], nbr[0].reshape(-1)
             m, k = nbr.shape[1:]
             new_xyz = xyz.index_select(1, c0)
@@ -408,7 +412,7 @@ class PointConv(nn.Module):
         # the density scale multiplies a neighbour's features; applied to its W weights
         # instead (Σ_k w_k ⊗ (d_k x_k) = Σ_k (d_k w_k) ⊗ x_k), the narrower of the two
         w = act[..., h:].mul_(self._density_fused(scale).unsqueeze(-1))
-        y = self.out(self._weighted_sum(x, w))
+        y = self.out(self.weighted_sum(x, w))
         return new_xyz, y
 
     def _fused_tables(

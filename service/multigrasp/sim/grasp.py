@@ -133,10 +133,6 @@ class GraspWorld:
         finally:
             self.hand.teleport(PARK)
 
-    def collision_free(self, position: np.ndarray, rotation: np.ndarray) -> bool:
-        """Paper Sec. IV-B: keep a candidate only if *no* type collides before execution."""
-        return not any(self.pregrasp_collision(position, rotation, i) for i in range(self.spec.n_types))
-
     # ---- the attempt ------------------------------------------------------------------
     def _touching(self) -> tuple[dict[int, set[int]], set[int]]:
         """Finger → stages of its links touching anything; and the set of hand parts

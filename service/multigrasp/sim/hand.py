@@ -228,19 +228,6 @@ class Hand:
             forces=[50.0] * len(self.scissor),
         )
 
-    def link_poses(self) -> dict[int, np.ndarray]:
-        """World 4×4 pose of every link frame (−1 = palm)."""
-        from scipy.spatial.transform import Rotation
-
-        out = {-1: self.base_pose()}
-        states = self.p.getLinkStates(self.body, list(range(self.p.getNumJoints(self.body))))
-        for j, st in enumerate(states):
-            m = np.eye(4)
-            m[:3, :3] = Rotation.from_quat(st[5]).as_matrix()
-            m[:3, 3] = st[4]
-            out[j] = m
-        return out
-
 
 class UnderactuatedClose:
     """Per-finger state machine reproducing the Robotiq's mechanical under-actuation.
