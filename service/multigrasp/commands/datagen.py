@@ -35,6 +35,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "300-iteration trial; fast-150 = the older one of data/fast-150 (the shipped models' data)",
     )
     parser.add_argument(
+        "--no-placement",
+        action="store_true",
+        help="label GEN's frames at the fixed palm offsets (how data/shards was made) instead of "
+        "the service's finger placement along the approach",
+    )
+    parser.add_argument(
         "--ray", metavar="ADDRESS", help="run the shard tasks on a Ray cluster ('local' starts one)"
     )
     parser.add_argument("--card", action="store_true", help="write the dataset card from --out and exit")
@@ -90,6 +96,7 @@ def main(args: argparse.Namespace) -> int:
             max_points=args.max_points,
             objects=args.objects,
             gripper=args.gripper,
+            placement=not args.no_placement,
             sim=trial_overrides(args.trial),
         )
         signal.signal(signal.SIGTERM, _interrupt)  # `kill PID` stops as promptly as Ctrl-C

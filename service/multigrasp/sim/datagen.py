@@ -50,6 +50,7 @@ class DatagenConfig:
     k: int = 100
     max_kept: int = 8
     max_retries: int = 3
+    placement: bool = True  # finger placement along the approach, as the service proposes
     sim: dict = field(default_factory=dict)  # SimParams overrides
 
     def identity(self) -> dict:
@@ -121,6 +122,7 @@ def _same_config(recorded: dict | None, cfg: DatagenConfig) -> bool:
     ``SimParams.fast()`` was when the shard was made."""
     if recorded is None:
         return False
+    recorded = {"placement": False, **recorded}  # shards made before placement had none
     mine = cfg.identity()
     return {k: v for k, v in recorded.items() if k != "sim"} == {k: v for k, v in mine.items() if k != "sim"}
 
@@ -150,7 +152,7 @@ def _fill_shard(index: int, cfg: DatagenConfig, version: str, world) -> tuple[in
 
     rng = np.random.default_rng([cfg.seed, index])
     pool = object_pool(cfg.objects)
-    settings = LabelSettings(k=cfg.k, max_kept=cfg.max_kept)
+    settings = LabelSettings(k=cfg.k, max_kept=cfg.max_kept, placement=cfg.placement)
     samples, n_cand, n_attempts, n_samples = [], 0, 0, 0
     times = {"setup": 0.0, "render": 0.0, "gen": 0.0, "collision": 0.0, "physics": 0.0}
     t0 = time.perf_counter()

@@ -5,9 +5,10 @@ A *sample* is one object instance (id, size, mass) in one resting pose seen by o
 pair. Steps: drop the object on the plane and let it settle; render the two depth views
 (54° apart) with sensor noise; assemble the cloud with the known table plane removed
 (``multigrasp.cloud.assemble``, exactly as the service does at run time); propose k
-candidates with ``multigrasp.gen.generate``; keep those where at least one grasp type's open
-hand is free of the object and the plane on its whole approach (checked on the PyBullet
-geometry); attempt every collision-free type; a type that collides before execution is
+candidates with ``multigrasp.gen.generate`` and place each type's palm along the approach as the
+service does (``multigrasp.placement``: backed off where the closing hand would meet the table);
+keep those where at least one grasp type's open hand is free of the object and the plane on
+its whole approach (checked on the PyBullet geometry); attempt every collision-free type; a type that collides before execution is
 labelled 0 without simulation and marked in ``collided``.
 
 Why not the paper's rule (keep a candidate only if *no* type collides): near the table the
@@ -31,8 +32,9 @@ import pybullet
 from scipy.spatial.transform import Rotation
 
 from multigrasp.cloud import assemble
-from multigrasp.gen import generate
+from multigrasp.gen import Candidates, generate
 from multigrasp.gripper import GripperSpec
+from multigrasp.placement import place
 from multigrasp.sim import camera
 from multigrasp.sim.grasp import SIM_FAILURE, GraspWorld
 from multigrasp.sim.objects import ObjectInstance, sample_instance, spawn
@@ -46,6 +48,7 @@ class LabelSettings:
 
     k: int = 100  # GEN candidates per sample (k/2 points × 2 orientations); most collide
     max_kept: int = 8  # candidates labelled per sample (more poses beat more grasps per pose)
+    placement: bool = True  # the service's finger placement: the palm depth per (candidate, type)
     voxel_size: float = 0.003
     intrinsics: camera.Intrinsics = field(default_factory=camera.Intrinsics)
     noise: camera.Noise = field(default_factory=camera.Noise)
@@ -54,6 +57,7 @@ class LabelSettings:
         return {
             "k": self.k,
             "max_kept": self.max_kept,
+            "placement": self.placement,
             "voxel_size": self.voxel_size,
             "intrinsics": vars(self.intrinsics),
             "noise": vars(self.noise),
@@ -132,6 +136,21 @@ def render_views(world: GraspWorld, target: np.ndarray, rng: np.random.Generator
     return clouds, poses
 
 
+def _candidates(
+    scene, spec: GripperSpec, settings: LabelSettings, seed: int
+) -> tuple[Candidates, np.ndarray]:
+    """The frames to label and the types each may carry (rows × n bool). With ``placement``
+    on, these are the service's placed rows (:func:`multigrasp.placement.place` against the
+    known table): a row's frame is moved back by its back-off, so the stored frame, the
+    simulated palm and the training crop are those the service scores; a (candidate, type)
+    that no depth places is not offered (labelled 0 as collided). Off: GEN's frames, all types."""
+    cands = generate(scene, settings.k, seed=seed)
+    if not settings.placement:
+        return cands, np.ones((len(cands), spec.n_types), bool)
+    placed = place(cands, spec, scene.table_plane)
+    return placed.candidates, placed.types
+
+
 def label_sample(
     world: GraspWorld, object_id: str, rng: np.random.Generator, settings: LabelSettings | None = None
 ) -> Sample:
@@ -166,12 +185,15 @@ def label_sample(
     scene = assemble(clouds, poses, table=TABLE_PLANE, voxel_size=settings.voxel_size)
     if len(scene.points) < 20:
         return empty
-    cands = generate(scene, settings.k, seed=int(rng.integers(1 << 31)))
+    cands, placed_types = _candidates(scene, spec, settings, int(rng.integers(1 << 31)))
     t3 = time.process_time()
     t["gen"] = t3 - t2
     keep, collided = [], []
     for i in rng.permutation(len(cands)):
-        hit = [world.pregrasp_collision(cands.positions[i], cands.rotations[i], ti) for ti in range(n)]
+        hit = [
+            not placed_types[i, ti] or world.pregrasp_collision(cands.positions[i], cands.rotations[i], ti)
+            for ti in range(n)
+        ]
         if not all(hit):
             keep.append(i)
             collided.append(hit)
