@@ -106,6 +106,43 @@ def _failure_json(item: Any, i: int) -> dict[str, Any]:
         ) from exc
 
 
+def _table_json(table: Any) -> dict[str, Any]:
+    """``{"table": …}`` for :func:`build_options`' ``table`` argument ({} when None)."""
+    if table is False or (isinstance(table, str) and table.lower() == "none"):
+        return {"table": None}  # JSON null: keep every point
+    if table is None:
+        return {}
+    if isinstance(table, (str, Mapping)):
+        return {"table": table}
+    a, b, c, d = (float(v) for v in table)
+    return {"table": {"a": a, "b": b, "c": c, "d": d}}
+
+
+def _target_json(target_box: Any, target_mask: Sequence[np.ndarray] | None) -> dict[str, Any]:
+    if target_box is not None and target_mask is not None:
+        raise ValueError("give target_box or target_mask, not both")
+    if target_box is not None:
+        return {"target": {"box": _box_json(target_box)}}
+    if target_mask is not None:
+        return {"target": {"mask": [np.asarray(m, dtype=bool).tolist() for m in target_mask]}}
+    return {}
+
+
+def _history_json(
+    failed_grasps: Sequence[Any] | None,
+    radius: float | None,
+    angle_deg: float | None,
+    factor: float | None,
+) -> dict[str, Any]:
+    history: dict[str, Any] = {}
+    if failed_grasps:
+        history["failures"] = [_failure_json(g, i) for i, g in enumerate(failed_grasps)]
+    for name, value in (("radius", radius), ("angle_deg", angle_deg), ("factor", factor)):
+        if value is not None:
+            history[name] = float(value)
+    return history
+
+
 def build_options(
     *,
     workspace: Any = None,
@@ -154,20 +191,8 @@ def build_options(
     out: dict[str, Any] = {}
     if workspace is not None:
         out["workspace"] = _box_json(workspace)
-    if table is False or (isinstance(table, str) and table.lower() == "none"):
-        out["table"] = None  # JSON null: keep every point
-    elif table is not None:
-        if isinstance(table, (str, Mapping)):
-            out["table"] = table
-        else:
-            a, b, c, d = (float(v) for v in table)
-            out["table"] = {"a": a, "b": b, "c": c, "d": d}
-    if target_box is not None and target_mask is not None:
-        raise ValueError("give target_box or target_mask, not both")
-    if target_box is not None:
-        out["target"] = {"box": _box_json(target_box)}
-    if target_mask is not None:
-        out["target"] = {"mask": [np.asarray(m, dtype=bool).tolist() for m in target_mask]}
+    out.update(_table_json(table))
+    out.update(_target_json(target_box, target_mask))
     for name, value in (
         ("num_candidates", num_candidates),
         ("top_k", top_k),
@@ -183,16 +208,7 @@ def build_options(
         out["grasp_types"] = list(grasp_types)
     if obstacles:
         out["obstacles"] = [dict(o) for o in obstacles]
-    history: dict[str, Any] = {}
-    if failed_grasps:
-        history["failures"] = [_failure_json(g, i) for i, g in enumerate(failed_grasps)]
-    for name, value in (
-        ("radius", history_radius),
-        ("angle_deg", history_angle_deg),
-        ("factor", history_factor),
-    ):
-        if value is not None:
-            history[name] = float(value)
+    history = _history_json(failed_grasps, history_radius, history_angle_deg, history_factor)
     if history:
         out["history"] = history
     if segments is not None:
@@ -248,6 +264,51 @@ def _as_cloud(cloud: Any, i: int) -> np.ndarray:
     return np.ascontiguousarray(arr)
 
 
+def _cloud_entry(item: Any, camera_pose: Any, frame_id: str | None) -> dict[str, Any]:
+    """One ``clouds[i]`` object without its data (the encodings add it)."""
+    entry: dict[str, Any] = {}
+    if camera_pose is not None:
+        entry["camera_pose"] = _pose_json(camera_pose)
+    if frame_id is not None:
+        entry["frame_id"] = frame_id
+    if isinstance(item, DepthImage):
+        entry.update(item.entry())
+    elif isinstance(item, PointCloud2):
+        entry["pointcloud2"] = item.layout()
+    return entry
+
+
+def _json_body(entries: list[dict[str, Any]], items: list[Any], options: Mapping[str, Any]) -> dict[str, Any]:
+    """One JSON document: depth PNGs and PointCloud2 data as base64, points as lists."""
+    for entry, item in zip(entries, items):
+        if isinstance(item, DepthImage):
+            entry["depth"] = {"data": base64.b64encode(item.file()[1]).decode()}
+        elif isinstance(item, PointCloud2):
+            entry["pointcloud2"]["data"] = base64.b64encode(item.data).decode()
+        else:
+            entry["points"] = item.tolist()
+    body = json.dumps({"clouds": entries, **options}).encode()
+    return {"content": body, "headers": {"Content-Type": "application/json"}}
+
+
+def _multipart_body(
+    entries: list[dict[str, Any]], items: list[Any], options: Mapping[str, Any]
+) -> dict[str, Any]:
+    """The request JSON as one part, then each cloud's data as a file part (.npy, PNG, bytes)."""
+    files = [("request", ("request.json", json.dumps({"clouds": entries, **options}), "application/json"))]
+    for i, item in enumerate(items):
+        if isinstance(item, DepthImage):
+            name, data, ctype = item.file()
+            files.append(("depth", (f"depth_{i}{name[5:]}", data, ctype)))
+        elif isinstance(item, PointCloud2):
+            files.append(("pointcloud2", (f"cloud_{i}.bin", item.data, "application/octet-stream")))
+        else:
+            buf = io.BytesIO()
+            np.save(buf, item, allow_pickle=False)
+            files.append(("cloud", (f"cloud_{i}.npy", buf.getvalue(), "application/x-npy")))
+    return {"files": files}
+
+
 def encode_request(
     clouds: Sequence[Any],
     camera_poses: Sequence[Any] | None,
@@ -269,43 +330,14 @@ def encode_request(
         )
     items = [as_input(c) for c in clouds]
     items = [c if isinstance(c, (DepthImage, PointCloud2)) else _as_cloud(c, i) for i, c in enumerate(items)]
-    entries = []
-    for i, item in enumerate(items):
-        entry: dict[str, Any] = {}
-        if camera_poses is not None:
-            entry["camera_pose"] = _pose_json(camera_poses[i])
-        if frame_id is not None:
-            entry["frame_id"] = frame_id
-        if isinstance(item, DepthImage):
-            entry.update(item.entry())
-        elif isinstance(item, PointCloud2):
-            entry["pointcloud2"] = item.layout()
-        entries.append(entry)
+    entries = [
+        _cloud_entry(item, None if camera_poses is None else camera_poses[i], frame_id)
+        for i, item in enumerate(items)
+    ]
     if encoding == "json":
-        for entry, item in zip(entries, items):
-            if isinstance(item, DepthImage):
-                entry["depth"] = {"data": base64.b64encode(item.file()[1]).decode()}
-            elif isinstance(item, PointCloud2):
-                entry["pointcloud2"]["data"] = base64.b64encode(item.data).decode()
-            else:
-                entry["points"] = item.tolist()
-        body = json.dumps({"clouds": entries, **options}).encode()
-        return {"content": body, "headers": {"Content-Type": "application/json"}}
+        return _json_body(entries, items, options)
     if encoding == "npy":
-        files = [
-            ("request", ("request.json", json.dumps({"clouds": entries, **options}), "application/json"))
-        ]
-        for i, item in enumerate(items):
-            if isinstance(item, DepthImage):
-                name, data, ctype = item.file()
-                files.append(("depth", (f"depth_{i}{name[5:]}", data, ctype)))
-            elif isinstance(item, PointCloud2):
-                files.append(("pointcloud2", (f"cloud_{i}.bin", item.data, "application/octet-stream")))
-            else:
-                buf = io.BytesIO()
-                np.save(buf, item, allow_pickle=False)
-                files.append(("cloud", (f"cloud_{i}.npy", buf.getvalue(), "application/x-npy")))
-        return {"files": files}
+        return _multipart_body(entries, items, options)
     raise ValueError("encoding must be 'npy' or 'json'")
 
 

@@ -92,8 +92,9 @@ def _bucket_near(r, px, py, pz, bx, by, bz, lo0, lo1, lo2, hi0, hi1, hi2, rad): 
 PROBE_STRIDE = 32  # gripper_bits' first pass looks at every 32nd point (bench/pipeline.py: A/B)
 
 
+# One loop nest on purpose: numba does not reliably inline a call from a jitted inner loop.
 @_njit(parallel=PARALLEL)
-def gripper_bits(
+def gripper_bits(  # noqa: C901
     xs,
     ys,
     zs,
@@ -600,8 +601,9 @@ def lzf_decompress(src, out_len):  # pragma: no cover - compiled
 
 
 # ---- PointConv grouping (network/pointconv.py, "knn") -----------------------------------------
+# One loop nest on purpose: numba does not reliably inline a call from a jitted inner loop.
 @_njit()
-def fps_knn(sq, m, k, centres, nbr):  # pragma: no cover - compiled
+def fps_knn(sq, m, k, centres, nbr):  # noqa: C901  # pragma: no cover - compiled
     """Farthest point sampling and k nearest neighbours of the samples, per crop, from the
     crops' squared-distance matrices ``sq`` (B×N×N float32, torch's own, so every choice is
     made on the same numbers as the torch reference). Writes ``centres`` (B×m: FPS from

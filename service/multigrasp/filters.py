@@ -472,6 +472,124 @@ def scene_collision(
 
 
 # ---- scene: PyBullet reference ----------------------------------------------------------------
+def _static_bodies(p, cid: int, table_plane, obst: Obstacles) -> None:
+    """The table plane, declared boxes and meshes as static bodies in collision group 2."""
+    static = []
+    if table_plane is not None:
+        plane = np.asarray(table_plane, float)
+        shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=plane[:3].tolist(), physicsClientId=cid)
+        static.append(
+            p.createMultiBody(0, shape, basePosition=(-plane[3] * plane[:3]).tolist(), physicsClientId=cid)
+        )
+    if obst.boxes is not None:
+        for c, r, h in zip(obst.boxes.centers, obst.boxes.rotations, obst.boxes.half_extents):
+            shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=h.tolist(), physicsClientId=cid)
+            quat = Rotation.from_matrix(r).as_quat().tolist()
+            static.append(
+                p.createMultiBody(
+                    0, shape, basePosition=c.tolist(), baseOrientation=quat, physicsClientId=cid
+                )
+            )
+    for v, f in obst.meshes:
+        shape = p.createCollisionShape(
+            p.GEOM_MESH,
+            vertices=v.tolist(),
+            indices=f.reshape(-1).tolist(),
+            flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
+            physicsClientId=cid,
+        )
+        static.append(p.createMultiBody(0, shape, physicsClientId=cid))
+    for body in static:
+        p.setCollisionFilterGroupMask(body, -1, 2, 1, physicsClientId=cid)
+
+
+class _BoxPool:
+    """The hand's boxes as PyBullet bodies (group 1), one shape per distinct half extent,
+    created as a batch needs them and reused across batches; bodies a batch does not use wait
+    far above the table along its normal, spread out sideways, so they touch nothing."""
+
+    def __init__(self, p, cid: int, halves: set[tuple], table_plane) -> None:
+        self.p, self.cid = p, cid
+        self.up = np.asarray(table_plane, float)[:3] if table_plane is not None else np.array([0.0, 0.0, 1.0])
+        side = np.cross(self.up, [1.0, 0, 0] if abs(self.up[0]) < 0.9 else [0, 1.0, 0])
+        self.side = side / np.linalg.norm(side)
+        self.shapes = {
+            h: p.createCollisionShape(p.GEOM_BOX, halfExtents=list(h), physicsClientId=cid) for h in halves
+        }
+        self.bodies: dict[tuple, list[int]] = {h: [] for h in self.shapes}
+        self.count = 0
+        self.used: dict[tuple, int] = {}
+        self.parked: set[int] = set()
+
+    def park_position(self, b: int) -> list[float]:
+        return (1000.0 * self.up + 10.0 * b * self.side).tolist()
+
+    def start_batch(self) -> None:
+        self.used = {h: 0 for h in self.shapes}
+
+    def take(self, h: tuple) -> int:
+        """The next unused body of half extents ``h`` in this batch."""
+        lst = self.bodies[h]
+        if len(lst) <= self.used[h]:
+            b = self.p.createMultiBody(
+                1.0, self.shapes[h], basePosition=self.park_position(self.count), physicsClientId=self.cid
+            )
+            self.p.setCollisionFilterGroupMask(b, -1, 1, 2, physicsClientId=self.cid)
+            self.count += 1
+            lst.append(b)
+        b = lst[self.used[h]]
+        self.used[h] += 1
+        self.parked.discard(b)
+        return b
+
+    def park_unused(self) -> None:
+        for h, lst in self.bodies.items():
+            for b in lst[self.used[h] :]:
+                if b not in self.parked:
+                    self.p.resetBasePositionAndOrientation(
+                        b, self.park_position(b), [0, 0, 0, 1], physicsClientId=self.cid
+                    )
+                    self.parked.add(b)
+
+
+def _placements(spec: GripperSpec, candidates: Candidates) -> dict:
+    """(type, closing) → world box centres (k×m×3), quaternions and half-extent keys, in bulk."""
+    k = len(candidates)
+    out = {}
+    for i in range(spec.n_types):
+        for closing in (False, True):
+            centers, axes, halves = _world_boxes(spec, i, candidates.positions, candidates.rotations, closing)
+            quats = Rotation.from_matrix(axes.reshape(-1, 3, 3)).as_quat().reshape(k, -1, 4)
+            out[i, closing] = (centers, quats.tolist(), [tuple(np.round(h, 9)) for h in halves])
+    return out
+
+
+def _batch_hits(pool: _BoxPool, chunk, placements, steps, candidates: Candidates, margin: float) -> set[int]:
+    """Slots of ``chunk`` — (candidate, type, approach step or None for the closing hand at the
+    palm pose) — whose boxes penetrate a static body deeper than ``margin``."""
+    p, cid = pool.p, pool.cid
+    pool.start_batch()
+    owner: dict[int, int] = {}
+    for slot, (c, i, s) in enumerate(chunk):
+        centers, quats, keys = placements[i, s is None]
+        shift = (0.0 if s is None else steps[s]) * candidates.rotations[c][:, 2]
+        for j, h in enumerate(keys):
+            b = pool.take(h)
+            p.resetBasePositionAndOrientation(
+                b, (centers[c, j] + shift).tolist(), quats[c][j], physicsClientId=cid
+            )
+            owner[b] = slot
+    pool.park_unused()
+    p.performCollisionDetection(physicsClientId=cid)
+    return {
+        owner[body]
+        for cp in p.getContactPoints(physicsClientId=cid)
+        if cp[8] < -margin
+        for body in (cp[1], cp[2])
+        if body in owner
+    }
+
+
 def scene_collision_pybullet(
     candidates: Candidates,
     spec: GripperSpec,
@@ -498,107 +616,16 @@ def scene_collision_pybullet(
     )
     cid = p.connect(p.DIRECT)
     try:
-        static = []
-        if table_plane is not None:
-            plane = np.asarray(table_plane, float)
-            shape = p.createCollisionShape(p.GEOM_PLANE, planeNormal=plane[:3].tolist(), physicsClientId=cid)
-            static.append(
-                p.createMultiBody(
-                    0, shape, basePosition=(-plane[3] * plane[:3]).tolist(), physicsClientId=cid
-                )
-            )
-        if obst.boxes is not None:
-            for c, r, h in zip(obst.boxes.centers, obst.boxes.rotations, obst.boxes.half_extents):
-                shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=h.tolist(), physicsClientId=cid)
-                quat = Rotation.from_matrix(r).as_quat().tolist()
-                static.append(
-                    p.createMultiBody(
-                        0, shape, basePosition=c.tolist(), baseOrientation=quat, physicsClientId=cid
-                    )
-                )
-        for v, f in obst.meshes:
-            shape = p.createCollisionShape(
-                p.GEOM_MESH,
-                vertices=v.tolist(),
-                indices=f.reshape(-1).tolist(),
-                flags=p.GEOM_FORCE_CONCAVE_TRIMESH,
-                physicsClientId=cid,
-            )
-            static.append(p.createMultiBody(0, shape, physicsClientId=cid))
-        for body in static:
-            p.setCollisionFilterGroupMask(body, -1, 2, 1, physicsClientId=cid)
-        shapes: dict[tuple, int] = {}
-        body_of: dict[int, int] = {}
-        # unused bodies wait far above the table (along its normal), spread out sideways
-        up = np.asarray(table_plane, float)[:3] if table_plane is not None else np.array([0.0, 0.0, 1.0])
-        side = np.cross(up, [1.0, 0, 0] if abs(up[0]) < 0.9 else [0, 1.0, 0])
-        side /= np.linalg.norm(side)
-
-        def park(b: int) -> list[float]:
-            return (1000.0 * up + 10.0 * b * side).tolist()
-
-        # create bodies lazily per distinct half extents (types share shapes)
-        all_halves = {tuple(np.round(h, 9)) for i in range(n) for h in spec.closing_boxes(i).half_extents}
-        for h in all_halves:
-            shapes[h] = p.createCollisionShape(p.GEOM_BOX, halfExtents=list(h), physicsClientId=cid)
-        pool_bodies: dict[tuple, list[int]] = {h: [] for h in shapes}
-
-        def bodies_for(h, count):
-            lst = pool_bodies[h]
-            while len(lst) < count:
-                b = p.createMultiBody(1.0, shapes[h], basePosition=park(len(body_of)), physicsClientId=cid)
-                p.setCollisionFilterGroupMask(b, -1, 1, 2, physicsClientId=cid)
-                body_of[b] = -1
-                lst.append(b)
-            return lst
-
-        # world poses of every type's boxes for every candidate, computed in bulk
-        world = {}
-        for i in range(n):
-            for closing in (False, True):
-                centers, axes, halves = _world_boxes(
-                    spec, i, candidates.positions, candidates.rotations, closing
-                )
-                quats = Rotation.from_matrix(axes.reshape(-1, 3, 3)).as_quat().reshape(k, -1, 4)
-                keys = [tuple(np.round(h, 9)) for h in halves]
-                world[i, closing] = (centers, quats.tolist(), keys)
-        # every (candidate, type, step) placement of the open hand, and the closing hand at
-        # the palm pose (step None), a batch at a time
+        _static_bodies(p, cid, table_plane, obst)
+        halves = {tuple(np.round(h, 9)) for i in range(n) for h in spec.closing_boxes(i).half_extents}
+        pool = _BoxPool(p, cid, halves, table_plane)
+        placements = _placements(spec, candidates)
         jobs = [(c, i, s) for c in range(k) for i in range(n) for s in (*range(len(steps)), None)]
-        parked: set[int] = set()
         for start in range(0, len(jobs), batch):
             chunk = jobs[start : start + batch]
-            used: dict[tuple, int] = {h: 0 for h in shapes}
-            owner: dict[int, int] = {}
-            for slot, (c, i, s) in enumerate(chunk):
-                centers, quats, keys = world[i, s is None]
-                shift = (0.0 if s is None else steps[s]) * candidates.rotations[c][:, 2]
-                for j, h in enumerate(keys):
-                    b = bodies_for(h, used[h] + 1)[used[h]]
-                    used[h] += 1
-                    p.resetBasePositionAndOrientation(
-                        b, (centers[c, j] + shift).tolist(), quats[c][j], physicsClientId=cid
-                    )
-                    owner[b] = slot
-                    parked.discard(b)
-            for h, lst in pool_bodies.items():  # park unused bodies far apart, high above
-                for b in lst[used[h] :]:
-                    if b not in parked:
-                        p.resetBasePositionAndOrientation(b, park(b), [0, 0, 0, 1], physicsClientId=cid)
-                        parked.add(b)
-            p.performCollisionDetection(physicsClientId=cid)
-            hit = set()
-            for cp in p.getContactPoints(physicsClientId=cid):
-                if cp[8] < -margin:
-                    for body in (cp[1], cp[2]):
-                        if body in owner:
-                            hit.add(owner[body])
-            for slot in hit:
+            for slot in _batch_hits(pool, chunk, placements, steps, candidates, margin):
                 c, i, s = chunk[slot]
-                if s is None:
-                    at_palm[c, i] = True
-                else:
-                    on_app[c, i] = True
+                (at_palm if s is None else on_app)[c, i] = True
     finally:
         p.disconnect(physicsClientId=cid)
     return at_palm, on_app

@@ -466,3 +466,11 @@ def test_a_point_beside_the_table_is_never_a_contact_point_under_the_auto_worksp
     ws = ((-1.0, -1.0, -0.1), (1.0, 1.0, 0.5))
     given = assemble([frame.points()], [frame.pose], table="auto", workspace=ws)
     assert given.graspable is None and "outside_table_extent" not in given.counts
+
+
+def test_a_given_plane_with_no_inliers_leaves_every_point_graspable():
+    """A known plane out of the cameras' view: no table points, so no extent to judge by."""
+    pts = np.random.default_rng(0).uniform(0.1, 0.6, (50, 3))
+    scene = assemble([pts], [np.eye(4)], table=(1.0, 0.0, 0.0, 0.5), voxel_size=0.0)
+    assert len(scene.table_points) == 0 and scene.graspable is not None and scene.graspable.all()
+    assert scene.counts["outside_table_extent"] == 0 and len(scene) == 50

@@ -208,51 +208,73 @@ class GraspWorld:
         return False
 
     def attempt(self, position: np.ndarray, rotation: np.ndarray, type_index: int) -> AttemptResult:
-        """Execute grasp type ``type_index`` at candidate (position, rotation)."""
+        """Execute grasp type ``type_index`` at candidate (position, rotation): approach,
+        close, take the support away, hold (each stage a method below)."""
         t0 = time.perf_counter()
-        prm, p, hand = self.params, self.p, self.hand
         self.restore()
-        mode = self.spec.grasp_types[type_index].mode
         palm = self.spec.palm_pose(position, rotation, type_index)
-        steps = 0
+        self.hand.open(self.spec.grasp_types[type_index].mode)
+        steps = self._approach(position, rotation, type_index, palm)
 
         def result(label: int, reason: str) -> AttemptResult:
             return AttemptResult(label, steps, time.perf_counter() - t0, reason)
 
-        hand.open(mode)
-        if prm.approach:
-            pre = self.spec.pregrasp_pose(position, rotation, type_index)
-            hand.teleport(pre)
-            n = max(1, int(prm.approach_s / prm.dt))
-            for s in range(1, n + 1):
-                target = palm.copy()
-                a = s / n
-                target[:3, 3] = (1 - a) * pre[:3, 3] + a * palm[:3, 3]
-                hand.drive_to(target)
-                p.stepSimulation()
-                steps += 1
-            for _ in range(int(0.05 / prm.dt)):  # let the base catch up with the target
-                p.stepSimulation()
-                steps += 1
-        else:
-            hand.teleport(palm)
-        p.performCollisionDetection()
-        for c in p.getContactPoints(bodyA=hand.body, bodyB=self.obj):
+        self.p.performCollisionDetection()
+        for c in self.p.getContactPoints(bodyA=self.hand.body, bodyB=self.obj):
             if c[8] < -0.01:
                 return result(SIM_FAILURE, "sim_failure:start_penetration")
-
-        if prm.skip_free_space:
+        if self.params.skip_free_space:
             self.skip_free_space()
-        closer = UnderactuatedClose(hand)
+        closer = UnderactuatedClose(self.hand)
+        steps += self._close(closer)
+        why = self._failed(palm)
+        if why:
+            return result(SIM_FAILURE, f"sim_failure:{why}")
+        # No early exit when the object is untouched here: fingers pressed on the plane
+        # snap shut once it is removed and can still catch the falling object (measured:
+        # 5 of 81 trials), so only the fall itself ends a trial early.
+        label, reason, held_steps = self._hold(closer, palm)
+        steps += held_steps
+        return result(label, reason)
+
+    def _approach(self, position: np.ndarray, rotation: np.ndarray, type_index: int, palm: np.ndarray) -> int:
+        """Drive the open hand from the pre-grasp to the palm pose (or teleport it there);
+        returns the simulation steps taken."""
+        prm, p, hand = self.params, self.p, self.hand
+        if not prm.approach:
+            hand.teleport(palm)
+            return 0
+        steps = 0
+        pre = self.spec.pregrasp_pose(position, rotation, type_index)
+        hand.teleport(pre)
+        n = max(1, int(prm.approach_s / prm.dt))
+        for s in range(1, n + 1):
+            target = palm.copy()
+            a = s / n
+            target[:3, 3] = (1 - a) * pre[:3, 3] + a * palm[:3, 3]
+            hand.drive_to(target)
+            p.stepSimulation()
+            steps += 1
+        for _ in range(int(0.05 / prm.dt)):  # let the base catch up with the target
+            p.stepSimulation()
+            steps += 1
+        return steps
+
+    def _close(self, closer: UnderactuatedClose) -> int:
+        """Close the fingers until they stall (and settle) or the grip is quasi-static;
+        returns the simulation steps taken.
+
+        Quasi-static end of the close (fast path only): every finger joint moved less than
+        close_static_rad over the last 24 steps and the object is at rest, 3 checks in a row.
+        Such a grip no longer changes, though the stall detector may not call every finger
+        stopped (a jittering contact), so squeezing on would only cost steps."""
+        prm, hand = self.params, self.hand
         settle_left = int(prm.close_settle_s / prm.dt)
-        # Quasi-static end of the close (fast path only): every finger joint moved less than
-        # close_static_rad over the last 24 steps and the object is at rest, 3 checks in a
-        # row. Such a grip no longer changes, though the stall detector may not call every
-        # finger stopped (a jittering contact), so squeezing on would only cost steps.
         static = prm.close_until_settled and prm.close_static_rad is not None
         finger_joints = [j for js in hand.joints for j in js]
         q_hist: list[np.ndarray] = []
         static_checks = 0
+        steps = 0
         for k in range(1, int(prm.close_max_s / prm.dt) + 1):
             touching, _ = self._touching()
             done = closer.step(touching)
@@ -267,7 +289,7 @@ class GraspWorld:
                 q_hist.append(np.array([s[0] for s in js]))
                 if len(q_hist) > 6:
                     q_hist.pop(0)
-                    speed = np.linalg.norm(p.getBaseVelocity(self.obj)[0])
+                    speed = np.linalg.norm(self.p.getBaseVelocity(self.obj)[0])
                     quiet = (
                         np.abs(q_hist[-1] - q_hist[0]).max() < prm.close_static_rad
                         and speed < prm.still_speed
@@ -275,18 +297,16 @@ class GraspWorld:
                     static_checks = static_checks + 1 if quiet else 0
                     if static_checks >= 3:
                         break
-        why = self._failed(palm)
-        if why:
-            return result(SIM_FAILURE, f"sim_failure:{why}")
-        # No early exit when the object is untouched here: fingers pressed on the plane
-        # snap shut once it is removed and can still catch the falling object (measured:
-        # 5 of 81 trials), so only the fall itself ends a trial early.
+        return steps
 
-        # remove the support plane
+    def _hold(self, closer: UnderactuatedClose, palm: np.ndarray) -> tuple[int, str, int]:
+        """Remove the support plane and keep squeezing for ``hold_s``: (label, reason, steps)."""
+        prm, p, hand = self.params, self.p, self.hand
         set_body_collisions(p, self.plane, self.obj, False)
         set_body_collisions(p, self.plane, hand.body, False)
         z0 = p.getBasePositionAndOrientation(self.obj)[0][2]
         still = 0
+        steps = 0
         for i in range(int(prm.hold_s / prm.dt)):
             touching, _ = self._touching()
             closer.step(touching)
@@ -295,7 +315,7 @@ class GraspWorld:
             if prm.early_exit and i % 4 == 3:
                 z = p.getBasePositionAndOrientation(self.obj)[0][2]
                 if z0 - z > prm.drop_m:
-                    return result(DROPPED, "dropped")
+                    return DROPPED, "dropped", steps
                 if prm.held_after_s is not None:
                     # at rest in the hand for 3 checks in a row after held_after_s: held
                     speed = np.linalg.norm(p.getBaseVelocity(self.obj)[0])
@@ -303,17 +323,17 @@ class GraspWorld:
                     if (i + 1) * prm.dt >= prm.held_after_s and still >= 3:
                         _, on_object = self._touching()
                         if len(on_object) >= 2 and not self._failed(palm):
-                            return result(HELD, "held")
+                            return HELD, "held", steps
         why = self._failed(palm)
         if why:
-            return result(SIM_FAILURE, f"sim_failure:{why}")
+            return SIM_FAILURE, f"sim_failure:{why}", steps
         z = p.getBasePositionAndOrientation(self.obj)[0][2]
         _, on_object = self._touching()
         if z0 - z > prm.drop_m:
-            return result(DROPPED, "dropped")
+            return DROPPED, "dropped", steps
         if len(on_object) < 2:
-            return result(DROPPED, "slipped")
-        return result(HELD, "held")
+            return DROPPED, "slipped", steps
+        return HELD, "held", steps
 
 
 __all__ = ["DROPPED", "HELD", "PARK", "SIM_FAILURE", "AttemptResult", "GraspWorld"]
