@@ -331,7 +331,13 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
     out = tmp_path / "mixed"
     out.mkdir()
     shutil.copy(list_shards(Path(reference[0]["meta_dict"]["out"]))[0], out / shard_name(0))
-    for change in ({"seed": 4}, {"k": 30}, {"placement": False}, {"sim": {"close_static_rad": 0.02}}):
+    for change in (
+        {"seed": 4},
+        {"k": 30},
+        {"placement": False},
+        {"flat_fraction": 0.0},
+        {"sim": {"close_static_rad": 0.02}},
+    ):
         with pytest.raises(InputError, match=shard_name(0)):
             run(
                 DatagenConfig(out=str(out), **{**TINY, **change}),
@@ -355,11 +361,13 @@ def test_committed_shards_stay_resumable_with_the_default_trial():
     assert meta["sim"] == SimParams.fast().as_dict()
     assert set(LATE_OPTIONS) <= set(meta["sim"])
     config = {k: v for k, v in meta["config"].items() if k not in ("sim",)}
-    assert "placement" not in config  # made at the fixed palm offsets: `--no-placement` resumes it
+    # made at the fixed palm offsets with no flat drops: `--no-placement --flat-fraction 0` resumes it
+    assert "placement" not in config and "flat_fraction" not in config
     n = max(shards) + 1
-    assert pending(DatagenConfig(out=str(data), shards=n, placement=False, **config), log=lambda m: None) == [
-        i for i in range(n) if i not in shards
-    ]
+    assert pending(
+        DatagenConfig(out=str(data), shards=n, placement=False, flat_fraction=0.0, **config),
+        log=lambda m: None,
+    ) == [i for i in range(n) if i not in shards]
     with pytest.raises(InputError, match=shard_name(min(shards))):  # placed labels never mix in
         pending(DatagenConfig(out=str(data), shards=n, **config), log=lambda m: None)
     with pytest.raises(InputError, match=f"{shard_name(min(shards))}.*--trial"):

@@ -41,6 +41,12 @@ def configure(parser: argparse.ArgumentParser) -> None:
         "the service's finger placement along the approach",
     )
     parser.add_argument(
+        "--flat-fraction",
+        type=float,
+        default=0.25,
+        help="share of objects dropped lying flat (0 for data/shards); the rest half upright, half at random",
+    )
+    parser.add_argument(
         "--ray", metavar="ADDRESS", help="run the shard tasks on a Ray cluster ('local' starts one)"
     )
     parser.add_argument("--card", action="store_true", help="write the dataset card from --out and exit")
@@ -97,6 +103,7 @@ def main(args: argparse.Namespace) -> int:
             objects=args.objects,
             gripper=args.gripper,
             placement=not args.no_placement,
+            flat_fraction=args.flat_fraction,
             sim=trial_overrides(args.trial),
         )
         signal.signal(signal.SIGTERM, _interrupt)  # `kill PID` stops as promptly as Ctrl-C

@@ -51,6 +51,7 @@ class DatagenConfig:
     max_kept: int = 8
     max_retries: int = 3
     placement: bool = True  # finger placement along the approach, as the service proposes
+    flat_fraction: float = 0.25  # objects dropped lying flat: the low ones placement makes graspable
     sim: dict = field(default_factory=dict)  # SimParams overrides
 
     def identity(self) -> dict:
@@ -67,6 +68,8 @@ class DatagenConfig:
             raise InputError("--objects must be all, train or test", field="objects")
         if self.candidates_per_shard < 1 or self.max_samples_per_shard < 1:
             raise InputError("candidates/samples per shard must be ≥ 1", field="candidates_per_shard")
+        if not 0.0 <= self.flat_fraction <= 0.5:
+            raise InputError("--flat-fraction must be between 0 and 0.5", field="flat_fraction")
 
 
 def code_version() -> str:
@@ -122,7 +125,7 @@ def _same_config(recorded: dict | None, cfg: DatagenConfig) -> bool:
     ``SimParams.fast()`` was when the shard was made."""
     if recorded is None:
         return False
-    recorded = {"placement": False, **recorded}  # shards made before placement had none
+    recorded = {"placement": False, "flat_fraction": 0.0, **recorded}  # older shards lack these
     mine = cfg.identity()
     return {k: v for k, v in recorded.items() if k != "sim"} == {k: v for k, v in mine.items() if k != "sim"}
 
@@ -152,7 +155,9 @@ def _fill_shard(index: int, cfg: DatagenConfig, version: str, world) -> tuple[in
 
     rng = np.random.default_rng([cfg.seed, index])
     pool = object_pool(cfg.objects)
-    settings = LabelSettings(k=cfg.k, max_kept=cfg.max_kept, placement=cfg.placement)
+    settings = LabelSettings(
+        k=cfg.k, max_kept=cfg.max_kept, placement=cfg.placement, flat_fraction=cfg.flat_fraction
+    )
     samples, n_cand, n_attempts, n_samples = [], 0, 0, 0
     times = {"setup": 0.0, "render": 0.0, "gen": 0.0, "collision": 0.0, "physics": 0.0}
     t0 = time.perf_counter()

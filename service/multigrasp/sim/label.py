@@ -49,6 +49,7 @@ class LabelSettings:
     k: int = 100  # GEN candidates per sample (k/2 points × 2 orientations); most collide
     max_kept: int = 8  # candidates labelled per sample (more poses beat more grasps per pose)
     placement: bool = True  # the service's finger placement: the palm depth per (candidate, type)
+    flat_fraction: float = 0.0  # share of objects dropped lying flat (place_object)
     voxel_size: float = 0.003
     intrinsics: camera.Intrinsics = field(default_factory=camera.Intrinsics)
     noise: camera.Noise = field(default_factory=camera.Noise)
@@ -58,6 +59,7 @@ class LabelSettings:
             "k": self.k,
             "max_kept": self.max_kept,
             "placement": self.placement,
+            "flat_fraction": self.flat_fraction,
             "voxel_size": self.voxel_size,
             "intrinsics": vars(self.intrinsics),
             "noise": vars(self.noise),
@@ -90,21 +92,30 @@ def choose_object(rng: np.random.Generator, pool: list[str], named_fraction: flo
     return str(blobs[rng.integers(len(blobs))])
 
 
+_AXIS_TO_Z = {
+    0: Rotation.from_euler("y", 90, degrees=True),
+    1: Rotation.from_euler("x", 90, degrees=True),
+    2: Rotation.identity(),
+}
+
+
 def place_object(
-    world: GraspWorld, inst: ObjectInstance, rng: np.random.Generator, upright_fraction: float = 0.5
+    world: GraspWorld,
+    inst: ObjectInstance,
+    rng: np.random.Generator,
+    upright_fraction: float = 0.5,
+    flat_fraction: float = 0.0,
 ) -> int:
     """Drop ``inst`` onto the plane near the origin and let it settle; its velocities are
-    zeroed so the snapshot is at rest. Half the time it starts upright (longest axis
-    vertical, random yaw) — it may still topple — otherwise in a uniformly random
-    orientation, so both tall and lying poses occur."""
+    zeroed so the snapshot is at rest. ``upright_fraction`` of the time it starts upright
+    (longest axis vertical, random yaw) — it may still topple — ``flat_fraction`` of the time
+    lying flat (shortest axis vertical, random yaw: the low objects whose grasps must not
+    touch the table), otherwise in a uniformly random orientation."""
     p = world.p
-    if rng.random() < upright_fraction:
-        axis = int(np.argmax(inst.model.extent))
-        to_z = {
-            0: Rotation.from_euler("y", 90, degrees=True),
-            1: Rotation.from_euler("x", 90, degrees=True),
-            2: Rotation.identity(),
-        }[axis]
+    r = rng.random()
+    if r < upright_fraction + flat_fraction:
+        pick = np.argmax if r < upright_fraction else np.argmin
+        to_z = _AXIS_TO_Z[int(pick(inst.model.extent))]
         quat = (Rotation.from_euler("z", rng.uniform(0, 2 * np.pi)) * to_z).as_quat()
     else:
         quat = Rotation.random(random_state=rng).as_quat()
@@ -160,7 +171,7 @@ def label_sample(
     t = {"setup": 0.0, "render": 0.0, "gen": 0.0, "collision": 0.0, "physics": 0.0}
     t0 = time.process_time()
     inst = sample_instance(object_id, rng)
-    body = place_object(world, inst, rng)
+    body = place_object(world, inst, rng, flat_fraction=settings.flat_fraction)
     target = np.array(world.p.getBasePositionAndOrientation(body)[0])
     t1 = time.process_time()
     t["setup"] = t1 - t0
