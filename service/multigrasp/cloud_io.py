@@ -137,18 +137,24 @@ def _ply_ascii(data: bytes, body: int, props: list[tuple[str, str]], n: int, fie
     return table[:, [names.index(a) for a in "xyz"]]
 
 
+def _binary_xyz(data: bytes, body: int, n: int, dtype: np.dtype, what: str, field: str) -> np.ndarray:
+    """x, y, z (n×3 float64) of ``n`` packed records of ``dtype`` starting at byte ``body``; a
+    file shorter than its header promises is an error saying by how much."""
+    need = n * dtype.itemsize
+    if len(data) - body < need:
+        raise InputError(
+            f"truncated: header promises {n} {what} ({need} bytes), file holds {len(data) - body}", field
+        )
+    rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
+    return np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+
+
 def _ply_binary(
     data: bytes, body: int, props: list[tuple[str, str]], n: int, big_endian: bool, field: str
 ) -> np.ndarray:
     end = ">" if big_endian else "<"
     dtype = np.dtype([(nm, end + t) for nm, t in props])
-    need = n * dtype.itemsize
-    if len(data) - body < need:
-        raise InputError(
-            f"truncated: header promises {n} vertices ({need} bytes), file holds {len(data) - body}", field
-        )
-    rec = np.frombuffer(data, dtype=dtype, count=n, offset=body)
-    return np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    return _binary_xyz(data, body, n, dtype, "vertices", field)
 
 
 def read_ply_bytes(
@@ -243,13 +249,7 @@ def _pcd_ascii(
 
 
 def _pcd_binary(data: bytes, body: int, npts: int, dtype: np.dtype, field: str) -> np.ndarray:
-    need = npts * dtype.itemsize
-    if len(data) - body < need:
-        raise InputError(
-            f"truncated: header promises {npts} points ({need} bytes), file holds {len(data) - body}", field
-        )
-    rec = np.frombuffer(data, dtype=dtype, count=npts, offset=body)
-    return np.stack([rec[a].astype(np.float64) for a in "xyz"], axis=1)
+    return _binary_xyz(data, body, npts, dtype, "points", field)
 
 
 def _pcd_viewpoint(values: list[str], field: str) -> np.ndarray:

@@ -34,10 +34,9 @@ Deterministic: DBSCAN defined this way has no randomness and no dependence on se
 and the point order is the assembled cloud's, itself a function of the request; the same
 request gives the same labels.
 
-Off by default: the issue makes it "on by default only if it measures better", and it did
-not: in the clearing table's ``5type+segments`` system (20 trials, the retrained hand-v2
-models, 2026-12-21) removal was 0.581 against 0.592 for plain 5type, inside each other's 95 %
-intervals, though multi-object picks fell from 3 to 0 (``bench/results/clear_table.json``).
+Off by default: it is on by default only once it measures better in the clearing benchmark,
+and it has not (the ``5type+segments`` system of ``bench/results/clear_table.json``; the
+figures are in ``docs/decisions.md``).
 """
 
 from __future__ import annotations

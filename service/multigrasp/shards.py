@@ -16,7 +16,7 @@ want the paper's strict rule keep rows where it is all False).
 Why atomic (temp file in the same directory + ``os.replace``): an interrupted run must
 never leave a half-written shard that a resume would mistake for a finished one.
 
-Why the points are stored as quantised deltas (``points_q``, since 2026-12-17): they are
+Why the points are stored as quantised deltas (``points_q``): they are
 ~90 % of a shard's bytes, and ``data/`` has a 60 MB budget. Float16 coordinates barely
 compress (their low bits are sensor noise); coordinates on a 2⁻¹² m (0.24 mm) grid, each
 sample's points sorted and stored as int16 differences from the previous point, column by
@@ -63,7 +63,7 @@ REQUIRED = {
     "labels": (np.int8, 2),
     "meta": (None, 0),
 }
-POINT_LAYOUTS = {  # one of these holds the points: compact (written since 2026-12-17) or float16
+POINT_LAYOUTS = {  # one of these holds the points: compact (what datagen writes) or float16 (older shards)
     "compact": {"points_q": (np.int16, 2), "point_origin": (np.int32, 2), "point_quantum": (np.float64, 0)},
     "float16": {"points": (np.float16, 2)},
 }
@@ -272,12 +272,10 @@ def off_support_samples(points: np.ndarray, offsets: np.ndarray, plane=SUPPORT_P
     """Boolean (S,): sample s's cloud lies below the support plane (median height <
     :data:`OFF_SUPPORT_M`), i.e. its object was not resting on the plane.
 
-    Why: in the datagen shards of 2026-12-14, 219 of 486 samples (1,716 of 3,460 candidates)
-    are objects that fell through the plane while settling and were photographed and
-    "grasped" ~9.4 m below it (cloud median z ≈ −9.4 m, velocity zeroed at the snapshot), so
-    each attempt grasps a free-falling object with no support to remove. Their crops look
-    like any other (the crop is in the gripper frame) but their labels follow other physics
-    (35 % positive against 59 % for resting objects): half the data was label noise. A
+    Why: an object that fell through the plane while settling is photographed and "grasped"
+    far below it with no support to remove, so its labels follow other physics; its crops look
+    like any other (the crop is in the gripper frame), so only its height gives it away
+    (``docs/decisions.md``, "Dataset card", has how many older shards held such samples). A
     resting object's table-cut cloud starts ≈ 0–1 cm above the plane."""
     n = np.asarray(plane[:3], float)
     h = points.astype(np.float64) @ n + float(plane[3])

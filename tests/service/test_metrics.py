@@ -103,7 +103,9 @@ def test_real_prometheus_scrapes_the_service(server, tmp_path):
             assert proc.poll() is None, (tmp_path / "prometheus.log").read_text(errors="replace")[-3000:]
             try:
                 targets = httpx.get(f"{api}/targets", timeout=10).json()["data"]["activeTargets"]
-                health = targets[0]["health"] if targets else None
+                # the config's other jobs (the fleet's replicas and balancer) have no hosts here
+                ours = [t for t in targets if t["scrapePool"] == job["job_name"]]
+                health = ours[0]["health"] if ours else None
                 if health == "up":
                     q = httpx.get(
                         f"{api}/query", params={"query": "multigrasp_model_ready"}, timeout=10

@@ -5,12 +5,10 @@
 Why shards as the unit of work: each shard is a pure function of (seed, shard index,
 settings) — its own ``numpy`` generator ``default_rng([seed, index])`` — so shards can be
 made in any order, by any worker, and a resume only has to list which files exist. On
-another CPU the objects, clouds and candidates come out bit-identical but about 1 % of the
-labels do not (measured 2026-12-17: 2 of 177 simulated attempts of data/shards shard 0): the
-physics of marginal grasps is chaotic, and last-bit differences (presumably from the math
-library's CPU-dispatched routines; not traced) are enough to flip them, as are 310 solver
-iterations instead of 300
-(bench/results/sim_convergence.json "chaos_floor"). The
+another CPU the objects, clouds and candidates come out bit-identical but a few labels do not
+(``docs/decisions.md``, "Labels across CPUs"): the physics of marginal grasps is chaotic, and
+last-bit differences are enough to flip them, as are a few more solver iterations
+(``bench/results/sim_convergence.json`` "chaos_floor"). The
 driver is the only writer (workers return the npz bytes), and writes are atomic, so an
 interrupted run leaves whole shards or nothing; a worker that crashes loses only the shard
 it was making, which is resubmitted (up to ``max_retries``).

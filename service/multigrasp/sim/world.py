@@ -81,8 +81,7 @@ class SimParams:
 
     @classmethod
     def fast_150(cls) -> SimParams:
-        """The trial the older dataset (``data/fast-150``, 2026-12-11 … 15; the shipped models'
-        training data) was made with: 150 iterations, teleported approach, kinematic finger
+        """The trial the older dataset (``data/fast-150``) was made with: 150 iterations, teleported approach, kinematic finger
         travel. Kept so that dataset can be regenerated and its labels re-measured; not
         converged (see the class docstring)."""
         return cls()

@@ -148,7 +148,7 @@ class ClearingScene:
 
 def split_objects(split: str) -> list[str]:
     """The object ids of ``split``: ``test`` for the benchmark's trials (objects the networks
-    never saw), ``train`` for collecting outcomes to fine-tune on (issue 20's loop)."""
+    never saw), ``train`` for collecting outcomes to fine-tune on (the outcomes loop)."""
     lists = load_split()
     if split not in ("train", "test"):
         raise InputError(f"unknown split {split!r}; choose train or test", field="split")
