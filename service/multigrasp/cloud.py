@@ -56,10 +56,12 @@ class SceneCloud:
     table_plane: np.ndarray | None
     counts: dict[str, int]
     target_mask: np.ndarray | None = None  # N bool, carried from per-input-point masks
-    # M×3 world: the support plane's inliers (within the table threshold of it), voxelised like
-    # the scene, kept aside when the table is removed — what a finger or palm may touch but
-    # must not pass through; empty when no table is used
-    table_points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    # the support plane's inliers as the frame gave them (all valid world points and which of
+    # them lie within the table threshold), kept aside when the table is removed; read through
+    # ``table_points``, which voxelises them only when something asks (a model that sees the table)
+    _table_source: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False)
+    _table_points: np.ndarray | None = field(default=None, repr=False)
+    voxel_size: float = 0.0
     # N bool: points GEN may sample (inside the table's extent under the auto workspace); None = all
     graspable: np.ndarray | None = None
     timings: dict[str, float] = field(default_factory=dict)
@@ -69,6 +71,21 @@ class SceneCloud:
 
     def __len__(self) -> int:
         return len(self.points)
+
+    @property
+    def table_points(self) -> np.ndarray:
+        """M×3 world: the support plane's inliers, voxelised like the scene — what a finger or
+        palm may touch but must not pass through; empty when no table is used. Made on first
+        use: most requests never need them, and a frame's table holds most of its points."""
+        if self._table_points is None:
+            if self._table_source is None:
+                self._table_points = np.zeros((0, 3))
+            else:
+                world, inlier = self._table_source
+                pts = world[inlier]
+                self._table_points = _voxelise(pts, np.zeros(len(pts), np.int64), None, self.voxel_size)[0]
+                self._table_source = None
+        return self._table_points
 
     def neighbours(self, index: np.ndarray, k: int, radius: float) -> tuple[np.ndarray, np.ndarray]:
         """(distances m×k, indices m×k) of the k nearest points closer than ``radius`` to
@@ -547,9 +564,7 @@ def assemble(
             "the world frame the camera poses give, in metres?)",
             "workspace",
         )
-    table_pts = (
-        _voxelise(world[inlier], cam_index[inlier], None, voxel_size)[0] if plane is not None else None
-    )
+    table_source = (world, inlier) if plane is not None else None
     world, cam_index = world[keep], cam_index[keep]
     mask = mask[keep] if mask is not None else None
     counts["after_table"] = len(world)
@@ -559,8 +574,8 @@ def assemble(
     counts["after_voxel"] = len(world)
     t3 = time.perf_counter()
     graspable = None
-    if auto_workspace and box is None and plane is not None and table_pts is not None and len(world):
-        cells = occupancy(table_pts) if table_cells is None else table_cells
+    if auto_workspace and box is None and table_source is not None and len(world):
+        cells = occupancy(table_source[0][table_source[1]]) if table_cells is None else table_cells
         graspable = _table_extent_mask(world, cells, plane)
         _report_extent(graspable, counts, warnings)
     t3b = time.perf_counter()
@@ -572,7 +587,8 @@ def assemble(
         counts=counts,
         target_mask=mask,
         warnings=warnings,
-        table_points=table_pts if table_pts is not None else np.zeros((0, 3)),
+        _table_source=table_source,
+        voxel_size=voxel_size,
         graspable=graspable,
     )
     if len(world):

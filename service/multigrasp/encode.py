@@ -170,8 +170,10 @@ def crop_points(scene, table_in_crop: bool) -> np.ndarray:
     inliers (``scene.table_points``) for a model trained with the table in its crops (its
     config's ``table_in_crop``), so the network can see where a close would meet the table.
     Training crops the shards' stored table points the same way (``train.dataset``)."""
+    if not table_in_crop:  # before reading table_points: they are voxelised on first use
+        return scene.points
     table = getattr(scene, "table_points", None)
-    if not table_in_crop or table is None or not len(table):
+    if table is None or not len(table):
         return scene.points
     return np.concatenate([scene.points, table])
 
