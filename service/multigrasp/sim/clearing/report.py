@@ -25,6 +25,7 @@ from scipy.stats import bootstrap
 
 from multigrasp.atomic import write_text
 from multigrasp.intervals import wilson
+from multigrasp.sim.clearing import breakdown
 
 # Paper Table II (real robot, 10 trials of 13 objects).
 PAPER = {
@@ -255,12 +256,28 @@ def _scene_line(check: dict) -> str:
     )
 
 
+def add_breakdown(summary: dict[str, dict], results: list[dict]) -> None:
+    """Per system in ``summary``: removal by size and starting top height, and the calibration
+    of its executed grasps (:mod:`multigrasp.sim.clearing.breakdown`); trials without their
+    recorded scene give no removal breakdown."""
+    tops: dict[str, list[float]] = {}
+    for r in results:
+        if r.get("scene") and r.get("scene_digest") and r["scene_digest"] not in tops:
+            tops[r["scene_digest"]] = breakdown.starting_tops(r["scene"])
+    for system, s in summary.items():
+        rs = [r for r in results if r["system"] == system]
+        if all(r.get("scene_digest") in tops for r in rs):
+            s["removal_breakdown"] = breakdown.removal_breakdown(rs, tops)
+        s["calibration"] = breakdown.calibration([a for r in rs for a in r["attempt_log"]])
+
+
 def write(out: str | Path, results: list[dict], meta: dict) -> dict:
     """report.md, report.json and attempts.jsonl under ``out`` (each written atomically);
     returns the summary."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     summary = summarise(results)
+    add_breakdown(summary, results)
     scenes = scene_check(results)
     write_text(
         out / "attempts.jsonl",
@@ -301,6 +318,8 @@ def write(out: str | Path, results: list[dict], meta: dict) -> dict:
         "## Failure analysis",
         "",
         details_markdown(summary),
+        "",
+        breakdown.breakdown_markdown(summary),
         "",
         "Paper, 5Type over its 10 trials: "
         + ", ".join(f"{t} {n}" for t, n in PAPER["5type"]["types_executed"].items())
