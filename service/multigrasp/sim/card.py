@@ -227,10 +227,10 @@ Positive rate by how high the object stands (its highest observed point above th
 Each sample: one object from the `pybullet_data` catalogue (`multigrasp.sim.objects`: the
 procedurally generated `random_urdfs` plus named household-like models and primitives),
 rescaled to small (2–6 cm) / medium (6–15 cm) / large (15–30 cm), mass = convex-part volume ×
-a log-uniform density of 150–1200 kg/m³, dropped on a plane (half the time starting upright)
+a log-uniform density of 150–1200 kg/m³, dropped on a plane (half the time starting upright{_flat_note(card)})
 and left to settle. Two 640×480 depth views 54° apart in azimuth (EGL renderer), with axial,
 lateral and dropout noise, merged by `multigrasp.cloud.assemble` with the table plane
-removed (3 mm voxels); `multigrasp.gen.generate` proposes 100 candidates; up to 8 are kept
+removed (3 mm voxels); `multigrasp.gen.generate` proposes 100 candidates{_placement_note(card)}; up to 8 are kept
 where at least one type's open hand is collision-free on its approach (the others are
 labelled 0 and flagged in `cand_collided`); each collision-free type is executed in PyBullet
 (under-actuated close, support plane removed, hold): 1 held, 0 dropped, −1 simulator failure.
@@ -245,6 +245,20 @@ marginal grasps, can come out differently — `multigrasp.sim.datagen`'s docstri
 
     {_command(card, shard_dir)}
 """
+
+
+def _flat_note(card: dict) -> str:
+    share = card.get("config", {}).get("flat_fraction", 0.0)
+    return f", {share:.0%} of the time lying flat" if share else ""
+
+
+def _placement_note(card: dict) -> str:
+    if not card.get("config", {}).get("placement", False):
+        return " at the paper's fixed palm offsets"
+    return (
+        ", each type's palm placed along the approach as the service places it (`multigrasp.placement`: "
+        "backed off where the closing hand would meet the table; the stored frames are the placed ones)"
+    )
 
 
 def _previous_note(card: dict) -> str:
