@@ -129,6 +129,16 @@ def from_failures(
     ).validated(len(names))
 
 
+def frame_cosines(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(m×p) cosine of the rotation angle between hand frames ``a`` (m×3×3) and ``b`` (p×3×3),
+    counting a 180° turn about the approach as the same frame: a hand closes the same way
+    turned over, so for "is this the same grasp" the closer of the two counts."""
+    # trace(Aᵀ B) = 1 + 2 cos θ; the frame turned 180° about z negates the x and y columns
+    same = np.einsum("mij,pij->mp", a[..., 2:], b[..., 2:])
+    other = np.einsum("mij,pij->mp", a[..., :2], b[..., :2])
+    return (same + np.abs(other) - 1.0) / 2.0
+
+
 def matches(positions: np.ndarray, rotations: np.ndarray, n_types: int, history: History) -> np.ndarray:
     """(k×n int) how many failures each (candidate, type) pair repeats: same type, candidate
     points within ``radius``, frames within ``angle_deg`` (up to a turn of 180° about the
@@ -138,12 +148,8 @@ def matches(positions: np.ndarray, rotations: np.ndarray, n_types: int, history:
     if k == 0 or len(history) == 0:
         return out
     near = np.linalg.norm(positions[:, None] - history.points[None], axis=-1) <= history.radius  # k×m
-    # trace(Rcᵀ Rf) = 1 + 2 cos θ; the frame turned 180° about z negates the x and y columns
-    same = np.einsum("kij,mij->km", rotations[..., 2:], history.rotations[..., 2:])
-    other = np.einsum("kij,mij->km", rotations[..., :2], history.rotations[..., :2])
-    trace = same + np.abs(other)  # max over the frame and its flip
     cos_limit = math.cos(math.radians(history.angle_deg))
-    aligned = (trace - 1.0) / 2.0 >= cos_limit - 1e-12
+    aligned = frame_cosines(rotations, history.rotations) >= cos_limit - 1e-12
     hit = near & aligned
     for t in np.unique(history.types):
         out[:, t] = hit[:, history.types == t].sum(axis=1)
@@ -174,6 +180,7 @@ __all__ = [
     "MAX_FAILURES",
     "History",
     "apply",
+    "frame_cosines",
     "from_failures",
     "matches",
 ]

@@ -51,6 +51,7 @@ from scipy.spatial import cKDTree
 
 from multigrasp.cloud import as_pose
 from multigrasp.errors import InputError
+from multigrasp.history import frame_cosines
 
 DEFAULT_RADIUS = 0.02  # m, between candidate points
 DEFAULT_ANGLE_DEG = 20.0  # between hand frames, modulo the 180° turn about the approach
@@ -129,11 +130,7 @@ def as_tool_frame(value: object, field: str = "tool_frame") -> np.ndarray:
 def frame_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """(m×p degrees) rotation angle between hand frames ``a`` (m×3×3) and ``b`` (p×3×3),
     counting a 180° turn about the approach as the same frame."""
-    # trace(Aᵀ B) = 1 + 2 cos θ; the flip about z negates the x and y columns
-    same = np.einsum("mij,pij->mp", a[..., 2:], b[..., 2:])
-    other = np.einsum("mij,pij->mp", a[..., :2], b[..., :2])
-    cos = np.clip((same + np.abs(other) - 1.0) / 2.0, -1.0, 1.0)
-    return np.degrees(np.arccos(cos))
+    return np.degrees(np.arccos(np.clip(frame_cosines(a, b), -1.0, 1.0)))
 
 
 def suppress(
