@@ -374,16 +374,26 @@ def test_sigterm_lets_in_flight_requests_finish(two_workers, scene):
         except httpx.HTTPError as exc:
             results.append(repr(exc))
 
-    threads = [threading.Thread(target=fire, daemon=True) for _ in range(4)]
     base = _in_flight(srv)  # the scrape itself, and whatever a SIGKILLed worker left in its gauge file
-    for t in threads:
-        t.start()
-    deadline = time.monotonic() + 300
     # all four inside the app: a connection merely accepted, its request not yet parsed, is
-    # closed by uvicorn's shutdown (not in flight) — waiting on accepted sockets raced
-    while _in_flight(srv) < base + 4:
-        assert time.monotonic() < deadline, "the four requests never were in flight together"
-        time.sleep(0.02)
+    # closed by uvicorn's shutdown (not in flight) — waiting on accepted sockets raced. A round
+    # whose requests finish before a scrape sees all four together is run again.
+    for _ in range(5):
+        threads = [threading.Thread(target=fire, daemon=True) for _ in range(4)]
+        for t in threads:
+            t.start()
+        deadline = time.monotonic() + 300
+        while _in_flight(srv) < base + 4 and not results:
+            assert time.monotonic() < deadline, "the four requests never were in flight together"
+            time.sleep(0.02)
+        if not results:
+            break
+        for t in threads:
+            t.join(300)
+        assert results == [200] * 4, results
+        results.clear()
+    else:
+        pytest.fail("in five rounds, the four requests never were in flight together")
     srv.proc.send_signal(signal.SIGTERM)
     for t in threads:
         t.join(120)
