@@ -54,7 +54,10 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -195,11 +198,11 @@ def run_level(
     }
 
 
-def shed_cost(
-    url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp: Path, seconds: float = 5.0
-) -> dict:
-    """Server CPU per shed request, alone: the bound held full by requests still sending their
-    bodies (nothing is being computed), 40 wrk connections hammering — every answer a 503."""
+@contextmanager
+def held_bound(url: str, body: bytes, ctype: str) -> Iterator[None]:
+    """The admission bound held full for the block: 10 requests admitted and still sending
+    their bodies (headers and one byte sent), so that every further request is shed and
+    nothing is computed."""
     from multigrasp.testing.metrics import metric_sum
 
     host, port = url.removeprefix("http://").split(":")
@@ -207,25 +210,38 @@ def shed_cost(
         f"POST /grasps HTTP/1.1\r\nHost: {host}\r\nContent-Type: {ctype}\r\nContent-Length: {len(body)}"
         "\r\nConnection: close\r\n\r\n"
     ).encode()
+
+    def in_flight() -> float:  # minus the scrape itself
+        return (
+            metric_sum(httpx.get(f"{url}/metrics", timeout=60).text, "multigrasp_http_requests_in_flight") - 1
+        )
+
     held = []
     try:
+        deadline = time.monotonic() + 60
+        while in_flight() > 0 and time.monotonic() < deadline:  # an earlier hold's requests let go
+            time.sleep(0.05)
         for _ in range(CONCURRENCY + MAX_QUEUE):
             sock = socket.create_connection((host, int(port)), timeout=120)
             sock.sendall(head + body[:1])
             held.append(sock)
-        deadline = time.monotonic() + 60
-        while True:
-            text = httpx.get(f"{url}/metrics", timeout=60).text
-            flying = metric_sum(text, "multigrasp_http_requests_in_flight")
-            if flying - 1 >= len(held) or time.monotonic() > deadline:
-                break
+        while in_flight() < len(held) and time.monotonic() < deadline + 60:
             time.sleep(0.05)
-        u0, s0 = proc_user_sys_s(pid)
-        r = run_level(url, pid, 40, seconds, body_path, ctype, tmp)
-        u1, s1 = proc_user_sys_s(pid)
+        yield
     finally:
         for sock in held:
             sock.close()
+
+
+def shed_cost(
+    url: str, pid: int, body: bytes, body_path: Path, ctype: str, tmp: Path, seconds: float = 5.0
+) -> dict:
+    """Server CPU per shed request, alone: the bound held full by requests still sending their
+    bodies (nothing is being computed), 40 wrk connections hammering — every answer a 503."""
+    with held_bound(url, body, ctype):
+        u0, s0 = proc_user_sys_s(pid)
+        r = run_level(url, pid, 40, seconds, body_path, ctype, tmp)
+        u1, s1 = proc_user_sys_s(pid)
     n = max(1, r["shed"])
     return {
         "clients": 40,
@@ -307,92 +323,395 @@ def bench_model(
         srv.stop()
 
 
-# A robot's client on a real network is still uploading when an early answer comes back; on
-# loopback the kernel's socket buffers swallow a whole 3.6 MB body at once and hide that. A
-# 64 KiB send buffer keeps the client uploading, as the network's bandwidth would.
-SNDBUF = [(socket.SOL_SOCKET, socket.SO_SNDBUF, 64 * 1024)]
+# --- raw clients -----------------------------------------------------------------------------
+# Client kinds as robot programs write them, each with its library's defaults: blocking httpx,
+# requests and curl (one process per request, its default ``Expect: 100-continue`` above 1 MiB),
+# an asyncio ``httpx.AsyncClient``, and the SDK's blocking and asyncio clients (which retry).
+RAW_KINDS = ("httpx", "httpx_async", "requests", "curl", "sdk", "sdk_async")
+# Bodies: the scene's points thinned to below what the kernel's socket buffers absorb at once,
+# the standard request, and 1280×720 organised clouds (NaN holes), one and two cameras — the
+# last larger than the default ``MULTIGRASP_SHED_LINGER_BYTES``.
+RAW_BODIES = ("small", "scene", "frame", "frames2")
+FRAME = (720, 1280)
 
 
-def raw_run(url: str, body: bytes, ctype: str, clients: int, seconds: float, sdk: bool) -> dict:
-    """``clients`` closed-loop threads posting ``body`` for ``seconds``: plain httpx clients
-    (each answer read as it comes: 200, a readable 503 with Retry-After, or a reset), or with
-    ``sdk`` the SDK's own request loop (retries with backoff, honouring Retry-After)."""
-    import threading
-    from collections import Counter
+def frame_cloud(points: np.ndarray, shape: tuple[int, int] = FRAME) -> np.ndarray:
+    """An organised H×W×3 float32 cloud as a depth camera's driver publishes it: the scene's
+    points in the first cells, NaN holes in the rest."""
+    grid = np.full((shape[0] * shape[1], 3), np.nan, np.float32)
+    n = min(len(points), len(grid))
+    grid[:n] = points[:n]
+    return grid.reshape(*shape, 3)
 
+
+def raw_body(name: str, k: int) -> tuple[bytes, str]:
+    """The multipart ``.npy`` body of one of :data:`RAW_BODIES`, as the SDK encodes it."""
+    from multigrasp_client.client import build_options, encode_request
+
+    scene = np.load(SCENE)
+    clouds = [scene["points_0"], scene["points_1"]]
+    poses = [scene["camera_pose_0"], scene["camera_pose_1"]]
+    if name == "small":
+        clouds = [c[::15] for c in clouds]
+    elif name == "frame":
+        clouds, poses = [frame_cloud(clouds[0])], poses[:1]
+    elif name == "frames2":
+        clouds = [frame_cloud(c) for c in clouds]
+    elif name != "scene":
+        raise ValueError(f"body: one of {RAW_BODIES}")
+    options = build_options(num_candidates=k, table=TABLE_PLANE, workspace=WORKSPACE, max_retries=0, seed=0)
+    req = httpx.Request("POST", "http://127.0.0.1/grasps", **encode_request(clouds, poses, options))
+    return req.read(), req.headers["content-type"]
+
+
+class Tally:
+    """Thread-safe outcome counts of one raw run."""
+
+    def __init__(self, keys: tuple[str, ...]):
+        from collections import Counter
+
+        self.counts: Counter[str] = Counter(dict.fromkeys(keys, 0))
+        self.errors: Counter[str] = Counter()
+        self.lock = threading.Lock()
+
+    def note(self, key: str, error: BaseException | None = None) -> None:
+        with self.lock:
+            self.counts[key] += 1
+            if error is not None:
+                self.errors[type(error).__name__] += 1
+
+    def answer(self, status: int, retry_after: str | None) -> None:
+        """A response that was read: a 200, a 503 with or without Retry-After, another status."""
+        if status == 503:
+            self.note("readable_503" if retry_after else "503_without_retry_after")
+        else:
+            self.note("served" if status == 200 else f"status_{status}")
+
+
+# What a connection reset looks like to each library: the answer never read.
+RESETS_HTTPX = (httpx.ReadError, httpx.WriteError, httpx.RemoteProtocolError)
+CURL_RESET_EXITS = {52: "empty reply", 55: "send failed", 56: "recv failed"}
+
+
+def _httpx_loop(url: str, body: bytes, ctype: str, end: float, tally: Tally) -> None:
+    with httpx.Client(timeout=120) as http:
+        while time.monotonic() < end:
+            try:
+                r = http.post(f"{url}/grasps", content=body, headers={"content-type": ctype})
+            except RESETS_HTTPX as exc:
+                tally.note("resets", exc)
+                continue
+            except httpx.HTTPError as exc:
+                tally.note("other_errors", exc)
+                continue
+            tally.answer(r.status_code, r.headers.get("retry-after"))
+
+
+def _requests_loop(url: str, body: bytes, ctype: str, end: float, tally: Tally) -> None:
+    import requests
+
+    with requests.Session() as http:
+        while time.monotonic() < end:
+            try:
+                r = http.post(f"{url}/grasps", data=body, headers={"content-type": ctype}, timeout=120)
+            except requests.Timeout as exc:
+                tally.note("other_errors", exc)
+                continue
+            except requests.ConnectionError as exc:
+                tally.note("resets", exc)
+                continue
+            tally.answer(r.status_code, r.headers.get("retry-after"))
+
+
+def _curl_loop(url: str, body_path: Path, ctype: str, end: float, tally: Tally) -> None:
+    cmd = ["curl", "-sS", "-o", "/dev/null", "--max-time", "120", "-w", "%{http_code} %header{retry-after}"]
+    cmd += ["-H", f"content-type: {ctype}", "--data-binary", f"@{body_path}", f"{url}/grasps"]
+    while time.monotonic() < end:
+        p = subprocess.run(cmd, capture_output=True, text=True, check=False)
+        if p.returncode != 0:
+            tally.note("resets" if p.returncode in CURL_RESET_EXITS else "other_errors")
+            tally.errors[f"curl_exit_{p.returncode}"] += 1
+            continue
+        status, _, retry = p.stdout.partition(" ")
+        tally.answer(int(status), retry.strip() or None)
+
+
+class _CountingTransport(httpx.HTTPTransport):
+    """The SDK's tries, counted below its retry loop: each try's 503 or reset."""
+
+    def __init__(self, tally: Tally):
+        super().__init__()
+        self.tally = tally
+
+    def handle_request(self, request: httpx.Request) -> httpx.Response:
+        try:
+            r = super().handle_request(request)
+        except RESETS_HTTPX as exc:
+            self.tally.note("try_resets", exc)
+            raise
+        self.tally.note("try_503" if r.status_code == 503 else "try_answered")
+        return r
+
+
+class _AsyncCountingTransport(httpx.AsyncHTTPTransport):
+    """:class:`_CountingTransport` for the asyncio SDK."""
+
+    def __init__(self, tally: Tally):
+        super().__init__()
+        self.tally = tally
+
+    async def handle_async_request(self, request: httpx.Request) -> httpx.Response:
+        try:
+            r = await super().handle_async_request(request)
+        except RESETS_HTTPX as exc:
+            self.tally.note("try_resets", exc)
+            raise
+        self.tally.note("try_503" if r.status_code == 503 else "try_answered")
+        return r
+
+
+def _sdk_loop(url: str, body: bytes, ctype: str, end: float, tally: Tally) -> None:
     from multigrasp_client import GraspClient
 
-    counts: Counter[str] = Counter({"served": 0} if sdk else {"served": 0, "readable_503": 0, "resets": 0})
-    lock = threading.Lock()
+    with GraspClient(url, timeout=120, retries=8) as client:
+        # the SDK's own client, with a transport that counts each try under the retry loop
+        client._http.close()
+        client._http = httpx.Client(
+            base_url=client.url,
+            headers=client._headers,
+            timeout=client._timeout,
+            transport=_CountingTransport(tally),
+        )
+        while time.monotonic() < end:
+            try:
+                client._send("POST", "/grasps", content=body, headers={"content-type": ctype})
+                tally.note("served")
+            except Exception as exc:  # noqa: BLE001 - what the SDK raised after its retries: counted
+                tally.note("sdk_gave_up", exc)
+
+
+async def _httpx_async_loop(url: str, body: bytes, ctype: str, end: float, tally: Tally) -> None:
+    async with httpx.AsyncClient(timeout=120) as http:
+        while time.monotonic() < end:
+            try:
+                r = await http.post(f"{url}/grasps", content=body, headers={"content-type": ctype})
+            except RESETS_HTTPX as exc:
+                tally.note("resets", exc)
+                continue
+            except httpx.HTTPError as exc:
+                tally.note("other_errors", exc)
+                continue
+            tally.answer(r.status_code, r.headers.get("retry-after"))
+
+
+async def _sdk_async_loop(url: str, body: bytes, ctype: str, end: float, tally: Tally) -> None:
+    from multigrasp_client import AsyncGraspClient
+
+    async with AsyncGraspClient(url, timeout=120, retries=8) as client:
+        await client._http.aclose()
+        client._http = httpx.AsyncClient(
+            base_url=client.url,
+            headers=client._headers,
+            timeout=client._timeout,
+            transport=_AsyncCountingTransport(tally),
+        )
+        while time.monotonic() < end:
+            try:
+                await client._send("POST", "/grasps", content=body, headers={"content-type": ctype})
+                tally.note("served")
+            except Exception as exc:  # noqa: BLE001 - what the SDK raised after its retries: counted
+                tally.note("sdk_gave_up", exc)
+
+
+def raw_run(
+    url: str, kind: str, body: bytes, body_path: Path, ctype: str, clients: int, seconds: float
+) -> dict:
+    """``clients`` closed-loop clients of one kind posting ``body`` for ``seconds`` (each
+    finishes the request it is in): what each answer came to — served, a readable 503 with
+    Retry-After, a reset (the answer never read) or another error; the SDK kinds count the
+    requests served after their retries and, per try, the 503s and resets they absorbed."""
+    import asyncio
+
+    sdk = kind.startswith("sdk")
+    tally = Tally(
+        ("served", "sdk_gave_up", "try_503", "try_resets")
+        if sdk
+        else ("served", "readable_503", "resets", "other_errors")
+    )
     end = time.monotonic() + seconds
-
-    def note(key: str) -> None:
-        with lock:
-            counts[key] += 1
-
-    def plain() -> None:
-        transport = httpx.HTTPTransport(socket_options=SNDBUF)
-        with httpx.Client(timeout=120, transport=transport) as http:
-            while time.monotonic() < end:
-                try:
-                    r = http.post(f"{url}/grasps", content=body, headers={"content-type": ctype})
-                except (httpx.ReadError, httpx.WriteError, httpx.RemoteProtocolError):
-                    note("resets")
-                    continue
-                except httpx.HTTPError:
-                    note("other_errors")
-                    continue
-                if r.status_code == 503:
-                    note("readable_503" if "retry-after" in r.headers else "503_without_retry_after")
-                else:
-                    note("served" if r.status_code == 200 else f"status_{r.status_code}")
-
-    def with_sdk() -> None:
-        with GraspClient(url, timeout=120, retries=8) as client:
-            while time.monotonic() < end:
-                try:
-                    client._send("POST", "/grasps", content=body, headers={"content-type": ctype})
-                    note("served")
-                except Exception:  # noqa: BLE001 - what the SDK raised after its retries: counted
-                    note("sdk_gave_up")
-
     t0 = time.monotonic()
-    threads = [threading.Thread(target=with_sdk if sdk else plain, daemon=True) for _ in range(clients)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
+    if kind.endswith("_async"):
+        loop_fn = _sdk_async_loop if sdk else _httpx_async_loop
+
+        async def all_clients() -> None:
+            await asyncio.gather(*(loop_fn(url, body, ctype, end, tally) for _ in range(clients)))
+
+        asyncio.run(all_clients())
+    else:
+        loops = {"httpx": _httpx_loop, "requests": _requests_loop, "sdk": _sdk_loop}
+        if kind == "curl":
+            args: tuple = (url, body_path, ctype, end, tally)
+            target: Any = _curl_loop
+        else:
+            args, target = (url, body, ctype, end, tally), loops[kind]
+        threads = [threading.Thread(target=target, args=args, daemon=True) for _ in range(clients)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
     wall = time.monotonic() - t0
-    out = {"client": "sdk" if sdk else "httpx", "clients": clients, "seconds": round(wall, 1), **counts}
-    out["served_per_s"] = round(counts["served"] / wall, 2)
-    if not sdk:
-        answered = counts["readable_503"] + counts["resets"]
-        out["readable_503_share"] = round(counts["readable_503"] / answered, 3) if answered else None
+    c = tally.counts
+    out: dict[str, Any] = {"kind": kind, "clients": clients, "seconds": round(wall, 1), **c}
+    out["served_per_s"] = round(c["served"] / wall, 2)
+    if sdk:
+        tries = c["try_503"] + c["try_resets"]
+        out["try_reset_share"] = round(c["try_resets"] / tries, 3) if tries else None
+    else:
+        shed = c["readable_503"] + c["resets"]
+        out["readable_503_share"] = round(c["readable_503"] / shed, 3) if shed else None
+    out["error_types"] = dict(tally.errors)
     return out
 
 
-def raw_clients(
-    model: Path, levels: list[float], seconds: float, k: int, tmp: Path, src: Path | None
+SHED_COST_KINDS = ("httpx", "httpx_async")
+
+
+def raw_shed_cost(
+    url: str,
+    pid: int,
+    body: bytes,
+    body_path: Path,
+    ctype: str,
+    kind: str,
+    clients: int = 20,
+    seconds: float = 4.0,
 ) -> dict:
-    """Plain httpx clients and the SDK at each multiple of the bound, one server for all."""
-    body, ctype = prepared_body(k)
-    srv = _server(model, tmp / "serve-raw.log", src)
+    """Server CPU per shed request for one client kind, alone: the bound held full (nothing
+    computed), ``clients`` closed-loop clients — every answer a 503 or a reset. (wrk cannot
+    measure a lingering shed: it starts its next request while the last body is still unsent.)"""
+    with held_bound(url, body, ctype):
+        idle0 = proc_cpu_s(pid)
+        time.sleep(2.0)
+        idle = (proc_cpu_s(pid) - idle0) / 2.0  # the held server's own ticking, not the sheds'
+        u0, s0 = proc_user_sys_s(pid)
+        r = raw_run(url, kind, body, body_path, ctype, clients, seconds)
+        u1, s1 = proc_user_sys_s(pid)
+    n = max(1, r["readable_503"] + r["resets"])
+    return {
+        "served": r["served"],  # 0 unless the hold let a request in
+        "error_types": r["error_types"],
+        "server_idle_cpu_s_per_s": round(idle, 3),
+        "server_cpu_us_per_shed_above_idle": round((u1 - u0 + s1 - s0 - idle * r["seconds"]) / n * 1e6, 1),
+        "clients": clients,
+        "seconds": r["seconds"],
+        "readable_503": r["readable_503"],
+        "resets": r["resets"],
+        "other_errors": r["other_errors"],
+        "shed_per_s": round(n / r["seconds"], 1),
+        "server_cpu_us_per_shed": round((u1 - u0 + s1 - s0) / n * 1e6, 1),
+        "server_user_us_per_shed": round((u1 - u0) / n * 1e6, 1),
+        "server_system_us_per_shed": round((s1 - s0) / n * 1e6, 1),
+    }
+
+
+def raw_clients(
+    model: Path,
+    codes: dict[str, tuple[Path | None, dict[str, str]]],
+    bodies: list[str],
+    levels: list[float],
+    kinds: list[str],
+    seconds: float,
+    k: int,
+    tmp: Path,
+) -> dict:
+    """Every client kind at each multiple of the bound, for each body, against one server of
+    each code (e.g. an older checkout and this one) started side by side; every cell runs on
+    each code in turn (which first alternates), so that the machine's load falls on both
+    alike. Before the cells, the server CPU per shed request of each code and body
+    (:func:`raw_shed_cost`)."""
+    servers = {
+        name: _server(model, tmp / f"serve-raw-{i}.log", src, env)
+        for i, (name, (src, env)) in enumerate(codes.items())
+    }
     try:
-        srv.wait_ready()
-        httpx.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=120)
-        runs = {}
-        for x in levels:
-            n = max(1, round(x * (CONCURRENCY + MAX_QUEUE)))
-            for sdk in (False, True):
-                cpu0 = proc_cpu_s(srv.proc.pid)
-                r = raw_run(srv.url, body, ctype, n, seconds, sdk)
-                r["server_cpu_s_per_s"] = round((proc_cpu_s(srv.proc.pid) - cpu0) / r["seconds"], 2)
-                runs[f"{x:g}x/{r['client']}"] = r
-                print(f"raw {x:g}x {r}", flush=True)
-                time.sleep(3)
-        return {"body_bytes": len(body), "runs": runs}
+        for srv in servers.values():
+            srv.wait_ready()
+        encoded = {b: raw_body(b, k) for b in bodies}
+        costs: dict[str, dict] = {}
+        for b, (body, ctype) in encoded.items():
+            body_path = tmp / f"raw-{b}.bin"
+            body_path.write_bytes(body)
+            for name, srv in servers.items():
+                r = httpx.post(
+                    f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=600
+                )
+                costs.setdefault(b, {})[name] = {"first_status": r.status_code}
+                for kind in SHED_COST_KINDS:
+                    costs[b][name][kind] = raw_shed_cost(srv.url, srv.proc.pid, body, body_path, ctype, kind)
+                print(f"shed cost {b:8s} {name:4s} {costs[b][name]}", flush=True)
+        runs: dict[str, dict] = {}
+        for b, (body, ctype) in encoded.items():
+            for x in levels:
+                n = max(1, round(x * (CONCURRENCY + MAX_QUEUE)))
+                for kind in kinds:
+                    cell = runs.setdefault(f"{b}/{x:g}x/{kind}", {})
+                    order = list(servers.items())
+                    if len(runs) % 2 == 0:  # every other cell the other code first: no order bias
+                        order.reverse()
+                    for name, srv in order:
+                        cpu0 = proc_cpu_s(srv.proc.pid)
+                        r = raw_run(srv.url, kind, body, tmp / f"raw-{b}.bin", ctype, n, seconds)
+                        r["server_cpu_s_per_s"] = round((proc_cpu_s(srv.proc.pid) - cpu0) / r["seconds"], 2)
+                        cell[name] = r
+                        print(_raw_row(f"{b}/{x:g}x/{kind}", name, r), flush=True)
+                        time.sleep(1)
+        return {
+            "body_bytes": {b: len(v[0]) for b, v in encoded.items()},
+            "shed_cost": costs,
+            "runs": runs,
+        }
     finally:
-        srv.stop()
+        for srv in servers.values():
+            srv.stop()
+
+
+def _raw_row(cell: str, code: str, r: dict) -> str:
+    if r["kind"].startswith("sdk"):
+        what = f"gave up {r['sdk_gave_up']:5d}  tries: 503 {r['try_503']:5d}  reset {r['try_resets']:5d}"
+    else:
+        what = f"503 {r['readable_503']:5d}  reset {r['resets']:5d}  other {r['other_errors']:3d}"
+    return (
+        f"{cell:28s} {code:4s} served {r['served_per_s']:6.2f}/s  {what}  "
+        f"server CPU {r['server_cpu_s_per_s']}/s  {r['error_types']}"
+    )
+
+
+def raw_table(res: dict) -> str:
+    """The human table of a raw run: one line per cell, the codes side by side."""
+    lines = []
+    for cell, by_code in res["runs"].items():
+        parts = []
+        for code, r in sorted(by_code.items(), reverse=True):  # old | new
+            if r["kind"].startswith("sdk"):
+                parts.append(
+                    f"{code}: {r['served_per_s']:5.2f}/s  tries 503/reset {r['try_503']}/{r['try_resets']}"
+                )
+            else:
+                parts.append(
+                    f"{code}: {r['served_per_s']:5.2f}/s  503 {r['readable_503']}  reset {r['resets']}"
+                    f"  other {r['other_errors']}"
+                )
+        lines.append(f"{cell:28s} " + "  |  ".join(parts))
+    for b, by_code in res["shed_cost"].items():
+        for kind in SHED_COST_KINDS:
+            parts = [
+                f"{c}: {v[kind]['server_cpu_us_per_shed']} µs/shed, 503 {v[kind]['readable_503']} "
+                f"reset {v[kind]['resets']}"
+                for c, v in by_code.items()
+                if kind in v
+            ]
+            lines.append(f"shed cost {b:8s} {kind:12s} " + "  |  ".join(parts))
+    return "\n".join(lines)
 
 
 def _server(model: Path, log: Path, src: Path | None, env: dict[str, str] | None = None) -> Any:
@@ -542,9 +861,25 @@ def main() -> int:
         "--tag", default="current", help="the key under `runs` in the results (e.g. before, after)"
     )
     ap.add_argument("--out", type=Path, default=RESULTS)
-    ap.add_argument("--raw", action="store_true", help="also the plain-httpx and SDK client runs")
+    ap.add_argument("--raw", action="store_true", help="also the raw-client and SDK runs")
     ap.add_argument("--raw-levels", default="3,8", help="multiples of the bound for --raw")
-    ap.add_argument("--raw-seconds", type=float, default=10.0, help="per --raw run")
+    ap.add_argument("--raw-seconds", type=float, default=8.0, help="per --raw run")
+    ap.add_argument("--raw-kinds", default=",".join(RAW_KINDS), help=f"comma list of {', '.join(RAW_KINDS)}")
+    ap.add_argument("--raw-bodies", default="scene", help=f"comma list of {', '.join(RAW_BODIES)}")
+    ap.add_argument(
+        "--beside",
+        type=Path,
+        help="with --raw: also serve the code of this checkout (labelled old; this one, or --src, is new), "
+        "every cell run on both in turn",
+    )
+    ap.add_argument(
+        "--raw-env",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="with --raw: a setting of the new code's server (e.g. MULTIGRASP_SHED_LINGER_BYTES=0), "
+        "named in its label",
+    )
     ap.add_argument("--memory", action="store_true", help="also the memory-amplification requests")
     args = ap.parse_args()
     if not args.levels:  # only the --raw / --memory parts
@@ -669,12 +1004,64 @@ def extras_only(args: argparse.Namespace) -> int:
             rows = memory_amplification(model, tmp, src, MEMORY_CASES)
             doc.setdefault("memory_amplification", {})[args.tag] = {**what, "cases": rows}
         if args.raw:
-            levels = [float(x) for x in args.raw_levels.split(",")]
-            res = raw_clients(model, levels, args.raw_seconds, args.k, tmp, src)
-            doc.setdefault("raw_clients", {})[args.tag] = {**what, **res}
+            res = extras_raw(args, model, src, tmp)
+            kept = doc.setdefault("raw_clients", {}).get(args.tag, {})
+            # cells of other bodies, and other codes' results in a cell, stay under this tag
+            res["body_bytes"] = {**kept.get("body_bytes", {}), **res["body_bytes"]}
+            for key in ("shed_cost", "runs"):
+                merged = dict(kept.get(key, {}))
+                for cell, by_code in res[key].items():
+                    merged[cell] = {**merged.get(cell, {}), **by_code}
+                res[key] = merged
+            res["codes"] = {**kept.get("codes", {}), **res["codes"]}
+            doc["raw_clients"][args.tag] = {**kept, **what, **res}
+            print(raw_table(doc["raw_clients"][args.tag]))
     args.out.write_text(json.dumps(doc, indent=1) + "\n")
     print(f"wrote {args.out} ({args.tag})")
     return 0
+
+
+def extras_raw(args: argparse.Namespace, model: Path, src: Path | None, tmp: Path) -> dict:
+    """``--raw``: the raw-client cells, on this code (or ``--src``) and on ``--beside``'s."""
+    kinds = [x for x in args.raw_kinds.split(",") if x]
+    bodies = [x for x in args.raw_bodies.split(",") if x]
+    if set(kinds) - set(RAW_KINDS) or set(bodies) - set(RAW_BODIES):
+        raise SystemExit(f"--raw-kinds: of {RAW_KINDS}; --raw-bodies: of {RAW_BODIES}")
+    env = dict(kv.split("=", 1) for kv in args.raw_env)
+    label = " ".join(["new", *(f"{k.removeprefix('MULTIGRASP_')}={v}" for k, v in env.items())])
+    codes: dict[str, tuple[Path | None, dict[str, str]]] = {label: (src, env)}
+    if args.beside:
+        codes = {"old": (args.beside.resolve(), {}), **codes}
+    res = raw_clients(
+        model,
+        codes,
+        bodies,
+        [float(x) for x in args.raw_levels.split(",")],
+        kinds,
+        args.raw_seconds,
+        args.k,
+        tmp,
+    )
+    res["codes"] = {name: _code_of(path or ROOT) for name, (path, _) in codes.items()}
+    res["clients"] = (
+        "closed loops, each client kind with its library's defaults (no socket options): blocking httpx, "
+        "requests and curl (one process per request; Expect: 100-continue above 1 MiB), httpx.AsyncClient, "
+        "and the SDK's GraspClient / AsyncGraspClient with retries=8"
+    )
+    return res
+
+
+def _code_of(path: Path) -> str:
+    """The commit of a checkout, and whether its tree differs from it."""
+
+    def git(*a: str) -> str:
+        return subprocess.run(
+            ["git", *a], cwd=path, capture_output=True, text=True, check=False
+        ).stdout.strip()
+
+    head = git("rev-parse", "--short", "HEAD") or "not a git checkout"
+    dirty = bool(git("status", "--porcelain", "--untracked-files=no", "service", "client"))
+    return f"{head}{' + working tree' if dirty else ''} ({path})"
 
 
 if __name__ == "__main__":

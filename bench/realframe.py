@@ -11,16 +11,23 @@ holes) and an unorganised one (the valid points, N×3 float32 ``.npy``); default
 
 Two services run at once, on free ports: ``multigrasp serve`` from ``--base`` (today's code,
 with its own shipped model) and from this tree, and every request goes to both back to back,
-so a busy neighbour slows both alike; ratios are base / new.
+so a busy neighbour slows both alike; ratios are base / new. A third series, ``new_all``, sends
+the same request to this tree with ``max_scored: 0`` (every feasible candidate scored, no
+scoring budget), so the budget's saving and its cost in quality are read off the same run.
 
 Per (frame, encoding, service): p50 of the server's stages (``timings_ms``: decode,
 preprocess and its steps, gen, filters, encode, score, serialise; ``server_total`` = decode +
 total + serialise), of the client's wall time and of the service's CPU time per request (all
 its threads: the figure a busy neighbour does not stretch); feasible/k (candidates with a feasible type over k;
 ``counts.feasible_candidates`` where the service reports it, else ``cropped_candidates``);
-distinct poses in the top 10 (greedy: a grasp is new when its contact point is ≥ 2 cm or its
-approach ≥ 20° from every one before it); top-10 grasps off the table (contact point outside
-the table's rectangle). Prints a table, writes ``bench/results/realframe.json``.
+distinct poses in the top 10 under the service's own rule (:func:`multigrasp.ranking.suppress`
+with the default :class:`~multigrasp.ranking.Suppression`: a grasp repeats an earlier one when
+their contact points lie within 2 cm *and* their whole hand frames within 20°, so the 90° turn
+about the approach at one point is a different grasp) and, beside it, distinct contact points
+(≥ 2 cm apart whatever the frame); the best probability and the mean probability of the top
+10; top-10 grasps off the table (contact point outside the table's rectangle); and, for a
+request whose top 10 holds fewer than 10 distinct poses, its counts (what ran short). Prints a
+table, writes ``bench/results/realframe.json``.
 """
 
 from __future__ import annotations
@@ -38,6 +45,7 @@ from pathlib import Path
 import numpy as np
 from _machine import cpu_name  # bench/ is on sys.path when run as a script
 from multigrasp.net import free_port
+from multigrasp.ranking import Suppression, suppress
 from multigrasp.testing.scenes import HD, VGA, render_frame
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -45,6 +53,9 @@ RESULTS = ROOT / "bench" / "results" / "realframe.json"
 STAGES = ("decode", "preprocess", "gen", "filters", "encode", "score", "serialise")
 # the preprocessing's own steps (cloud.assemble's timings), where the service reports them
 STEPS = ("merge_crop", "table", "voxel", "kdtree", "table_extent")
+ALL = {"max_scored": 0}  # this tree's options for scoring every feasible candidate (no budget)
+# the counts that say why a top 10 holds fewer than 10 distinct poses
+SHORT_COUNTS = ("feasible_candidates", "cropped_candidates", "scored", "not_scored_budget", "returned")
 ENV = {
     "OMP_WAIT_POLICY": "PASSIVE",
     "MALLOC_MMAP_THRESHOLD_": str(1 << 30),
@@ -142,14 +153,21 @@ def send(
     return r.json(), wall
 
 
-def distinct_poses(grasps: list[dict], radius: float = 0.02, angle_deg: float = 20.0) -> int:
-    kept: list[tuple[np.ndarray, np.ndarray]] = []
-    cos = np.cos(np.radians(angle_deg))
-    for g in grasps:
-        p, a = np.asarray(g["contact_point"]), np.asarray(g["approach"])
-        if all(np.linalg.norm(p - q) >= radius or a @ b < cos for q, b in kept):
-            kept.append((p, a))
-    return len(kept)
+def distinct_poses(grasps: list[dict], rule: Suppression | None = None) -> int:
+    """Grasps left when the list, in its order, is suppressed under ``rule`` (default: the
+    service's 2 cm / 20° of the whole hand frame): the service's one definition of "the same
+    grasp" (:func:`multigrasp.ranking.suppress`)."""
+    if not grasps:
+        return 0
+    points = np.array([g["contact_point"] for g in grasps], np.float64)
+    frames = np.array([np.c_[g["closing"], g["axis"], g["approach"]] for g in grasps], np.float64)
+    return len(suppress(points, frames, np.arange(len(grasps)), rule or Suppression(), len(grasps)))
+
+
+def distinct_points(grasps: list[dict], radius: float = 0.02) -> int:
+    """Distinct contact points (≥ ``radius`` apart, whatever the hand frame): the same
+    suppression with every frame counted as the same."""
+    return distinct_poses(grasps, Suppression(radius, 180.0))
 
 
 def off_table(grasps: list[dict], table_xy) -> int:
@@ -178,6 +196,14 @@ def summarise(rows: list[tuple[dict, float, float]], k: int, table_xy) -> dict:
     out["feasible_per_k"] = float(np.mean(feas)) / k
     top = [r["grasps"][:10] for r, _ in rows]
     out["distinct_in_top10"] = float(np.mean([distinct_poses(g) for g in top]))
+    out["distinct_points_in_top10"] = float(np.mean([distinct_points(g) for g in top]))
+    out["best_probability"] = float(np.mean([max((x["probability"] for x in g), default=0.0) for g in top]))
+    out["mean_top10_probability"] = float(np.mean([np.mean([x["probability"] for x in g]) for g in top if g]))
+    out["short_of_10"] = [  # what ran short where the top 10 is not 10 distinct poses
+        {key: r["counts"].get(key) for key in SHORT_COUNTS}
+        for r, _ in rows
+        if distinct_poses(r["grasps"][:10]) < 10
+    ]
     out["off_table_in_top10"] = float(np.mean([off_table(g, table_xy) for g in top]))
     out["top10_returned"] = float(np.mean([len(g) for g in top]))
     out["table_found"] = float(np.mean([r.get("checks", {}).get("table") == "found" for r, _ in rows]))
@@ -194,11 +220,17 @@ def run(args) -> dict:
         for s in servers.values():
             s.wait_ready()
         frames = {f"{c.width}x{c.height}": render_frame(c, seed=args.frame_seed) for c in (HD, VGA)}
+        # series → (service, options beyond the shared ones): today's code, this tree, this tree scoring all
+        series = {
+            "base": (servers["base"], {}),
+            "new": (servers["new"], {}),
+            "new_all": (servers["new"], ALL),
+        }
         results: dict = {}
         with httpx.Client(timeout=120) as client:
             for fname, frame in frames.items():
                 for enc, (entry, part, data, name) in bodies(frame).items():
-                    got: dict[str, list] = {s: [] for s in servers}
+                    got: dict[str, list] = {s: [] for s in series}
                     for seed in range(-1, args.requests):  # seed -1: one warm-up request per pair, not kept
                         options = {
                             "num_candidates": args.k,
@@ -206,15 +238,20 @@ def run(args) -> dict:
                             "seed": max(seed, 0),
                             "top_k": 10,
                         }
-                        for sname, s in servers.items():
+                        for sname, (s, extra) in series.items():
                             c0 = s.cpu_ms()
-                            body, wall = send(client, s.url, entry, part, data, name, options)
+                            body, wall = send(client, s.url, entry, part, data, name, options | extra)
                             if seed >= 0:
                                 got[sname].append((body, wall, s.cpu_ms() - c0))
                     res = {s: summarise(rows, args.k, frame.table_xy) for s, rows in got.items()}
                     res["ratio_base_over_new"] = {
                         key: res["base"][key] / res["new"][key]
                         for key in ("server_total", "preprocess", "decode", "client_wall", "server_cpu")
+                        if res["new"][key] > 0
+                    }
+                    res["ratio_new_all_over_new"] = {
+                        key: res["new_all"][key] / res["new"][key]
+                        for key in ("server_total", "score", "server_cpu")
                         if res["new"][key] > 0
                     }
                     res["ratio_new_over_base_feasible"] = res["new"]["feasible_per_k"] / max(
@@ -240,16 +277,37 @@ def frame_info(frame) -> dict:
 
 
 def print_row(fname: str, enc: str, res: dict) -> None:
-    b, n = res["base"], res["new"]
+    """One block per (frame, encoding): a line per series, then base / new."""
+    print(f"{fname} {enc}", flush=True)
+    for name in ("base", "new", "new_all"):
+        r = res[name]
+        print(
+            f"  {name:8s} total {r['server_total']:6.1f} ms  preprocess {r['preprocess']:6.1f}  "
+            f"decode {r['decode']:5.1f}  score {r['score']:5.1f} ({r['scored_crops']:3.0f} crops)  "
+            f"cpu {r['server_cpu']:6.1f}  feasible/k {r['feasible_per_k']:.3f}  "
+            f"distinct poses/10 {r['distinct_in_top10']:4.1f}  points/10 {r['distinct_points_in_top10']:4.1f}  "
+            f"best p {r['best_probability']:.3f}  mean top10 p {r['mean_top10_probability']:.3f}  "
+            f"off-table {r['off_table_in_top10']:.1f}",
+            flush=True,
+        )
+    ratio = res["ratio_base_over_new"]
     print(
-        f"{fname:9s} {enc:12s} total {b['server_total']:7.1f} → {n['server_total']:6.1f} ms "
-        f"(×{b['server_total'] / n['server_total']:.2f})  preprocess {b['preprocess']:6.1f} → {n['preprocess']:5.1f} "
-        f"(×{b['preprocess'] / max(n['preprocess'], 1e-9):.2f})  decode {b['decode']:5.1f} → {n['decode']:5.1f}  "
-        f"cpu {b['server_cpu']:6.1f} → {n['server_cpu']:6.1f}  "
-        f"feasible/k {b['feasible_per_k']:.3f} → {n['feasible_per_k']:.3f}  distinct/10 {b['distinct_in_top10']:.1f} → "
-        f"{n['distinct_in_top10']:.1f}  off-table {b['off_table_in_top10']:.1f} → {n['off_table_in_top10']:.1f}",
+        f"  base/new total ×{ratio.get('server_total', 0):.2f}  preprocess ×{ratio.get('preprocess', 0):.2f}  "
+        f"cpu ×{ratio.get('server_cpu', 0):.2f}",
         flush=True,
     )
+
+
+def background_jobs() -> list[str]:
+    """Other heavy jobs on the machine during the run (a data-generation job shares the cores)."""
+    import psutil
+
+    found = []
+    for proc in psutil.process_iter(["cmdline"]):
+        cmd = " ".join(proc.info.get("cmdline") or [])
+        if " datagen " in f" {cmd} " and "realframe" not in cmd:
+            found.append(cmd[:200])
+    return found
 
 
 def main() -> int:
@@ -260,8 +318,10 @@ def main() -> int:
     ap.add_argument("--base", default="/work/base", help="today's source tree (its service/ and models/)")
     ap.add_argument("--logs", default="/tmp/realframe-logs")
     ap.add_argument("--out", default=str(RESULTS))
+    ap.add_argument("--note", default="", help="what else ran on the machine, for the JSON")
     args = ap.parse_args()
     load0 = os.getloadavg()
+    jobs = background_jobs()
     t0 = time.perf_counter()
     out = run(args)
     out |= {
@@ -270,7 +330,10 @@ def main() -> int:
         "loadavg_before_after": [load0[0], os.getloadavg()[0]],
         "k": args.k,
         "requests": args.requests,
-        "options": "table auto, no workspace, max_retries 0, top_k 10, each tree's models/default.pt",
+        "options": "table auto, no workspace, max_retries 0, top_k 10, each tree's models/default.pt; "
+        "new_all: this tree with max_scored 0",
+        "background_jobs": jobs,
+        "note": args.note,
         "wall_s": time.perf_counter() - t0,
     }
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)

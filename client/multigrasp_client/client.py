@@ -157,6 +157,7 @@ def build_options(
     seed: int | None = None,
     voxel_size: float | None = None,
     auto_workspace: bool | None = None,
+    max_scored: int | None = None,
     obstacles: Sequence[Mapping[str, Any]] | None = None,
     failed_grasps: Sequence[Any] | None = None,
     history_radius: float | None = None,
@@ -173,7 +174,9 @@ def build_options(
     table as ``"auto"``, (a, b, c, d), or ``False`` / ``"none"`` / :data:`NO_TABLE` for "there is
     no table"); options left as None take the server's defaults (the table's is ``"auto"``).
     ``auto_workspace``: False grasps anywhere; the server's default (True) grasps only over the
-    table's extent when no ``workspace`` is given.
+    table's extent when no ``workspace`` is given. ``max_scored``: the scoring budget, at most
+    this many candidate crops scored per round (a spread of the feasible ones over the scene;
+    server default 64); 0 scores every feasible candidate.
 
     ``failed_grasps``: recent attempts that failed — :class:`Grasp` objects from earlier results,
     ``{"pose", "type"}`` mappings or ``(pose, type)`` pairs, world frame — so the service
@@ -201,6 +204,7 @@ def build_options(
         ("seed", seed),
         ("voxel_size", voxel_size),
         ("auto_workspace", auto_workspace),
+        ("max_scored", max_scored),
     ):
         if value is not None:
             out[name] = value
@@ -509,7 +513,7 @@ class GraspClient(_Base):
         :class:`DepthImage` or a :class:`PointCloud2` (or a ROS PointCloud2 message / dict).
         Options: ``workspace``, ``table`` (``"auto"``, a plane, or ``False`` / ``"none"``: no
         table), ``target_box``, ``target_mask``, ``num_candidates``, ``grasp_types``, ``top_k``,
-        ``min_probability``, ``max_retries``, ``seed``, ``voxel_size``, ``auto_workspace``, ``obstacles``, and beyond the
+        ``min_probability``, ``max_retries``, ``seed``, ``voxel_size``, ``auto_workspace``, ``max_scored``, ``obstacles``, and beyond the
         paper ``failed_grasps`` (+ ``history_radius``, ``history_angle_deg``, ``history_factor``),
         ``segments``, ``ranking`` (+ ``distinct_radius``, ``distinct_angle_deg``), ``approach`` and
         ``tool_frame``: see :func:`build_options`."""

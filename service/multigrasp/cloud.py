@@ -1,16 +1,19 @@
 """Cloud assembly: N camera clouds + poses → one validated, table-free world cloud.
 
 Order: every camera's valid points to the world (an organised cloud only its pixel lattice:
-:mod:`multigrasp.organised`) → the table, found on the *whole* cloud (a tight workspace never
-hides it) and cut, its inliers kept aside (``SceneCloud.table_points``) → the workspace crop →
-voxels → with no workspace given, the table's extent marks which points are graspable. The
-table and the crop are one compiled pass, so finding the table before cropping costs one RANSAC
-on a sample and nothing per point beyond that pass.
+:mod:`multigrasp.organised`; after the cut, every pixel that survives it) → the table, found on
+the *whole* cloud (a tight workspace never hides it) and cut, its inliers kept aside
+(``SceneCloud.table_points``) → the workspace crop → voxels → with no workspace given, the
+table's extent marks which points are graspable. The table and the crop are one compiled pass,
+so finding the table before cropping costs one RANSAC on a sample and nothing per point beyond
+that pass.
 
 Normals are *not* computed for the whole cloud. GEN only needs them on the neighbourhoods
 of its k/2 sampled points, so :meth:`SceneCloud.normals_at` estimates them there (PCA of
 the neighbours within the normal radius, ``_kernels.radius_normals``) and flips each toward
-a camera that saw the point, as GPD does.
+a camera that saw the point, as GPD does. A point of an organised cloud gets its normal from the
+pixel grid instead (the same ball, read from the pixels around the one it came from:
+:func:`multigrasp.organised.grid_normals`).
 """
 
 from __future__ import annotations
@@ -68,6 +71,10 @@ class SceneCloud:
     warnings: list[dict[str, str]] = field(default_factory=list)  # {"code", "message"}: what was assumed
     _tree: cKDTree | None = field(default=None, repr=False)
     _grid: tuple | None = field(default=None, repr=False)
+    # organised clouds: per point the flat pixel (of its camera's grid) of its voxel's first
+    # pixel, -1 where its camera is unorganised; per camera its frame (None: unorganised)
+    pixel_index: np.ndarray | None = None
+    pixel_frames: list[organised.PixelFrame | None] | None = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -141,9 +148,22 @@ class SceneCloud:
         if len(index) == 0:
             return np.zeros((0, 3))
         radius = min(radius, NORMAL_RADIUS)
-        cams = self.camera_positions[self.camera_index[index]]
-        sorted_pts, starts, dims, lo, cell, _ = self._normal_grid()
-        return _k.radius_normals(self.points, sorted_pts, starts, dims, lo, cell, index, radius, cams)
+        out = np.zeros((len(index), 3))
+        rest = np.ones(len(index), bool)  # the points no pixel grid answers for
+        if self.pixel_index is not None and self.pixel_frames is not None:
+            pix, cam = self.pixel_index[index], self.camera_index[index]
+            for c, frame in enumerate(self.pixel_frames):
+                on = (cam == c) & (pix >= 0) if frame is not None else None
+                if on is not None and on.any():
+                    out[on] = organised.grid_normals(frame, self.points[index[on]], pix[on], radius)
+                    rest &= ~on
+        if rest.any():
+            cams = self.camera_positions[self.camera_index[index[rest]]]
+            sorted_pts, starts, dims, lo, cell, _ = self._normal_grid()
+            out[rest] = _k.radius_normals(
+                self.points, sorted_pts, starts, dims, lo, cell, index[rest], radius, cams
+            )
+        return out
 
 
 # ---- validation ------------------------------------------------------------------------
@@ -536,8 +556,11 @@ def assemble(
     counted in ``counts["invalid_points"]``; a cloud with no valid point is an error.
 
     Organised clouds (a :class:`multigrasp.organised.GridCloud`, or an H×W×3 array) take the
-    pixel-grid fast path (:func:`multigrasp.organised.lattice`): only a lattice of pixels no
-    coarser than the voxel grid is transformed; the others take the unorganised path (every valid row).
+    pixel-grid fast path: the table is found and cut on a lattice of pixels no coarser than the
+    voxel grid (:func:`multigrasp.organised.lattice`), then every pixel above it and inside the
+    workspace is kept (:func:`multigrasp.organised.survivors`: the points the unorganised path
+    keeps), and their normals come from the pixel grid; the others take the unorganised path
+    (every valid row).
     """
     t0 = time.perf_counter()
     clouds, camera_poses = _as_inputs(clouds, camera_poses, masks)
@@ -551,7 +574,9 @@ def assemble(
     box = _as_workspace(workspace) if workspace is not None else None
     auto, plane = _table_option(table, cam_pos)
     table_cells = None  # the table's occupancy, where finding it measured it
-    world, cam_index, mask, counts = _to_world(arrays, grids, poses, mask_arrays, voxel_size, warnings)
+    world, cam_index, mask, counts, strides = _to_world(
+        arrays, grids, poses, mask_arrays, voxel_size, warnings
+    )
     t1 = time.perf_counter()
     if auto:  # on the whole cloud: a tight workspace never hides the table
         plane, table_cells = _find_table(world, cam_pos, table_threshold, seed, warnings)
@@ -565,12 +590,28 @@ def assemble(
             "workspace",
         )
     table_source = (world, inlier) if plane is not None else None
-    world, cam_index = world[keep], cam_index[keep]
-    mask = mask[keep] if mask is not None else None
+    frames, pixel = None, None
+    if any(g is not None for g in grids):  # what survives the table and the crop, at every pixel
+        inputs = (arrays, grids, poses, strides)
+        world, cam_index, mask, pixel, more_in_box = _survivors(
+            world, cam_index, mask, keep, inputs, mask_arrays, plane, table_threshold, box
+        )
+        counts["after_workspace"] = (
+            counts["points_in"] if box is None else counts["after_workspace"] + more_in_box
+        )
+        frames = [organised.PixelFrame.of(a, g, p) if g else None for a, g, p in zip(arrays, grids, poses)]
+    else:
+        world, cam_index = world[keep], cam_index[keep]
+        mask = mask[keep] if mask is not None else None
     counts["after_table"] = len(world)
     t2 = time.perf_counter()
 
-    world, cam_index, mask = _voxelise(world, cam_index, mask, voxel_size)
+    if pixel is not None:  # the voxel's first pixel rides along with its camera in one code
+        code = (pixel + 1) * len(poses) + cam_index
+        world, code, mask = _voxelise(world, code, mask, voxel_size)
+        cam_index, pixel = code % len(poses), code // len(poses) - 1
+    else:
+        world, cam_index, mask = _voxelise(world, cam_index, mask, voxel_size)
     counts["after_voxel"] = len(world)
     t3 = time.perf_counter()
     graspable = None
@@ -590,6 +631,8 @@ def assemble(
         _table_source=table_source,
         voxel_size=voxel_size,
         graspable=graspable,
+        pixel_index=pixel,
+        pixel_frames=frames,
     )
     if len(world):
         # the neighbour index, built now so its cost is accounted to assembly: the cell grid
@@ -693,22 +736,23 @@ def _to_world(
     mask_arrays: list[np.ndarray] | None,
     voxel_size: float,
     warnings: list,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, dict[str, int]]:
-    """(world points, camera index, mask, counts) of every camera's valid points: an organised
-    cloud's pixel lattice, or every valid row of an unorganised one."""
-    parts, cams, masks_kept = [], [], []
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, dict[str, int], list[int]]:
+    """(world points, camera index, mask, counts, lattice stride per camera (0: unorganised)) of
+    every camera's valid points: an organised cloud's pixel lattice, or every valid row of an
+    unorganised one."""
+    parts, cams, masks_kept, strides = [], [], [], []
     received = invalid = lattice_clouds = 0
     for i, (c, pose) in enumerate(zip(arrays, poses)):
         n = len(c)
         received += n
         if grids[i] is not None:
-            pts, index, bad, extent, _ = organised.lattice(c, grids[i], pose, voxel_size)
+            pts, index, bad, extent, stride = organised.lattice(c, grids[i], pose, voxel_size)
             if not len(pts) and bad < n:  # a sparse frame whose lattice misses every valid pixel
-                pts, index, bad, extent, _ = organised.lattice(c, grids[i], pose, 0.0)
+                pts, index, bad, extent, stride = organised.lattice(c, grids[i], pose, 0.0)
             keep: np.ndarray | None = index
             lattice_clouds += 1
         else:
-            keep = valid_rows(c)
+            keep, stride = valid_rows(c), 0
             bad = 0 if keep is None else n - int(keep.sum())
             if bad == n:
                 raise _no_valid_points(i, n)
@@ -718,6 +762,7 @@ def _to_world(
         _warn_invalid(i, bad, n, warnings)
         _check_units(i, extent)
         invalid += bad
+        strides.append(stride)
         parts.append(pts)
         cams.append(np.full(len(pts), i, np.int16))
         if mask_arrays is not None:
@@ -726,7 +771,45 @@ def _to_world(
     if lattice_clouds:
         counts["organised_clouds"] = lattice_clouds
     mask = np.concatenate(masks_kept) if mask_arrays is not None else None
-    return np.concatenate(parts), np.concatenate(cams), mask, counts
+    return np.concatenate(parts), np.concatenate(cams), mask, counts, strides
+
+
+def _survivors(
+    world: np.ndarray,
+    cam_index: np.ndarray,
+    mask: np.ndarray | None,
+    keep: np.ndarray,
+    inputs: tuple[list, list, list, list],
+    mask_arrays: list[np.ndarray] | None,
+    plane: np.ndarray | None,
+    threshold: float,
+    box: np.ndarray | None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray, int]:
+    """(world points, camera index, mask, flat pixel index (-1: unorganised camera), valid points
+    inside the workspace off the lattices (0 without a workspace)) of what survives the table
+    cut and the crop: an unorganised camera's kept points, and every surviving pixel of an
+    organised camera (:func:`multigrasp.organised.survivors`), so the filters see the same
+    scene either way."""
+    arrays, grids, poses, strides = inputs
+    parts, cams, masks, pixels = [], [], [], []
+    more_in_box = 0
+    for i, grid in enumerate(grids):
+        if grid is None:
+            sel = keep & (cam_index == i)
+            pts, pix = world[sel], np.full(int(sel.sum()), -1, np.int64)
+            m = mask[sel] if mask is not None else None
+        else:
+            pts, pix, off_lattice = organised.survivors(
+                arrays[i], grid, poses[i], plane, threshold, box, strides[i]
+            )
+            more_in_box += off_lattice
+            m = mask_arrays[i][pix] if mask_arrays is not None else None
+        parts.append(pts)
+        pixels.append(pix)
+        cams.append(np.full(len(pts), i, np.int64))
+        masks.append(m)
+    out_mask = np.concatenate(masks) if mask is not None else None
+    return np.concatenate(parts), np.concatenate(cams), out_mask, np.concatenate(pixels), more_in_box
 
 
 def _table_option(table, cam_pos: np.ndarray) -> tuple[bool, np.ndarray | None]:

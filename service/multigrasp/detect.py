@@ -9,6 +9,11 @@ over feasible (candidate, type) pairs. When nothing is feasible, or nothing scor
 ``min_probability``, it regenerates up to ``max_retries`` more times, doubling k, as the
 paper's real-robot run does (one loop: ``_rounds``).
 
+A scoring budget (``max_scored``) bounds EVAL's work: when more candidates are feasible than
+it allows, a seeded farthest-point spread of them over the scene is scored (one pose's rows
+together), so the ranked list still draws on every part of the scene while the network's cost
+stays fixed as k grows.
+
 Two options beyond the paper, both off unless asked for: ``segments`` (object-aware
 candidates: a filter after the paper's, :mod:`multigrasp.segments`) and ``history``
 (recent failures lower the scores of repeats, after EVAL and before ranking:
@@ -36,6 +41,10 @@ from multigrasp.gripper import GripperSpec, load_gripper
 
 Scorer = Callable[[np.ndarray], np.ndarray]
 
+# crops EVAL scores per round at most (0 / None: every feasible candidate); the measurements
+# behind the number: docs/decisions.md, "Scoring budget"
+DEFAULT_MAX_SCORED = 64
+
 
 @dataclass(frozen=True)
 class DetectOptions:
@@ -47,7 +56,8 @@ class DetectOptions:
     pose, then ``suppression`` between poses) or "per_type" (every feasible pair, the paper's
     list); ``approach``: a cone the approach must lie in (None = any); ``tool_frame``: the
     robot's TCP in the palm frame (None = the gripper spec's, else the palm frame itself):
-    :mod:`multigrasp.ranking`."""
+    :mod:`multigrasp.ranking`. ``max_scored``: at most this many crops scored per round, a
+    seeded spread of the feasible candidates when more are feasible (0 or None: all)."""
 
     num_candidates: int = 400
     grasp_types: Sequence[str] | None = None
@@ -71,6 +81,7 @@ class DetectOptions:
     placement: placement_mod.PlacementOptions | None = field(default_factory=placement_mod.PlacementOptions)
     table_in_crop: bool = False
     auto_workspace: bool = True  # no workspace given: grasp only over the table's extent (cloud.assemble)
+    max_scored: int | None = DEFAULT_MAX_SCORED
 
     def validated(self, spec: GripperSpec) -> DetectOptions:
         if not isinstance(self.num_candidates, (int, np.integer)) or not 2 <= self.num_candidates <= 20000:
@@ -83,6 +94,7 @@ class DetectOptions:
             raise InputError("must be an integer between 0 and 5", "max_retries")
         if not isinstance(self.n_points, (int, np.integer)) or not 1 <= self.n_points <= 65536:
             raise InputError("must be an integer between 1 and 65536", "n_points")
+        _check_budget(self.max_scored)
         if self.grasp_types is not None:
             unknown = [t for t in self.grasp_types if t not in spec.type_names]
             if unknown or len(self.grasp_types) == 0:
@@ -193,6 +205,18 @@ class DetectionResult:
         return len(self.proposal.candidates)
 
 
+def _check_budget(max_scored: object) -> None:
+    """``max_scored`` is None or an integer ≥ 0 (a bool is not a count)."""
+    if max_scored is None:
+        return
+    if (
+        isinstance(max_scored, (bool, np.bool_))
+        or not isinstance(max_scored, (int, np.integer))
+        or max_scored < 0
+    ):
+        raise InputError("must be an integer ≥ 0 (0 or null: score every feasible candidate)", "max_scored")
+
+
 def _feasible_sampled(mask: np.ndarray, placed: placement_mod.Placement | None) -> int:
     """How many sampled candidates still have a feasible type (rows of one candidate count once)."""
     rows = mask.any(axis=1)
@@ -216,6 +240,50 @@ def _apply_approach_cone(
         "after_approach_cone": int(feas.mask.sum()),
         "feasible_candidates": _feasible_sampled(feas.mask, placed),
     }
+
+
+def farthest_first(points: np.ndarray, count: int, seed: int) -> np.ndarray:
+    """Indices of ``count`` of ``points`` (m×3) in farthest-point order from a seeded start:
+    each next one the farthest from all chosen so far, so any prefix is spread over the points.
+    Points that coincide with a chosen one come last (their distance is 0)."""
+    n = len(points)
+    count = min(int(count), n)
+    order = np.empty(count, np.int64)
+    if count == 0:
+        return order
+    order[0] = np.random.default_rng(seed).integers(n)
+    dist = np.sum((points - points[order[0]]) ** 2, axis=1)
+    for i in range(1, count):
+        order[i] = int(np.argmax(dist))
+        np.minimum(dist, np.sum((points - points[order[i]]) ** 2, axis=1), out=dist)
+    return order
+
+
+def within_budget(
+    rows: np.ndarray,
+    cands: Candidates,
+    placed: placement_mod.Placement | None,
+    budget: int | None,
+    seed: int,
+) -> np.ndarray:
+    """The candidate ``rows`` (sorted) EVAL scores under a budget of ``budget`` crops: all of
+    them when they fit (or ``budget`` is 0 / None), else a farthest-point spread of their
+    *poses* over the scene (sampled points, seeded start), each pose with all the rows the
+    finger placement split it into, cut at ``budget`` rows.
+
+    Why a spread and not the first or a random ``budget``: scores are unknown before EVAL, and
+    good grasps cluster on objects, so covering every object and side keeps the best grasp and
+    a distinct top of the list; measured against scoring all in docs/decisions.md."""
+    rows = np.asarray(rows, np.int64)
+    if not budget or len(rows) <= budget:
+        return rows
+    pose = rows if placed is None else placed.source[rows]
+    poses, first, inverse = np.unique(pose, return_index=True, return_inverse=True)
+    order = farthest_first(cands.sampled_points[rows[first]], min(int(budget), len(poses)), seed)
+    rank = np.full(len(poses), len(poses), np.int64)
+    rank[order] = np.arange(len(order))
+    by_rank = np.argsort(rank[inverse.reshape(-1)], kind="stable")[: int(budget)]
+    return np.sort(rows[by_rank])
 
 
 def _propose_once(
@@ -247,8 +315,9 @@ def _propose_once(
         seg_counts["feasible_candidates"] = _feasible_sampled(feas.mask, placed)
     t2 = time.perf_counter()
     mask = feas.mask & type_mask[None]
-    wanted = np.flatnonzero(mask.any(axis=1))
-    # TF only where EVAL will look: the candidates with at least one feasible type
+    feasible_rows = np.flatnonzero(mask.any(axis=1))
+    # TF only where EVAL will look: the candidates with a feasible type, within the scoring budget
+    wanted = within_budget(feasible_rows, cands, placed, options.max_scored, seed)
     crops, valid = crop(
         crop_points(scene, options.table_in_crop), cands.subset(wanted), n_points=options.n_points, seed=seed
     )
@@ -258,6 +327,7 @@ def _propose_once(
     counts = {**feas.counts, **cone_counts, **seg_counts}
     counts["after_types"] = int(mask.sum())
     counts["cropped_candidates"] = len(crop_index)
+    counts["not_scored_budget"] = len(feasible_rows) - len(wanted)
     timings = {
         "gen_ms": (t1 - t0) * 1e3,  # includes normals_ms
         "normals_ms": gen_t.get("normals_ms", 0.0),
@@ -522,9 +592,24 @@ def warm_up(spec: GripperSpec | None = None) -> float:
     cloud, pose = warm_up_scene(side=60, box_points=600)  # small: the kernels, not the heap
     for table in ("auto", (0.0, 0.0, 1.0, 0.0)):  # the RANSAC table fit and the fused known-plane pass
         propose([cloud], [pose], DetectOptions(num_candidates=8, table=table, max_retries=0), spec)
-    grid = cloud[: 60 * 60].reshape(60, 60, 3)  # the table's points are a pixel grid: the organised path
+    # the table's points are a pixel grid: the organised path, in a depth camera's float32, with a
+    # raised patch so that something survives the table and GEN reads the grid's normals
+    grid = cloud[: 60 * 60].astype(np.float32).reshape(60, 60, 3)
+    grid[20:32, 20:32, 2] -= 0.05
     propose([grid], [pose], DetectOptions(num_candidates=8, max_retries=0), spec)
     return time.perf_counter() - t0
 
 
-__all__ = ["DetectOptions", "DetectionResult", "Grasp", "Proposal", "Scorer", "detect", "propose", "rank"]
+__all__ = [
+    "DEFAULT_MAX_SCORED",
+    "DetectOptions",
+    "DetectionResult",
+    "Grasp",
+    "Proposal",
+    "Scorer",
+    "detect",
+    "farthest_first",
+    "propose",
+    "rank",
+    "within_budget",
+]

@@ -169,7 +169,8 @@ def crop_points(scene, table_in_crop: bool) -> np.ndarray:
     """The points TF crops from an assembled scene: its points, plus the support plane's
     inliers (``scene.table_points``) for a model trained with the table in its crops (its
     config's ``table_in_crop``), so the network can see where a close would meet the table.
-    Training crops the shards' stored table points the same way (``train.dataset``)."""
+    Training crops the same points: a shard's stored table points, else ones synthesized from
+    the plane and the sample's cameras (``train.table_synth``)."""
     if not table_in_crop:  # before reading table_points: they are voxelised on first use
         return scene.points
     table = getattr(scene, "table_points", None)

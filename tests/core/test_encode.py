@@ -3,16 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import oracles
-import pytest
 from helpers.scenes import views
 from multigrasp.cloud import assemble
 from multigrasp.detect import DetectOptions, propose
 from multigrasp.encode import CROP_BOX, crop, crop_points
-from multigrasp.errors import InputError
 from multigrasp.gen import Candidates, generate
 from multigrasp.gripper import load_gripper
 from multigrasp.testing.scenes import DEFAULT_OBJECTS, TABLE_PLANE
@@ -140,14 +137,3 @@ def test_the_crop_holds_the_table_when_the_table_is_known_and_the_model_asks_for
         model = build_model(config, spec.n_types)
         save_model(path, model, type_names=spec.type_names, gripper_name=spec.name, gripper_hash=spec.hash)
         assert load_model(path, spec).card["config"]["table_in_crop"] is flag
-
-
-def test_training_crops_the_table_only_from_shards_that_store_it(tmp_path):
-    from multigrasp.train.dataset import load_dataset  # torch: heavy
-
-    shard = Path(__file__).parents[1] / "fixtures" / "shard-fixture.npz"
-    free = load_dataset(shard, 64, cache_dir=tmp_path, progress=False)
-    assert len(free.crops) > 0  # table-free crops: today's shards
-    with pytest.raises(InputError) as err:  # a table-in-crop model cannot be trained on them
-        load_dataset(shard, 64, cache_dir=tmp_path, progress=False, table_in_crop=True)
-    assert "table_points" in str(err.value) and err.value.field == "data"

@@ -12,12 +12,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from multigrasp.cloud import assemble
+from multigrasp import _kernels as _k
+from multigrasp.cloud import NORMAL_RADIUS, assemble
 from multigrasp.detect import DetectOptions, detect
 from multigrasp.gripper import load_gripper
 from multigrasp.organised import GridCloud, as_grid, grid_of, lattice, pixel_spacing, stride_for
 from multigrasp.service.decoding import depth_points
-from multigrasp.testing.scenes import Camera, render_frame
+from multigrasp.testing.scenes import Camera, frame_pose, render_frame
 
 MODEL = Path(__file__).resolve().parents[2] / "models" / "default.pt"
 # 640×480 at a 1280×720 camera's pixel pitch: the lattice keeps every 2nd pixel at 3 mm voxels
@@ -98,13 +99,13 @@ def test_an_organised_mask_follows_the_lattice(frame, encodings):
 
 def test_depth_png_organised_and_unorganised_clouds_give_grasps_of_the_same_quality(frame, encodings, scorer):
     """Depth PNG and organised cloud: the same points, so the same grasps exactly. The
-    unorganised cloud takes today's path on every point: feasible counts within 25 %, and the
-    same grasp types lead the list."""
+    unorganised cloud takes the other path (every point, radius normals): the same scene to
+    within the table plane's fit, feasible counts within 5 %, and the same grasp types lead."""
     spec = load_gripper()
     out = {}
     for name, cloud in encodings.items():
         runs = []
-        for seed in (0, 1):
+        for seed in (0, 1, 2):
             opts = DetectOptions(
                 seed=seed, num_candidates=400, max_retries=0, top_k=20, n_points=scorer.n_points
             )
@@ -115,9 +116,78 @@ def test_depth_png_organised_and_unorganised_clouds_give_grasps_of_the_same_qual
         assert [(g.candidate_index, g.type_index, g.probability) for g in a.grasps] == [
             (g.candidate_index, g.type_index, g.probability) for g in b.grasps
         ]
+    for a, b in zip(out["organised"], out["unorganised"]):
+        assert abs(a.counts["after_voxel"] - b.counts["after_voxel"]) <= 0.01 * b.counts["after_voxel"]
     feas = {n: sum(r.counts["feasible_candidates"] for r in runs) for n, runs in out.items()}
-    assert feas["organised"] > 0.2 * 800  # the frame has grasps at all
-    assert abs(feas["unorganised"] - feas["organised"]) <= 0.25 * feas["organised"]
+    assert feas["organised"] > 0.2 * 1200  # the frame has grasps at all
+    assert abs(feas["unorganised"] - feas["organised"]) <= 0.05 * feas["organised"]
     types = {n: Counter(g.type_name for r in runs for g in r.grasps) for n, runs in out.items()}
     lead = {n: {t for t, _ in c.most_common(2)} for n, c in types.items()}
     assert lead["organised"] == lead["unorganised"]
+    assert types["organised"].most_common(1)[0][0] == types["unorganised"].most_common(1)[0][0]
+
+
+@pytest.mark.parametrize("workspace", [None, ((-0.3, -0.25, -0.05), (0.3, 0.25, 0.4))])
+def test_with_one_plane_both_paths_give_the_filters_the_same_scene(frame, encodings, workspace):
+    """Given the same plane, an organised cloud and its unorganised copy give the same scene
+    point for point: the lattice only finds the table; what survives it is read at every pixel,
+    as the unorganised path reads it (a lattice alone keeps fewer voxels of surfaces seen at a
+    grazing angle, and GEN then samples another mix of an object's sides and tops)."""
+    plane = assemble([encodings["unorganised"]], [frame.pose], table="auto").table_plane
+    fast = assemble([encodings["organised"]], [frame.pose], table=plane, workspace=workspace)
+    slow = assemble([encodings["unorganised"]], [frame.pose], table=plane, workspace=workspace)
+    skip = {"points_received", "invalid_points", "organised_clouds"}
+    assert {k: v for k, v in fast.counts.items() if k not in skip} == {
+        k: v for k, v in slow.counts.items() if k not in skip
+    }
+    assert np.array_equal(fast.points, slow.points) and np.array_equal(fast.camera_index, slow.camera_index)
+    assert np.array_equal(fast.graspable, slow.graspable) if workspace is None else fast.graspable is None
+    # each scene point's pixel is one of the points its voxel averaged
+    flat = encodings["organised"].reshape(-1, 3).astype(np.float64)
+    seen = flat[fast.pixel_index] @ frame.pose[:3, :3].T + frame.pose[:3, 3]
+    assert np.all(np.abs(seen - fast.points) <= fast.voxel_size + 1e-9)
+
+
+def _angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    ok = (np.linalg.norm(a, axis=1) > 0) & (np.linalg.norm(b, axis=1) > 0)
+    return np.degrees(np.arccos(np.clip(np.abs(np.einsum("ij,ij->i", a[ok], b[ok])), 0.0, 1.0)))
+
+
+def test_grid_normals_agree_with_the_radius_normals_and_face_the_camera(frame, encodings):
+    """An organised scene's normals come from its pixel grid (the same 1 cm ball, read from the
+    pixels around each point's own): close to the cell grid's radius normals on the same
+    points, as often defined, and toward the camera."""
+    scene = assemble([encodings["organised"]], [frame.pose], table="auto")
+    assert scene.pixel_frames is not None and scene.pixel_index is not None
+    idx = np.random.default_rng(0).choice(np.flatnonzero(scene.graspable), 3000, replace=False)
+    grid = scene.normals_at(idx)
+    sorted_pts, starts, dims, lo, cell, _ = scene._normal_grid()
+    cams = scene.camera_positions[scene.camera_index[idx]]
+    radius = _k.radius_normals(scene.points, sorted_pts, starts, dims, lo, cell, idx, NORMAL_RADIUS, cams)
+    ang = _angles(grid, radius)
+    assert np.median(ang) < 2.0 and np.percentile(ang, 90) < 6.0
+    defined = np.linalg.norm(grid, axis=1) > 0
+    assert defined.mean() > 0.97 and abs(defined.mean() - (np.linalg.norm(radius, axis=1) > 0).mean()) < 0.02
+    assert np.allclose(np.linalg.norm(grid[defined], axis=1), 1.0)
+    view = cams - scene.points[idx]
+    assert np.all(np.einsum("ij,ij->i", grid[defined], view[defined]) >= 0)
+
+
+def test_a_mixed_scene_takes_each_cameras_normals_from_its_own_layout(frame, encodings):
+    """An organised camera beside an unorganised one: the first's points get grid normals, the
+    second's exactly the radius normals it would get alone."""
+    other = frame_pose(azimuth_deg=-60.0)
+    second = render_frame(CAMERA, seed=0, pose=other).points()
+    scene = assemble([encodings["organised"], second], [frame.pose, other], table="auto")
+    assert scene.pixel_frames[0] is not None and scene.pixel_frames[1] is None
+    assert np.all((scene.pixel_index >= 0) == (scene.camera_index == 0))
+    idx = np.flatnonzero(scene.camera_index == 1)[::7]
+    sorted_pts, starts, dims, lo, cell, _ = scene._normal_grid()
+    cams = scene.camera_positions[scene.camera_index[idx]]
+    want = _k.radius_normals(scene.points, sorted_pts, starts, dims, lo, cell, idx, NORMAL_RADIUS, cams)
+    assert np.array_equal(scene.normals_at(idx), want)
+    mine = np.flatnonzero(scene.camera_index == 0)[::7]
+    cams = scene.camera_positions[scene.camera_index[mine]]
+    radius = _k.radius_normals(scene.points, sorted_pts, starts, dims, lo, cell, mine, NORMAL_RADIUS, cams)
+    grid = scene.normals_at(mine)
+    assert not np.array_equal(grid, radius) and np.median(_angles(grid, radius)) < 2.0

@@ -152,7 +152,8 @@ def test_bad_ranking_options_name_the_field(options, field):
 
 # ---- detect on a rendered scene -------------------------------------------------------------------
 def _detect(**kw):
-    base = {"num_candidates": 300, "table": TABLE_PLANE, "top_k": 10, "seed": 2}
+    # every feasible candidate scored (no budget): these tests compare whole lists
+    base = {"num_candidates": 300, "table": TABLE_PLANE, "top_k": 10, "seed": 2, "max_scored": 0}
     return detect(CLOUDS, POSES, DetectOptions(**{**base, **kw}), SPEC, centred_scorer)
 
 
@@ -264,7 +265,7 @@ def test_the_plot_frames_the_grasps_not_stray_points(tmp_path):
 
 
 # ---- over HTTP and the SDK ---------------------------------------------------------------------------
-ASK = {"num_candidates": 200, "top_k": 10_000, "seed": 5}
+ASK = {"num_candidates": 200, "top_k": 10_000, "seed": 5, "max_scored": 0}  # whole lists: no budget
 
 
 def _post(server, body: dict) -> dict:

@@ -171,6 +171,7 @@ def test_over_http_segments_on_returns_no_grasp_that_holds_both_boxes(server, tw
 
     clouds, poses, scene = two_boxes  # the server assembles the same cloud: same table, same voxels
     ask = {"table": TABLE_PLANE, "num_candidates": 200, "top_k": 10000, "seed": 1, "ranking": "per_type"}
+    ask["max_scored"] = 0  # whole lists compared: every feasible candidate scored
     with GraspClient(server.url, timeout=120) as client:
         off = client.detect(clouds, poses, **ask).raw
         on = client.detect(clouds, poses, segments=True, **ask).raw

@@ -89,9 +89,13 @@ def key(body: dict) -> list[tuple]:
     return [(g["type"], g["candidate_index"], round(g["probability"], 6)) for g in body["grasps"]]
 
 
+# the scene the filters see: the same whichever path read the cloud
+SCENE_COUNTS = ("points_in", "after_workspace", "after_table", "after_voxel", "outside_table_extent")
+
+
 def same_counts(a: dict, b: dict) -> None:
     # organised_clouds: which path read the cloud; at this camera's pixel pitch the pixel-grid
-    # path keeps every pixel (3 mm voxels), so both give the same points and the same grasps
+    # path keeps every pixel (3 mm voxels), so both give the same points
     skip = {"points_received", "invalid_points", "organised_clouds"}
     assert {k: v for k, v in a.items() if k not in skip} == {k: v for k, v in b.items() if k not in skip}
 
@@ -104,7 +108,9 @@ def b64(data: bytes) -> str:
 def test_the_same_scene_in_every_encoding_gives_the_same_grasps(server, rendered, tmp_path):
     """Depth PNG (SDK multipart and JSON), float32 depth .npy in metres, PointCloud2 (LE float32
     multipart, JSON base64, BE float64 msgpack), organised .npy with NaN holes, .pcd/.ply with
-    NaN, flat .npy, JSON lists (valid points only) and JSON base64 with NaN: identical grasps."""
+    NaN, flat .npy, JSON lists (valid points only) and JSON base64 with NaN: the same scene, and
+    identical grasps among the encodings that keep the pixel grid and among those that do not
+    (the grid's normals come from neighbouring pixels, the others' from a radius search)."""
     pose, intr, cloud = rendered["pose"], rendered["intr"], rendered["cloud"]
     pose_json = pose.tolist()
     with GraspClient(server.url) as client:
@@ -185,12 +191,16 @@ def test_the_same_scene_in_every_encoding_gives_the_same_grasps(server, rendered
         r = post(server, **kw)
         assert r.status_code == 200, (name, r.text[:400])
         results[name] = r.json()
+    refs = {True: base.raw}  # organised encodings against the depth PNG, the others against their first
     for name, body in results.items():
-        assert key(body) == key(base.raw), name
-        for g, want in zip(body["grasps"], base.raw["grasps"]):
+        ref = refs.setdefault("organised_clouds" in body["counts"], body)
+        assert key(body) == key(ref), name
+        for g, want in zip(body["grasps"], ref["grasps"]):
             np.testing.assert_allclose(g["pose"]["matrix"], want["pose"]["matrix"], atol=1e-9, err_msg=name)
-        same_counts(body["counts"], base.counts)
+        same_counts(body["counts"], ref["counts"])
+        assert {k: body["counts"][k] for k in SCENE_COUNTS} == {k: base.counts[k] for k in SCENE_COUNTS}, name
         assert body["checks"] == base.raw["checks"], name
+    assert len(refs) == 2  # both paths were exercised
     # every encoding that carries the holes counts the same invalid points
     for name in (
         "sdk-flat-npy-with-nan",

@@ -56,6 +56,18 @@ def configure(parser: argparse.ArgumentParser) -> None:
         help="validation score for keeping the best epoch, LR plateaus and early stop",
     )
     parser.add_argument("--n-points", type=int, help="input points per crop (default: the config's)")
+    parser.add_argument(
+        "--table-in-crop",
+        action="store_true",
+        default=None,
+        help="crops hold the support plane's points too (the service then crops its table's inliers "
+        "for this model); shards without stored table points get them synthesized from the plane "
+        "and each sample's cameras (multigrasp.train.table_synth)",
+    )
+    parser.add_argument(
+        "--gripper",
+        help="gripper spec name or .toml path the shards were simulated with (default robotiq_3f)",
+    )
     parser.add_argument("--threads", type=int, help="torch CPU threads (default: every core)")
     parser.add_argument("--max-minutes", type=float, help="stop (and save the best epoch) after this long")
     parser.add_argument("--no-resume", action="store_true", help="ignore an existing checkpoint")
@@ -90,6 +102,8 @@ def main(args: argparse.Namespace) -> int:
         "dropout": args.dropout,
         "select": args.select,
         "n_points": args.n_points,
+        "table_in_crop": args.table_in_crop,
+        "gripper": args.gripper,
     }
     opts = TrainOptions(
         **{k: v for k, v in recipe.items() if v is not None},

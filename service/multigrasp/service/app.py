@@ -32,7 +32,7 @@ from multigrasp.service.engine import Subscriber
 from multigrasp.service.errors import add_exception_handlers
 from multigrasp.service.metrics import Metrics, multiprocess_dir
 from multigrasp.service.middleware import add_middleware
-from multigrasp.service.openapi import add_component_schemas
+from multigrasp.service.openapi import add_component_schemas, add_links
 from multigrasp.service.routes import grasps, model, ops, outcomes
 from multigrasp.service.settings import Settings, load_settings
 from multigrasp.service.state import ServiceState
@@ -85,6 +85,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(outcomes.TraceOrigin)  # outermost: whether the caller chose the request id
     # these routes read their bodies themselves (size limits, accepted shapes): schemas by hand
     add_component_schemas(app, schemas.GraspRequest, outcomes.OutcomeReport)
+    add_links(app)  # which response value feeds which route (OpenAPI links)
     return app
 
 

@@ -276,6 +276,7 @@ class Engine:
             min_probability=request.min_probability,
             max_retries=request.max_retries,
             seed=request.seed,
+            max_scored=request.max_scored,
             obstacles=[o.model_dump() for o in request.obstacles] or None,
             n_points=self.scorer.n_points,  # crop only as many points as the model reads
             # the table's points in the crop only for a model trained that way (its config)

@@ -21,6 +21,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
+from multigrasp.detect import DEFAULT_MAX_SCORED
+
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Vec4 = Annotated[list[float], Field(min_length=4, max_length=4)]
 Row4 = Annotated[list[float], Field(min_length=4, max_length=4)]
@@ -360,6 +362,15 @@ class GraspRequest(_Strict):
     )
     seed: int = Field(0, ge=0, le=2**32 - 1)
     voxel_size: float = Field(0.003, ge=0.0, le=0.05, description="voxel downsampling (m); 0 = off")
+    max_scored: int | None = Field(
+        DEFAULT_MAX_SCORED,
+        ge=0,
+        description="scoring budget: at most this many candidate crops go through the network per round; when "
+        "more are feasible, a seeded farthest-point spread of them over the scene is scored "
+        "(`counts.not_scored_budget` says how many were left out). 0 or null: score every feasible candidate "
+        "(the paper's protocol; the network time then grows with k)",
+        examples=[64],
+    )
     placement_margin: float = Field(
         0.002,
         ge=0.0,

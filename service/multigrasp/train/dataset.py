@@ -25,7 +25,13 @@ from .. import atomic, encode
 from ..errors import InputError
 from ..gen import Candidates
 from ..outcomes.examples import example_files, read_examples
-from ..shards import SUPPORT_PLANE, off_support_samples, shard_points  # the shard format: no PyBullet
+from ..shards import (  # the shard format: no PyBullet
+    SUPPORT_PLANE,
+    off_support_samples,
+    shard_index,
+    shard_points,
+)
+from . import table_synth
 
 CROP_VERSION = 4  # bump when the way crops are made changes (4: off-support samples dropped)
 SPLIT_FILE = Path(__file__).resolve().parent.parent / "sim" / "object_split.json"
@@ -117,21 +123,47 @@ def data_hash(paths: list[Path]) -> str:
     return h.hexdigest()[:16]
 
 
+@dataclass
+class _TableSource:
+    """Where a shard's samples get the support plane's points for table-in-crop crops: the
+    shard's own ``table_points`` when it stored them, else synthesized from the plane and the
+    sample's cameras (:func:`table_synth.synthesize_table`, seeded by the shard's seed, its
+    index and the sample, so a crop does not depend on which shards are loaded). A shard with
+    no support plane (objects in free space, not from the simulator) has no table."""
+
+    meta: dict
+    path: Path
+    camera_poses: np.ndarray  # S×C×4×4
+    plane: tuple | list | None
+    stored: tuple[np.ndarray, np.ndarray] | None
+
+    def points(self, s: int, cloud: np.ndarray, centres: np.ndarray) -> np.ndarray:
+        if self.stored is not None:
+            return self.stored[0][self.stored[1][s] : self.stored[1][s + 1]]
+        if self.plane is None:
+            return np.zeros((0, 3))
+        label = self.meta.get("label", {})
+        index = self.meta.get("shard", shard_index(self.path) or 0)
+        return table_synth.synthesize_table(
+            cloud,
+            self.camera_poses[s],
+            centres,
+            table_synth.DepthCamera.from_meta(self.meta),
+            plane=self.plane,
+            voxel_size=float(label.get("voxel_size", table_synth.DEFAULT_VOXEL_M)),
+            seed=np.random.SeedSequence([int(self.meta.get("seed", 0)), int(index), s]),
+        )
+
+
 def _crop_shard(path: Path, sample_base: int, n_points: int, table_in_crop: bool = False) -> dict:
     with np.load(path, allow_pickle=False) as z:
         meta = json.loads(str(z["meta"]))
         pts = shard_points(z).astype(np.float64)  # either point layout (multigrasp.shards)
         offs = z["point_offsets"]
-        table = None
-        if table_in_crop:  # the support plane's inliers per sample, as the service keeps them aside
-            if "table_points" not in z.files or "table_offsets" not in z.files:
-                raise InputError(
-                    f"the model's config crops with the table's points (table_in_crop) but shard {path} "
-                    "holds none: make the data with a datagen that stores each sample's support-plane "
-                    "inliers (table_points, table_offsets), or train with table_in_crop off",
-                    field="data",
-                )
-            table = (z["table_points"].astype(np.float64), z["table_offsets"])
+        stored = None
+        if table_in_crop and "table_points" in z.files and "table_offsets" in z.files:
+            stored = (z["table_points"].astype(np.float64), z["table_offsets"])  # a shard that kept them
+        poses = z["camera_poses"].astype(np.float64)
         obj = z["object_id"].astype(str)
         pos, rot = z["cand_positions"].astype(np.float64), z["cand_rotations"].astype(np.float64)
         cs, labels = z["cand_sample"].astype(np.int64), z["labels"].astype(np.int8)
@@ -140,13 +172,15 @@ def _crop_shard(path: Path, sample_base: int, n_points: int, table_in_crop: bool
             # filters remove such (candidate, type) pairs before scoring, so the network
             # should not spend capacity on them: they count as unlabelled (−1) for that type
             labels[z["cand_collided"].astype(bool)] = -1
+    plane = meta.get("support_plane", SUPPORT_PLANE if "sim" in meta else None)
+    table = _TableSource(meta, path, poses, plane, stored) if table_in_crop else None
     crops = np.zeros((len(labels), n_points, 3), np.float16)
     valid = np.zeros(len(labels), bool)
     for s in np.unique(cs):
         sel = np.nonzero(cs == s)[0]
         cloud = pts[offs[s] : offs[s + 1]]
         if table is not None:  # the same points TF crops at serving time (encode.crop_points)
-            cloud = np.concatenate([cloud, table[0][table[1][s] : table[1][s + 1]]])
+            cloud = np.concatenate([cloud, table.points(int(s), cloud, pos[sel])])
         # seed per cloud, so a candidate's crop does not depend on which shards are loaded
         got, ok = encode.crop(
             cloud,
@@ -156,7 +190,6 @@ def _crop_shard(path: Path, sample_base: int, n_points: int, table_in_crop: bool
         )
         crops[sel] = got.astype(np.float16)
         valid[sel] = ok
-    plane = meta.get("support_plane", SUPPORT_PLANE if "sim" in meta else None)
     # only simulator shards rest their objects on a plane (meta "sim"; a shard may name its
     # own "support_plane"); a hand-made shard of objects in free space is not filtered
     off = off_support_samples(pts, offs, plane) if plane is not None else np.zeros(len(offs) - 1, bool)
@@ -215,7 +248,7 @@ def load_dataset(
     paths = shard_paths(data, names)
     dhash = data_hash(paths)
     cache_dir = Path(cache_dir) if cache_dir else default_cache_dir() / "crop-cache"
-    table_tag = "-table" if table_in_crop else ""
+    table_tag = f"-table{table_synth.VERSION}" if table_in_crop else ""
     cache = cache_dir / f"crops-{dhash}-n{n_points}{table_tag}-v{CROP_VERSION}.npz"
     if cache.is_file():
         with np.load(cache, allow_pickle=False) as z:

@@ -57,6 +57,8 @@ class TrainOptions:
     balance: bool = False  # per-type class weights (off: the goal metric is accuracy)
     dropout: float | None = None  # override the config's dropout before the logits
     n_points: int | None = None  # override the config's input size (the service crops what the card says)
+    table_in_crop: bool | None = None  # override the config's: crops hold the support plane's points too
+    gripper: str | None = None  # the gripper spec the shards were simulated with (None: the default hand)
     select: str = "acc"  # validation score for model selection / LR plateau / early stop: acc | auc | acc+auc
     threads: int | None = None
     resume: bool = True
@@ -224,7 +226,7 @@ def train(opts: TrainOptions) -> dict:
     threads = opts.threads or os.cpu_count() or 1
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
-    spec = load_gripper()
+    spec = load_gripper(opts.gripper) if opts.gripper else load_gripper()
     cfg = _network_config(opts)
     ds, types, split = _training_data(opts, cfg, spec)
     model, warm = _build_model(opts, cfg, types, device)
@@ -281,6 +283,8 @@ def _network_config(opts: TrainOptions):
         cfg = dataclasses.replace(cfg, dropout=opts.dropout)
     if opts.n_points is not None:
         cfg = dataclasses.replace(cfg, n_points=opts.n_points)
+    if opts.table_in_crop is not None:
+        cfg = dataclasses.replace(cfg, table_in_crop=opts.table_in_crop)
     return cfg
 
 
@@ -339,7 +343,8 @@ def _resume(run: _Run) -> None:
     if not (run.opts.resume and run.ckpt_path.is_file()):
         return
     ck = torch.load(run.ckpt_path, map_location=run.device, weights_only=False)
-    if ck["dataset_hash"] == run.ds.hash and ck["options"]["config"] == run.opts.config:
+    same_crops = ck["options"].get("table_in_crop") == run.opts.table_in_crop
+    if ck["dataset_hash"] == run.ds.hash and ck["options"]["config"] == run.opts.config and same_crops:
         run.model.load_state_dict(ck["model"])
         run.optim.load_state_dict(ck["optim"])
         run.sched.load_state_dict(ck["sched"])
