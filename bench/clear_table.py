@@ -6,7 +6,7 @@
 
     # the issue-18 protocol: two seeds × 10 trials = 20 trials per system, one command
     .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10 --publish bench/results/clear_table
-    # more candidates (issue 18 item 4): the same trials at k = 1000, in its own run folder
+    # more candidates: the same trials at k = 1000, in its own run folder
     .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10 --k 1000 --out runs/clear/bench-k1000 \
         --results bench/results/clear_table_k1000.json
 
@@ -18,7 +18,7 @@ Starts one ``multigrasp serve`` per system model — ``models/default.pt`` (5typ
 ``removal_ci``: Wilson, removal pooled over trials; ``attempts_per_trial_ci``: seeded bootstrap
 over trials), plus multi-object picks, failures by cause and mean service latency;
 ``removal_comparison`` (and the report) says whether 5type's removal beats each other system
-beyond the intervals. ``5type+history`` and ``5type+segments`` (issue 18: the trial's failures
+beyond the intervals. ``5type+history`` and ``5type+segments`` (the trial's failures
 sent with each request; object-aware candidates) run on the 5-type model, on the same scenes.
 ``--seeds A,B`` runs each seed's ``--trials`` in ``OUT/seedA``, ``OUT/seedB`` (each resumable)
 and pools them; ``--k`` is the first round's number of candidates (the protocol doubles it

@@ -1,4 +1,4 @@
-"""Benchmark (issue 20, item 6): does fine-tuning on reported outcomes make clearing better?
+"""Benchmark: does fine-tuning on reported outcomes make clearing better?
 The loop end to end in simulation, every grasp and every outcome through the live service.
 
     .venv/bin/python bench/outcomes_loop.py [--train-trials 20] [--train-seed 100]
@@ -334,7 +334,7 @@ def main() -> int:
     ft = record["finetune"]
     out = {
         "note": (
-            "issue 20 item 6: outcomes of clearing trials on training-split objects, reported through the SDK "
+            "outcomes of clearing trials on training-split objects, reported through the SDK "
             "to a live service, exported and fine-tuned on; then the standard clearing trials on test-split "
             "objects with the base and the fine-tuned model (same seeds, same scenes). Rates with Wilson 95 % "
             "intervals (removal pooled over trials); verdict per rate: helped / hurt when the intervals do "

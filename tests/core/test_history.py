@@ -1,4 +1,4 @@
-"""Grasp history (issue 18): a recent failure lowers the same grasp's probability, nothing else.
+"""Grasp history: a recent failure lowers the same grasp's probability, nothing else.
 
 Pure tests of :mod:`multigrasp.history` on hand-made frames (the real gripper's palm offsets),
 then the same rule through the live service over HTTP (conftest's ``server``: a real model),

@@ -1,4 +1,4 @@
-"""Object-aware candidates (issue 18): DBSCAN segments of the table-free cloud, and the filter
+"""Object-aware candidates: DBSCAN segments of the table-free cloud, and the filter
 that rejects a (candidate, type) whose closing volume holds points of two objects.
 
 Real components: ray-cast depth views of two boxes on a table, the real assembly (table

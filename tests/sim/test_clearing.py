@@ -398,7 +398,7 @@ def test_a_resumed_run_keeps_only_trials_made_with_the_same_settings_model_and_s
     assert load_done(more_objects, {"5type": "A"}) == {}
 
 
-# ---- the systems beyond the paper (issue 18), briefly -------------------------------------------
+# ---- the systems beyond the paper, briefly ----------------------------------------------------
 def test_history_and_segments_systems_run_a_short_trial_through_the_live_service(server, tmp_path):
     """``5type+history`` sends the trial's failures so far with every request (the service echoes
     how many it read), ``5type+segments`` turns the segmentation on; both on the 5-type model,

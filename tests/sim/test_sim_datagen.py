@@ -301,9 +301,7 @@ def test_points_are_stored_compactly_and_older_float16_shards_read_and_convert_u
     new.write_bytes(old.read_bytes())
     size = new.stat().st_size
     assert compact_shard(new) and not compact_shard(new)  # the second call finds it compact
-    assert (
-        _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size
-    )  # 0.59 on the data/shards of 2026-12-17
+    assert _same(load_shard(new), reference[0]) and new.stat().st_size < 0.9 * size
     new_crops = load_dataset(new, 64, cache_dir=tmp_path / "cache", progress=False)
     assert np.array_equal(new_crops.labels, old_crops.labels) and len(new_crops) == len(old_crops) > 0
 
