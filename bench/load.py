@@ -56,7 +56,7 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -623,12 +623,15 @@ def raw_clients(
     seconds: float,
     k: int,
     tmp: Path,
-) -> dict:
+    shed_kinds: list[str],
+    save: Callable[[dict], None],
+) -> None:
     """Every client kind at each multiple of the bound, for each body, against one server of
     each code (e.g. an older checkout and this one) started side by side; every cell runs on
     each code in turn (which first alternates), so that the machine's load falls on both
-    alike. Before the cells, the server CPU per shed request of each code and body
-    (:func:`raw_shed_cost`)."""
+    alike. Before the cells, the server CPU per shed request of each code and body for the
+    ``shed_kinds`` (:func:`raw_shed_cost`). ``save`` gets the results so far after each
+    measurement, so that a run cut short keeps what it measured."""
     servers = {
         name: _server(model, tmp / f"serve-raw-{i}.log", src, env)
         for i, (name, (src, env)) in enumerate(codes.items())
@@ -638,6 +641,8 @@ def raw_clients(
             srv.wait_ready()
         encoded = {b: raw_body(b, k) for b in bodies}
         costs: dict[str, dict] = {}
+        runs: dict[str, dict] = {}
+        res = {"body_bytes": {b: len(v[0]) for b, v in encoded.items()}, "shed_cost": costs, "runs": runs}
         for b, (body, ctype) in encoded.items():
             body_path = tmp / f"raw-{b}.bin"
             body_path.write_bytes(body)
@@ -646,10 +651,10 @@ def raw_clients(
                     f"{srv.url}/grasps", content=body, headers={"content-type": ctype}, timeout=600
                 )
                 costs.setdefault(b, {})[name] = {"first_status": r.status_code}
-                for kind in SHED_COST_KINDS:
+                for kind in shed_kinds:
                     costs[b][name][kind] = raw_shed_cost(srv.url, srv.proc.pid, body, body_path, ctype, kind)
+                    save(res)
                 print(f"shed cost {b:8s} {name:4s} {costs[b][name]}", flush=True)
-        runs: dict[str, dict] = {}
         for b, (body, ctype) in encoded.items():
             for x in levels:
                 n = max(1, round(x * (CONCURRENCY + MAX_QUEUE)))
@@ -663,13 +668,9 @@ def raw_clients(
                         r = raw_run(srv.url, kind, body, tmp / f"raw-{b}.bin", ctype, n, seconds)
                         r["server_cpu_s_per_s"] = round((proc_cpu_s(srv.proc.pid) - cpu0) / r["seconds"], 2)
                         cell[name] = r
+                        save(res)
                         print(_raw_row(f"{b}/{x:g}x/{kind}", name, r), flush=True)
                         time.sleep(1)
-        return {
-            "body_bytes": {b: len(v[0]) for b, v in encoded.items()},
-            "shed_cost": costs,
-            "runs": runs,
-        }
     finally:
         for srv in servers.values():
             srv.stop()
@@ -867,6 +868,11 @@ def main() -> int:
     ap.add_argument("--raw-kinds", default=",".join(RAW_KINDS), help=f"comma list of {', '.join(RAW_KINDS)}")
     ap.add_argument("--raw-bodies", default="scene", help=f"comma list of {', '.join(RAW_BODIES)}")
     ap.add_argument(
+        "--raw-shed-kinds",
+        default=",".join(SHED_COST_KINDS),
+        help="client kinds of the shed-cost measurement before the --raw cells ('' for none)",
+    )
+    ap.add_argument(
         "--beside",
         type=Path,
         help="with --raw: also serve the code of this checkout (labelled old; this one, or --src, is new), "
@@ -1004,24 +1010,31 @@ def extras_only(args: argparse.Namespace) -> int:
             rows = memory_amplification(model, tmp, src, MEMORY_CASES)
             doc.setdefault("memory_amplification", {})[args.tag] = {**what, "cases": rows}
         if args.raw:
-            res = extras_raw(args, model, src, tmp)
-            kept = doc.setdefault("raw_clients", {}).get(args.tag, {})
-            # cells of other bodies, and other codes' results in a cell, stay under this tag
-            res["body_bytes"] = {**kept.get("body_bytes", {}), **res["body_bytes"]}
-            for key in ("shed_cost", "runs"):
-                merged = dict(kept.get(key, {}))
-                for cell, by_code in res[key].items():
-                    merged[cell] = {**merged.get(cell, {}), **by_code}
-                res[key] = merged
-            res["codes"] = {**kept.get("codes", {}), **res["codes"]}
-            doc["raw_clients"][args.tag] = {**kept, **what, **res}
+            extras_raw(args, model, src, tmp, lambda res: _save_raw(args.out, doc, args.tag, {**what, **res}))
             print(raw_table(doc["raw_clients"][args.tag]))
     args.out.write_text(json.dumps(doc, indent=1) + "\n")
     print(f"wrote {args.out} ({args.tag})")
     return 0
 
 
-def extras_raw(args: argparse.Namespace, model: Path, src: Path | None, tmp: Path) -> dict:
+def _save_raw(out: Path, doc: dict, tag: str, res: dict) -> None:
+    """Merge a raw run's results so far into ``doc`` under ``raw_clients.TAG`` and write it:
+    cells of other bodies, and other codes' results in a cell, stay."""
+    kept = doc.setdefault("raw_clients", {}).get(tag, {})
+    merged = {**kept, **res}
+    for key in ("body_bytes", "codes"):
+        merged[key] = {**kept.get(key, {}), **res.get(key, {})}
+    for key in ("shed_cost", "runs"):
+        merged[key] = dict(kept.get(key, {}))
+        for cell, by_code in res.get(key, {}).items():
+            merged[key][cell] = {**merged[key].get(cell, {}), **by_code}
+    doc["raw_clients"][tag] = merged
+    out.write_text(json.dumps(doc, indent=1) + "\n")
+
+
+def extras_raw(
+    args: argparse.Namespace, model: Path, src: Path | None, tmp: Path, save: Callable[[dict], None]
+) -> None:
     """``--raw``: the raw-client cells, on this code (or ``--src``) and on ``--beside``'s."""
     kinds = [x for x in args.raw_kinds.split(",") if x]
     bodies = [x for x in args.raw_bodies.split(",") if x]
@@ -1032,23 +1045,26 @@ def extras_raw(args: argparse.Namespace, model: Path, src: Path | None, tmp: Pat
     codes: dict[str, tuple[Path | None, dict[str, str]]] = {label: (src, env)}
     if args.beside:
         codes = {"old": (args.beside.resolve(), {}), **codes}
-    res = raw_clients(
-        model,
-        codes,
-        bodies,
-        [float(x) for x in args.raw_levels.split(",")],
-        kinds,
-        args.raw_seconds,
-        args.k,
-        tmp,
-    )
-    res["codes"] = {name: _code_of(path or ROOT) for name, (path, _) in codes.items()}
-    res["clients"] = (
+    about: dict[str, Any] = {"codes": {name: _code_of(path or ROOT) for name, (path, _) in codes.items()}}
+    about["clients"] = (
         "closed loops, each client kind with its library's defaults (no socket options): blocking httpx, "
         "requests and curl (one process per request; Expect: 100-continue above 1 MiB), httpx.AsyncClient, "
         "and the SDK's GraspClient / AsyncGraspClient with retries=8"
     )
-    return res
+    shed_kinds = [x for x in args.raw_shed_kinds.split(",") if x]
+    levels = [float(x) for x in args.raw_levels.split(",")]
+    raw_clients(
+        model,
+        codes,
+        bodies,
+        levels,
+        kinds,
+        args.raw_seconds,
+        args.k,
+        tmp,
+        shed_kinds,
+        lambda r: save({**about, **r}),
+    )
 
 
 def _code_of(path: Path) -> str:

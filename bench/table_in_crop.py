@@ -67,15 +67,30 @@ def fixed_shards(data: Path, n: int, work: Path) -> tuple[Path, list[Path]]:
 
 def train_one(variant: str, seed: int, folder: str, work: str, epochs: int, gripper: str) -> dict:
     """Train one variant in this (child) process; returns its card's summary and wall time."""
+    from multigrasp.network.io import read_model_file
+    from multigrasp.train.dataset import data_hash, shard_paths
+    from multigrasp.train.table_synth import VERSION
     from multigrasp.train.trainer import TrainOptions, train
 
     t0 = time.perf_counter()
+    out = Path(work) / f"{variant}-s{seed}.pt"
+    synth = VERSION if VARIANTS[variant] else None
+    if out.is_file():  # a finished model of exactly this run (data, epochs, crops) is not trained again
+        card = read_model_file(out)[1]
+        same = card["dataset_hash"] == data_hash(shard_paths(folder)) and card["trained_epochs"] == epochs
+        if same and card["config"]["table_in_crop"] is VARIANTS[variant] and card.get("table_synth") == synth:
+            return {
+                "model": str(out),
+                "minutes": None,
+                "reused": True,
+                **{k: card[k] for k in ("best_epoch", "history")},
+            }
     opts = TrainOptions(
         config="compact",
         split="object",
         seed=seed,
         data=folder,
-        out=str(Path(work) / f"{variant}-s{seed}.pt"),
+        out=str(out),
         epochs=epochs,
         patience=epochs + 1,  # same epochs for both: no early stop
         threads=1,
@@ -84,6 +99,7 @@ def train_one(variant: str, seed: int, folder: str, work: str, epochs: int, grip
         gripper=gripper,
         table_in_crop=VARIANTS[variant],
         cache_dir=str(Path(work) / "cache"),
+        extra={"table_synth": synth},  # which synthesized table points the crops held
     )
     card = train(opts)
     return {

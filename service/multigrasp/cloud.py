@@ -143,7 +143,10 @@ class SceneCloud:
         — fewer than 3 neighbours, or all on a line (a sparse silhouette) — the normal is
         zero, so it adds nothing to GEN's M = Σ n nᵀ (the camera direction, the obvious
         stand-in, is 90° off exactly at silhouettes). Computed only where asked: GEN needs
-        them on the neighbourhoods of its samples, not everywhere."""
+        them on the neighbourhoods of its samples, not everywhere. A point of an organised
+        camera takes the same ball from its frame's pixels (:func:`organised.grid_normals`: the
+        raw pixels, no cell grid); the others, and a frame whose focal length the grid does not
+        show, the cell grid's points (``_kernels.radius_normals``)."""
         index = np.asarray(index, dtype=np.int64)
         if len(index) == 0:
             return np.zeros((0, 3))
@@ -153,7 +156,7 @@ class SceneCloud:
         if self.pixel_index is not None and self.pixel_frames is not None:
             pix, cam = self.pixel_index[index], self.camera_index[index]
             for c, frame in enumerate(self.pixel_frames):
-                on = (cam == c) & (pix >= 0) if frame is not None else None
+                on = (cam == c) & (pix >= 0) if frame is not None and frame.focal > 0 else None
                 if on is not None and on.any():
                     out[on] = organised.grid_normals(frame, self.points[index[on]], pix[on], radius)
                     rest &= ~on

@@ -250,16 +250,18 @@ def _window_normals(pts, rows, cols, centres, focal, radius, samples):  # pragma
     """PCA normals (camera frame, toward the camera) at ``centres`` (m×3, camera frame) from the
     valid pixels of an H×W×3 grid in a window around pixel (``rows``, ``cols``) that lie within
     ``radius`` of the centre. The window's half-width is the radius in pixels at the centre's
-    depth (radius · focal / z); it is read every ``step`` pixels, at most ``samples`` a side of
-    the centre. Zero where undefined: fewer than 3 pixels, or all on a line (the radius normals'
-    rule)."""
+    depth (radius · focal / z; its distance from the origin where z ≤ 0, a cloud not in its
+    camera's frame); it is read every ``step`` pixels, at most ``samples`` a side of the centre,
+    so a point costs at most (2 · samples + 1)² reads whatever the window. Zero where undefined:
+    fewer than 3 pixels, or all on a line (the radius normals' rule)."""
     h, w = pts.shape[0], pts.shape[1]
     m = rows.shape[0]
     out = np.zeros((m, 3))
     r2 = radius * radius
     for i in range(m):
         qx, qy, qz = centres[i, 0], centres[i, 1], centres[i, 2]
-        half = int(np.ceil(radius * focal / max(qz, 1e-6)))
+        depth = qz if qz > 0 else np.sqrt(qx * qx + qy * qy + qz * qz)
+        half = int(min(np.ceil(radius * focal / max(depth, 1e-6)), h + w))
         step = max(1, (half + samples - 1) // samples)
         half = (half // step) * step
         n = 0.0

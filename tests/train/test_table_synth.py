@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from helpers.cli import run_cli
 from helpers.paths import FIXTURE_SHARD
 from helpers.scenes import box_points, sim_box
 from multigrasp.cloud import TABLE_THRESHOLD_M, assemble, look_at
@@ -160,3 +161,20 @@ def test_a_model_trained_with_the_table_in_its_crops_says_so_and_resumes_only_it
     free = train(TrainOptions(**(common | {"epochs": 2})))  # a resume would start at epoch 1 of 2
     assert free["config"]["table_in_crop"] is False and len(free["history"]) == 2
     assert free["history"][0] != card["history"][0]
+
+
+def test_the_train_command_takes_the_table_and_evaluate_crops_as_the_model_was_trained(tmp_path):
+    from multigrasp.network import load_model  # torch: heavy
+
+    out = tmp_path / "cli.pt"
+    env = {"MULTIGRASP_CACHE_DIR": str(tmp_path / "cache")}
+    args = ["--data", str(FIXTURE_SHARD), "--out", str(out), "--epochs", "1", "--split", "random"]
+    res = run_cli("train", *args, "--threads", "1", "--table-in-crop", "--gripper", "robotiq_3f", env=env)
+    assert res.returncode == 0, res.stderr
+    assert load_model(out).card["config"]["table_in_crop"] is True
+    res = run_cli("evaluate", str(out), "--data", str(FIXTURE_SHARD), "--split", "random", env=env)
+    assert res.returncode == 0, res.stderr
+    cached = sorted(p.name for p in (tmp_path / "cache" / "crop-cache").glob("*.npz"))
+    assert len(cached) == 1 and "-table" in cached[0]  # both crops with the table, from one cache
+    res = run_cli("train", *args, "--gripper", "no_such_hand", env=env)
+    assert res.returncode != 0 and "no_such_hand" in res.stderr

@@ -16,10 +16,13 @@ depth noise spreads a plane over, the same holes where the object shadows the pl
 
 What hides a pixel: the object's points, splatted into a per-camera depth buffer as discs of
 about one voxel (the cloud is voxelised, so neighbouring points are a voxel apart), are nearer
-along its ray than the plane; and any plane point whose vertical column holds an object point
-(the object's footprint): the shards lack the object's lowest points (those within the table
-threshold were cut with the table), so the depth buffer alone would leave a strip of plane
-visible under an object's near edges.
+along its ray than the plane; and any plane point whose vertical column holds the object (its
+footprint: its points projected onto the plane): the shards lack the object's lowest points
+(those within the table threshold were cut with the table), so the depth buffer alone would
+leave a strip of plane visible under an object's near edges. Both the silhouette in the depth
+buffer and the footprint are morphologically closed (gaps up to :data:`CLOSE_VOXELS` filled,
+the outline kept): datagen subsamples a large object's cloud to ``max_points``, which leaves
+holes wider than a voxel that the plane would otherwise show through.
 
 Only the plane within reach of a candidate's crop box is made (the rest is never cropped), and
 every random draw comes from the caller's seed.
