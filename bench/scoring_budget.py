@@ -13,7 +13,8 @@ rule (:func:`multigrasp.ranking.pose_conflicts`: 2 cm *and* 20° of the whole ha
 distinct contact points (≥ 2 cm apart), crops scored and the p50 of EVAL's time; and the
 difference of each quality figure from scoring all, paired by seed. Also the scorer's cost per
 crop at a few batch sizes (is a smaller batch dearer per crop?). Prints tables, writes
-``bench/results/scoring_budget.json``.
+``bench/results/scoring_budget.json``. Runs under the service's OpenMP and malloc settings
+(``multigrasp serve``'s ``CPU_ENV``), re-executing itself to get them.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 from _machine import cpu_name  # bench/ is on sys.path when run as a script
+from multigrasp.commands.serve import CPU_ENV
 from multigrasp.detect import DetectOptions, detect
 from multigrasp.gripper import load_gripper
 from multigrasp.network import load_model
@@ -162,6 +164,9 @@ def print_row(name: str, budget: int, r: dict) -> None:
 
 
 def main() -> int:
+    if any(os.environ.get(k) != v for k, v in CPU_ENV.items()):
+        # the service's OpenMP and malloc settings (read at process start), so EVAL costs what it does there
+        os.execve(sys.executable, [sys.executable, *sys.argv], {**os.environ, **CPU_ENV})
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--k", type=int, default=400)

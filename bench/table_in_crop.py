@@ -213,9 +213,20 @@ def compare(probs: dict, ds, test: np.ndarray, tops, clear, rng) -> dict:
             "difference": paired_interval(
                 probs["table_free"][rows, i], probs["table_in_crop"][rows, i], y[rows, i], groups[rows], rng
             ),
+            # held rate against the mean predicted probability, for the tightest pairs (sweep < 5 mm)
+            "within_5mm": _calibration(probs, y[:, i], rows & (clear[test, i] < 0.005), i),
         }
     out["fingertip_sweep_within_1cm"] = near
     return out
+
+
+def _calibration(probs: dict, y: np.ndarray, rows: np.ndarray, i: int) -> dict:
+    """n, the held rate and each variant's mean predicted probability over ``rows``."""
+    ok = rows & (y >= 0)
+    out = {"n": int(ok.sum()), "held_rate": float(y[ok].mean()) if ok.any() else float("nan")}
+    return out | {
+        f"mean_p_{v}": float(p[ok, i].mean()) if ok.any() else float("nan") for v, p in probs.items()
+    }
 
 
 def agreement(scenes: int, seed: int) -> dict:
@@ -287,9 +298,11 @@ def print_tables(res: dict) -> None:
         for t, c in cmp["fingertip_sweep_within_1cm"].items():
             a, b = c["table_free"], c["table_in_crop"]
             ci = c["difference"].get("acc_ci95", [np.nan, np.nan])
+            w = c["within_5mm"]
             print(
                 f"    {t:16s} n={c['n']:4d}  {a['acc']:.3f}/{a['auc']:.3f} → {b['acc']:.3f}/{b['auc']:.3f}"
-                f"   [{ci[0]:+.3f}, {ci[1]:+.3f}]"
+                f"   [{ci[0]:+.3f}, {ci[1]:+.3f}]   sweep < 5 mm: n={w['n']} held {w['held_rate']:.2f}, "
+                f"mean p {w['mean_p_table_free']:.2f} → {w['mean_p_table_in_crop']:.2f}"
             )
     ag = res.get("agreement")
     if ag:
@@ -346,7 +359,12 @@ def main(argv: list[str] | None = None) -> dict:
     res = {
         "benchmark": "table_in_crop",
         "cpu": cpu_name(),
-        "data": {"dir": args.data, "shards": len(shards), "first": shards[0].name, "last": shards[-1].name},
+        "data": {
+            "dir": os.path.relpath(args.data, ROOT),
+            "shards": len(shards),
+            "first": shards[0].name,
+            "last": shards[-1].name,
+        },
         "data_hash": ds.hash,
         "gripper": gripper,
         "config": "compact",

@@ -235,32 +235,36 @@ def test_a_full_bound_sheds_at_once_and_every_client_reads_the_503(loaded_server
         assert hold.release() == [200] * (CONCURRENCY + MAX_QUEUE)
 
 
-def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server):
+@pytest.mark.parametrize("upload", ["scene", "two_frames"])
+def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server, upload):
     """An asyncio client (``httpx.AsyncClient``) still uploading when the shed answer comes
     reads the 503 and its Retry-After, not a reset. Its transport drops whatever it has not
     read yet once a write fails, so a server that resets the connection under an upload (an
     early answer, then a close with body bytes unread) loses the 503 for it, where a
-    blocking client still reads it from the socket. Five such clients, four requests each,
-    on their kept-alive connections."""
+    blocking client still reads it from the socket. Uploads: the example scene (3.6 MB) and
+    two 1280×720 organised clouds (22 MB: the default linger size is the body limit, so
+    every upload the service would accept gets a readable 503). Five clients, two requests
+    each, on their kept-alive connections."""
     import asyncio
 
-    srv = loaded_server
-    scene = np.load(ROOT / "service" / "multigrasp" / "examples" / "scene.npz")  # a 3.6 MB upload
     from multigrasp_client.client import encode_request
 
-    req = httpx.Request(
-        "POST",
-        f"{srv.url}/grasps",
-        **encode_request(
-            [scene["points_0"], scene["points_1"]], [scene["camera_pose_0"], scene["camera_pose_1"]], OPTIONS
-        ),
-    )
+    srv = loaded_server
+    scene = np.load(ROOT / "service" / "multigrasp" / "examples" / "scene.npz")
+    clouds, poses = [scene["points_0"], scene["points_1"]], [scene["camera_pose_0"], scene["camera_pose_1"]]
+    held = httpx.Request("POST", f"{srv.url}/grasps", **encode_request(clouds, poses, OPTIONS))
+    if upload == "two_frames":  # the scene's points in 720×1280 grids, NaN holes in the rest
+        frames = [np.full((720 * 1280, 3), np.nan, np.float32) for _ in clouds]
+        for frame, cloud in zip(frames, clouds):
+            frame[: len(cloud)] = cloud
+        clouds = [f.reshape(720, 1280, 3) for f in frames]
+    req = httpx.Request("POST", f"{srv.url}/grasps", **encode_request(clouds, poses, OPTIONS))
     body, ctype = req.read(), req.headers["content-type"]
 
     async def client() -> list[tuple[int, str | None]]:
         async with httpx.AsyncClient(timeout=120) as http:
             answers = []
-            for _ in range(4):
+            for _ in range(2):
                 try:
                     r = await http.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype})
                     answers.append((r.status_code, r.headers.get("retry-after")))
@@ -271,9 +275,9 @@ def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server):
     async def clients() -> list[tuple[int, str | None]]:
         return [a for answers in await asyncio.gather(*(client() for _ in range(5))) for a in answers]
 
-    with AdmissionHold(srv.url, body, ctype, CONCURRENCY + MAX_QUEUE) as hold:
+    with AdmissionHold(srv.url, held.read(), held.headers["content-type"], CONCURRENCY + MAX_QUEUE) as hold:
         hold.wait_admitted(srv.url)
-        assert asyncio.run(clients()) == [(503, "1")] * 20
+        assert asyncio.run(clients()) == [(503, "1")] * 10, len(body)
         assert hold.release() == [200] * (CONCURRENCY + MAX_QUEUE)
 
 

@@ -1,11 +1,15 @@
-"""``max_scored`` over real HTTP (conftest's live ``server``, a real model) and through the SDK:
-the budget bounds the crops scored, ``0`` / null scores every feasible candidate, the default
-is reported in ``counts``, and a bad value is a 422 that names the field."""
+"""``max_scored`` over real HTTP (conftest's live ``server``, a real model), through the SDK and
+the ``multigrasp detect`` verb: the budget bounds the crops scored, ``0`` / null scores every
+feasible candidate, the default is reported in ``counts``, and a bad value is a 422 that names
+the field."""
 
 from __future__ import annotations
 
+import json
+
 import httpx
 import pytest
+from helpers.cli import run_cli, save_scene
 from helpers.server import json_request
 from multigrasp.detect import DEFAULT_MAX_SCORED
 from multigrasp_client import GraspClient
@@ -50,3 +54,16 @@ def test_the_sdk_sends_the_budget(server, scene):
         every = client.detect(scene["clouds"], scene["poses"], max_scored=0, **ASK)
     assert few.counts["scored"] <= 6 and len(few) > 0
     assert few.counts["scored"] + few.counts["not_scored_budget"] == every.counts["scored"]
+
+
+def test_the_detect_verb_sends_the_budget_and_reports_a_bad_one(server, scene, tmp_path):
+
+    path = save_scene(tmp_path / "scene.npz", scene)
+    out = tmp_path / "g.json"
+    args = ["detect", str(path), "--url", server.url, "--out", str(out), "--k", "300", "--seed", "1"]
+    r = run_cli(*args, "--max-scored", "6")
+    assert r.returncode == 0, r.stdout + r.stderr
+    counts = json.loads(out.read_text())["counts"]
+    assert counts["scored"] <= 6 < counts["scored"] + counts["not_scored_budget"]
+    bad = run_cli(*args, "--max-scored", "-2")
+    assert bad.returncode != 0 and "max_scored" in bad.stderr

@@ -177,4 +177,4 @@ def test_the_train_command_takes_the_table_and_evaluate_crops_as_the_model_was_t
     cached = sorted(p.name for p in (tmp_path / "cache" / "crop-cache").glob("*.npz"))
     assert len(cached) == 1 and "-table" in cached[0]  # both crops with the table, from one cache
     res = run_cli("train", *args, "--gripper", "no_such_hand", env=env)
-    assert res.returncode != 0 and "no_such_hand" in res.stderr
+    assert res.returncode == 2 and "no_such_hand" in res.stderr and "Traceback" not in res.stderr

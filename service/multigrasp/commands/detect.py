@@ -69,6 +69,13 @@ def configure(parser: argparse.ArgumentParser) -> None:
         help="metres per depth unit (default 0.001 for 16-bit images, 1 for float)",
     )
     parser.add_argument("--k", type=int, default=None, help="num_candidates (server default 400)")
+    parser.add_argument(
+        "--max-scored",
+        type=int,
+        default=None,
+        help="scoring budget: at most this many candidate crops scored per round, a spread of the feasible "
+        "ones (server default 64; 0: every feasible candidate)",
+    )
     parser.add_argument("--top-k", type=int, default=10)
     parser.add_argument("--types", nargs="+", help="grasp types to consider (default all)")
     parser.add_argument(
@@ -267,6 +274,7 @@ def main(args: argparse.Namespace) -> int:
         "top_k": args.top_k,
         "seed": args.seed,
         "num_candidates": args.k,
+        "max_scored": args.max_scored,
         "grasp_types": args.types,
         "table": _table(args.table),
         "workspace": None if args.workspace is None else (args.workspace[:3], args.workspace[3:]),

@@ -93,15 +93,19 @@ class Shedder:
     admitted requests. So the answer comes from the counter, and shed requests get no access
     line each (a summary line every ``log_every_s``) but are counted in the metrics.
 
-    Why not simply close: a client still uploading when the answer arrives (httpx, requests,
-    curl without ``Expect``) gets a connection reset instead of the 503 if the server closes
-    with unread body bytes. So when the upload's ``Content-Length`` is at most
-    ``shed_linger_bytes`` the 503 is sent on a kept-alive connection: the HTTP parser skips the rest
-    of the body in place (no copy, no app code) and the client reads the 503 once its upload
-    is done, then may retry on the same connection. A chunked or larger upload, and a client
-    waiting on ``Expect: 100-continue`` (it sends no body after a 503), get ``Connection:
-    close`` at once, as the bounded cost. Not ready, wrong key and everything else go on to
-    the app, which answers them as always."""
+    Why not simply close: closing with body bytes unread makes the kernel reset the
+    connection under a client that is still uploading. A blocking client (httpx.Client,
+    requests, curl) still reads the 503 from its socket after the failed write, but a client
+    on asyncio (``httpx.AsyncClient``, the SDK's ``AsyncGraspClient``) does not: its transport
+    closes on the write error and drops the answer it has not read. So when the upload's
+    ``Content-Length`` is at most the linger size (``shed_linger_bytes``, by default
+    ``max_body_bytes``: every upload the service would accept) the 503 is sent on a
+    kept-alive connection: the HTTP parser skips the rest of the body in place (no copy, no
+    app code) and the client reads the 503 once its upload is done, then may retry on the
+    same connection. The cost is receiving the upload, which the client's link bounds. A
+    chunked or larger upload, and a client waiting on ``Expect: 100-continue`` (it sends no
+    body after a 503), get ``Connection: close`` at once. Not ready, wrong key and everything
+    else go on to the app, which answers them as always."""
 
     def __init__(
         self,
@@ -115,7 +119,7 @@ class Shedder:
         self.app, self.state, self.authorised, self.request_id = app, state, authorised, request_id
         self.path, self.log_every_s = path, log_every_s
         s = state.settings
-        self.linger_bytes = s.shed_linger_bytes
+        self.linger_bytes = s.max_body_bytes if s.shed_linger_bytes is None else s.shed_linger_bytes
         self.limit = s.concurrency + s.max_queue
         self.retry_after = str(s.retry_after_s).encode()
         self.message = (
@@ -160,7 +164,7 @@ class Shedder:
 
     def lingers(self, headers: list[tuple[bytes, bytes]]) -> bool:
         """Whether the shed answer keeps the connection so that the upload is skipped, not
-        reset: a declared body of at most ``shed_linger_bytes`` from a client that is sending it."""
+        reset: a declared body of at most the linger size from a client that is sending it."""
         length, expect = None, False
         for k, v in headers:
             if k == b"content-length":

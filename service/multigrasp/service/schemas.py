@@ -506,7 +506,8 @@ class GraspResponse(BaseModel):
         description="points and candidates surviving each stage; points_received, invalid_points (NaN, inf, "
         "zero depth: dropped), points_in (the valid ones), after_workspace, after_table, after_voxel, "
         "outside_table_extent (points the auto workspace leaves ungrasped), organised_clouds (clouds read on "
-        "their pixel grid), …"
+        "their pixel grid), …, scored (crops the network scored), not_scored_budget (feasible candidates the "
+        "scoring budget `max_scored` left unscored)"
     )
     timings_ms: dict[str, float]
     rounds: int = Field(description="detection rounds run (1 + retries used)")

@@ -70,11 +70,11 @@ class Settings(BaseSettings):
     concurrency: int = Field(2, ge=1, le=64, description="requests processed at once (proposal threads)")
     max_queue: int = Field(8, ge=0, description="requests waiting beyond `concurrency`; more get 503")
     retry_after_s: int = Field(1, ge=1, description="Retry-After seconds sent with a 503")
-    shed_linger_bytes: int = Field(
-        16 * 2**20,
+    shed_linger_bytes: int | None = Field(
+        None,
         ge=0,
         description="a shed upload up to this size is skipped on a kept-alive connection so the client reads the "
-        "503 (costs reading it); larger ones, and 0, get Connection: close at once",
+        "503 (costs reading it); larger ones, and 0, get Connection: close at once; unset: max_body_bytes",
     )
     request_timeout_s: float = Field(
         30.0,

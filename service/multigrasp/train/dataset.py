@@ -240,7 +240,9 @@ def load_dataset(
     table_in_crop: bool = False,
 ) -> CropDataset:
     """Crop every candidate of the shards in ``data`` to ``n_points`` (cached under
-    ``cache_dir``, default ``default_cache_dir() / "crop-cache"``). A folder of
+    ``cache_dir``, default ``default_cache_dir() / "crop-cache"``). ``table_in_crop``: the
+    crops also hold the support plane's points, as the service crops them for such a model
+    (a shard's stored ones, else synthesized: :class:`_TableSource`). A folder of
     ``multigrasp outcomes export`` files is read as it is (crops the service made, labelled
     by robots: :mod:`multigrasp.outcomes.examples`)."""
     if names is None and example_files(data):

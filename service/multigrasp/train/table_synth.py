@@ -4,7 +4,7 @@ Why synthesize them: a model whose config has ``table_in_crop`` sees, at serving
 scene's points plus the table's inliers (``SceneCloud.table_points``: every valid pixel within
 the table threshold of the plane, voxelised like the scene). The shards store the object's
 points only (the known plane was cut before they were written), and storing each sample's
-table inliers would make them ~20× larger. Everything that decides what the service's table
+table inliers would make them many times larger. Everything that decides what the service's table
 points are is known for a simulator sample, though: the plane (z = 0, or the shard's
 ``support_plane``), the two camera poses and intrinsics and the sensor's depth noise (the
 shard's meta), and what hides the plane from a camera — the object, whose observed points the
@@ -54,8 +54,9 @@ DEPTH_TOLERANCE_M = 0.002  # an object point nearer than the plane by less than 
 class DepthCamera:
     """A pinhole depth camera as the simulator renders it (``multigrasp.sim.camera``: square
     pixels from the vertical field of view, principal point at the image centre, OpenCV optical
-    frame) with its axial depth noise σ(z) = ``axial_base`` + ``axial_quad``·(z − 0.4 m)².
-    Defaults are the simulator's; :meth:`from_meta` reads what a shard recorded."""
+    frame) and its sensor noise: each pixel reads the depth of a neighbour up to 2 px away
+    (σ ``lateral_px``), plus axial noise σ(z) = ``axial_base`` + ``axial_quad``·(z − 0.4 m)²,
+    and ``dropout`` of the pixels return nothing. Defaults are the simulator's; :meth:`from_meta` reads what a shard recorded."""
 
     width: int = 640
     height: int = 480

@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from .. import atomic
 from ..errors import InputError
-from ..gripper import load_gripper
+from ..gripper import GripperSpecError, load_gripper
 from ..network import (
     build_model,
     count_parameters,
@@ -226,7 +226,10 @@ def train(opts: TrainOptions) -> dict:
     threads = opts.threads or os.cpu_count() or 1
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
-    spec = load_gripper(opts.gripper) if opts.gripper else load_gripper()
+    try:
+        spec = load_gripper(opts.gripper) if opts.gripper else load_gripper()
+    except GripperSpecError as exc:
+        raise InputError(str(exc), field="gripper") from None
     cfg = _network_config(opts)
     ds, types, split = _training_data(opts, cfg, spec)
     model, warm = _build_model(opts, cfg, types, device)
