@@ -28,6 +28,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from multigrasp import budget as budget_mod
 from multigrasp import cloud as cloud_mod
 from multigrasp import history as history_mod
 from multigrasp import placement as placement_mod
@@ -40,10 +41,6 @@ from multigrasp.gen import Candidates, generate
 from multigrasp.gripper import GripperSpec, load_gripper
 
 Scorer = Callable[[np.ndarray], np.ndarray]
-
-# crops EVAL scores per round at most (0 / None: every feasible candidate); the measurements
-# behind the number: docs/decisions.md, "Scoring budget"
-DEFAULT_MAX_SCORED = 64
 
 
 @dataclass(frozen=True)
@@ -81,7 +78,7 @@ class DetectOptions:
     placement: placement_mod.PlacementOptions | None = field(default_factory=placement_mod.PlacementOptions)
     table_in_crop: bool = False
     auto_workspace: bool = True  # no workspace given: grasp only over the table's extent (cloud.assemble)
-    max_scored: int | None = DEFAULT_MAX_SCORED
+    max_scored: int | None = budget_mod.DEFAULT_MAX_SCORED
 
     def validated(self, spec: GripperSpec) -> DetectOptions:
         if not isinstance(self.num_candidates, (int, np.integer)) or not 2 <= self.num_candidates <= 20000:
@@ -242,50 +239,6 @@ def _apply_approach_cone(
     }
 
 
-def farthest_first(points: np.ndarray, count: int, seed: int) -> np.ndarray:
-    """Indices of ``count`` of ``points`` (m×3) in farthest-point order from a seeded start:
-    each next one the farthest from all chosen so far, so any prefix is spread over the points.
-    Points that coincide with a chosen one come last (their distance is 0)."""
-    n = len(points)
-    count = min(int(count), n)
-    order = np.empty(count, np.int64)
-    if count == 0:
-        return order
-    order[0] = np.random.default_rng(seed).integers(n)
-    dist = np.sum((points - points[order[0]]) ** 2, axis=1)
-    for i in range(1, count):
-        order[i] = int(np.argmax(dist))
-        np.minimum(dist, np.sum((points - points[order[i]]) ** 2, axis=1), out=dist)
-    return order
-
-
-def within_budget(
-    rows: np.ndarray,
-    cands: Candidates,
-    placed: placement_mod.Placement | None,
-    budget: int | None,
-    seed: int,
-) -> np.ndarray:
-    """The candidate ``rows`` (sorted) EVAL scores under a budget of ``budget`` crops: all of
-    them when they fit (or ``budget`` is 0 / None), else a farthest-point spread of their
-    *poses* over the scene (sampled points, seeded start), each pose with all the rows the
-    finger placement split it into, cut at ``budget`` rows.
-
-    Why a spread and not the first or a random ``budget``: scores are unknown before EVAL, and
-    good grasps cluster on objects, so covering every object and side keeps the best grasp and
-    a distinct top of the list; measured against scoring all in docs/decisions.md."""
-    rows = np.asarray(rows, np.int64)
-    if not budget or len(rows) <= budget:
-        return rows
-    pose = rows if placed is None else placed.source[rows]
-    poses, first, inverse = np.unique(pose, return_index=True, return_inverse=True)
-    order = farthest_first(cands.sampled_points[rows[first]], min(int(budget), len(poses)), seed)
-    rank = np.full(len(poses), len(poses), np.int64)
-    rank[order] = np.arange(len(order))
-    by_rank = np.argsort(rank[inverse.reshape(-1)], kind="stable")[: int(budget)]
-    return np.sort(rows[by_rank])
-
-
 def _propose_once(
     scene,
     options: DetectOptions,
@@ -317,7 +270,7 @@ def _propose_once(
     mask = feas.mask & type_mask[None]
     feasible_rows = np.flatnonzero(mask.any(axis=1))
     # TF only where EVAL will look: the candidates with a feasible type, within the scoring budget
-    wanted = within_budget(feasible_rows, cands, placed, options.max_scored, seed)
+    wanted = budget_mod.within_budget(feasible_rows, cands, placed, options.max_scored, seed)
     crops, valid = crop(
         crop_points(scene, options.table_in_crop), cands.subset(wanted), n_points=options.n_points, seed=seed
     )
@@ -601,15 +554,12 @@ def warm_up(spec: GripperSpec | None = None) -> float:
 
 
 __all__ = [
-    "DEFAULT_MAX_SCORED",
     "DetectOptions",
     "DetectionResult",
     "Grasp",
     "Proposal",
     "Scorer",
     "detect",
-    "farthest_first",
     "propose",
     "rank",
-    "within_budget",
 ]

@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 from helpers.scenes import views
-from multigrasp.detect import DEFAULT_MAX_SCORED, DetectOptions, detect, farthest_first, propose
+from multigrasp.budget import DEFAULT_MAX_SCORED, farthest_first
+from multigrasp.detect import DetectOptions, detect, propose
 from multigrasp.errors import InputError
 from multigrasp.gripper import load_gripper
 from multigrasp.network import load_model

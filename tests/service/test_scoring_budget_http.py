@@ -11,7 +11,7 @@ import httpx
 import pytest
 from helpers.cli import run_cli, save_scene
 from helpers.server import json_request
-from multigrasp.detect import DEFAULT_MAX_SCORED
+from multigrasp.budget import DEFAULT_MAX_SCORED
 from multigrasp_client import GraspClient
 
 ASK = {"num_candidates": 300, "top_k": 10, "seed": 1, "max_retries": 0}

@@ -21,7 +21,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import AliasChoices, BaseModel, ConfigDict, Field, field_validator, model_validator
 
-from multigrasp.detect import DEFAULT_MAX_SCORED
+from multigrasp.budget import DEFAULT_MAX_SCORED
 
 Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
 Vec4 = Annotated[list[float], Field(min_length=4, max_length=4)]
