@@ -9,6 +9,10 @@
     # more candidates: the same trials at k = 1000, in its own run folder
     .venv/bin/python bench/clear_table.py --seeds 0,1 --trials 10 --k 1000 --out runs/clear/bench-k1000 \
         --results bench/results/clear_table_k1000.json
+    # a model of another hand version: that gripper simulated and served (MULTIGRASP_GRIPPER)
+    .venv/bin/python bench/clear_table.py --seeds 0,1 --systems 5type --gripper robotiq_3f_v3 \
+        --model 5type=runs/v3-interim/default.pt --out runs/v3-interim/clear \
+        --results bench/results/clear_table_v3_interim.json
 
 Starts one ``multigrasp serve`` per system model — ``models/default.pt`` (5type),
 ``models/2type.pt``, ``models/1type.pt`` — runs the trials through ``multigrasp_client``
@@ -49,7 +53,9 @@ from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
+import httpx
 from _machine import cpu_name  # bench/ is on sys.path when run as a script
+from multigrasp.gripper import DEFAULT_GRIPPER, GripperSpec, load_gripper
 from multigrasp.sim.clearing import report
 from multigrasp.sim.clearing.runner import SYSTEMS, ClearConfig, base_system, run_meta, run_seeds
 from multigrasp.sim.clearing.servers import serving
@@ -73,6 +79,12 @@ def main() -> int:
     ap.add_argument("--models-dir", default="models")
     ap.add_argument("--model", action="append", help="SYSTEM=PATH overrides the models dir (repeat)")
     ap.add_argument("--server-threads", type=int, default=1)
+    ap.add_argument(
+        "--gripper",
+        default=DEFAULT_GRIPPER,
+        help="gripper spec of both the simulated hand and the served one (MULTIGRASP_GRIPPER), "
+        "e.g. robotiq_3f_v3 for a model trained on the hand-v3 shards",
+    )
     ap.add_argument("--out", default="runs/clear/bench")
     ap.add_argument("--results", default=str(RESULTS))
     ap.add_argument(
@@ -114,8 +126,12 @@ def main() -> int:
         seed=seeds[0],
         k=args.k,
         workers=args.workers,
+        gripper=args.gripper,
     )
-    with serving(models, Path(args.out) / "logs", threads=args.server_threads) as urls:
+    spec = load_gripper(args.gripper)
+    env = {"MULTIGRASP_GRIPPER": args.gripper}
+    with serving(models, Path(args.out) / "logs", threads=args.server_threads, env=env) as urls:
+        check_served_gripper(urls, spec)
         cfg.urls = urls
         results = run_seeds(cfg, seeds)
     wall = time.perf_counter() - t0
@@ -161,6 +177,7 @@ def main() -> int:
         "seed": seeds[0],
         "seeds": seeds,
         "k": cfg.k,
+        "gripper": {"name": spec.name, "hash": spec.hash},
         "scene": f"{cfg.n_large} large upright + {cfg.n_pile} small/medium objects dumped from a box",
         "systems": {
             s: {k: summary[s][k] for k in keys}
@@ -185,6 +202,18 @@ def main() -> int:
     Path(args.results).write_text(json.dumps(out, indent=1) + "\n")
     print(f"\nwrote {args.results} ({wall:.0f} s)")
     return 0
+
+
+def check_served_gripper(urls: dict[str, str], spec: GripperSpec) -> None:
+    """Refuse to run when a service serves another hand than the one simulated: its grasps
+    would be planned for fingers the trials do not have."""
+    for system, url in urls.items():
+        served = httpx.get(f"{url}/model", timeout=30).raise_for_status().json().get("gripper", {})
+        if served.get("hash") != spec.hash:
+            raise SystemExit(
+                f"bench/clear_table.py: {system}'s service serves gripper {served.get('name')} "
+                f"({served.get('hash')}), the trials simulate {spec.name} ({spec.hash}); pass --gripper"
+            )
 
 
 def publish(run: Path, dest: Path) -> None:

@@ -20,17 +20,28 @@ held full by 10 uploads that never finish (nothing is computed), 40 connections 
     python bench/load.py --tag after --tiny-model /tmp/tiny.pt
     python bench/load.py --tag before --src ../before --tiny-model /tmp/tiny.pt   # an older checkout
 
-``--raw`` runs, beside wrk, Python clients as a robot program writes them: plain
-``httpx.Client`` posts that read whatever comes back (a 503 with its ``Retry-After``, or a
-connection reset while still uploading) next to the SDK (``GraspClient``, which retries), at
-3× and 8× the bound for a few seconds each: served/s, readable 503s and resets per run
-(``raw_clients.TAG``). ``--memory`` sends the memory-amplification requests (N all-zero 16-bit
-1414×1414 PNGs, a few KiB each, as multipart and as JSON) and records the server's peak RSS
-before and after each (``/proc/PID/status`` VmHWM, reset between cases through
-``/proc/PID/clear_refs``) under ``memory_amplification.TAG``.
+``--raw`` runs client kinds as robot programs write them, each with its library's defaults
+(blocking httpx, requests and curl; ``httpx.AsyncClient``; the SDK's ``GraspClient`` and
+``AsyncGraspClient``, which retry), closed loops at 3× and 8× the bound, with bodies from
+0.24 MB to two 1280×720 organised clouds (22 MB): served/s, readable 503s with
+``Retry-After``, and resets (the answer never read: an asyncio client loses a 503 that comes
+with a close while it is still uploading). ``--beside PATH`` serves an older checkout's code
+next to this one and runs every cell on both in turn; before the cells, the server CPU per
+shed request of each code and body, the bound held full (``raw_clients.TAG``, merged cell by
+cell, so that runs of different bodies add up under one tag). ``--memory`` sends the
+memory-amplification requests (N all-zero 16-bit 1414×1414 PNGs, a few KiB each, as
+multipart and as JSON) and records the server's peak RSS before and after each
+(``/proc/PID/status`` VmHWM, reset between cases through ``/proc/PID/clear_refs``) under
+``memory_amplification.TAG``.
 
-    python bench/load.py --raw --memory --models default --levels ''                 # this checkout
-    python bench/load.py --raw --memory --models default --levels '' --tag base --src /work/base
+    python bench/load.py --memory --models default --levels ''                 # this checkout
+    python bench/load.py --memory --models default --levels '' --tag base --src /work/base
+    python bench/load.py --raw --models default --levels '' --beside /work/base              # scene
+    python bench/load.py --raw --models default --levels '' --beside /work/base --raw-bodies frames2
+    python bench/load.py --raw --models default --levels '' --raw-bodies small,frame --raw-kinds ''
+
+(``--raw-kinds`` picks client kinds, ``''`` for the shed cost alone; ``--raw-env KEY=VALUE`` a
+setting of this code's server, e.g. ``MULTIGRASP_SHED_LINGER_BYTES=0``.)
 
 Needs ``wrk`` (``apt-get install -y wrk``; ``make system`` installs it). Writes
 ``bench/results/load.json``: ``runs.TAG.models.MODEL.MODE.levels["0.5x"|"1x"|"2x"|"4x"]`` with

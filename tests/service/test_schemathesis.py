@@ -84,20 +84,20 @@ def with_real_clouds(body):
     return body
 
 
+# small limits keep the requests that get through validation cheap
+SMALL_LIMITS = {
+    "MULTIGRASP_MAX_POINTS": "3000",
+    "MULTIGRASP_MAX_CANDIDATES": "400",  # the schema's default k must be allowed
+    "MULTIGRASP_REQUEST_TIMEOUT_S": "120",
+    "MULTIGRASP_MAX_BODY_BYTES": str(2**20),
+    "MULTIGRASP_MAX_QUEUE": "64",  # one client: never shed, so a 503 would be a real failure
+    "MULTIGRASP_LOG_LEVEL": "warning",
+}
+
+
 @pytest.fixture(scope="module")
 def st_server(model_path, tmp_path_factory):
-    srv = start_server(
-        model_path,
-        tmp_path_factory.mktemp("schemathesis"),
-        env={
-            "MULTIGRASP_MAX_POINTS": "3000",
-            "MULTIGRASP_MAX_CANDIDATES": "400",  # the schema's default k must be allowed
-            "MULTIGRASP_REQUEST_TIMEOUT_S": "120",
-            "MULTIGRASP_MAX_BODY_BYTES": str(2**20),
-            "MULTIGRASP_MAX_QUEUE": "64",  # one client: never shed, so a 503 would be a real failure
-            "MULTIGRASP_LOG_LEVEL": "warning",
-        },
-    )
+    srv = start_server(model_path, tmp_path_factory.mktemp("schemathesis"), env=SMALL_LIMITS)
     yield srv
     srv.stop()
 

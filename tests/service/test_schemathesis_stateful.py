@@ -36,7 +36,7 @@ from schemathesis.engine.errors import is_inconsistent_replay
 from schemathesis.specs.openapi.stateful import collect_transitions
 
 # the msgpack serializer and the real-cloud body hook, shared with the stateless run
-from test_schemathesis import with_real_clouds
+from test_schemathesis import SMALL_LIMITS, with_real_clouds
 
 if TYPE_CHECKING:
     from schemathesis.core.transport import Response
@@ -123,12 +123,7 @@ def stateful_server(model_path, tmp_path_factory):
         env={
             "MULTIGRASP_OUTCOMES": "true",
             "MULTIGRASP_DATA_DIR": str(tmp_path_factory.mktemp("stateful-data")),
-            "MULTIGRASP_MAX_POINTS": "3000",
-            "MULTIGRASP_MAX_CANDIDATES": "400",  # the schema's default k must be allowed
-            "MULTIGRASP_REQUEST_TIMEOUT_S": "120",
-            "MULTIGRASP_MAX_BODY_BYTES": str(2**20),
-            "MULTIGRASP_MAX_QUEUE": "64",  # one client: never shed, so a 503 would be a real failure
-            "MULTIGRASP_LOG_LEVEL": "warning",
+            **SMALL_LIMITS,
         },
     )
     yield srv

@@ -100,13 +100,15 @@ class LocalServer:
 
 
 @contextmanager
-def serving(models: dict[str, str | Path], log_dir: str | Path, threads: int = 1):
+def serving(models: dict[str, str | Path], log_dir: str | Path, threads: int = 1, env: dict | None = None):
     """Start a server per distinct model file; yields system → URL. Systems sharing one
-    model file share one server."""
+    model file share one server. ``env`` is each server's extra environment (e.g.
+    ``MULTIGRASP_GRIPPER`` for a model of another hand version)."""
     servers: dict[str, LocalServer] = {}
     try:
         for path in dict.fromkeys(str(m) for m in models.values()):
-            servers[path] = LocalServer(path, Path(log_dir) / f"serve-{Path(path).stem}.log", threads)
+            log = Path(log_dir) / f"serve-{Path(path).stem}.log"
+            servers[path] = LocalServer(path, log, threads, extra_env=env)
         for s in servers.values():
             s.wait_ready()
         yield {system: servers[str(m)].url for system, m in models.items()}
