@@ -235,7 +235,7 @@ def test_a_full_bound_sheds_at_once_and_every_client_reads_the_503(loaded_server
         assert hold.release() == [200] * (CONCURRENCY + MAX_QUEUE)
 
 
-@pytest.mark.parametrize("upload", ["scene", "two_frames"])
+@pytest.mark.parametrize("upload", ["scene", "two_frames", "scene_chunked"])
 def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server, upload):
     """An asyncio client (``httpx.AsyncClient``) still uploading when the shed answer comes
     reads the 503 and its Retry-After, not a reset. Its transport drops whatever it has not
@@ -243,8 +243,9 @@ def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server, upload):
     early answer, then a close with body bytes unread) loses the 503 for it, where a
     blocking client still reads it from the socket. Uploads: the example scene (3.6 MB) and
     two 1280×720 organised clouds (22 MB: the default linger size is the body limit, so
-    every upload the service would accept gets a readable 503). Five clients, two requests
-    each, on their kept-alive connections."""
+    every upload the service would accept gets a readable 503), and the scene sent chunked
+    (no declared size: the shedder drains it up to the linger size). Five clients, two
+    requests each, on their kept-alive connections."""
     import asyncio
 
     from multigrasp_client.client import encode_request
@@ -266,7 +267,8 @@ def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server, upload):
             answers = []
             for _ in range(2):
                 try:
-                    r = await http.post(f"{srv.url}/grasps", content=body, headers={"content-type": ctype})
+                    content = _chunks(body) if upload.endswith("_chunked") else body
+                    r = await http.post(f"{srv.url}/grasps", content=content, headers={"content-type": ctype})
                     answers.append((r.status_code, r.headers.get("retry-after")))
                 except httpx.TransportError as exc:  # a reset: the answer was never read
                     answers.append((0, type(exc).__name__))
@@ -279,6 +281,12 @@ def test_an_asyncio_client_still_uploading_reads_the_503(loaded_server, upload):
         hold.wait_admitted(srv.url)
         assert asyncio.run(clients()) == [(503, "1")] * 10, len(body)
         assert hold.release() == [200] * (CONCURRENCY + MAX_QUEUE)
+
+
+async def _chunks(body: bytes, size: int = 256 * 1024):
+    """``body`` as an async stream: httpx sends it with ``Transfer-Encoding: chunked``."""
+    for i in range(0, len(body), size):
+        yield body[i : i + size]
 
 
 def _expect_continue_answer(url: str, length: int, ctype: str) -> tuple[int, str]:

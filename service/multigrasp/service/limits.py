@@ -103,9 +103,11 @@ class Shedder:
     kept-alive connection: the HTTP parser skips the rest of the body in place (no copy, no
     app code) and the client reads the 503 once its upload is done, then may retry on the
     same connection. The cost is receiving the upload, which the client's link bounds. A
-    chunked or larger upload, and a client waiting on ``Expect: 100-continue`` (it sends no
-    body after a 503), get ``Connection: close`` at once. Not ready, wrong key and everything
-    else go on to the app, which answers them as always."""
+    chunked upload declares no size, so the shedder reads (and drops) it itself up to the
+    linger size and answers once it has ended, on the kept-alive connection; one still going
+    past that size, a declared upload over it, and a client waiting on
+    ``Expect: 100-continue`` (it sends no body after a 503) get ``Connection: close`` at once.
+    Not ready, wrong key and everything else go on to the app, which answers them as always."""
 
     def __init__(
         self,
@@ -156,22 +158,45 @@ class Shedder:
             (b"retry-after", self.retry_after),
             (b"x-request-id", self.request_id(scope).encode()),
         ]
-        if not self.lingers(scope["headers"]):
+        linger = self.lingers(scope["headers"])
+        if linger == "drain":
+            linger = await self._drained(receive)
+        if not linger:
             headers.append((b"connection", b"close"))
         await send({"type": "http.response.start", "status": 503, "headers": headers})
         await send({"type": "http.response.body", "body": body})
         self._log_shed()
 
-    def lingers(self, headers: list[tuple[bytes, bytes]]) -> bool:
+    def lingers(self, headers: list[tuple[bytes, bytes]]) -> bool | str:
         """Whether the shed answer keeps the connection so that the upload is skipped, not
-        reset: a declared body of at most the linger size from a client that is sending it."""
-        length, expect = None, False
+        reset: True for a declared body of at most the linger size from a client that is
+        sending it, "drain" for a chunked one (its size shows only as it is read)."""
+        length, expect, chunked = None, False, False
         for k, v in headers:
             if k == b"content-length":
                 length = v
             elif k == b"expect":
                 expect = v.lower() == b"100-continue"
-        return not expect and length is not None and length.isdigit() and int(length) <= self.linger_bytes
+            elif k == b"transfer-encoding":
+                chunked = b"chunked" in v.lower()
+        if expect or not self.linger_bytes:
+            return False
+        if chunked:
+            return "drain"
+        return length is not None and length.isdigit() and int(length) <= self.linger_bytes
+
+    async def _drained(self, receive: Callable) -> bool:
+        """Read and drop a chunked upload up to the linger size: True when it ended within it
+        (the connection can be kept), False when it goes on or the client left."""
+        received = 0
+        while received <= self.linger_bytes:
+            message = await receive()
+            if message["type"] != "http.request":
+                return False
+            received += len(message.get("body", b""))
+            if not message.get("more_body", False):
+                return received <= self.linger_bytes
+        return False
 
     def _log_shed(self) -> None:
         state = self.state
