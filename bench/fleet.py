@@ -9,7 +9,9 @@ reports, reports taken by a replica other than the one that served the grasp, ou
 acknowledged / stored / lost / duplicated, the errors robots saw, HAProxy's retries and
 redispatches, and whether ``/outcomes/summary`` agreed on every replica.
 
-Prints a table and writes ``bench/results/fleet.json`` with the CPU and the load average.
+Prints a table and writes ``bench/results/fleet.json`` with the CPU and the load average; the
+same figures go into ``bench/results/load.json`` under ``fleet`` (the service's load and
+robustness figures in one file), leaving its other keys as they are.
 """
 
 from __future__ import annotations
@@ -25,6 +27,7 @@ from _machine import cpu_name
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results" / "fleet.json"
+LOAD = ROOT / "bench" / "results" / "load.json"
 
 
 def main() -> int:
@@ -42,6 +45,9 @@ def main() -> int:
         figures = json.loads(report.read_text())
     out = {"cpu": cpu_name(), "load_average": [round(x, 2) for x in os.getloadavg()], **figures}
     RESULTS.write_text(json.dumps(out, indent=2) + "\n")
+    load = json.loads(LOAD.read_text()) if LOAD.is_file() else {}
+    load["fleet"] = {"what": "bench/fleet.py: tests/deploy/test_fleet.py's counts", **out}
+    LOAD.write_text(json.dumps(load, indent=1) + "\n")
     print(f"\n{'':50s}value")
     for part in ("spread", "kill"):
         for name, value in figures.get(part, {}).items():
