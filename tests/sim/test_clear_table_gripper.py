@@ -1,0 +1,43 @@
+"""bench/clear_table.py's ``--gripper``: the servers it starts get the gripper through their
+environment, and a trial run refuses a service whose hand is not the one it simulates (its
+grasps would be planned for fingers the trials do not have)."""
+
+from __future__ import annotations
+
+import importlib.util
+
+import httpx
+import pytest
+from helpers.paths import ROOT
+from multigrasp.gripper import load_gripper
+from multigrasp.sim.clearing.servers import serving
+
+BENCH = ROOT / "bench"
+
+
+@pytest.fixture(scope="module")
+def clear_table():
+    with pytest.MonkeyPatch.context() as mp:
+        mp.syspath_prepend(str(BENCH))  # the script imports bench/_machine.py as a sibling
+        spec = importlib.util.spec_from_file_location("clear_table", BENCH / "clear_table.py")
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+    return module
+
+
+def test_serving_hands_its_environment_to_every_server(model_path, tmp_path):
+    key = "g" * 32
+    with serving({"5type": model_path}, tmp_path / "logs", env={"MULTIGRASP_API_KEY": key}) as urls:
+        url = urls["5type"]
+        assert httpx.get(f"{url}/model", timeout=30).status_code == 401
+        card = httpx.get(f"{url}/model", headers={"Authorization": f"Bearer {key}"}, timeout=30)
+        assert card.status_code == 200
+
+
+def test_a_service_of_another_hand_than_the_simulated_one_is_refused(clear_table, server):
+    served = load_gripper("robotiq_3f")
+    clear_table.check_served_gripper({"5type": server.url}, served)  # the same hand: no complaint
+    with pytest.raises(SystemExit) as err:
+        clear_table.check_served_gripper({"5type": server.url}, load_gripper("robotiq_3f_v3"))
+    msg = str(err.value)
+    assert served.hash in msg and load_gripper("robotiq_3f_v3").hash in msg and "--gripper" in msg
