@@ -7,22 +7,13 @@ The whole loop (services, trials, export, fine-tune) is checked by ``--smoke`` (
 
 from __future__ import annotations
 
-import importlib.util
-
 import pytest
-from helpers.paths import ROOT
-
-BENCH = ROOT / "bench"
+from helpers.paths import load_bench_script
 
 
 @pytest.fixture(scope="module")
 def loop():
-    with pytest.MonkeyPatch.context() as mp:
-        mp.syspath_prepend(str(BENCH))  # the script imports bench/_machine.py as a sibling
-        spec = importlib.util.spec_from_file_location("outcomes_loop", BENCH / "outcomes_loop.py")
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    return module
+    return load_bench_script("outcomes_loop")
 
 
 def test_a_train_split_config_makes_its_scenes_from_training_objects_only(loop, tmp_path):

@@ -4,25 +4,16 @@ grasps would be planned for fingers the trials do not have)."""
 
 from __future__ import annotations
 
-import importlib.util
-
 import httpx
 import pytest
-from helpers.paths import ROOT
+from helpers.paths import load_bench_script
 from multigrasp.gripper import load_gripper
 from multigrasp.sim.clearing.servers import serving
-
-BENCH = ROOT / "bench"
 
 
 @pytest.fixture(scope="module")
 def clear_table():
-    with pytest.MonkeyPatch.context() as mp:
-        mp.syspath_prepend(str(BENCH))  # the script imports bench/_machine.py as a sibling
-        spec = importlib.util.spec_from_file_location("clear_table", BENCH / "clear_table.py")
-        module = importlib.util.module_from_spec(spec)
-        spec.loader.exec_module(module)
-    return module
+    return load_bench_script("clear_table")
 
 
 def test_serving_hands_its_environment_to_every_server(model_path, tmp_path):
