@@ -441,6 +441,22 @@ def _eigvec3(a00, a01, a02, a11, a12, a22, lam):  # pragma: no cover - compiled
     return bx * s, by * s, bz * s
 
 
+@_njit()
+def _normal_from_sums(n, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz):  # pragma: no cover - compiled
+    """Unit normal (smallest-eigenvalue eigenvector of the covariance about the mean) from the
+    running sums of n neighbour offsets, or (0, 0, 0) when undefined: fewer than 3 neighbours,
+    or all of them on a line. The one finish of both normal estimators (radius, pixel grid)."""
+    if n < 3:
+        return 0.0, 0.0, 0.0
+    mx, my, mz = sx / n, sy / n, sz / n
+    c00, c01, c02 = sxx / n - mx * mx, sxy / n - mx * my, sxz / n - mx * mz
+    c11, c12, c22 = syy / n - my * my, syz / n - my * mz, szz / n - mz * mz
+    small, mid, big = _eigvals3(c00, c01, c02, c11, c12, c22)
+    if mid <= DEGENERATE * big:
+        return 0.0, 0.0, 0.0
+    return _eigvec3(c00, c01, c02, c11, c12, c22, small)
+
+
 @_njit(parallel=PARALLEL)
 def radius_normals(points, sorted_pts, starts, dims, lo, cell, index, radius, cam_pos):  # pragma: no cover
     """PCA normals at ``points[index]`` from all points within ``radius`` (a grid of
@@ -494,14 +510,7 @@ def radius_normals(points, sorted_pts, starts, dims, lo, cell, index, radius, ca
                         syz += wy * dz
                         szz += wz * dz
         vx, vy, vz = cam_pos[i, 0] - qx, cam_pos[i, 1] - qy, cam_pos[i, 2] - qz
-        x = y = z = 0.0  # undefined: fewer than 3 neighbours, or all of them on a line
-        if n >= 3:
-            mx, my, mz = sx / n, sy / n, sz / n  # covariance about the neighbourhood mean
-            c00, c01, c02 = sxx / n - mx * mx, sxy / n - mx * my, sxz / n - mx * mz
-            c11, c12, c22 = syy / n - my * my, syz / n - my * mz, szz / n - mz * mz
-            small, mid, big = _eigvals3(c00, c01, c02, c11, c12, c22)
-            if mid > DEGENERATE * big:
-                x, y, z = _eigvec3(c00, c01, c02, c11, c12, c22, small)
+        x, y, z = _normal_from_sums(n, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz)  # 0: undefined
         if x * vx + y * vy + z * vz < 0:
             x, y, z = -x, -y, -z
         out[i, 0], out[i, 1], out[i, 2] = x, y, z

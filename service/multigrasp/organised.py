@@ -282,15 +282,9 @@ def _window_normals(pts, rows, cols, centres, focal, radius, samples):  # pragma
                 syy += dy * dy
                 syz += dy * dz
                 szz += dz * dz
-        if n < 3:
+        x, y, z = _k._normal_from_sums(n, sx, sy, sz, sxx, sxy, sxz, syy, syz, szz)
+        if x == 0.0 and y == 0.0 and z == 0.0:  # undefined: the output row stays as it was
             continue
-        mx, my, mz = sx / n, sy / n, sz / n
-        c00, c01, c02 = sxx / n - mx * mx, sxy / n - mx * my, sxz / n - mx * mz
-        c11, c12, c22 = syy / n - my * my, syz / n - my * mz, szz / n - mz * mz
-        small, mid, big = _k._eigvals3(c00, c01, c02, c11, c12, c22)
-        if mid <= _k.DEGENERATE * big:
-            continue
-        x, y, z = _k._eigvec3(c00, c01, c02, c11, c12, c22, small)
         if x * qx + y * qy + z * qz > 0:  # toward the camera, at the origin of its frame
             x, y, z = -x, -y, -z
         out[i, 0], out[i, 1], out[i, 2] = x, y, z
