@@ -26,14 +26,18 @@ def in_box(points: np.ndarray, lo, hi) -> np.ndarray:
 def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_plane):
     """Mirrors ``_kernels.transform_filter`` (was ``cloud.assemble``'s numpy path): world =
     R p + t, kept inside the closed box and more than ``threshold`` above the plane. Returns
-    (kept world points, keep mask, number inside the box, the cloud's own extent)."""
+    (kept world points, keep mask, number inside the box, the cloud's own extent, the plane's
+    inliers: within ``threshold`` of it, inside the box or not; none without the plane)."""
     world = points @ np.asarray(rot).T + np.asarray(trans)
     extent = max(float(points[:, j].max() - points[:, j].min()) for j in range(3)) if len(points) else -np.inf
     inside = in_box(world, lo, hi) if use_box else np.ones(len(points), bool)
     keep = inside.copy()
+    inliers = np.zeros((0, 3))
     if use_plane:
-        keep &= world @ np.asarray(plane)[:3] + plane[3] > threshold
-    return world[keep], keep, int(inside.sum()), extent
+        d = world @ np.asarray(plane)[:3] + plane[3]
+        keep &= d > threshold
+        inliers = world[np.abs(d) <= threshold]
+    return world[keep], keep, int(inside.sum()), extent, inliers
 
 
 def radius_normals(points, index, radius, cam_pos) -> np.ndarray:

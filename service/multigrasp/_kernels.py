@@ -369,14 +369,18 @@ def crop_resample(
 
 @_njit(parallel=False)
 def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_plane):  # pragma: no cover
-    """World = R p + t for one camera's cloud, keeping points inside the workspace box and
-    more than ``threshold`` above the plane, in one pass. Returns (kept world points, keep
-    mask, number inside the box, the cloud's own extent: max over axes of max − min)."""
+    """World = R p + t for one camera's cloud, cut in the same pass: kept are the points inside
+    the workspace box and more than ``threshold`` above the plane; the plane's inliers (within
+    ``threshold`` of it, inside the box or not) are set aside for the table's own points.
+    Returns (kept world points, keep mask, number inside the box, the cloud's own extent: max
+    over axes of max − min, the inliers' world points)."""
     n = points.shape[0]
     out = np.empty((n, 3), np.float64)
+    inl = np.empty((n if use_plane else 0, 3), np.float64)
     keep = np.zeros(n, np.bool_)
     in_box = 0
     m = 0
+    q = 0
     mn = np.full(3, np.inf)
     mx = np.full(3, -np.inf)
     for j in range(n):
@@ -387,10 +391,19 @@ def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_
         x = rot[0, 0] * a + rot[0, 1] * b + rot[0, 2] * c + trans[0]
         y = rot[1, 0] * a + rot[1, 1] * b + rot[1, 2] * c + trans[1]
         z = rot[2, 0] * a + rot[2, 1] * b + rot[2, 2] * c + trans[2]
+        above = True
+        if use_plane:
+            d = plane[0] * x + plane[1] * y + plane[2] * z + plane[3]
+            if abs(d) <= threshold:
+                inl[q, 0] = x
+                inl[q, 1] = y
+                inl[q, 2] = z
+                q += 1
+            above = d > threshold
         if use_box and (x < lo[0] or x > hi[0] or y < lo[1] or y > hi[1] or z < lo[2] or z > hi[2]):
             continue
         in_box += 1
-        if use_plane and plane[0] * x + plane[1] * y + plane[2] * z + plane[3] <= threshold:
+        if not above:
             continue
         keep[j] = True
         out[m, 0] = x
@@ -398,7 +411,7 @@ def transform_filter(points, rot, trans, lo, hi, use_box, plane, threshold, use_
         out[m, 2] = z
         m += 1
     extent = max(mx[0] - mn[0], max(mx[1] - mn[1], mx[2] - mn[2]))
-    return out[:m], keep, in_box, extent
+    return out[:m], keep, in_box, extent, inl[:q]
 
 
 @_njit()

@@ -59,10 +59,11 @@ class SceneCloud:
     table_plane: np.ndarray | None
     counts: dict[str, int]
     target_mask: np.ndarray | None = None  # N bool, carried from per-input-point masks
-    # the support plane's inliers as the frame gave them (all valid world points and which of
-    # them lie within the table threshold), kept aside when the table is removed; read through
-    # ``table_points``, which voxelises them only when something asks (a model that sees the table)
-    _table_source: tuple[np.ndarray, np.ndarray] | None = field(default=None, repr=False)
+    # the support plane's inliers as the frame gave them (world points and which of them lie
+    # within the table threshold; None: all of them), kept aside when the table is removed; read
+    # through ``table_points``, which voxelises them only when something asks (a model that sees
+    # the table)
+    _table_source: tuple[np.ndarray, np.ndarray | None] | None = field(default=None, repr=False)
     _table_points: np.ndarray | None = field(default=None, repr=False)
     voxel_size: float = 0.0
     # N bool: points GEN may sample (inside the table's extent under the auto workspace); None = all
@@ -88,8 +89,7 @@ class SceneCloud:
             if self._table_source is None:
                 self._table_points = np.zeros((0, 3))
             else:
-                world, inlier = self._table_source
-                pts = world[inlier]
+                pts = _inliers(self._table_source)
                 self._table_points = _voxelise(pts, np.zeros(len(pts), np.int64), None, self.voxel_size)[0]
                 self._table_source = None
         return self._table_points
@@ -577,22 +577,30 @@ def assemble(
     box = _as_workspace(workspace) if workspace is not None else None
     auto, plane = _table_option(table, cam_pos)
     table_cells = None  # the table's occupancy, where finding it measured it
-    world, cam_index, mask, counts, strides = _to_world(
-        arrays, grids, poses, mask_arrays, voxel_size, warnings
+    # with the plane known and every cloud unorganised, the cut rides along with the transform
+    cut = (plane, table_threshold, box) if not auto and all(g is None for g in grids) else None
+    world, cam_index, mask, counts, strides, cut_inliers = _to_world(
+        arrays, grids, poses, mask_arrays, voxel_size, warnings, cut
     )
     t1 = time.perf_counter()
     if auto:  # on the whole cloud: a tight workspace never hides the table
         plane, table_cells = _find_table(world, cam_pos, table_threshold, seed, warnings)
-    keep, inlier, counts["after_workspace"] = _split(
-        world, plane if plane is not None else np.zeros(4), table_threshold, plane is not None, box
-    )
+    if cut is not None:
+        keep, inlier = np.ones(len(world), bool), None
+    else:
+        keep, inlier, counts["after_workspace"] = _split(
+            world, plane if plane is not None else np.zeros(4), table_threshold, plane is not None, box
+        )
     if auto and box is not None and counts["after_workspace"] < 3:
         raise InputError(
             f"holds {counts['after_workspace']} of the {len(world)} valid points: nothing to grasp (is it in "
             "the world frame the camera poses give, in metres?)",
             "workspace",
         )
-    table_source = (world, inlier) if plane is not None else None
+    if plane is None:
+        table_source = None
+    else:
+        table_source = (cut_inliers, None) if cut is not None else (world, inlier)
     frames, pixel = None, None
     if any(g is not None for g in grids):  # what survives the table and the crop, at every pixel
         inputs = (arrays, grids, poses, strides)
@@ -603,7 +611,7 @@ def assemble(
             counts["points_in"] if box is None else counts["after_workspace"] + more_in_box
         )
         frames = [organised.PixelFrame.of(a, g, p) if g else None for a, g, p in zip(arrays, grids, poses)]
-    else:
+    elif cut is None:
         world, cam_index = world[keep], cam_index[keep]
         mask = mask[keep] if mask is not None else None
     counts["after_table"] = len(world)
@@ -619,7 +627,7 @@ def assemble(
     t3 = time.perf_counter()
     graspable = None
     if auto_workspace and box is None and table_source is not None and len(world):
-        cells = occupancy(table_source[0][table_source[1]]) if table_cells is None else table_cells
+        cells = occupancy(_inliers(table_source)) if table_cells is None else table_cells
         graspable = _table_extent_mask(world, cells, plane)
         _report_extent(graspable, counts, warnings)
     t3b = time.perf_counter()
@@ -722,14 +730,34 @@ def _warn_invalid(i: int, bad: int, n: int, warnings: list) -> None:
         )
 
 
-def _world_unorganised(c: np.ndarray, pose: np.ndarray, keep: np.ndarray | None) -> tuple[np.ndarray, float]:
-    """(world points of the rows ``keep`` (None: all), their camera-frame extent)."""
+def _inliers(source: tuple[np.ndarray, np.ndarray | None]) -> np.ndarray:
+    """The table's inlier points of a ``SceneCloud._table_source``."""
+    points, inlier = source
+    return points if inlier is None else points[inlier]
+
+
+def _world_unorganised(
+    c: np.ndarray, pose: np.ndarray, keep: np.ndarray | None, cut: tuple | None
+) -> tuple[np.ndarray, float, np.ndarray | None, int, np.ndarray]:
+    """(world points of the rows ``keep`` (None: all) that survive ``cut`` (plane or None,
+    threshold, workspace box or None; None: no cut), their camera-frame extent, which of those
+    rows survive (None without a cut), how many lie inside the box, the plane's inliers)."""
     if keep is not None:
         c = np.ascontiguousarray(c[keep])
-    pts, _, _, extent = _k.transform_filter(
-        c, pose[:3, :3].copy(), pose[:3, 3].copy(), np.zeros(3), np.zeros(3), False, np.zeros(4), 0.0, False
+    plane, threshold, box = cut if cut is not None else (None, 0.0, None)
+    lo, hi = box if box is not None else np.zeros((2, 3))
+    pts, kept, in_box, extent, inliers = _k.transform_filter(
+        c,
+        pose[:3, :3].copy(),
+        pose[:3, 3].copy(),
+        np.ascontiguousarray(lo, dtype=np.float64),
+        np.ascontiguousarray(hi, dtype=np.float64),
+        box is not None,
+        plane if plane is not None else np.zeros(4),
+        float(threshold),
+        plane is not None,
     )
-    return pts, extent
+    return pts, extent, kept if cut is not None else None, int(in_box), inliers
 
 
 def _to_world(
@@ -739,12 +767,15 @@ def _to_world(
     mask_arrays: list[np.ndarray] | None,
     voxel_size: float,
     warnings: list,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, dict[str, int], list[int]]:
-    """(world points, camera index, mask, counts, lattice stride per camera (0: unorganised)) of
-    every camera's valid points: an organised cloud's pixel lattice, or every valid row of an
-    unorganised one."""
-    parts, cams, masks_kept, strides = [], [], [], []
-    received = invalid = lattice_clouds = 0
+    cut: tuple | None = None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, dict[str, int], list[int], np.ndarray | None]:
+    """(world points, camera index, mask, counts, lattice stride per camera (0: unorganised),
+    the table plane's inliers (None without ``cut``)) of every camera's valid points: an
+    organised cloud's pixel lattice, or every valid row of an unorganised one — with ``cut``
+    (plane, threshold, box; unorganised clouds only) just those above the plane and inside the
+    box, cut in the transform's own pass (``counts["after_workspace"]`` set)."""
+    parts, cams, masks_kept, strides, inlier_parts = [], [], [], [], []
+    received = invalid = lattice_clouds = in_box = 0
     for i, (c, pose) in enumerate(zip(arrays, poses)):
         n = len(c)
         received += n
@@ -759,7 +790,11 @@ def _to_world(
             bad = 0 if keep is None else n - int(keep.sum())
             if bad == n:
                 raise _no_valid_points(i, n)
-            pts, extent = _world_unorganised(c, pose, keep)
+            pts, extent, kept, inside, inliers = _world_unorganised(c, pose, keep, cut)
+            if kept is not None:  # mask rows: valid rows first, then the cut's survivors among them
+                keep = kept if keep is None else np.flatnonzero(keep)[kept]
+                in_box += inside
+                inlier_parts.append(inliers)
         if bad == n:
             raise _no_valid_points(i, n)
         _warn_invalid(i, bad, n, warnings)
@@ -774,7 +809,11 @@ def _to_world(
     if lattice_clouds:
         counts["organised_clouds"] = lattice_clouds
     mask = np.concatenate(masks_kept) if mask_arrays is not None else None
-    return np.concatenate(parts), np.concatenate(cams), mask, counts, strides
+    cut_inliers = None
+    if cut is not None:
+        counts["after_workspace"] = in_box
+        cut_inliers = np.concatenate(inlier_parts)
+    return np.concatenate(parts), np.concatenate(cams), mask, counts, strides, cut_inliers
 
 
 def _survivors(

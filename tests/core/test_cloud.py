@@ -95,13 +95,14 @@ def test_assembly_matches_the_oracles():
     ws = np.array([(-0.25, -0.25, -0.1), (0.25, 0.25, 0.3)])
     plane = np.array([0.0, 0, 1, 0])
     fast = assemble(clouds, poses, table=plane, workspace=ws, masks=masks)
-    parts, cams, kept, n_box = [], [], [], 0
+    parts, cams, kept, n_box, inliers = [], [], [], 0, []
     for i, (c, p) in enumerate(zip(clouds, poses)):
         valid = valid_rows(c)
         c, m = (c, masks[i]) if valid is None else (c[valid], masks[i][valid])
-        pts, keep, inside, _ = oracles.transform_filter(
+        pts, keep, inside, _, table = oracles.transform_filter(
             c, p[:3, :3], p[:3, 3], ws[0], ws[1], True, plane, TABLE_THRESHOLD_M, True
         )
+        inliers.append(table)
         parts.append(pts)
         cams.append(np.full(len(pts), i, np.int16))
         kept.append(m[keep])
@@ -112,6 +113,9 @@ def test_assembly_matches_the_oracles():
     assert np.allclose(fast.points, points, atol=1e-12)
     assert np.array_equal(fast.camera_index, cam)
     assert np.array_equal(fast.target_mask, mask) and 0 < fast.target_mask.sum() < len(fast)
+    table = np.concatenate(inliers)
+    table = oracles.voxel_downsample(table, 0.003, np.zeros(len(table), np.int64))[0]
+    assert len(table) > 100 and np.allclose(fast.table_points, table, atol=1e-12)
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
@@ -128,7 +132,8 @@ def test_transform_filter_matches_its_oracle(seed):
             got = _kernels.transform_filter(pts, rot, trans, lo, hi, use_box, plane, 0.01, use_plane)
             ref = oracles.transform_filter(pts, rot, trans, lo, hi, use_box, plane, 0.01, use_plane)
             assert np.array_equal(got[1], ref[1]) and got[2] == ref[2] and got[3] == ref[3]
-            assert np.allclose(got[0], ref[0], atol=1e-12)
+            assert np.allclose(got[0], ref[0], atol=1e-12) and np.allclose(got[4], ref[4], atol=1e-12)
+            assert len(got[4]) > 0 or not use_plane
             assert 0 < got[1].sum() < len(pts) or not (use_box or use_plane)
 
 
