@@ -4,7 +4,7 @@ crops them for such a model (``NetConfig.table_in_crop``; for training the point
 synthesized from the plane and each sample's cameras: ``multigrasp.train.table_synth``) — then
 compared on the object split's test candidates.
 
-    nice -n 10 .venv/bin/python bench/table_in_crop.py [--data data/shards-v3] [--shards 80]
+    nice -n 10 .venv/bin/python bench/table_in_crop.py [--data data/shards] [--shards 80]
         [--epochs 12] [--seeds 0] [--agreement-scenes 6]
 
 Reports per grasp type accuracy and ROC-AUC both ways, and the rows the table matters for:
@@ -317,7 +317,7 @@ def print_tables(res: dict) -> None:
 
 def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--data", default=str(ROOT / "data" / "shards-v3"))
+    ap.add_argument("--data", default=str(ROOT / "data" / "shards"))
     ap.add_argument("--shards", type=int, default=80, help="the first N shards of --data")
     ap.add_argument("--epochs", type=int, default=12)
     ap.add_argument(

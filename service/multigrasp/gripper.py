@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 
 GRIPPER_DIR = Path(__file__).parent / "grippers"
-DEFAULT_GRIPPER = "robotiq_3f"
+DEFAULT_GRIPPER = "robotiq_3f_v3"
 CLOSING_STEPS = 16  # poses of the close sampled by closing_boxes: < 0.1 mm from the true extremes
 
 
@@ -415,6 +415,20 @@ def _tool_frame(table: dict | None, path: Path) -> np.ndarray | None:
         raise GripperSpecError(
             f"gripper spec {path}: [tool] needs position (m) and quaternion xyzw ({exc})"
         ) from exc
+
+
+def bundled_gripper(spec_hash: str) -> GripperSpec | None:
+    """The bundled spec (``grippers/*.toml``) whose hash is ``spec_hash``, the default first;
+    None if none is. Why: shards and model files record only the hash of the hand they were
+    made for, and a tool reading them can then use that hand without being told its name."""
+    names = [DEFAULT_GRIPPER] + sorted(
+        p.stem for p in GRIPPER_DIR.glob("*.toml") if p.stem != DEFAULT_GRIPPER
+    )
+    for name in names:
+        spec = load_gripper(name)
+        if spec.hash == spec_hash:
+            return spec
+    return None
 
 
 def load_gripper(name_or_path: str | Path = DEFAULT_GRIPPER) -> GripperSpec:

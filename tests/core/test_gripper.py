@@ -76,10 +76,14 @@ def _tip_boxes(spec, mode, q):
     return [corners[per * f + per - 1] for f in range(len(spec.fingers))]
 
 
-def test_pinch_is_a_parallel_jaw(spec):
+@pytest.mark.parametrize(("name", "end_gap"), [("robotiq_3f", 0.0), ("robotiq_3f_v3", -0.0040)])
+def test_pinch_is_a_parallel_jaw(name, end_gap):
     """B and C side by side form one jaw opposite A: over the free close the A-to-B/C pad
     gap falls strictly to contact, B and C stay within ±5 mm of touching, and the jaw stays
-    centred on the hand's centre plane."""
+    centred on the hand's centre plane. With version 3's distal coupling the pads lean out
+    while closing, so at the stroke's end (the pad faces meeting) the boxes' inner edges
+    overlap by 4 mm; version 2's parallel pads end exactly in contact."""
+    spec = load_gripper(name)
     sweep = spec.closing_sweep("pincher")
     gaps, bc = [], []
     for q in sweep:
@@ -88,7 +92,7 @@ def test_pinch_is_a_parallel_jaw(spec):
         bc.append(b[:, 1].min() - c[:, 1].max())
         assert (b[:, 1].mean() + c[:, 1].mean()) / 2 == pytest.approx(0.0, abs=1e-9)
     assert np.all(np.diff(gaps) < 0)
-    assert gaps[0] == pytest.approx(0.170, abs=0.003) and gaps[-1] == pytest.approx(0.0, abs=1e-6)
+    assert gaps[0] == pytest.approx(0.170, abs=0.003) and gaps[-1] == pytest.approx(end_gap, abs=5e-4)
     assert all(-0.005 <= g <= 0.005 for g in bc)
     jaw = 2 * abs(spec.fingertip(spec.fingers[1], "pincher")[1]) + spec.link_width  # across the tip faces
     assert jaw == pytest.approx(0.060, abs=0.003)

@@ -10,6 +10,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 FIXTURE_SHARD = ROOT / "tests" / "fixtures" / "shard-fixture.npz"
+FIXTURE_GRIPPER = "robotiq_3f"  # the hand the fixture shard was simulated with (spec v2)
 BENCH = ROOT / "bench"
 
 

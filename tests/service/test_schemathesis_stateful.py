@@ -209,7 +209,15 @@ def _machine(schema: schemathesis.schemas.BaseSchema, url: str, tally: Tally) ->
                     transport_kwargs=kwargs or None,
                     recorder=self.recorder,
                 )
-            except (Exception, FailureGroup) as exc:  # noqa: BLE001 — collect every check failure
+            except FailureGroup as group:
+                # a body over the route's size limit is refused with 413 before it is read: a
+                # rejection, which schemathesis' negative-data check does not count as one
+                rest = [
+                    f for f in group.exceptions if not (response.status_code == 413 and f.code == "ST201")
+                ]
+                if rest:
+                    tally.failures.append(f"{case.operation.label} FailureGroup: {str(group)[:600]}")
+            except Exception as exc:  # noqa: BLE001 — collect every check failure
                 tally.failures.append(f"{case.operation.label} {type(exc).__name__}: {str(exc)[:600]}")
 
     return Stateful

@@ -398,7 +398,7 @@ def test_gripper_endpoint_is_the_spec_the_filters_use(ui_server):
 
     assert httpx.get(f"{ui_server.url}/gripper").status_code == 401
     body = httpx.get(f"{ui_server.url}/gripper", headers=auth()).json()
-    spec = load_gripper("robotiq_3f")
+    spec = load_gripper()  # the default hand, which the service loads unless told otherwise
     assert body["hash"] == spec.hash and body["pregrasp_distance"] == spec.pregrasp_distance
     assert [t["name"] for t in body["types"]] == spec.type_names
     for t in spec.grasp_types:

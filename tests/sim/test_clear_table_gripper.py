@@ -26,9 +26,11 @@ def test_serving_hands_its_environment_to_every_server(model_path, tmp_path):
 
 
 def test_a_service_of_another_hand_than_the_simulated_one_is_refused(clear_table, server):
-    served = load_gripper("robotiq_3f")
+    served = load_gripper()  # the shared server runs the default hand
     clear_table.check_served_gripper({"5type": server.url}, served)  # the same hand: no complaint
+    other = load_gripper("robotiq_3f")
+    assert other.hash != served.hash
     with pytest.raises(SystemExit) as err:
-        clear_table.check_served_gripper({"5type": server.url}, load_gripper("robotiq_3f_v3"))
+        clear_table.check_served_gripper({"5type": server.url}, other)
     msg = str(err.value)
-    assert served.hash in msg and load_gripper("robotiq_3f_v3").hash in msg and "--gripper" in msg
+    assert served.hash in msg and other.hash in msg and "--gripper" in msg

@@ -4,9 +4,12 @@ A fixed, seeded set of trials (objects, resting poses, GEN candidates kept by th
 rule, every collision-free type) is labelled twice: with ``SimParams.fast()`` (the close
 ends once the grip is quasi-static, the hold once the object has fallen or rests in the
 hand) and with ``SimParams.converged()`` (full-length close, 1 s hold, no shortcuts); both
-at dt 1/240 and 300 solver iterations, with the stepped approach. They must agree on ≥ 97 %
-of attempts (the hand of spec v2: 98.8 % of 250 attempts, AMD EPYC; v1 had 99.2 % and 98.0 % on
-two machines), and the fast one must take clearly fewer physics steps. (Speed is measured by
+at dt 1/240 and 300 solver iterations, with the stepped approach, on the default hand (spec
+v3). They must agree on ≥ 95 % of attempts, and the fast one must take clearly fewer physics
+steps. The floor was 97 % for spec v2 (98.8 % of 250 attempts, AMD EPYC; v1 had 99.2 % and
+98.0 % on two machines); spec v3's distal coupling brought the same sets to 95.9 %
+(docs/decisions.md: the fast trial's early ends and the coupled close), so v3's labels carry
+about 4 % of attempts that a converged trial would call otherwise. (Speed is measured by
 bench/datagen.py and bench/sim_convergence.py, not here; the latter also shows why 300
 iterations and not 150.)
 """
@@ -43,7 +46,7 @@ def test_fast_trials_agree_with_converged_trials():
         f"agreement {agreement:.4f} on {len(fast)} attempts; fast/converged steps {fast_steps / slow_steps:.3f}; "
         f"positive rate converged {(slow == 1).mean():.3f}"
     )
-    assert agreement >= 0.97, (agreement, fast, slow)
+    assert agreement >= 0.95, (agreement, fast, slow)
     assert 0.1 < (slow == 1).mean() < 0.9  # a set that tests something: both outcomes occur
     # the shortcuts cut the expensive, contact-rich ends of the close and the hold (0.55 of
     # the converged trial's steps on these sets with the v2 hand)

@@ -345,15 +345,40 @@ def test_shards_from_other_settings_are_refused(reference, tmp_path):
             )
 
 
-def test_committed_shards_stay_resumable_with_the_default_trial():
-    """The shipped dataset (`data/shards`) is made with today's default trial: `multigrasp
-    datagen` must resume it (its shards match those settings exactly), and the older
-    150-iteration trial (``--trial fast-150``) must refuse to mix into it. A setting added
-    later (``LATE_OPTIONS``) is in the record of every trial that has it."""
+def test_the_shipped_dataset_resumes_with_the_default_command():
+    """`data/shards` (the shipped models' data) is made with today's defaults — the default
+    hand, finger placement, flat drops, the default trial — so a bare `multigrasp datagen
+    --seed 0 --shards N` resumes it: only its missing shards are pending; the old hand's data
+    settings refuse to mix into it."""
+    from multigrasp.gripper import DEFAULT_GRIPPER
+    from multigrasp.sim.datagen import pending
+    from multigrasp.sim.world import SimParams
+
+    data = ROOT / "data" / "shards"
+    shards = list_shards(data)
+    meta = load_shard(min(shards.values()))["meta_dict"]
+    assert meta["sim"] == SimParams.fast().as_dict() and meta["gripper"] == DEFAULT_GRIPPER
+    n = max(shards) + 1
+    assert pending(
+        DatagenConfig(out=str(data), shards=n, seed=meta["config"]["seed"]), log=lambda m: None
+    ) == [i for i in range(n) if i not in shards]
+    with pytest.raises(InputError, match=shard_name(min(shards))):
+        pending(
+            DatagenConfig(out=str(data), shards=n, placement=False, flat_fraction=0.0, gripper="robotiq_3f"),
+            log=lambda m: None,
+        )
+
+
+def test_the_hand_v2_dataset_stays_resumable_with_its_own_settings():
+    """The hand-v2 dataset (`data/shards-v2`) was made with the default trial at the fixed
+    palm offsets, no flat drops, on spec v2: `--gripper robotiq_3f --no-placement
+    --flat-fraction 0` resumes it, and neither placed labels nor the older 150-iteration trial
+    (``--trial fast-150``) mix into it. A setting added later (``LATE_OPTIONS``) is in the
+    record of every trial that has it."""
     from multigrasp.sim.datagen import pending, trial_overrides
     from multigrasp.sim.world import LATE_OPTIONS, SimParams
 
-    data = ROOT / "data" / "shards"
+    data = ROOT / "data" / "shards-v2"
     shards = list_shards(data)
     meta = load_shard(min(shards.values()))["meta_dict"]
     assert meta["sim"] == SimParams.fast().as_dict()

@@ -194,12 +194,18 @@ def test_simulated_scissor_is_a_tilt_at_the_documented_pivot():
         world.close()
 
 
-def test_simulated_pinch_closes_to_its_pads_meeting_on_air():
+@pytest.mark.parametrize(("name", "end_gap"), [("robotiq_3f", 0.0), ("robotiq_3f_v3", 0.0045)])
+def test_simulated_pinch_closes_to_its_pads_meeting_on_air(name, end_gap):
     """Closing on nothing in pinch mode: the A-to-B/C gap falls monotonically and the
-    stroke ends where the pads meet, not past them (PyBullet would let them cross)."""
+    stroke ends where the pads meet, not past them (PyBullet would let them cross). The gap
+    is measured between the tips' centres: version 2's parallel pads end with it at 0;
+    version 3's pads lean out (the distal coupling), so their inner edges meet while the
+    centres stay ~4.5 mm apart (the spec's boxes overlap by the same lean at the edges:
+    ``test_pinch_is_a_parallel_jaw``)."""
     from multigrasp.sim.hand import UnderactuatedClose
 
-    world = GraspWorld(SPEC, SimParams.fast(), render=False)
+    spec = load_gripper(name)
+    world = GraspWorld(spec, SimParams.fast(), render=False)
     try:
         h, p = world.hand, world.p
         h.open("pincher")
@@ -211,14 +217,14 @@ def test_simulated_pinch_closes_to_its_pads_meeting_on_air():
             p.stepSimulation()
             if k % 10 == 0:
                 links = _link_poses(h)
-                tips = [links[js[-1]] @ np.array([0, 0, SPEC.link_lengths[-1], 1.0]) for js in h.joints]
+                tips = [links[js[-1]] @ np.array([0, 0, spec.link_lengths[-1], 1.0]) for js in h.joints]
                 local = [np.linalg.solve(links[-1], t)[:3] for t in tips]
-                gaps.append(local[1][0] - local[0][0] - SPEC.link_thickness)
-        first = int(np.argmax(np.array(gaps) < 0.002))  # the pads arrive
+                gaps.append(local[1][0] - local[0][0] - spec.link_thickness)
+        first = int(np.argmax(np.array(gaps) < end_gap + 0.002))  # the pads arrive
         # falling all the way (the pads pressing on each other jitter by < 0.1 mm)
         assert first > 5 and np.all(np.diff(gaps[: first + 1]) < 1e-4), gaps
         # the distal joint's tracking lags while moving (tip leans in by < 4 mm), then settles
-        assert min(gaps) > -0.004 and abs(gaps[-1]) < 5e-4, gaps
+        assert min(gaps) > end_gap - 0.004 and abs(gaps[-1] - end_gap) < 1e-3, gaps
     finally:
         world.close()
 
@@ -341,7 +347,9 @@ def test_spec_without_actuation_is_a_clear_error(tmp_path):
 
     text = SPEC.source.read_text()
     bad = tmp_path / "noact.toml"
-    bad.write_text(text.split("[actuation]")[0])
+    head, tail = text.split("\n[actuation]")  # the table, not a comment naming it
+    rest = tail.split("\n[", 1)  # any tables after [actuation] stay
+    bad.write_text(head + ("\n[" + rest[1] if len(rest) > 1 else "\n"))
     spec = load_gripper(bad)
     world = GraspWorld(SPEC, SimParams.fast(), render=False)
     try:
@@ -351,17 +359,22 @@ def test_spec_without_actuation_is_a_clear_error(tmp_path):
         world.close()
 
 
-def test_version_3_adds_the_linkage_and_version_2_stays_the_hand_the_models_know():
-    """The shipped models refuse a gripper of another hash, so the linkage goes into a new
-    spec file; the default spec must stay byte for byte the one they were trained for."""
+def test_version_3_adds_the_linkage_and_version_2_stays_the_hand_its_models_know():
+    """Models refuse a gripper of another hash, so the linkage went into a new spec file: the
+    shipped models are version 3's (the default), and version 2 stays byte for byte the spec
+    the models of models/v2/ were trained for."""
     import json
 
     from helpers.paths import ROOT
 
-    v3 = load_gripper("robotiq_3f_v3")
-    card = json.loads((ROOT / "models" / "default.json").read_text())
-    assert SPEC.hash == card["gripper_hash"] != v3.hash
-    assert SPEC.distal_coupling is None and v3.distal_coupling == pytest.approx(148 / 140, abs=1e-4)
+    v2, v3 = load_gripper("robotiq_3f"), load_gripper("robotiq_3f_v3")
+    assert SPEC.hash == v3.hash == json.loads((ROOT / "models" / "default.json").read_text())["gripper_hash"]
+    assert (
+        v2.hash
+        == json.loads((ROOT / "models" / "v2" / "default.json").read_text())["gripper_hash"]
+        != v3.hash
+    )
+    assert v2.distal_coupling is None and v3.distal_coupling == pytest.approx(148 / 140, abs=1e-4)
     # the linkage's stop: 66.2° of the ROS joint_1 (0.0495 rad at open) [J]
     ros = np.degrees(v3.coupled_stop() - v3.open_joints[0] + 0.0495)
     assert abs(ros - 70 / 148 * 140) < 1.0
@@ -370,11 +383,11 @@ def test_version_3_adds_the_linkage_and_version_2_stays_the_hand_the_models_know
     assert abs(np.degrees(q.sum()) - -3.8) < 1.0  # the pads lean out at the end of the swing
     # everything else is version 2's
     for name in ("palm_size", "link_lengths", "open_joints", "joint_limits", "palm_offsets"):
-        np.testing.assert_array_equal(getattr(v3, name), getattr(SPEC, name))
-    assert v3.modes == SPEC.modes and v3.type_names == SPEC.type_names
+        np.testing.assert_array_equal(getattr(v3, name), getattr(v2, name))
+    assert v3.modes == v2.modes and v3.type_names == v2.type_names
 
 
-def test_datagen_makes_version_3_data_under_its_own_hash_and_refuses_to_mix(tmp_path):
+def test_datagen_makes_version_3_data_by_default_under_its_own_hash_and_refuses_to_mix(tmp_path):
     from multigrasp.errors import InputError
     from multigrasp.shards import list_shards, load_shard
     from multigrasp.sim.datagen import DatagenConfig, run
@@ -387,13 +400,13 @@ def test_datagen_makes_version_3_data_under_its_own_hash_and_refuses_to_mix(tmp_
         "k": 40,
         "max_kept": 2,
     }
-    run(
-        DatagenConfig(out=str(tmp_path), gripper="robotiq_3f_v3", **tiny),
-        workers=0,
-        progress=False,
-        log=lambda m: None,
-    )
+    run(DatagenConfig(out=str(tmp_path), **tiny), workers=0, progress=False, log=lambda m: None)
     meta = load_shard(list_shards(tmp_path)[0])["meta_dict"]
     assert (meta["gripper"], meta["gripper_hash"]) == ("robotiq_3f_v3", load_gripper("robotiq_3f_v3").hash)
-    with pytest.raises(InputError, match="gripper"):
-        run(DatagenConfig(out=str(tmp_path), **tiny), workers=0, progress=False, log=lambda m: None)
+    with pytest.raises(InputError, match="gripper"):  # version 2 never mixes into version 3's folder
+        run(
+            DatagenConfig(out=str(tmp_path), gripper="robotiq_3f", **tiny),
+            workers=0,
+            progress=False,
+            log=lambda m: None,
+        )

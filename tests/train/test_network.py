@@ -389,18 +389,18 @@ def test_shipped_models_load_for_this_gripper_and_score(name, types):
 
 
 @pytest.mark.parametrize("name", ["default", "2type", "1type"])
-def test_interim_hand_v3_models_load_only_for_the_v3_hand(name):
-    """models/interim-v3/ is served with MULTIGRASP_GRIPPER=robotiq_3f_v3: each file loads
-    against that spec and scores, and the default hand's spec refuses it by its hash."""
+def test_hand_v2_models_load_only_for_the_v2_hand(name):
+    """models/v2/ is served with MULTIGRASP_GRIPPER=robotiq_3f: each file loads against that
+    spec and scores, and the default hand's spec refuses it by its hash."""
     from helpers.paths import ROOT
 
-    path = ROOT / "models" / "interim-v3" / f"{name}.pt"
-    v3 = load_gripper("robotiq_3f_v3")
-    scorer = load_model(path, v3, bf16=False)
+    path = ROOT / "models" / "v2" / f"{name}.pt"
+    v2 = load_gripper("robotiq_3f")
+    scorer = load_model(path, v2, bf16=False)
     m = scorer.card["metrics"]["object"]
     assert m["n"] > 100 and m["avg_acc"] > m["majority_acc"]
     _, crops = _trained_compact()
     probs = scorer(crops)
-    assert probs.shape == (len(crops), v3.n_types) and np.isfinite(probs).all()
+    assert probs.shape == (len(crops), v2.n_types) and np.isfinite(probs).all()
     with pytest.raises(ModelFileError, match="trained for gripper"):
         load_model(path, load_gripper(), bf16=False)

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import torch
 from helpers.cli import run_cli
-from helpers.paths import FIXTURE_SHARD, ROOT
+from helpers.paths import FIXTURE_GRIPPER, FIXTURE_SHARD, ROOT
 from multigrasp.gripper import load_gripper
 from multigrasp.network import load_model
 from multigrasp.train.dataset import load_dataset, make_split
@@ -276,8 +276,15 @@ def test_evaluate_all_shards_scores_a_model_on_test_objects_of_shards_it_was_not
     (the fixed object split's test objects are never trained on). A random-split model is
     refused: its test set, drawn again from other shards, would overlap what it trained on."""
     from multigrasp.cli import main as cli
+    from multigrasp.shards import load_shard
+    from multigrasp.sim.objects import load_split
 
-    shards = sorted((ROOT / "data" / "shards").glob("shard-*.npz"))[:6]
+    test_objects = set(load_split()["test"])
+    shards = [  # shards holding fixed-split test objects, so the model's test set is that split's
+        p
+        for p in sorted((ROOT / "data" / "shards").glob("shard-*.npz"))[:40]
+        if test_objects & {str(o) for o in load_shard(p)["object_id"]}
+    ][:6]
     data = tmp_path / "shards"
     data.mkdir()
     for src in shards[:3]:
@@ -427,7 +434,7 @@ def test_ensemble_averages_its_members_and_refuses_mismatches(shard, tmp_path):
     out = tmp_path / "ens.pt"
     assert cli(["ensemble", *map(str, paths), "--out", str(out), "--data", str(shard)]) == 0
     # both in fp32: on an AMX CPU "auto" may pick bf16 for one file and not another
-    ens = load_model(out, load_gripper(), bf16=False)
+    ens = load_model(out, load_gripper(FIXTURE_GRIPPER), bf16=False)
     members = [load_model(p, bf16=False) for p in paths]
     assert ens.card["arch"] == "ensemble" and ens.card["members"] == 2
     assert ens.card["params"] == sum(m.card["params"] for m in members)

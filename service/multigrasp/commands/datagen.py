@@ -14,6 +14,8 @@ import signal
 import sys
 from pathlib import Path
 
+from multigrasp.gripper import DEFAULT_GRIPPER
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", default="data/shards", help="shard directory")
@@ -26,7 +28,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--max-samples-per-shard", type=int, default=60)
     parser.add_argument("--max-points", type=int, default=3000, help="stored cloud points per sample")
     parser.add_argument("--objects", choices=["all", "train", "test"], default="all")
-    parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
+    parser.add_argument("--gripper", default=DEFAULT_GRIPPER, help="gripper spec name or .toml path")
     parser.add_argument(
         "--trial",
         choices=["fast", "fast-150"],

@@ -11,6 +11,8 @@ import json
 import sys
 from pathlib import Path
 
+from multigrasp.gripper import DEFAULT_GRIPPER
+
 
 def configure(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
@@ -42,7 +44,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--types", nargs="+", help="grasp types allowed (default: all)")
     parser.add_argument("--voxel", type=float, default=0.003, help="voxel size in metres")
-    parser.add_argument("--gripper", default="robotiq_3f", help="gripper spec name or .toml path")
+    parser.add_argument("--gripper", default=DEFAULT_GRIPPER, help="gripper spec name or .toml path")
     parser.add_argument(
         "--obstacles",
         type=Path,

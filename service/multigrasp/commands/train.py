@@ -66,7 +66,7 @@ def configure(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--gripper",
-        help="gripper spec name or .toml path the shards were simulated with (default robotiq_3f)",
+        help="gripper spec name or .toml path the shards were simulated with (default: the bundled spec whose hash the shards record)",
     )
     parser.add_argument("--threads", type=int, help="torch CPU threads (default: every core)")
     parser.add_argument("--max-minutes", type=float, help="stop (and save the best epoch) after this long")

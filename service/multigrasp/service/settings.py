@@ -21,6 +21,7 @@ from pydantic import Field, SecretStr, ValidationError, field_validator, model_v
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from multigrasp.envsettings import ENV_PREFIX, invalid_variables
+from multigrasp.gripper import DEFAULT_GRIPPER
 from multigrasp.outcomes.settings import OutcomeSettings
 from multigrasp.service.ui.settings import UISettings
 
@@ -38,7 +39,7 @@ class Settings(BaseSettings):
 
     # --- model and compute -----------------------------------------------------------------
     model_path: Path = Field(DEFAULT_MODEL, description="model file loaded at start-up")
-    gripper: str = Field("robotiq_3f", description="gripper spec name or path to a .toml")
+    gripper: str = Field(DEFAULT_GRIPPER, description="gripper spec name or path to a .toml")
     device: Literal["cpu"] = Field(
         "cpu", description="torch device for scoring (the Scorer runs on the CPU only)"
     )

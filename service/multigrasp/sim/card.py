@@ -15,6 +15,7 @@ import numpy as np
 
 from multigrasp.atomic import write_json, write_text
 from multigrasp.errors import InputError
+from multigrasp.gripper import DEFAULT_GRIPPER
 from multigrasp.shards import list_shards, load_shard, off_support_samples
 
 # the object's highest observed point above the support, as the clearing report bins it (m)
@@ -282,8 +283,22 @@ Against the dataset it replaced ({prev["what"]}; gripper spec hash `{prev["gripp
 | pincher positive rate on small objects (≤ 6 cm) | {prev["small_object_pincher"]["positive_rate"]:.1%} ({prev["small_object_pincher"]["candidates"]} candidates) | {"–" if now is None else f"{now:.1%}"} ({small_now.get("candidates", 0)} candidates) |
 | positive rates, all usable candidates ({", ".join(names)}) | {rates(prev["positive_rate"])} | {rates(card["positive_rate"])} |
 | positive rates over the paper's subset | {rates(prev["positive_rate_strict"])} | {rates(card.get("positive_rate_strict", {}))} |
-| candidates at which every type collides (`bench/hand_reach.py`) | {prev["every_type_collides"]["v1"]:.1%} | {prev["every_type_collides"]["v2"]:.1%} |
-"""
+{_previous_rows(card, prev)}"""
+
+
+def _previous_rows(card: dict, prev: dict) -> str:
+    """The comparison rows only some previous datasets have figures for: how often every type
+    collides (a hand change), and the candidates by their object's starting top height."""
+    rows = []
+    if "every_type_collides" in prev:
+        before, now = prev["every_type_collides"]["before"], prev["every_type_collides"]["now"]
+        rows.append(
+            f"| candidates at which every type collides (`bench/hand_reach.py`) | {before:.1%} | {now:.1%} |"
+        )
+    for bin_name, n in (prev.get("by_top_height_candidates") or {}).items():
+        now_n = card.get("by_top_height", {}).get(bin_name, {}).get("candidates", 0)
+        rows.append(f"| candidates whose object's top is {bin_name} above the table | {n} | {now_n} |")
+    return "".join(row + "\n" for row in rows)
 
 
 def _strength_note(card: dict, res: dict | None) -> str:
@@ -345,7 +360,7 @@ def _command(card: dict, shard_dir) -> str:
         ("max_samples_per_shard", 60),
         ("max_points", 3000),
         ("objects", "all"),
-        ("gripper", "robotiq_3f"),
+        ("gripper", DEFAULT_GRIPPER),
     ):
         if key in c and c[key] != default:
             flags.append(f"--{key.replace('_', '-')} {c[key]}")

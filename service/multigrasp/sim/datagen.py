@@ -29,6 +29,7 @@ import numpy as np
 import multigrasp
 from multigrasp.atomic import sweep
 from multigrasp.errors import InputError
+from multigrasp.gripper import DEFAULT_GRIPPER
 from multigrasp.shards import ShardError, list_shards, load_shard, pack, shard_name, write_atomic
 from multigrasp.sim.pool import TaskPool, current_track
 
@@ -44,7 +45,7 @@ class DatagenConfig:
     max_samples_per_shard: int = 60  # …or after this many samples
     max_points: int = 3000  # stored cloud points per sample (seeded subsample)
     objects: str = "all"  # all | train | test
-    gripper: str = "robotiq_3f"
+    gripper: str = DEFAULT_GRIPPER
     k: int = 100
     max_kept: int = 8
     max_retries: int = 3

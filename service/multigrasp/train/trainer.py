@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from .. import atomic
 from ..errors import InputError
-from ..gripper import GripperSpecError, load_gripper
+from ..gripper import GripperSpec, GripperSpecError, bundled_gripper, load_gripper
 from ..network import (
     build_model,
     count_parameters,
@@ -58,7 +58,7 @@ class TrainOptions:
     dropout: float | None = None  # override the config's dropout before the logits
     n_points: int | None = None  # override the config's input size (the service crops what the card says)
     table_in_crop: bool | None = None  # override the config's: crops hold the support plane's points too
-    gripper: str | None = None  # the gripper spec the shards were simulated with (None: the default hand)
+    gripper: str | None = None  # the gripper spec the shards were simulated with (None: the one they record)
     select: str = "acc"  # validation score for model selection / LR plateau / early stop: acc | auc | acc+auc
     threads: int | None = None
     resume: bool = True
@@ -227,11 +227,11 @@ def train(opts: TrainOptions) -> dict:
     torch.set_num_threads(threads)
     device = pick_device(opts.device)
     try:
-        spec = load_gripper(opts.gripper) if opts.gripper else load_gripper()
+        spec = load_gripper(opts.gripper) if opts.gripper else None
     except GripperSpecError as exc:
         raise InputError(str(exc), field="gripper") from None
     cfg = _network_config(opts)
-    ds, types, split = _training_data(opts, cfg, spec)
+    ds, types, split, spec = _training_data(opts, cfg, spec)
     model, warm = _build_model(opts, cfg, types, device)
     lr, optim, sched = _optimiser(opts, model)
     weights = (
@@ -291,8 +291,10 @@ def _network_config(opts: TrainOptions):
     return cfg
 
 
-def _training_data(opts: TrainOptions, cfg, spec) -> tuple[CropDataset, list[str], Split]:
-    """(dataset, grasp types, split): the shards' crops, refused when simulated for another gripper."""
+def _training_data(opts: TrainOptions, cfg, spec) -> tuple[CropDataset, list[str], Split, GripperSpec]:
+    """(dataset, grasp types, split, gripper spec): the shards' crops, refused when simulated
+    for another gripper than ``spec``; with ``spec`` None, the bundled spec the shards record
+    (the default hand for shards that record none)."""
     ds = load_dataset(
         opts.data,
         cfg.n_points,
@@ -300,6 +302,8 @@ def _training_data(opts: TrainOptions, cfg, spec) -> tuple[CropDataset, list[str
         progress=opts.progress,
         table_in_crop=cfg.table_in_crop,
     )
+    if spec is None:
+        spec = (bundled_gripper(ds.gripper_hash) if ds.gripper_hash else None) or load_gripper()
     if ds.gripper_hash and ds.gripper_hash != spec.hash:
         raise InputError(
             f"the shards in {opts.data} were simulated for gripper hash {ds.gripper_hash}, "
@@ -311,7 +315,7 @@ def _training_data(opts: TrainOptions, cfg, spec) -> tuple[CropDataset, list[str
     split = make_split(ds, opts.split, opts.seed)
     if len(split.train) == 0:
         raise InputError("no training candidates after the split", field="data")
-    return ds, types, split
+    return ds, types, split, spec
 
 
 def _build_model(opts: TrainOptions, cfg, types: list[str], device) -> tuple[torch.nn.Module, dict | None]:

@@ -43,7 +43,7 @@ from tqdm import tqdm
 
 from multigrasp.atomic import write_json
 from multigrasp.errors import InputError
-from multigrasp.gripper import GripperSpec, load_gripper
+from multigrasp.gripper import DEFAULT_GRIPPER, GripperSpec, load_gripper
 from multigrasp.history import MAX_FAILURES
 from multigrasp.sim.clearing import report
 from multigrasp.sim.clearing.protocol import Rules, TrialProtocol, choose_reachable
@@ -90,7 +90,7 @@ class ClearConfig:
     rounds: int = 3
     max_attempts: int = 60
     workers: int = 1
-    gripper: str = "robotiq_3f"
+    gripper: str = DEFAULT_GRIPPER
     timeout_s: float = 120.0
     api_key: str | None = None
     report_outcomes: bool = False  # report each executed grasp's outcome through the SDK
