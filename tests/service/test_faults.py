@@ -89,8 +89,12 @@ def test_truncated_model_keeps_readyz_false_naming_the_file(tmp_path, model_path
                 reason = r.json().get("reason") or ""
             except httpx.HTTPError:
                 continue
-        assert r.status_code == 503 and r.json()["ready"] is False
+        assert r.status_code == 503 and r.json()["ready"] is False and r.json()["failed"] is True
         assert str(bad) in reason, reason
+        with pytest.raises(
+            RuntimeError, match="cannot start.*truncated.pt"
+        ):  # at once, not after its timeout
+            srv.wait_ready()
         assert httpx.get(f"{srv.url}/healthz", timeout=5).status_code == 200  # alive, not ready
         g = post(srv.url, scene_kwargs(scene))
         assert g.status_code == 503 and g.json()["error"]["code"] == "model_load_failed"

@@ -314,7 +314,7 @@ def test_readyz_is_false_before_the_model_loads(model_path):
 
     before, early, after = asyncio.run(scenario())
     assert before.status_code == 503 and before.json()["ready"] is False
-    assert "loading model" in before.json()["reason"]
+    assert "loading model" in before.json()["reason"] and before.json()["failed"] is False  # still loading
     assert early.status_code == 503 and early.json()["error"]["code"] == "not_ready"
     assert early.headers["retry-after"]
     assert after.status_code == 200 and after.json()["ready"] is True

@@ -540,3 +540,7 @@ class Readiness(BaseModel):
     ready: bool
     reason: str | None = None
     model: ModelRef | None = None
+    failed: bool = Field(
+        False,
+        description="the model failed to load: this process will not become ready; fix the model or settings and restart it",
+    )

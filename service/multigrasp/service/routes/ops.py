@@ -29,7 +29,8 @@ async def readyz(_: HealthKey, state: StateDep):
     if state.ready.is_set():
         return {"ready": True, "model": state.engine.model_ref}
     reason = state.load_error or f"loading model {str(state.settings.model_path)!r}"
-    return JSONResponse({"ready": False, "reason": reason, "model": None}, status_code=503)
+    body = {"ready": False, "reason": reason, "model": None, "failed": state.load_error is not None}
+    return JSONResponse(body, status_code=503)
 
 
 @router.get(

@@ -79,9 +79,14 @@ class LocalServer:
                     f"{self.log_path.read_text()[-3000:]}"
                 )
             try:
-                if httpx.get(f"{self.url}/readyz", timeout=2).status_code == 200:
+                r = httpx.get(f"{self.url}/readyz", timeout=2)
+                if r.status_code == 200:
                     return
-            except httpx.HTTPError:
+                if r.status_code == 503 and r.json().get("failed"):  # will never be ready: say why now
+                    raise RuntimeError(
+                        f"multigrasp serve cannot start: {r.json().get('reason')}; log {self.log_path}"
+                    )
+            except (httpx.HTTPError, ValueError):
                 pass
             time.sleep(0.3)
         raise RuntimeError(
