@@ -144,12 +144,15 @@ def open_page(driver, srv, key: str | None = KEY) -> None:
         )
 
 
-def show_example(driver, top_k: int = 10) -> str:
-    """Run the bundled example scene through the page; the request id it shows."""
+def show_example(driver, top_k: int = 10, max_scored: int | None = None) -> str:
+    """Run the bundled example scene through the page (``max_scored`` typed in if given); the
+    request id it shows."""
     before = by_id(driver, "view").get_attribute("data-request-id") or ""
-    field = by_id(driver, "opt-topk")
-    field.clear()
-    field.send_keys(str(top_k))
+    for name, value in (("opt-topk", top_k), ("opt-maxscored", max_scored)):
+        if value is not None:
+            field = by_id(driver, name)
+            field.clear()
+            field.send_keys(str(value))
     by_id(driver, "example").click()
     return wait_for_new_request(driver, before, "the example's grasps")
 
@@ -192,6 +195,7 @@ def test_example_scene_renders_the_ranked_grippers(ui_server, browser):
     view = by_id(browser, "view")
     entry = httpx.get(f"{ui_server.url}/requests/recent/{rid}", headers=auth()).json()
     assert 0 < len(entry["grasps"]) <= 8
+    assert entry["options"]["max_scored"] == 64  # the page sends the service's default budget
     assert int(view.get_attribute("data-grippers")) == len(entry["grasps"])
     assert int(view.get_attribute("data-grippers-total")) == len(entry["grasps"])
     assert len(css(browser, "#grasps tbody tr")) == len(entry["grasps"])
@@ -213,6 +217,22 @@ def test_example_scene_renders_the_ranked_grippers(ui_server, browser):
         time.sleep(2.5)  # one health poll after the detection
         Path(ROOT / out).parent.mkdir(parents=True, exist_ok=True)
         browser.save_screenshot(str(ROOT / out))
+
+
+def test_the_scoring_budget_typed_into_the_page_reaches_the_service(ui_server, browser):
+    """``max_scored`` from the options form: a small budget scores at most that many crops and
+    counts the rest; 0 scores every feasible candidate."""
+    open_page(browser, ui_server)
+    small = httpx.get(
+        f"{ui_server.url}/requests/recent/{show_example(browser, max_scored=4)}", headers=auth()
+    ).json()
+    every = httpx.get(
+        f"{ui_server.url}/requests/recent/{show_example(browser, max_scored=0)}", headers=auth()
+    ).json()
+    assert small["options"]["max_scored"] == 4 and every["options"]["max_scored"] == 0
+    assert 0 < small["counts"]["cropped_candidates"] <= 4 < small["counts"]["feasible_candidates"]
+    assert small["counts"]["not_scored_budget"] > 0 and every["counts"]["not_scored_budget"] == 0
+    assert severe(browser) == []
 
 
 def test_toggling_a_type_hides_its_grippers(ui_server, browser):

@@ -657,6 +657,7 @@ function requestOptions() {
   const out = {
     num_candidates: Number($('opt-k').value),
     top_k: Number($('opt-topk').value),
+    max_scored: Number($('opt-maxscored').value),
     table: $('opt-table').value,
     ranking: $('opt-ranking').value,
   };
