@@ -585,8 +585,8 @@ def assemble(
     t1 = time.perf_counter()
     if auto:  # on the whole cloud: a tight workspace never hides the table
         plane, table_cells = _find_table(world, cam_pos, table_threshold, seed, warnings)
-    if cut is not None:
-        keep, inlier = np.ones(len(world), bool), None
+    if cut is not None:  # already cut: every point in ``world`` is kept
+        keep = inlier = None
     else:
         keep, inlier, counts["after_workspace"] = _split(
             world, plane if plane is not None else np.zeros(4), table_threshold, plane is not None, box

@@ -91,9 +91,8 @@ def test_truncated_model_keeps_readyz_false_naming_the_file(tmp_path, model_path
                 continue
         assert r.status_code == 503 and r.json()["ready"] is False and r.json()["failed"] is True
         assert str(bad) in reason, reason
-        with pytest.raises(
-            RuntimeError, match="cannot start.*truncated.pt"
-        ):  # at once, not after its timeout
+        # the helper gives up at once with the reason, not after its timeout
+        with pytest.raises(RuntimeError, match="cannot start.*truncated.pt"):
             srv.wait_ready()
         assert httpx.get(f"{srv.url}/healthz", timeout=5).status_code == 200  # alive, not ready
         g = post(srv.url, scene_kwargs(scene))

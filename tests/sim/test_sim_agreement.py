@@ -8,8 +8,9 @@ at dt 1/240 and 300 solver iterations, with the stepped approach, on the default
 v3). They must agree on ≥ 95 % of attempts, and the fast one must take clearly fewer physics
 steps. The floor was 97 % for spec v2 (98.8 % of 250 attempts, AMD EPYC; v1 had 99.2 % and
 98.0 % on two machines); spec v3's distal coupling brought the same sets to 95.9 %
-(docs/decisions.md: the fast trial's early ends and the coupled close), so v3's labels carry
-about 4 % of attempts that a converged trial would call otherwise. (Speed is measured by
+(docs/decisions.md; which of the fast trial's early ends disagrees with the coupled close is
+not measured yet), so v3's labels carry about 4 % of attempts that a converged trial would
+call otherwise. (Speed is measured by
 bench/datagen.py and bench/sim_convergence.py, not here; the latter also shows why 300
 iterations and not 150.)
 """

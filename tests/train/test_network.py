@@ -366,41 +366,39 @@ def test_mirror_average_scores_a_crop_and_its_mirror_alike(tmp_path):
     assert plain.chunk == chunk and not np.allclose(plain.score(crops), expected, atol=1e-3)
 
 
-@pytest.mark.parametrize(
-    ("name", "types"),
-    [("default", None), ("2type", ["basic_power", "basic_precision"]), ("1type", ["pincher"])],
-)
-def test_shipped_models_load_for_this_gripper_and_score(name, types):
-    """The files in models/ are what `make run` and the container serve: they must load
-    against this code's gripper spec, carry their test metrics, and score real crops."""
-    from helpers.paths import ROOT
+TYPES_OF = {"default": None, "2type": ["basic_power", "basic_precision"], "1type": ["pincher"]}
 
-    spec = load_gripper()
-    scorer = load_model(ROOT / "models" / f"{name}.pt", spec, bf16=False)
+
+def _loads_scores_and_carries_its_metrics(folder, name: str, spec) -> None:
+    """``folder/NAME.pt`` loads against ``spec``, names its types, carries test metrics better
+    than each type's base rate (the same as its ``NAME.json``), and scores real crops."""
+    scorer = load_model(folder / f"{name}.pt", spec, bf16=False)
     card = scorer.card
-    assert card["type_names"] == (types or spec.type_names)
+    assert card["type_names"] == (TYPES_OF[name] or spec.type_names)
     m = card["metrics"]["object"]
     assert m["n"] > 100 and m["avg_acc"] > m["majority_acc"]  # better than each type's base rate
-    summary = json.loads((ROOT / "models" / f"{name}.json").read_text())
+    summary = json.loads((folder / f"{name}.json").read_text())
     assert summary["splits"]["object"]["avg_acc"] == pytest.approx(m["avg_acc"])
     _, crops = _trained_compact()
     probs = scorer(crops)
     assert probs.shape == (len(crops), spec.n_types) and np.isfinite(probs).all()
 
 
-@pytest.mark.parametrize("name", ["default", "2type", "1type"])
+@pytest.mark.parametrize("name", list(TYPES_OF))
+def test_shipped_models_load_for_this_gripper_and_score(name):
+    """The files in models/ are what `make run` and the container serve: they must load
+    against this code's gripper spec, carry their test metrics, and score real crops."""
+    from helpers.paths import ROOT
+
+    _loads_scores_and_carries_its_metrics(ROOT / "models", name, load_gripper())
+
+
+@pytest.mark.parametrize("name", list(TYPES_OF))
 def test_hand_v2_models_load_only_for_the_v2_hand(name):
     """models/v2/ is served with MULTIGRASP_GRIPPER=robotiq_3f: each file loads against that
     spec and scores, and the default hand's spec refuses it by its hash."""
     from helpers.paths import ROOT
 
-    path = ROOT / "models" / "v2" / f"{name}.pt"
-    v2 = load_gripper("robotiq_3f")
-    scorer = load_model(path, v2, bf16=False)
-    m = scorer.card["metrics"]["object"]
-    assert m["n"] > 100 and m["avg_acc"] > m["majority_acc"]
-    _, crops = _trained_compact()
-    probs = scorer(crops)
-    assert probs.shape == (len(crops), v2.n_types) and np.isfinite(probs).all()
+    _loads_scores_and_carries_its_metrics(ROOT / "models" / "v2", name, load_gripper("robotiq_3f"))
     with pytest.raises(ModelFileError, match="trained for gripper"):
-        load_model(path, load_gripper(), bf16=False)
+        load_model(ROOT / "models" / "v2" / f"{name}.pt", load_gripper(), bf16=False)

@@ -82,9 +82,10 @@ class LocalServer:
                 r = httpx.get(f"{self.url}/readyz", timeout=2)
                 if r.status_code == 200:
                     return
-                if r.status_code == 503 and r.json().get("failed"):  # will never be ready: say why now
+                body = r.json() if r.status_code == 503 else {}
+                if body.get("failed"):  # will never be ready: say why now
                     raise RuntimeError(
-                        f"multigrasp serve cannot start: {r.json().get('reason')}; log {self.log_path}"
+                        f"multigrasp serve cannot start: {body.get('reason')}; log {self.log_path}"
                     )
             except (httpx.HTTPError, ValueError):
                 pass
